@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The one exception type for bad user input (tier 2 of STYLE.md): a file, a line and a key
+// path the user can act on. `main` turns it into a message and a non-zero exit code.
+
+#include <stdexcept>
+#include <string>
+
+namespace dgap::sim {
+
+/// Bad user input: malformed or unknown keys, wrong types, missing files, impossible geometry.
+class InputError : public std::runtime_error {
+ public:
+  /// @param file the offending file ("" when not from a file)
+  /// @param line 1-based line, 0 when unknown
+  /// @param key  dotted key path, e.g. "robot.start"; "" when not about one key
+  InputError(const std::string& file, int line, const std::string& key, const std::string& what);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+}  // namespace dgap::sim

@@ -1,0 +1,28 @@
+# One GoogleTest executable per module; test files mirror the sources they test.
+include(GoogleTest)
+
+add_library(dgap_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+target_include_directories(dgap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dgap_test_support PUBLIC
+  DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DGAP_ARENA_DIR="${PROJECT_SOURCE_DIR}/../shared/arena")
+target_link_libraries(dgap_test_support PUBLIC GTest::gtest)
+
+# dgap_add_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR becomes part of NAME.
+function(dgap_add_test_suite name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} dgap_test_support GTest::gtest_main GTest::gmock
+                        dgap_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+dgap_add_test_suite(sim_tests sim dgap_sim)
+dgap_add_test_suite(planner_tests planner dgap_planner)
+dgap_add_test_suite(tools_tests tools dgap_cli)
+if(DGAP_BUILD_RENDER)
+  dgap_add_test_suite(render_tests render dgap_render)
+endif()

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the project needs to build, test, benchmark and render.
+# Run as root (or with sudo). Safe to run again.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake pkg-config git ca-certificates \
+  libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev coinor-libipopt-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev \
+  libpng-dev libfmt-dev python3 python3-matplotlib >/dev/null
+echo "install-deps: all packages present"

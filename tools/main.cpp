@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// `dgap`: the simulator, the planner and the benchmark behind one command line.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/tools/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dgap: dynamic gap crowd navigation, simulated headless"};
+  app.require_subcommand(1);
+  dgap::tools::AddAllCommands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const dgap::sim::InputError& e) {
+    std::fprintf(stderr, "dgap: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dgap: failed: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

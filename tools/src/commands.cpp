@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/commands.hpp"
+
+namespace dgap::tools {
+
+void AddAllCommands(CLI::App& app) {
+  AddRunCommand(app);
+  AddScenariosCommand(app);
+  AddExp1Command(app);
+  AddRenderCommand(app);
+}
+
+}  // namespace dgap::tools
