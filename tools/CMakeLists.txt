@@ -15,3 +15,15 @@ endif()
 
 add_executable(dgap main.cpp)
 target_link_libraries(dgap PRIVATE dgap_cli dgap_warnings)
+
+# Provenance: the git revision of every build, refreshed at each build.
+set(DGAP_REVISION_CPP ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
+add_custom_target(dgap_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${DGAP_REVISION_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${DGAP_REVISION_CPP})
+target_sources(dgap_cli PRIVATE ${DGAP_REVISION_CPP})
+add_dependencies(dgap_cli dgap_git_revision)
+target_compile_definitions(dgap_cli PRIVATE DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  DGAP_SANITIZED=$<BOOL:${DGAP_SANITIZE}>)

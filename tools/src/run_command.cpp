@@ -1,9 +1,58 @@
 // SPDX-License-Identifier: MIT
-// PLACEHOLDER: replaced by the real implementation.
+// `dgap run SCENARIO`: one episode, its JSON record on stdout.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "dgap/sim/static_map.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/controllers.hpp"
+#include "dgap/tools/episode_record.hpp"
 
 namespace dgap::tools {
 
-void AddRunCommand(CLI::App& app) { app.add_subcommand("run", "(not implemented yet)"); }
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner{"path"};
+  std::string map;
+  std::uint64_t seed{0};
+  bool seed_given{false};
+  bool pretty{false};
+};
+
+void Run(const RunOptions& options) {
+  sim::Scenario scenario = options.map.empty()
+                               ? sim::LoadScenario(options.scenario)
+                               : sim::ImportArenaScenario(options.scenario, options.map);
+  if (options.seed_given) scenario.seed = options.seed;
+  const sim::StaticMap map = sim::LoadWorld(scenario.world);
+  const sim::SimConfig sim_config;
+  const EpisodeConfig config;
+  std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
+  const EpisodeResult result = RunEpisode(map, scenario, sim_config, config, *controller);
+  const nlohmann::json record =
+      MakeEpisodeRecord(scenario, options.planner, sim_config, config, result);
+  std::cout << record.dump(options.pretty ? 2 : -1) << "\n";
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run one episode and print its JSON record");
+  run->add_option("scenario", options->scenario,
+                  "Scenario file (ours, .yaml; or an Arena-Rosnav .json together with --map)")
+      ->required();
+  run->add_option("--planner", options->planner, "Local planner")
+      ->check(CLI::IsMember(ControllerNames()))
+      ->capture_default_str();
+  run->add_option("--seed", options->seed, "Override the scenario's root seed")
+      ->each([options](const std::string&) { options->seed_given = true; });
+  run->add_option("--map", options->map, "ROS map_server YAML, for Arena-Rosnav JSON scenarios");
+  run->add_flag("--pretty", options->pretty, "Indent the JSON record");
+  run->callback([options] { Run(*options); });
+}
 
 }  // namespace dgap::tools

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// One episode: a World, a Controller and the fixed-rate loop between them, with the outcome
+// (timeout → collision → success) and the per-episode metrics of the spec.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dgap/sim/world.hpp"
+#include "dgap/tools/controller.hpp"
+
+namespace dgap::tools {
+
+/// Rates and thresholds of the episode loop. Every period must be a whole number of physics
+/// steps (checked by Validate).
+struct EpisodeConfig {
+  double scan_rate{25.0};       ///< laser rate [Hz]
+  double plan_rate{5.0};        ///< planner rate [Hz] (the original's controller rate)
+  double control_rate{10.0};    ///< controller (MPC + safety filter) rate [Hz]
+  double goal_radius{1.0};      ///< success radius around the goal [m]
+  double personal_space{1.0};   ///< "within 1 m of a pedestrian" radius [m]
+  double sample_rate{10.0};     ///< rate of the recorded trajectory samples [Hz]
+};
+
+/// Every violation of `config` against `physics_dt` (empty when valid).
+std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt);
+
+enum class Outcome { kSuccess, kCollision, kTimeout };
+const char* ToString(Outcome outcome);
+
+/// Summary statistics of a timed quantity [s].
+struct TimingStats {
+  double mean{0.0};
+  double p95{0.0};
+  double max{0.0};
+  int count{0};
+};
+TimingStats Summarise(std::vector<double> samples);
+
+/// Robot and pedestrian positions at one recorded instant.
+struct TrajectorySample {
+  double time{0.0};
+  Eigen::Vector2d robot{0.0, 0.0};
+  Eigen::Vector2d robot_velocity{0.0, 0.0};
+};
+
+struct EpisodeResult {
+  Outcome outcome{Outcome::kTimeout};
+  bool reached_goal{false};
+  double time_to_goal{0.0};          ///< [s], valid when reached_goal
+  double duration{0.0};              ///< simulated time of the episode [s]
+  int collisions{0};                 ///< rising edges of robot contact
+  double path_length{0.0};           ///< [m], integrated every physics step
+  double mean_speed{0.0};            ///< path_length / duration [m/s]
+  double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
+  double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
+  double mean_jerk{0.0};             ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  TimingStats planner_time;          ///< wall time per Plan call [s]
+  TimingStats control_time;          ///< wall time per Control call [s]
+  int plan_calls{0};
+  int plan_no_trajectory{0};         ///< Plan calls that found no trajectory
+  int plan_fallbacks{0};             ///< Plan calls that fell back
+  int warnings{0};
+  std::uint64_t trajectory_hash{0};  ///< hash of the world state at every sample (determinism)
+  std::vector<TrajectorySample> samples;  ///< at sample_rate
+  std::vector<Eigen::Vector2d> global_path;
+};
+
+/// Called once per physics step after the world advanced; for recorders (renderer).
+using StepObserver = std::function<void(const sim::World&, const Observation&)>;
+
+/// Runs one episode to its end. The controller is used as is (not reset).
+/// @throws InputError when the configuration is invalid or no global path exists.
+EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenario,
+                         const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                         Controller& controller, const StepObserver& observer = {});
+
+/// The JSON record of an episode: outcome, metrics and trajectory hash (no samples).
+nlohmann::json ToJson(const EpisodeResult& result);
+
+}  // namespace dgap::tools

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The self-describing JSON record of one episode: what ran (scenario, world, seed, planner,
+// effective configuration, input hashes, build) and what happened (outcome and metrics).
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "dgap/sim/scenario.hpp"
+#include "dgap/sim/world.hpp"
+#include "dgap/tools/episode.hpp"
+
+namespace dgap::tools {
+
+nlohmann::json ToJson(const sim::SimConfig& config);
+nlohmann::json ToJson(const EpisodeConfig& config);
+
+/// Scenario, world and planner identity plus provenance, merged with the result's metrics.
+nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
+                                 const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                                 const EpisodeResult& result);
+
+}  // namespace dgap::tools

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/controllers.hpp"
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/tools/path_follower.hpp"
+
+namespace dgap::tools {
+
+std::vector<std::string> ControllerNames() { return {"path"}; }
+
+std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
+                                           const sim::SimConfig& sim_config) {
+  if (name == "path") {
+    PathFollowerConfig config;
+    config.speed = sim_config.robot.max_speed;
+    return std::make_unique<PathFollower>(config);
+  }
+  std::string known;
+  for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
+  throw sim::InputError(scenario.source, 0, "--planner",
+                        "unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace dgap::tools

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/episode_record.hpp"
+
+#include <filesystem>
+
+#include "dgap/tools/provenance.hpp"
+
+namespace dgap::tools {
+
+nlohmann::json ToJson(const sim::SimConfig& c) {
+  const auto& r = c.robot;
+  const auto& l = c.laser;
+  const auto& p = c.pedestrians;
+  return {
+      {"physics_dt", c.physics_dt},
+      {"robot",
+       {{"radius", r.radius},
+        {"max_speed", r.max_speed},
+        {"max_yaw_rate", r.max_yaw_rate},
+        {"velocity_gain", r.velocity_gain},
+        {"max_accel", r.max_accel},
+        {"max_yaw_accel", r.max_yaw_accel}}},
+      {"laser",
+       {{"beams", l.beams},
+        {"range_max", l.range_max},
+        {"range_min", l.range_min},
+        {"noise_stddev", l.noise_stddev}}},
+      {"pedestrians",
+       {{"v0", p.v0},
+        {"run_factor", p.run_factor},
+        {"run_toggle_probability", p.run_toggle_probability},
+        {"run_toggle_period", p.run_toggle_period},
+        {"tau", p.tau},
+        {"arrival_radius", p.arrival_radius},
+        {"radius", p.radius},
+        {"body", p.body == sim::PedestrianBody::kDisc ? "disc" : "legs"},
+        {"leg_radius", p.leg_radius},
+        {"social_factor", p.social_factor},
+        {"obstacle_factor", p.obstacle_factor},
+        {"random_factor", p.random_factor},
+        {"neighbour_range", p.neighbour_range},
+        {"react_to_robot", p.react_to_robot},
+        {"plan_around_walls", p.plan_around_walls}}},
+  };
+}
+
+nlohmann::json ToJson(const EpisodeConfig& c) {
+  return {{"scan_rate", c.scan_rate},         {"plan_rate", c.plan_rate},
+          {"control_rate", c.control_rate},   {"goal_radius", c.goal_radius},
+          {"personal_space", c.personal_space}, {"sample_rate", c.sample_rate}};
+}
+
+nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
+                                 const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                                 const EpisodeResult& result) {
+  nlohmann::json effective = {{"sim", ToJson(sim_config)}, {"episode", ToJson(config)}};
+  if (scenario.planner && !scenario.planner.IsNull()) {
+    effective["planner_overrides"] = YAML::Dump(scenario.planner);
+  }
+  nlohmann::json record = {
+      {"scenario", scenario.name},
+      {"scenario_file", scenario.source},
+      {"world", std::filesystem::path(scenario.world).stem().string()},
+      {"planner", planner},
+      {"seed", scenario.seed},
+      {"provenance",
+       {{"scenario_hash", FileHash(scenario.source)},
+        {"world_hash", FileHash(scenario.world)},
+        {"config_hash", TextHash(effective.dump())},
+        {"build", BuildProvenance()}}},
+      {"config", effective},
+  };
+  record.update(ToJson(result));
+  return record;
+}
+
+}  // namespace dgap::tools
