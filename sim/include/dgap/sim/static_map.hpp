@@ -36,6 +36,22 @@ struct OccupancyGrid {
   Eigen::Vector2d CellCenter(int ix, int iy) const;
 };
 
+/// Uniform-grid bucket index of wall segments, built once at load time (StaticMap::BuildIndex).
+/// Each bucket lists the segments that touch it, so the free-space queries only look at walls
+/// near the query instead of all of them. Chosen over a distance transform on the grid because it
+/// gives exact distances to the zero-thickness wall segments at any resolution.
+struct SegmentIndex {
+  Eigen::Vector2d origin{0.0, 0.0};   ///< lower-left corner of bucket (0,0) [m]
+  double bucket{0.5};                 ///< bucket edge [m]
+  int nx{0};                          ///< buckets along x
+  int ny{0};                          ///< buckets along y
+  std::size_t wall_count{0};          ///< walls.size() when built; a mismatch means stale
+  std::vector<std::uint32_t> first;   ///< nx*ny+1 offsets into `items`, row-major from the bottom
+  std::vector<std::uint32_t> items;   ///< segment indices per bucket, ascending
+
+  bool Empty() const { return nx == 0 || ny == 0; }
+};
+
 /// Static geometry of one world, whatever file it came from.
 struct StaticMap {
   std::string name;                   ///< world name, e.g. "hospital"
@@ -44,20 +60,31 @@ struct StaticMap {
   Eigen::Vector2d max{0.0, 0.0};      ///< upper-right corner of the map's extent [m]
   std::vector<Segment> walls;         ///< every wall edge (solid for robot, pedestrians, laser)
   OccupancyGrid grid;                 ///< rasterised obstacles (walls and filled shapes)
+  std::vector<Eigen::Vector2d> free_hints;  ///< points known to be in free space (may be empty)
+  SegmentIndex index;                 ///< bucket index of `walls` (see BuildIndex)
+
+  /// (Re)builds `index` from `walls` and the extent. LoadWorld calls it; call it again after
+  /// editing `walls` by hand. Queries fall back to a linear scan while the index is stale.
+  void BuildIndex();
 
   /// Distance from p to the nearest wall segment [m]; +inf when there are none.
   double WallDistance(const Eigen::Vector2d& p) const;
   /// Nearest point on any wall to p (p itself when there are none).
   Eigen::Vector2d NearestWallPoint(const Eigen::Vector2d& p) const;
   /// True when p is inside the extent, not in an occupied cell, and at least `clearance` from
-  /// every wall.
+  /// every wall (a point on a wall is never free, even for clearance 0).
   bool IsFree(const Eigen::Vector2d& p, double clearance) const;
-  /// True when the straight segment a→b keeps at least `clearance` from every wall.
+  /// True when the straight segment a→b keeps at least `clearance` from every wall and touches
+  /// none. Only walls are tested: neither the extent nor the grid.
   bool SegmentClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) const;
 };
 
 /// Loads a world: our YAML world format (has `walls`) or a ROS map_server YAML (has `image`).
 /// @throws InputError on any malformed or missing input, naming file, line and key.
 StaticMap LoadWorld(const std::string& path);
+
+/// Debug picture of the map, top row first: one character per `cell` × `cell` metres, '#' when
+/// any occupied grid cell or wall falls in it, '.' otherwise; a y label every 4 rows.
+std::string RenderAscii(const StaticMap& map, double cell);
 
 }  // namespace dgap::sim
