@@ -47,6 +47,7 @@ struct PedestrianConfig {
   double radius{0.3};                ///< body radius for laser and collisions [m]
   PedestrianBody body{PedestrianBody::kDisc};
   double leg_radius{0.13};           ///< leg circle radius for kLegs [m]
+  double leg_offset{0.19};           ///< leg centre distance from the body centre, across the heading, for kLegs [m]
   double social_factor{5.0};         ///< weight of the Moussaïd social force
   double obstacle_factor{1.0};       ///< weight of the nearest-wall repulsion
   double random_factor{0.1};         ///< weight of the random force
@@ -74,8 +75,9 @@ struct RobotState {
 struct PedestrianState {
   Eigen::Vector2d p_W{0.0, 0.0};     ///< position [m]
   Eigen::Vector2d v_W{0.0, 0.0};     ///< velocity [m/s]
+  double yaw{0.0};                   ///< heading: direction of the last non-negligible velocity [rad]
   int target{0};                     ///< index of the waypoint it walks to
-  bool running{false};
+  bool running{false};               ///< running at run_factor·v0 instead of walking at v0
 };
 
 /// A laser scan in the robot frame: index i ↔ bearing angle_min + i·angle_increment.

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+#include "pedestrians.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace dgap::sim {
+
+namespace {
+
+using SF = SocialForceConstants;
+
+std::int64_t PeriodSteps(double period, double dt) {
+  return std::max<std::int64_t>(1, std::llround(period / dt));
+}
+
+}  // namespace
+
+Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
+                            const Eigen::Vector2d& p_j, const Eigen::Vector2d& v_j) {
+  const Eigen::Vector2d d = p_j - p_i;
+  const double dist = d.norm();
+  if (dist == 0.0) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d d_hat = d / dist;
+  const Eigen::Vector2d interaction = SF::kLambda * (v_i - v_j) + d_hat;
+  const double length = interaction.norm();
+  if (length == 0.0) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d t_hat = interaction / length;
+  const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
+  // Signed angle that turns the interaction direction onto the direction to the neighbour.
+  const double theta = std::atan2(t_hat.x() * d_hat.y() - t_hat.y() * d_hat.x(), t_hat.dot(d_hat));
+  const double b = SF::kGamma * length;
+  const double braking = std::exp(-dist / b - std::pow(SF::kNPrime * b * theta, 2));
+  const double sideways = std::exp(-dist / b - std::pow(SF::kN * b * theta, 2));
+  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
+  return -braking * t_hat - sign * sideways * n_hat;
+}
+
+Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
+             std::uint64_t root_seed, double dt, const WallIndex* walls)
+    : config_(config),
+      dt_(dt),
+      walls_(walls),
+      random_period_steps_(PeriodSteps(SF::kRandomPeriod, dt)),
+      toggle_period_steps_(PeriodSteps(config.run_toggle_period, dt)) {
+  assert(dt > 0.0);
+  agents_.reserve(agents.size());
+  states_.reserve(agents.size());
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    assert(!agents[i].waypoints.empty());
+    Agent agent{agents[i].waypoints, Rng(SplitSeed(root_seed, Stream::kPedestrians, i)),
+                Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    agent.random_to = DrawRandomForce(&agent.rng);
+    PedestrianState state;
+    state.p_W = agent.waypoints.front();
+    state.target = agent.waypoints.size() > 1 ? 1 : 0;
+    const Eigen::Vector2d to_target =
+        agent.waypoints[static_cast<std::size_t>(state.target)] - state.p_W;
+    state.yaw = to_target.squaredNorm() > 0.0 ? std::atan2(to_target.y(), to_target.x()) : 0.0;
+    agents_.push_back(std::move(agent));
+    states_.push_back(state);
+  }
+  accel_.assign(agents.size(), Eigen::Vector2d::Zero());
+}
+
+Eigen::Vector2d Crowd::DrawRandomForce(Rng* rng) {
+  const double angle = rng->Uniform(0.0, 2.0 * std::numbers::pi);
+  const double magnitude = rng->Normal();
+  return magnitude * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+}
+
+double Crowd::MaxSpeed(std::size_t i) const {
+  return states_[i].running ? config_.run_factor * config_.v0 : config_.v0;
+}
+
+void Crowd::UpdateDiscreteState(std::size_t i) {
+  Agent& agent = agents_[i];
+  PedestrianState& state = states_[i];
+  const auto target = static_cast<std::size_t>(state.target);
+  if ((agent.waypoints[target] - state.p_W).norm() < config_.arrival_radius) {
+    state.target = static_cast<int>((target + 1) % agent.waypoints.size());
+  }
+  if (step_ > 0 && step_ % toggle_period_steps_ == 0 &&
+      agent.rng.Bernoulli(config_.run_toggle_probability)) {
+    state.running = !state.running;
+  }
+  if (step_ > 0 && step_ % random_period_steps_ == 0) {
+    agent.random_from = agent.random_to;
+    agent.random_to = DrawRandomForce(&agent.rng);
+  }
+}
+
+Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
+                                    const Eigen::Vector2d& robot_v) const {
+  const Agent& agent = agents_[i];
+  const PedestrianState& self = states_[i];
+
+  const Eigen::Vector2d to_target =
+      agent.waypoints[static_cast<std::size_t>(self.target)] - self.p_W;
+  const double target_dist = to_target.norm();
+  const Eigen::Vector2d e_hat =
+      target_dist > 0.0 ? Eigen::Vector2d(to_target / target_dist) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d desired = (MaxSpeed(i) * e_hat - self.v_W) / config_.tau;
+
+  Eigen::Vector2d social = Eigen::Vector2d::Zero();
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
+  for (std::size_t j = 0; j < states_.size(); ++j) {
+    if (j == i || (states_[j].p_W - self.p_W).squaredNorm() > range2) continue;
+    social += SocialForce(self.p_W, self.v_W, states_[j].p_W, states_[j].v_W);
+  }
+  if (config_.react_to_robot && (robot_p - self.p_W).squaredNorm() <= range2) {
+    social += SocialForce(self.p_W, self.v_W, robot_p, robot_v);
+  }
+
+  Eigen::Vector2d obstacle = Eigen::Vector2d::Zero();
+  if (walls_ != nullptr) {
+    Eigen::Vector2d q;
+    const double dist = walls_->Nearest(self.p_W, &q);
+    if (std::isfinite(dist) && dist > 0.0) {
+      const double gap = dist - config_.radius;
+      const double magnitude = gap > 1.0 / SF::kMaxWallForce ? 1.0 / gap : SF::kMaxWallForce;
+      obstacle = magnitude / dist * (self.p_W - q);
+    }
+  }
+
+  const double phase =
+      static_cast<double>(step_ % random_period_steps_) / static_cast<double>(random_period_steps_);
+  const Eigen::Vector2d random = agent.random_from + phase * (agent.random_to - agent.random_from);
+
+  return desired + config_.social_factor * social + config_.obstacle_factor * obstacle +
+         config_.random_factor * random;
+}
+
+void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v) {
+  for (std::size_t i = 0; i < states_.size(); ++i) UpdateDiscreteState(i);
+  for (std::size_t i = 0; i < states_.size(); ++i) accel_[i] = Acceleration(i, robot_p, robot_v);
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    PedestrianState& state = states_[i];
+    Eigen::Vector2d v = state.v_W + dt_ * accel_[i];
+    const double speed = v.norm();
+    const double v_max = MaxSpeed(i);
+    if (speed > v_max) v *= std::sqrt(v_max * speed) / speed;  // pedsim's soft cap
+    state.v_W = v;
+    if (speed > 1e-3) state.yaw = std::atan2(v.y(), v.x());
+  }
+  ++step_;
+}
+
+void Crowd::AdvancePositions() {
+  for (PedestrianState& state : states_) state.p_W += dt_ * state.v_W;
+}
+
+void Crowd::SetBodyState(std::size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& v) {
+  states_[i].p_W = p;
+  states_[i].v_W = v;
+}
+
+}  // namespace dgap::sim

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3–3.4), pure C++.
+//
+// Per step: every agent first updates its own discrete state (waypoint switch on arrival,
+// walk/run toggle, random-force key frame), then all forces are computed from the same snapshot
+// of positions and velocities, then all velocities are integrated (two-phase update). Positions
+// are advanced by the caller: the World lets Box2D move the bodies so walls stop them, tests
+// without physics call AdvancePositions().
+//
+// Choices (documented here, asserted by tests):
+//   * social distance is centre to centre (Arena's effective SFM radius is 0, notes §3.2); the
+//     wall force uses the body radius: magnitude min(1/(dist − r), 10), 10 when dist ≤ r;
+//   * waypoints are visited in a loop i → i+1 mod N (ping-pong with two), first target index 1;
+//   * pedsim's "stuck" rule (switch waypoint after 45 s of low RMS speed) is not modelled;
+//   * the one-cycle force latency of pedsim_agents is not modelled.
+// Randomness: one Rng per agent, seeded SplitSeed(root, kPedestrians, index), so results do
+// not depend on update order.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dgap/sim/random.hpp"
+#include "dgap/sim/scenario.hpp"
+#include "dgap/sim/world.hpp"
+#include "laser.hpp"
+
+namespace dgap::sim {
+
+/// Constants of the Moussaïd–Helbing social force as used by pedsim.
+struct SocialForceConstants {
+  static constexpr double kLambda = 2.0;         ///< weight of the relative velocity
+  static constexpr double kGamma = 0.35;         ///< interaction range scale
+  static constexpr double kN = 2.0;              ///< angular decay of the sideways term
+  static constexpr double kNPrime = 3.0;         ///< angular decay of the braking term
+  static constexpr double kMaxWallForce = 10.0;  ///< wall force cap [m/s²]
+  static constexpr double kRandomPeriod = 1.0;   ///< random force key-frame period [s]
+};
+
+/// Moussaïd social force on an agent at p_i with velocity v_i from a neighbour at p_j, v_j
+/// (unweighted; the caller multiplies by the social factor). Zero at coincident positions.
+Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
+                            const Eigen::Vector2d& p_j, const Eigen::Vector2d& v_j);
+
+class Crowd {
+ public:
+  /// @param walls nearest-wall queries; may be null (no wall force)
+  /// @param dt    step [s]; periods are rounded to whole steps
+  Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents, std::uint64_t root_seed,
+        double dt, const WallIndex* walls);
+
+  /// Phases 1 and 2: all forces from the current state, then all velocities. Positions are
+  /// unchanged. `robot` is included as a neighbour when config.react_to_robot. Does not allocate.
+  void UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v);
+
+  /// p ← p + dt·v for every agent (for use without a physics engine).
+  void AdvancePositions();
+
+  /// Overwrites agent i's body state after the physics engine moved it.
+  void SetBodyState(std::size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& v);
+
+  std::span<const PedestrianState> states() const { return states_; }
+  std::size_t size() const { return states_.size(); }
+  /// Speed limit of agent i now [m/s]: v0, or run_factor·v0 while running.
+  double MaxSpeed(std::size_t i) const;
+
+ private:
+  struct Agent {
+    std::vector<Eigen::Vector2d> waypoints;
+    Rng rng;
+    Eigen::Vector2d random_from{0.0, 0.0};  ///< random force at the last key frame
+    Eigen::Vector2d random_to{0.0, 0.0};    ///< random force at the next key frame
+  };
+
+  void UpdateDiscreteState(std::size_t i);
+  Eigen::Vector2d Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
+                               const Eigen::Vector2d& robot_v) const;
+  static Eigen::Vector2d DrawRandomForce(Rng* rng);
+
+  PedestrianConfig config_;
+  double dt_;
+  const WallIndex* walls_;
+  std::int64_t random_period_steps_;
+  std::int64_t toggle_period_steps_;
+  std::int64_t step_{0};
+  std::vector<Agent> agents_;
+  std::vector<PedestrianState> states_;
+  std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
+};
+
+}  // namespace dgap::sim

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/sim/world.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "box2d_backend.hpp"
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/random.hpp"
+#include "laser.hpp"
+#include "pedestrians.hpp"
+
+namespace dgap::sim {
+
+namespace {
+
+/// Cell edge of the wall index [m]: small enough that a laser cell holds a few wall segments of
+/// a 0.05 m ROS map, large enough that a 5 m ray crosses few cells (tuned in bench/sim_bench).
+constexpr double kWallCellSize = 0.5;
+/// The robot touches a wall when its centre is closer than radius + this [m]. Walls have no
+/// Box2D skin, so a disc pressed against a wall rests up to the 5 mm linear slop inside it; a
+/// disc that has left keeps a visible gap.
+constexpr double kWallContactTolerance = 1e-3;
+
+std::string Point(const Eigen::Vector2d& p) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f)", p.x(), p.y());
+  return buffer;
+}
+
+void Require(bool ok, const std::string& key, const std::string& what) {
+  if (!ok) throw InputError("", 0, key, what);
+}
+
+void ValidateConfig(const SimConfig& c) {
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  const auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
+  Require(positive(c.physics_dt), "physics_dt", "must be a positive time step [s]");
+  Require(positive(c.robot.radius), "robot.radius", "must be positive [m]");
+  Require(positive(c.robot.max_speed), "robot.max_speed", "must be positive [m/s]");
+  Require(non_negative(c.robot.max_yaw_rate), "robot.max_yaw_rate", "must be >= 0 [rad/s]");
+  Require(positive(c.robot.velocity_gain), "robot.velocity_gain", "must be positive [1/s]");
+  Require(positive(c.robot.max_accel), "robot.max_accel", "must be positive [m/s^2]");
+  Require(non_negative(c.robot.max_yaw_accel), "robot.max_yaw_accel", "must be >= 0 [rad/s^2]");
+  Require(c.laser.beams > 0, "laser.beams", "must be at least 1");
+  Require(non_negative(c.laser.range_min), "laser.range_min", "must be >= 0 [m]");
+  Require(positive(c.laser.range_max) && c.laser.range_max > c.laser.range_min, "laser.range_max",
+          "must be positive and above range_min [m]");
+  Require(non_negative(c.laser.noise_stddev), "laser.noise_stddev", "must be >= 0 [m]");
+  const PedestrianConfig& p = c.pedestrians;
+  Require(non_negative(p.v0), "pedestrians.v0", "must be >= 0 [m/s]");
+  Require(positive(p.run_factor), "pedestrians.run_factor", "must be positive");
+  Require(p.run_toggle_probability >= 0.0 && p.run_toggle_probability <= 1.0,
+          "pedestrians.run_toggle_probability", "must be in [0, 1]");
+  Require(positive(p.run_toggle_period), "pedestrians.run_toggle_period", "must be positive [s]");
+  Require(positive(p.tau), "pedestrians.tau", "must be positive [s]");
+  Require(positive(p.arrival_radius), "pedestrians.arrival_radius", "must be positive [m]");
+  Require(positive(p.radius), "pedestrians.radius", "must be positive [m]");
+  Require(positive(p.leg_radius), "pedestrians.leg_radius", "must be positive [m]");
+  Require(non_negative(p.leg_offset), "pedestrians.leg_offset", "must be >= 0 [m]");
+  Require(positive(p.neighbour_range), "pedestrians.neighbour_range", "must be positive [m]");
+  Require(!p.plan_around_walls, "pedestrians.plan_around_walls",
+          "is not implemented yet: pedestrians walk straight at their waypoint; set it to false");
+}
+
+/// Throws unless p is inside the map extent, at least `clearance` from every wall and (when the
+/// map has a grid) not in an occupied cell.
+void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const std::string& file,
+                    const std::string& key, const Eigen::Vector2d& p, double clearance) {
+  const bool inside = p.allFinite() && p.x() >= map.min.x() && p.y() >= map.min.y() &&
+                      p.x() <= map.max.x() && p.y() <= map.max.y();
+  if (!inside) {
+    throw InputError(
+        file, 0, key,
+        Point(p) + " is outside the map extent " + Point(map.min) + " to " + Point(map.max));
+  }
+  const double distance = walls.Nearest(p, nullptr);
+  if (distance < clearance) {
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, " is %.3f m from a wall; it needs at least %.3f m",
+                  distance, clearance);
+    throw InputError(file, 0, key, Point(p) + buffer);
+  }
+  const OccupancyGrid& grid = map.grid;
+  if (grid.width > 0 && grid.height > 0) {
+    const auto ix = static_cast<int>(std::floor((p.x() - grid.origin.x()) / grid.resolution));
+    const auto iy = static_cast<int>(std::floor((p.y() - grid.origin.y()) / grid.resolution));
+    if (grid.Occupied(ix, iy)) {
+      throw InputError(file, 0, key, Point(p) + " lies in an occupied map cell (inside a wall)");
+    }
+  }
+}
+
+void ValidateGeometry(const StaticMap& map, const WallIndex& walls, const Scenario& scenario,
+                      const SimConfig& config) {
+  const std::string& file = scenario.source;
+  CheckFreePoint(map, walls, file, "robot.start", scenario.start, config.robot.radius);
+  CheckFreePoint(map, walls, file, "robot.goal", scenario.goal, config.robot.radius);
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
+    const std::string agent = "agents[" + std::to_string(i) + "]";
+    const auto& waypoints = scenario.agents[i].waypoints;
+    if (waypoints.empty()) throw InputError(file, 0, agent + ".waypoints", "has no waypoint");
+    for (std::size_t k = 0; k < waypoints.size(); ++k) {
+      CheckFreePoint(map, walls, file, agent + ".waypoints[" + std::to_string(k) + "]",
+                     waypoints[k], config.pedestrians.radius);
+    }
+  }
+}
+
+double Clamp(double x, double limit) { return std::clamp(x, -limit, limit); }
+
+std::uint64_t HashWord(std::uint64_t h, double x) {
+  return Mix64(h ^ std::bit_cast<std::uint64_t>(x));
+}
+
+}  // namespace
+
+struct World::Impl {
+  Impl(const StaticMap& map_in, const Scenario& scenario, const SimConfig& config_in,
+       std::unique_ptr<WallIndex> walls_in)
+      : map(map_in),
+        config(config_in),
+        walls(std::move(walls_in)),
+        crowd(config.pedestrians, scenario.agents, scenario.seed, config.physics_dt, walls.get()),
+        physics(map.walls, config.robot, scenario.start, config.pedestrians, crowd.states()),
+        laser(config.laser, SplitSeed(scenario.seed, Stream::kLaserNoise)) {
+    robot.p_W = physics.RobotPosition();
+    robot.yaw = scenario.start_yaw;
+    const std::size_t per_pedestrian = config.pedestrians.body == PedestrianBody::kLegs ? 2 : 1;
+    circles.resize(crowd.size() * per_pedestrian);
+    ReadBack();
+  }
+
+  void ReadBack() {
+    robot.p_W = physics.RobotPosition();
+    robot.v_W = physics.RobotVelocity();
+    for (std::size_t i = 0; i < crowd.size(); ++i) {
+      crowd.SetBodyState(i, physics.PedestrianPosition(i), physics.PedestrianVelocity(i));
+    }
+  }
+
+  void TrackVelocity(const VelocityCommand& command) {
+    const RobotConfig& rc = config.robot;
+    const double dt = config.physics_dt;
+    Eigen::Vector2d v = robot.v_W;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double a = Clamp(rc.velocity_gain * (command.v_W[axis] - v[axis]), rc.max_accel);
+      v[axis] = Clamp(v[axis] + dt * a, rc.max_speed);
+    }
+    robot.a_W = (v - robot.v_W) / dt;
+    const double alpha =
+        Clamp(rc.velocity_gain * (command.yaw_rate - robot.yaw_rate), rc.max_yaw_accel);
+    robot.yaw_rate = Clamp(robot.yaw_rate + dt * alpha, rc.max_yaw_rate);
+    robot.yaw = std::remainder(robot.yaw + dt * robot.yaw_rate, 2.0 * std::numbers::pi);
+    physics.SetRobotVelocity(v);
+  }
+
+  /// Pedestrian bodies as the laser and the contact check see them.
+  void UpdateCircles() {
+    const PedestrianConfig& pc = config.pedestrians;
+    const auto peds = crowd.states();
+    for (std::size_t i = 0; i < peds.size(); ++i) {
+      if (pc.body == PedestrianBody::kDisc) {
+        circles[i] = Circle{peds[i].p_W, pc.radius};
+      } else {
+        const Eigen::Vector2d across(-std::sin(peds[i].yaw), std::cos(peds[i].yaw));
+        circles[2 * i] = Circle{peds[i].p_W + pc.leg_offset * across, pc.leg_radius};
+        circles[2 * i + 1] = Circle{peds[i].p_W - pc.leg_offset * across, pc.leg_radius};
+      }
+    }
+  }
+
+  bool RobotTouches() const {
+    const double r = config.robot.radius;
+    if (walls->Nearest(robot.p_W, nullptr) < r + kWallContactTolerance) return true;
+    return std::any_of(circles.begin(), circles.end(), [&](const Circle& c) {
+      return (c.centre - robot.p_W).squaredNorm() < (r + c.radius) * (r + c.radius);
+    });
+  }
+
+  StaticMap map;
+  SimConfig config;
+  std::unique_ptr<WallIndex> walls;
+  Crowd crowd;
+  Box2DBackend physics;
+  Laser laser;
+  RobotState robot;
+  std::vector<Circle> circles;
+  std::int64_t steps{0};
+  int collisions{0};
+  bool contact{false};
+};
+
+World::World(const StaticMap& map, const Scenario& scenario, const SimConfig& config) {
+  ValidateConfig(config);
+  auto walls = std::make_unique<WallIndex>(map.walls, map.min, map.max, kWallCellSize);
+  ValidateGeometry(map, *walls, scenario, config);
+  impl_ = std::make_unique<Impl>(map, scenario, config, std::move(walls));
+}
+
+World::~World() = default;
+
+void World::Step(const VelocityCommand& command) {
+  Impl& w = *impl_;
+  w.crowd.UpdateVelocities(w.robot.p_W, w.robot.v_W);
+  const auto peds = w.crowd.states();
+  for (std::size_t i = 0; i < peds.size(); ++i)
+    w.physics.SetPedestrian(i, peds[i].v_W, peds[i].yaw);
+  w.TrackVelocity(command);
+  w.physics.Step(w.config.physics_dt);
+  w.ReadBack();
+  ++w.steps;
+  w.UpdateCircles();
+  const bool touching = w.RobotTouches();
+  if (touching && !w.contact) ++w.collisions;
+  w.contact = touching;
+}
+
+void World::Scan(LaserScan* out) {
+  Impl& w = *impl_;
+  w.UpdateCircles();
+  w.laser.Scan(*w.walls, w.circles, w.robot.p_W, w.robot.yaw, out);
+}
+
+double World::time() const { return static_cast<double>(impl_->steps) * impl_->config.physics_dt; }
+std::int64_t World::step_count() const { return impl_->steps; }
+const RobotState& World::robot() const { return impl_->robot; }
+std::span<const PedestrianState> World::pedestrians() const { return impl_->crowd.states(); }
+int World::collision_count() const { return impl_->collisions; }
+bool World::in_contact() const { return impl_->contact; }
+const SimConfig& World::config() const { return impl_->config; }
+const StaticMap& World::map() const { return impl_->map; }
+
+double World::NearestPedestrianDistance() const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const PedestrianState& p : impl_->crowd.states()) {
+    best = std::min(best, (p.p_W - impl_->robot.p_W).norm());
+  }
+  return best;
+}
+
+std::uint64_t World::StateHash() const {
+  const RobotState& r = impl_->robot;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const double x : {r.p_W.x(), r.p_W.y(), r.v_W.x(), r.v_W.y(), r.yaw, r.yaw_rate}) {
+    h = HashWord(h, x);
+  }
+  for (const PedestrianState& p : impl_->crowd.states()) {
+    for (const double x : {p.p_W.x(), p.p_W.y(), p.v_W.x(), p.v_W.y()}) h = HashWord(h, x);
+  }
+  return h;
+}
+
+}  // namespace dgap::sim
