@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Configuration of the tracking MPC (spec §6): a double-integrator QP over a horizon of
+// `horizon_steps` steps of `dt`, solved with Ipopt. All quantities SI; limits are per axis
+// (box), matching the holonomic robot whose velocity controller clips each axis separately.
+
+#include <string>
+#include <vector>
+
+namespace dgap::mpc {
+
+/// Tracking-MPC parameters. Defaults are the values used by the reference runs.
+struct MpcConfig {
+  /// Horizon length N: number of predicted steps [-]. Must be > 0.
+  int horizon_steps{10};
+  /// Prediction step of the discretised double integrator [s].
+  double dt{0.5};
+
+  /// Stage position weight Q on ‖p_k − p_k^des‖², k = 1..N−1 [1/m²]. Isotropic, so the cost
+  /// is the same in any frame the caller chooses.
+  double q_position{1.0};
+  /// Terminal position weight Q_f on ‖p_N − p_N^des‖² [1/m²].
+  double qf_position{5.0};
+  /// Input weight R on ‖u_k‖², k = 0..N−1 [s⁴/m²].
+  double r_acceleration{0.1};
+
+  /// Speed limit per axis, |v_x|, |v_y| ≤ v_max on predicted states x_1..x_N [m/s].
+  double v_max{1.0};
+  /// Planning acceleration limit per axis, |a_x|, |a_y| ≤ a_max [m/s²]. Below the robot's
+  /// 5 m/s² so that tracking error and the projection operator keep some authority. Also the
+  /// deceleration of the braking fallback.
+  double a_max{2.0};
+
+  /// Zeroing-barrier rate γ in h_{k+1} ≥ (1 − γ)·h_k, in (0, 1] [-]. γ = 1 is a plain
+  /// keep-out constraint; small γ slows approach early.
+  double barrier_gamma{0.3};
+  /// Number M of scan points that get barrier half-planes: the nearest point in each of M
+  /// equal bearing sectors around the robot [-]. Fixes the QP size (M·N rows).
+  int num_barrier_points{8};
+  /// Scan points farther than this from the robot get no barrier [m].
+  double barrier_range{3.0};
+  /// Inflated robot radius r_infl = robot_radius · inf_ratio [m].
+  double r_infl{0.225 * 1.2};
+
+  /// Ipopt iteration budget per solve [-]. Warm solves need 4–6; infeasible problems hit it.
+  int max_iter{40};
+  /// Ipopt CPU-time budget per solve [s] (Ipopt 3.11 has no wall-time limit).
+  double max_cpu_time{0.03};
+  /// Ipopt convergence tolerance `tol` [-]; also bounds the constraint violation of the
+  /// returned trajectory (1e-4 m is far below any geometric margin).
+  double tol{1e-4};
+};
+
+/// Every violated constraint on `config`, one human-readable message each (empty if valid),
+/// e.g. "mpc.horizon_steps must be > 0 (got 0)".
+std::vector<std::string> Validate(const MpcConfig& config);
+
+}  // namespace dgap::mpc

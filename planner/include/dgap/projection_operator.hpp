@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Last-resort safety filter of spec §7, applied to every velocity command before it reaches
+// the robot, and the inverse-square repulsion used when no trajectory exists. Everything is
+// in the robot frame R (origin at the robot centre, where the laser sits): scan points p_RO,
+// commands v_R. Stateless, allocation-free, never throws.
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dgap/types.hpp"
+
+namespace dgap {
+
+/// Projection-operator and repulsion parameters.
+struct ProjectionConfig {
+  /// r_u: distance at which the approaching component is fully removed, Ψ(r_u) = 1 [m].
+  double r_unity{0.35};
+  /// r_z: distance beyond which the filter is inactive, Ψ(r_z) = 0 [m]. Must exceed r_unity.
+  double r_zero{1.0};
+  /// Speed limit per axis; commands beyond it are scaled down as a whole, keeping their
+  /// direction [m/s].
+  double v_max{1.0};
+  /// Scan points within this range feed the repulsion fallback [m].
+  double repulsion_range{2.0};
+  /// Gain k of the repulsion v = k · mean_i(−n_i / d_i²): a single point at 0.5 m gives
+  /// 1 m/s [m³/s].
+  double repulsion_gain{0.25};
+};
+
+/// Every violated constraint on `config` (empty if valid).
+std::vector<std::string> Validate(const ProjectionConfig& config);
+
+// ScanView (a laser scan in R) is the planner-wide type of dgap/types.hpp.
+
+/// What the filter did to one command.
+struct SafetyFilterResult {
+  Eigen::Vector2d v_safe{Eigen::Vector2d::Zero()};  ///< filtered command in R [m/s]
+  /// The projection changed the command (Ψ ≥ 0 and the command approached the point).
+  bool active{false};
+  /// The speed limit scaled the command down.
+  bool clipped{false};
+  /// Ψ(d) of the nearest point (negative beyond r_z; 0 if there is no point) [-].
+  double psi{0.0};
+  /// Distance to the nearest point (infinity if none) [m].
+  double distance{0.0};
+  /// Unit vector from the robot toward the nearest point (zero if none) [-].
+  Eigen::Vector2d toward_nearest{Eigen::Vector2d::Zero()};
+};
+
+/// Ψ(d) = (r_u/d − r_u/r_z) / (1 − r_u/r_z): 1 at r_u, 0 at r_z, > 1 inside r_u.
+double ProjectionPsi(double distance, const ProjectionConfig& config);
+
+/// v_safe = v − Ψ(d)·(v·n)·n when Ψ ≥ 0 and v·n ≥ 0 (n toward the nearest point at distance
+/// d), then the speed limit. Inside r_u, Ψ > 1 reverses the approaching component, pushing
+/// the robot away. Non-finite points and points at the robot centre are ignored; a
+/// non-finite command becomes zero.
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
+                                           std::span<const Eigen::Vector2d> points_R,
+                                           const ProjectionConfig& config);
+/// Same, reading the points straight from a scan.
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R, const ScanView& scan,
+                                           const ProjectionConfig& config);
+
+/// Fallback without a trajectory: k · mean over points within repulsion_range of −n_i/d_i²,
+/// then the speed limit. Zero if no point is in range.
+Eigen::Vector2d RepulsionCommand(std::span<const Eigen::Vector2d> points_R,
+                                 const ProjectionConfig& config);
+/// Same, reading the points straight from a scan.
+Eigen::Vector2d RepulsionCommand(const ScanView& scan, const ProjectionConfig& config);
+
+/// Scales `v` by v_max / max(|v_x|, |v_y|) when that ratio is below 1 (direction kept).
+Eigen::Vector2d ClipSpeed(const Eigen::Vector2d& v, double v_max);
+
+}  // namespace dgap

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/projection_operator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dgap {
+namespace {
+
+// Points closer than this to the robot centre carry no direction and are skipped.
+constexpr double kMinDistance = 1e-9;
+
+template <typename F>
+void ForEachPoint(std::span<const Eigen::Vector2d> points, F&& f) {
+  for (const Eigen::Vector2d& p : points) {
+    if (p.allFinite()) f(p);
+  }
+}
+
+template <typename F>
+void ForEachPoint(const ScanView& scan, F&& f) {
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r >= scan.range_max) continue;
+    const double bearing = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    f(Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
+  }
+}
+
+template <typename Source>
+SafetyFilterResult Project(const Eigen::Vector2d& v_cmd, const Source& source,
+                           const ProjectionConfig& config) {
+  SafetyFilterResult out;
+  out.distance = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d nearest = Eigen::Vector2d::Zero();
+  ForEachPoint(source, [&](const Eigen::Vector2d& p) {
+    const double d = p.norm();
+    if (d >= kMinDistance && d < out.distance) {
+      out.distance = d;
+      nearest = p;
+    }
+  });
+  Eigen::Vector2d v = v_cmd.allFinite() ? v_cmd : Eigen::Vector2d::Zero();
+  if (std::isfinite(out.distance)) {
+    out.toward_nearest = nearest / out.distance;
+    out.psi = ProjectionPsi(out.distance, config);
+    const double approach = v.dot(out.toward_nearest);
+    if (out.psi >= 0.0 && approach > 0.0) {
+      v -= out.psi * approach * out.toward_nearest;
+      out.active = true;
+    }
+  }
+  out.v_safe = ClipSpeed(v, config.v_max);
+  out.clipped = out.v_safe != v;
+  return out;
+}
+
+template <typename Source>
+Eigen::Vector2d Repel(const Source& source, const ProjectionConfig& config) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  ForEachPoint(source, [&](const Eigen::Vector2d& p) {
+    const double d = p.norm();
+    if (d < kMinDistance || d > config.repulsion_range) return;
+    sum -= p / (d * d * d);  // −n/d² with n = p/d
+    ++count;
+  });
+  if (count == 0) return Eigen::Vector2d::Zero();
+  return ClipSpeed(config.repulsion_gain * sum / count, config.v_max);
+}
+
+template <typename T>
+void Require(bool ok, const char* name, const char* rule, T value,
+             std::vector<std::string>* errors) {
+  if (ok) return;
+  std::ostringstream message;
+  message << "projection." << name << " must be " << rule << " (got " << value << ")";
+  errors->push_back(message.str());
+}
+
+}  // namespace
+
+std::vector<std::string> Validate(const ProjectionConfig& c) {
+  std::vector<std::string> errors;
+  Require(std::isfinite(c.r_unity) && c.r_unity > 0.0, "r_unity", "> 0", c.r_unity, &errors);
+  Require(std::isfinite(c.r_zero) && c.r_zero > c.r_unity, "r_zero", "> r_unity", c.r_zero,
+          &errors);
+  Require(std::isfinite(c.v_max) && c.v_max > 0.0, "v_max", "> 0", c.v_max, &errors);
+  Require(std::isfinite(c.repulsion_range) && c.repulsion_range > 0.0, "repulsion_range", "> 0",
+          c.repulsion_range, &errors);
+  Require(std::isfinite(c.repulsion_gain) && c.repulsion_gain >= 0.0, "repulsion_gain", ">= 0",
+          c.repulsion_gain, &errors);
+  return errors;
+}
+
+double ProjectionPsi(double distance, const ProjectionConfig& config) {
+  const double ratio = config.r_unity / config.r_zero;
+  return (config.r_unity / distance - ratio) / (1.0 - ratio);
+}
+
+Eigen::Vector2d ClipSpeed(const Eigen::Vector2d& v, double v_max) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  if (largest <= v_max) return v;
+  return v * (v_max / largest);
+}
+
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
+                                           std::span<const Eigen::Vector2d> points_R,
+                                           const ProjectionConfig& config) {
+  return Project(v_cmd_R, points_R, config);
+}
+
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R, const ScanView& scan,
+                                           const ProjectionConfig& config) {
+  return Project(v_cmd_R, scan, config);
+}
+
+Eigen::Vector2d RepulsionCommand(std::span<const Eigen::Vector2d> points_R,
+                                 const ProjectionConfig& config) {
+  return Repel(points_R, config);
+}
+
+Eigen::Vector2d RepulsionCommand(const ScanView& scan, const ProjectionConfig& config) {
+  return Repel(scan, config);
+}
+
+}  // namespace dgap

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/projection_operator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <span>
+#include <vector>
+
+namespace dgap {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Eigen::Vector2d Polar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
+
+// `count` scan points at distances in [d_min, d_max], random bearings.
+std::vector<Eigen::Vector2d> RandomPoints(int count, double d_min, double d_max,
+                                          std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> dist(d_min, d_max), angle(-kPi, kPi);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < count; ++i) points.push_back(Polar(dist(*rng), angle(*rng)));
+  return points;
+}
+
+Eigen::Vector2d RandomCommand(double limit, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> u(-limit, limit);
+  return {u(*rng), u(*rng)};
+}
+
+TEST(ProjectionOperatorTest, PsiIsOneAtUnityRadiusAndZeroAtZeroRadius) {
+  const ProjectionConfig config;
+  EXPECT_NEAR(ProjectionPsi(config.r_unity, config), 1.0, 1e-12);
+  EXPECT_NEAR(ProjectionPsi(config.r_zero, config), 0.0, 1e-12);
+  EXPECT_GT(ProjectionPsi(0.5 * config.r_unity, config), 1.0);
+  EXPECT_LT(ProjectionPsi(2.0 * config.r_zero, config), 0.0);
+}
+
+TEST(ProjectionOperatorTest, NeverApproachesAnObstacleCloserThanUnityRadius) {
+  const ProjectionConfig config;
+  std::mt19937_64 rng(2025);
+  int checked = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    auto points = RandomPoints(20, 0.05, 3.0, &rng);
+    points.push_back(Polar(std::uniform_real_distribution<double>(0.02, config.r_unity)(rng),
+                           std::uniform_real_distribution<double>(-kPi, kPi)(rng)));
+    const Eigen::Vector2d v = RandomCommand(1.5, &rng);  // includes over-limit commands
+    const SafetyFilterResult r = ApplyProjectionOperator(v, points, config);
+    ASSERT_LT(r.distance, config.r_unity);
+    EXPECT_LE(r.v_safe.dot(r.toward_nearest), 1e-12) << "trial " << trial;
+    EXPECT_LE(r.v_safe.cwiseAbs().maxCoeff(), config.v_max + 1e-12);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5000);
+}
+
+TEST(ProjectionOperatorTest, UnchangedWhenTheNearestObstacleIsBeyondZeroRadius) {
+  const ProjectionConfig config;
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const auto points = RandomPoints(30, config.r_zero + 1e-6, 5.0, &rng);
+    const Eigen::Vector2d v = RandomCommand(config.v_max, &rng);
+    const SafetyFilterResult r = ApplyProjectionOperator(v, points, config);
+    EXPECT_EQ(r.v_safe, v);
+    EXPECT_FALSE(r.active);
+    EXPECT_LT(r.psi, 0.0);
+  }
+}
+
+TEST(ProjectionOperatorTest, UnchangedWhenMovingAway) {
+  const ProjectionConfig config;
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const auto points = RandomPoints(30, 0.1, 3.0, &rng);
+    const SafetyFilterResult probe = ApplyProjectionOperator({0, 0}, points, config);
+    Eigen::Vector2d v = RandomCommand(config.v_max, &rng);
+    if (v.dot(probe.toward_nearest) > 0.0) v = -v;
+    const SafetyFilterResult r = ApplyProjectionOperator(v, points, config);
+    EXPECT_EQ(r.v_safe, v);
+    EXPECT_FALSE(r.active);
+  }
+}
+
+TEST(ProjectionOperatorTest, RemovesPsiTimesTheApproachingComponentInBetween) {
+  const ProjectionConfig config;
+  const double d = 0.6;
+  const std::vector<Eigen::Vector2d> points = {Polar(d, 0.3), Polar(2.0, -1.0)};
+  const Eigen::Vector2d n = Polar(1.0, 0.3);
+  const Eigen::Vector2d v(0.7, 0.2);
+  const SafetyFilterResult r = ApplyProjectionOperator(v, points, config);
+  ASSERT_TRUE(r.active);
+  const double psi = ProjectionPsi(d, config);
+  EXPECT_GT(psi, 0.0);
+  EXPECT_LT(psi, 1.0);
+  EXPECT_NEAR(r.v_safe.dot(n), (1.0 - psi) * v.dot(n), 1e-12);
+  const Eigen::Vector2d tangent(-n.y(), n.x());
+  EXPECT_NEAR(r.v_safe.dot(tangent), v.dot(tangent), 1e-12);
+}
+
+TEST(ProjectionOperatorTest, ClipsToTheSpeedLimitKeepingDirection) {
+  const ProjectionConfig config;
+  const SafetyFilterResult r =
+      ApplyProjectionOperator({2.0, -1.0}, std::span<const Eigen::Vector2d>{}, config);
+  EXPECT_TRUE(r.clipped);
+  EXPECT_FALSE(r.active);
+  EXPECT_NEAR((r.v_safe - Eigen::Vector2d(1.0, -0.5)).norm(), 0.0, 1e-12);
+}
+
+TEST(ProjectionOperatorTest, IgnoresNonFinitePointsAndZeroesNonFiniteCommands) {
+  const ProjectionConfig config;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Eigen::Vector2d> points = {{inf, 0.0}, {nan, nan}, {0.0, 0.0}};
+  const SafetyFilterResult r = ApplyProjectionOperator({0.5, 0.0}, points, config);
+  EXPECT_EQ(r.v_safe, Eigen::Vector2d(0.5, 0.0));
+  EXPECT_FALSE(std::isfinite(r.distance));
+  const SafetyFilterResult z = ApplyProjectionOperator({nan, 0.0}, points, config);
+  EXPECT_EQ(z.v_safe, Eigen::Vector2d::Zero());
+}
+
+TEST(ProjectionOperatorTest, ScanViewMatchesCartesianPoints) {
+  const ProjectionConfig config;
+  std::vector<double> ranges(360);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> range(0.2, 4.0);
+  for (double& r : ranges) r = range(rng);
+  ranges[10] = std::numeric_limits<double>::infinity();
+  ranges[11] = 10.0;  // at range_max: no return
+  const ScanView scan{.angle_min = -kPi,
+                      .angle_increment = 2 * kPi / 360,
+                      .range_min = 0.05,
+                      .range_max = 10.0,
+                      .ranges = ranges};
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 360; ++i) {
+    if (i == 10 || i == 11) continue;
+    points.push_back(Polar(ranges[i], scan.angle_min + i * scan.angle_increment));
+  }
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector2d v = RandomCommand(1.0, &rng);
+    const SafetyFilterResult a = ApplyProjectionOperator(v, scan, config);
+    const SafetyFilterResult b = ApplyProjectionOperator(v, points, config);
+    EXPECT_NEAR((a.v_safe - b.v_safe).norm(), 0.0, 1e-12);
+    EXPECT_EQ(a.active, b.active);
+  }
+  EXPECT_NEAR((RepulsionCommand(scan, config) - RepulsionCommand(points, config)).norm(), 0.0,
+              1e-12);
+}
+
+TEST(RepulsionCommandTest, PushesAwayFromTheMeanInverseSquare) {
+  const ProjectionConfig config;
+  const std::vector<Eigen::Vector2d> ahead = {{0.5, 0.0}};
+  EXPECT_NEAR((RepulsionCommand(ahead, config) - Eigen::Vector2d(-1.0, 0.0)).norm(), 0.0, 1e-12);
+  // Symmetric points cancel; points beyond range are ignored.
+  const std::vector<Eigen::Vector2d> sym = {{0.0, 0.7}, {0.0, -0.7}, {5.0, 0.0}};
+  EXPECT_NEAR(RepulsionCommand(sym, config).norm(), 0.0, 1e-12);
+  EXPECT_EQ(RepulsionCommand(std::vector<Eigen::Vector2d>{{5.0, 0.0}}, config),
+            Eigen::Vector2d::Zero());
+  // Very close points saturate at the speed limit.
+  const std::vector<Eigen::Vector2d> close = {{0.05, 0.05}};
+  const Eigen::Vector2d v = RepulsionCommand(close, config);
+  EXPECT_NEAR(v.cwiseAbs().maxCoeff(), config.v_max, 1e-12);
+  EXPECT_LT(v.x(), 0.0);
+  EXPECT_LT(v.y(), 0.0);
+}
+
+TEST(ProjectionConfigTest, ValidateReportsEveryViolation) {
+  EXPECT_TRUE(Validate(ProjectionConfig{}).empty());
+  const ProjectionConfig bad{.r_unity = 1.0, .r_zero = 0.5, .v_max = 0.0};
+  EXPECT_EQ(Validate(bad).size(), 2u);
+}
+
+}  // namespace
+}  // namespace dgap
