@@ -26,22 +26,39 @@ struct Scenario {
   Eigen::Vector2d start{0.0, 0.0};     ///< robot start position [m]
   double start_yaw{0.0};               ///< robot start heading [rad]
   Eigen::Vector2d goal{0.0, 0.0};      ///< robot goal position [m]
+  double goal_yaw{0.0};                ///< goal heading [rad]; informational, the goal test
+                                       ///< ignores heading (Arena's yaw tolerance is 2π)
   std::vector<AgentSpec> agents;       ///< pedestrians
   std::uint64_t seed{0};               ///< root seed of the episode
   double timeout{300.0};               ///< episode time limit [s]
   YAML::Node planner;                  ///< planner overrides, passed through untouched (may be null)
 };
 
-/// Loads our YAML scenario. @throws InputError (file, line, key) on bad input.
-/// Geometry (start/goal/waypoints inside walls or outside the map) is checked by
-/// ValidateScenarioGeometry once the world is loaded.
+/// Loads our YAML scenario. @throws InputError (file, line, key) on bad input, also when `path`
+/// ends in `.json` (an Arena scenario needs a map: use the two-argument overload).
+/// Geometry (start/goal/waypoints inside walls or outside the map) is checked by World once
+/// the world is loaded.
 Scenario LoadScenario(const std::string& path);
 
-/// Imports an Arena-Rosnav scenario JSON against a ROS map YAML.
+/// Loads either kind of scenario: an Arena JSON file (`path` ends in `.json`) is imported
+/// against `arena_map_yaml`, which is then required; any other file is our YAML format, and
+/// `arena_map_yaml` must be empty (our files name their world themselves).
 /// @throws InputError on bad input.
+Scenario LoadScenario(const std::string& path, const std::string& arena_map_yaml);
+
+/// Imports an Arena-Rosnav scenario JSON against a ROS map YAML: robots[0] start and goal
+/// (with yaw), each dynamic obstacle's waypoints (x, y; z ignored). `world` = the map path,
+/// `name` = "<json parent folder>/<json stem>" (e.g. "factory/7"), `seed` =
+/// Mix64(FNV-1a 64 of the JSON file's bytes), timeout = the default.
+/// @throws InputError on bad input: malformed JSON (with its line), missing keys, wrong types,
+/// non-finite numbers, more than one robot, static or interactive obstacles (not supported:
+/// they are Gazebo/flatland models), agents without exactly two waypoints, `pos` differing
+/// from the first waypoint, unknown keys.
 Scenario ImportArenaScenario(const std::string& json_path, const std::string& map_yaml_path);
 
-/// Writes a scenario as YAML that LoadScenario reads back identically.
+/// Writes a scenario as YAML that LoadScenario reads back identically (shortest round-trip
+/// decimal for every double; `world` written relative to the output file's folder).
+/// @throws InputError when the file cannot be written.
 void WriteScenario(const Scenario& scenario, const std::string& path);
 
 }  // namespace dgap::sim

@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+// Our YAML scenario format: strict loading and exact write-back.
+
+#include "dgap/sim/scenario.hpp"
+
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+
+namespace dgap::sim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool HasJsonExtension(const std::string& path) { return fs::path(path).extension() == ".json"; }
+
+/// Marks an optional key as read when it is absent or null, so Finish() accepts `key: ~`.
+void AcceptAbsent(YamlMap& map, const std::string& key) {
+  if (!map.Has(key)) static_cast<void>(map.Get<bool>(key, false));
+}
+
+/// `world` is relative to the scenario file's folder; the result is lexically normal.
+std::string ResolveWorld(YamlMap& top, const std::string& scenario_path) {
+  const std::string text = top.Get<std::string>("world");
+  if (text.empty()) top.Fail("world", "must name a world file");
+  fs::path world(text);
+  if (world.is_relative()) world = fs::path(scenario_path).parent_path() / world;
+  world = world.lexically_normal();
+  std::error_code error;
+  if (!fs::is_regular_file(world, error)) {
+    top.Fail("world", "world file '" + world.string() +
+                          "' does not exist (paths are relative to the scenario file's folder)");
+  }
+  return world.string();
+}
+
+void ReadRobot(YamlMap robot, Scenario* scenario) {
+  scenario->start = robot.Get<Eigen::Vector2d>("start");
+  scenario->start_yaw = robot.Get<double>("start_yaw", 0.0);
+  scenario->goal = robot.Get<Eigen::Vector2d>("goal");
+  scenario->goal_yaw = robot.Get<double>("goal_yaw", 0.0);
+  robot.Finish();
+}
+
+AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::string& key) {
+  YamlMap agent(node, file, key);
+  const YAML::Node waypoints = agent.Node("waypoints");
+  const std::string waypoints_key = agent.KeyPath("waypoints");
+  if (!waypoints.IsSequence()) {
+    agent.FailAt(waypoints, waypoints_key, "expected a list of [x, y] points");
+  }
+  if (waypoints.size() < 2) {
+    agent.FailAt(waypoints, waypoints_key,
+                 "needs at least 2 waypoints (got " + std::to_string(waypoints.size()) + ")");
+  }
+  AgentSpec spec;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    spec.waypoints.push_back(
+        ReadVec2(waypoints[i], file, waypoints_key + "[" + std::to_string(i) + "]"));
+  }
+  agent.Finish();
+  return spec;
+}
+
+void ReadAgents(YamlMap& top, Scenario* scenario) {
+  if (!top.Has("agents")) {
+    AcceptAbsent(top, "agents");
+    return;
+  }
+  const YAML::Node agents = top.Node("agents");
+  if (!agents.IsSequence()) {
+    top.FailAt(agents, top.KeyPath("agents"), "expected a list of agents (- waypoints: [...])");
+  }
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    scenario->agents.push_back(
+        ReadAgent(agents[i], top.file(), top.KeyPath("agents") + "[" + std::to_string(i) + "]"));
+  }
+}
+
+void ReadPlanner(YamlMap& top, Scenario* scenario) {
+  if (!top.Has("planner")) {
+    AcceptAbsent(top, "planner");
+    return;
+  }
+  const YAML::Node planner = top.Node("planner");
+  if (!planner.IsMap()) {
+    top.FailAt(planner, top.KeyPath("planner"), "expected a mapping of planner overrides");
+  }
+  scenario->planner = YAML::Clone(planner);
+}
+
+/// Shortest decimal text that parses back to exactly `value`.
+std::string FormatDouble(double value) {
+  assert(std::isfinite(value) && "scenario values are finite by construction");
+  char buffer[64];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  assert(result.ec == std::errc());
+  return std::string(buffer, result.ptr);
+}
+
+std::string FormatPoint(const Eigen::Vector2d& p) {
+  return "[" + FormatDouble(p.x()) + ", " + FormatDouble(p.y()) + "]";
+}
+
+/// A YAML scalar, quoted only when needed.
+std::string FormatString(const std::string& text) {
+  YAML::Emitter out;
+  out << text;
+  return out.c_str();
+}
+
+/// `world` relative to `output`'s folder when both are on the same root, else absolute.
+std::string RelativeWorld(const std::string& world, const std::string& output) {
+  const fs::path world_abs = fs::absolute(world).lexically_normal();
+  const fs::path dir_abs = fs::absolute(output).lexically_normal().parent_path();
+  const fs::path relative = world_abs.lexically_relative(dir_abs);
+  return relative.empty() ? world_abs.string() : relative.string();
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) {
+  if (HasJsonExtension(path)) {
+    throw InputError(path, 0, "",
+                     "an Arena JSON scenario needs a ROS map as its world: pass it with --map "
+                     "MAP.yaml");
+  }
+  YamlMap top(LoadYamlFile(path), path);
+  Scenario scenario;
+  scenario.source = path;
+  scenario.name = top.Get<std::string>("name", fs::path(path).stem().string());
+  scenario.world = ResolveWorld(top, path);
+  scenario.seed = top.Get<std::uint64_t>("seed");
+  scenario.timeout = top.Get<double>("timeout", scenario.timeout);
+  if (scenario.timeout <= 0.0) top.Fail("timeout", "must be positive [s]");
+  ReadRobot(top.Map("robot"), &scenario);
+  ReadAgents(top, &scenario);
+  ReadPlanner(top, &scenario);
+  top.Finish();
+  return scenario;
+}
+
+Scenario LoadScenario(const std::string& path, const std::string& arena_map_yaml) {
+  if (HasJsonExtension(path)) {
+    if (arena_map_yaml.empty()) return LoadScenario(path);  // throws the "needs a map" error
+    return ImportArenaScenario(path, arena_map_yaml);
+  }
+  if (!arena_map_yaml.empty()) {
+    throw InputError(path, 0, "",
+                     "a map is only used with Arena .json scenarios; our YAML scenarios name "
+                     "their world themselves");
+  }
+  return LoadScenario(path);
+}
+
+void WriteScenario(const Scenario& scenario, const std::string& path) {
+  std::ostringstream out;
+  out << "# dgap scenario; format in scenarios/README.md\n";
+  out << "name: " << FormatString(scenario.name) << "\n";
+  out << "world: " << FormatString(RelativeWorld(scenario.world, path)) << "\n";
+  out << "seed: " << scenario.seed << "\n";
+  out << "timeout: " << FormatDouble(scenario.timeout) << "\n";
+  out << "robot:\n";
+  out << "  start: " << FormatPoint(scenario.start) << "\n";
+  out << "  start_yaw: " << FormatDouble(scenario.start_yaw) << "\n";
+  out << "  goal: " << FormatPoint(scenario.goal) << "\n";
+  if (scenario.goal_yaw != 0.0) out << "  goal_yaw: " << FormatDouble(scenario.goal_yaw) << "\n";
+  out << "agents:" << (scenario.agents.empty() ? " []" : "") << "\n";
+  for (const AgentSpec& agent : scenario.agents) {
+    out << "  - waypoints: [";
+    for (std::size_t i = 0; i < agent.waypoints.size(); ++i) {
+      out << (i == 0 ? "" : ", ") << FormatPoint(agent.waypoints[i]);
+    }
+    out << "]\n";
+  }
+  if (scenario.planner && !scenario.planner.IsNull()) {
+    YAML::Emitter planner;
+    planner << YAML::BeginMap << YAML::Key << "planner" << YAML::Value << scenario.planner
+            << YAML::EndMap;
+    out << planner.c_str() << "\n";
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file << out.str();
+  file.close();
+  if (!file) throw InputError(path, 0, "", "cannot write the scenario file");
+}
+
+}  // namespace dgap::sim
