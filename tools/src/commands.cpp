@@ -8,6 +8,8 @@ void AddAllCommands(CLI::App& app) {
   AddScenariosCommand(app);
   AddExp1Command(app);
   AddRenderCommand(app);
+  AddBenchCommand(app);
+  AddMergeCommand(app);
 }
 
 }  // namespace dgap::tools

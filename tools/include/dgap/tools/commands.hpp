@@ -12,6 +12,8 @@ void AddRunCommand(CLI::App& app);
 void AddScenariosCommand(CLI::App& app);
 void AddExp1Command(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
 
 /// Registers every subcommand above.
 void AddAllCommands(CLI::App& app);

@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Plots of a `dgap bench` results file, in the layout of the paper's benchmark figure: one
+column per world; rows: outcome shares per planner (stacked bars), collisions per trial
+(box + points) and planning time per trial (box of the episodes' mean per-call time).
+
+usage: bench_plots.py RESULTS.jsonl OUTDIR
+writes OUTDIR/benchmark.png (all three rows) and outcomes.png, collisions.png,
+planning_time.png (one row each). Planner order follows OUTDIR/summary.json when present.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+OUTCOMES = [("success", "#4c9a2a"), ("collision", "#d1495b"), ("timeout", "#edae49"),
+            ("error", "#444444")]
+
+
+def read_records(path):
+    """One record per episode_key; a last line without its newline is an interrupted write."""
+    with open(path, "rb") as f:
+        text = f.read().decode("utf-8", errors="replace")
+    lines = text.split("\n")
+    records = {}
+    for line in lines[:-1]:  # the piece after the last newline is partial (or empty)
+        if line.strip():
+            record = json.loads(line)
+            records[record["episode_key"]] = record
+    return list(records.values())
+
+
+def orders(records, summary_path):
+    worlds = sorted({r["world"] for r in records})
+    planners = sorted({r["planner"] for r in records})
+    if os.path.exists(summary_path):
+        with open(summary_path) as f:
+            summary = json.load(f)
+        ranked = []
+        for world in summary.get("worlds", []):
+            for row in world.get("planners", []):
+                if row["planner"] not in ranked:
+                    ranked.append(row["planner"])
+        planners = [p for p in ranked if p in planners] + [p for p in planners if p not in ranked]
+    return worlds, planners
+
+
+def group(records, world, planner):
+    return [r for r in records if r["world"] == world and r["planner"] == planner]
+
+
+def planning_ms(record):
+    timing = record.get("planner_time") or {}
+    return 1000.0 * timing["mean"] if timing.get("count", 0) > 0 else None
+
+
+def draw_outcomes(ax, records, world, planners):
+    bottom = [0.0] * len(planners)
+    for outcome, colour in OUTCOMES:
+        shares = []
+        for planner in planners:
+            rows = group(records, world, planner)
+            hits = sum(1 for r in rows if r.get("outcome") == outcome)
+            shares.append(100.0 * hits / len(rows) if rows else 0.0)
+        ax.bar(planners, shares, bottom=bottom, color=colour)
+        bottom = [b + s for b, s in zip(bottom, shares)]
+    ax.set_ylim(0, 100)
+    ax.set_ylabel("episodes [%]")
+
+
+def draw_distribution(ax, values_per_planner, planners, ylabel):
+    present = [(i, v) for i, v in enumerate(values_per_planner) if v]
+    if present:
+        ax.boxplot([v for _, v in present], positions=[i for i, _ in present], widths=0.5,
+                   showfliers=False)
+        for i, values in present:
+            # deterministic spread of the points around the box centre
+            offsets = [((k * 0.618) % 1.0 - 0.5) * 0.3 for k in range(len(values))]
+            ax.plot([i + o for o in offsets], values, ".", color="#1f77b4", alpha=0.6)
+    ax.set_xticks(range(len(planners)))
+    ax.set_xticklabels(planners)
+    ax.set_xlim(-0.6, len(planners) - 0.4)
+    ax.set_ylabel(ylabel)
+
+
+def draw_collisions(ax, records, world, planners):
+    values = [[r["collisions"] for r in group(records, world, p)
+               if isinstance(r.get("collisions"), (int, float))] for p in planners]
+    draw_distribution(ax, values, planners, "collisions per trial")
+
+
+def draw_planning(ax, records, world, planners):
+    values = [[t for t in (planning_ms(r) for r in group(records, world, p)) if t is not None]
+              for p in planners]
+    draw_distribution(ax, values, planners, "planning time per call [ms]")
+
+
+ROWS = [("outcomes", draw_outcomes), ("collisions", draw_collisions),
+        ("planning_time", draw_planning)]
+
+
+def figure(records, worlds, planners, rows):
+    width = max(3.2 * len(worlds), 4.0)
+    fig, axes = plt.subplots(len(rows), len(worlds), figsize=(width, 3.0 * len(rows)),
+                             squeeze=False)
+    for c, world in enumerate(worlds):
+        for r, (_, draw) in enumerate(rows):
+            draw(axes[r][c], records, world, planners)
+            if c > 0:
+                axes[r][c].set_ylabel("")
+        axes[0][c].set_title(world)
+    if rows[0][0] == "outcomes":
+        handles = [Patch(color=colour, label=outcome) for outcome, colour in OUTCOMES]
+        fig.legend(handles=handles, loc="upper center", ncol=len(handles), frameon=False)
+        fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / (3.0 * len(rows))))
+    else:
+        fig.tight_layout()
+    return fig
+
+
+def main(argv):
+    if len(argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    results, outdir = argv[1], argv[2]
+    records = read_records(results)
+    if not records:
+        print(f"bench_plots: {results} holds no records", file=sys.stderr)
+        return 1
+    os.makedirs(outdir, exist_ok=True)
+    worlds, planners = orders(records, os.path.join(outdir, "summary.json"))
+    outputs = [("benchmark", ROWS)] + [(name, [row]) for row in ROWS for name in [row[0]]]
+    for name, rows in outputs:
+        fig = figure(records, worlds, planners, rows)
+        fig.savefig(os.path.join(outdir, name + ".png"), dpi=120)
+        plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// `dgap bench`: the batch of (planner, world, scenario) episodes in worker processes, then the
+// summary and the plots.
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/world.hpp"
+#include "dgap/tools/bench.hpp"
+#include "dgap/tools/bench_launcher.hpp"
+#include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/commands.hpp"
+#include "dgap/tools/controllers.hpp"
+#include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/provenance.hpp"
+
+namespace dgap::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> worlds;
+  std::vector<std::string> scenarios;
+  std::vector<std::string> maps;
+  std::vector<std::string> arena_scenarios;
+  std::vector<std::string> planners = ControllerNames();
+  int trials{25};
+  int jobs{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
+  std::string out{"bench_out"};
+  bool resume{false};
+  std::string shard{"1/1"};
+  double timeout_wall{600.0};
+  bool summary_only{false};
+};
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void OnStopSignal(int sig) { g_stop_signal = sig; }
+
+/// Routes SIGINT/SIGTERM/SIGHUP to a flag while a batch runs (the workers are in their own
+/// process groups, so the batch stops them and records nothing half-done).
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action {};
+    action.sa_handler = OnStopSignal;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &action, &old_[i]);
+  }
+  ~StopSignals() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &old_[i], nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals{SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, 3> old_{};
+};
+
+std::vector<std::string> KnownWorlds(const fs::path& root) {
+  std::vector<std::string> names;
+  if (!fs::is_directory(root)) return names;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (entry.is_directory()) names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+ScenarioSource WorldSource(const std::string& name) {
+  const fs::path root = fs::path(DGAP_SOURCE_DIR) / "scenarios";
+  const fs::path dir = root / name;
+  if (!name.empty() && name.find('/') == std::string::npos && fs::is_directory(dir)) {
+    return {dir.string(), ""};
+  }
+  std::string known;
+  for (const auto& n : KnownWorlds(root)) known += (known.empty() ? "" : ", ") + n;
+  throw sim::InputError("", 0, "--worlds",
+                        "unknown world '" + name + "': no folder " + dir.string() +
+                            (known.empty() ? " (no worlds there yet)" : " (known: " + known + ")"));
+}
+
+std::vector<ScenarioSource> Sources(const BenchOptions& o) {
+  const int kinds = !o.worlds.empty() + !o.scenarios.empty() + !o.arena_scenarios.empty();
+  if (kinds > 1) {
+    throw sim::InputError("", 0, "--worlds",
+                          "give only one of --worlds, --scenarios, --arena-scenarios");
+  }
+  if (o.maps.size() != o.arena_scenarios.size()) {
+    throw sim::InputError("", 0, "--map",
+                          "give one --map per --arena-scenarios folder (paired in order)");
+  }
+  std::vector<ScenarioSource> sources;
+  for (const auto& dir : o.scenarios) sources.push_back({dir, ""});
+  for (std::size_t i = 0; i < o.arena_scenarios.size(); ++i) {
+    if (!fs::is_regular_file(o.maps[i]))
+      throw sim::InputError(o.maps[i], 0, "--map", "no such file");
+    sources.push_back({o.arena_scenarios[i], o.maps[i]});
+  }
+  if (kinds == 0) {
+    for (const char* name : {"empty", "factory", "hospital"}) sources.push_back(WorldSource(name));
+  }
+  for (const auto& name : o.worlds) sources.push_back(WorldSource(name));
+  return sources;
+}
+
+void CheckNumbers(const BenchOptions& o) {
+  if (o.jobs < 1) throw sim::InputError("", 0, "-j", "must be at least 1");
+  if (!(o.timeout_wall > 0.0)) throw sim::InputError("", 0, "--timeout-wall", "must be > 0 s");
+}
+
+/// The configuration `dgap run` uses, as MakeEpisodeRecord writes it under "config".
+nlohmann::json RunConfig() {
+  return {{"sim", ToJson(sim::SimConfig{})}, {"episode", ToJson(EpisodeConfig{})}};
+}
+
+std::string OutcomeCounts(const BatchProgress& p) {
+  std::string counts;
+  for (const auto& [outcome, n] : p.outcomes) {
+    counts += (counts.empty() ? "" : ", ") + outcome + " " + std::to_string(n);
+  }
+  return counts.empty() ? "none" : counts;
+}
+
+void PrintReport(const BatchReport& report, const BenchOptions& o) {
+  const BatchProgress& p = report.progress;
+  std::fprintf(
+      stderr, "dgap bench: %d/%d episodes of shard %s (%d resumed, %d run in %.1f s): %s\n", p.done,
+      p.total, o.shard.c_str(), p.resumed, p.done - p.resumed, p.elapsed, OutcomeCounts(p).c_str());
+}
+
+/// After an interrupt: say how to continue, then die by the same signal, as the shell expects.
+[[noreturn]] void StopBySignal(const BatchReport& report, const BenchOptions& o, int sig) {
+  std::fprintf(stderr,
+               "\ndgap bench: interrupted; %d of %d episodes are in %s/results.jsonl, "
+               "continue with --resume\n",
+               report.progress.done, report.progress.total, o.out.c_str());
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+  std::_Exit(128 + sig);
+}
+
+void Bench(const BenchOptions& o) {
+  if (o.summary_only) {
+    SummariseResults(o.out);
+    return;
+  }
+  CheckNumbers(o);
+  const Shard shard = ParseShard(o.shard);
+  EpisodeList list = ListEpisodes(Sources(o), o.planners, o.trials);
+  for (const auto& w : list.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
+
+  BatchSpec spec;
+  spec.episodes = std::move(list.episodes);
+  spec.shard = shard;
+  spec.jobs = o.jobs;
+  spec.out_dir = o.out;
+  spec.resume = o.resume;
+  spec.expected_config = RunConfig();
+  spec.git_revision = BuildProvenance().value("git_revision", std::string());
+
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const auto show = [terminal](const BatchProgress& p) {
+    if (terminal) std::fprintf(stderr, "\r%s\033[K", FormatProgress(p).c_str());
+  };
+  BatchReport report;
+  {
+    const StopSignals stop_signals;
+    g_stop_signal = 0;
+    ProcessLauncher launcher(SelfRunCommand(), o.timeout_wall, [] { return g_stop_signal != 0; });
+    report = RunBatch(spec, launcher, show);
+  }
+  if (terminal) std::fprintf(stderr, "\n");
+  for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
+  if (report.interrupted) StopBySignal(report, o, g_stop_signal);
+  PrintReport(report, o);
+  SummariseResults(o.out);
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Run a batch of (planner, world, scenario) episodes in worker processes");
+  bench
+      ->add_option("--worlds", o->worlds,
+                   "Worlds: <repo>/scenarios/NAME/*.yaml (default: empty,factory,hospital)")
+      ->delimiter(',');
+  bench
+      ->add_option("--scenarios", o->scenarios,
+                   "Folders of our scenario files (*.yaml); the folder name is the world label")
+      ->delimiter(',');
+  bench->add_option("--arena-scenarios", o->arena_scenarios,
+                    "Folders of Arena-Rosnav scenario files (*.json), one --map each");
+  bench->add_option("--map", o->maps, "ROS map_server YAML of the matching --arena-scenarios");
+  bench->add_option("--planners", o->planners, "Planners, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--trials", o->trials, "The first N scenarios of each folder (by file name)")
+      ->capture_default_str();
+  bench->add_option("-j,--jobs", o->jobs, "Concurrent worker processes")->capture_default_str();
+  bench->add_option("--out", o->out, "Output folder (results.jsonl, summary, plots)")
+      ->capture_default_str();
+  bench->add_flag("--resume", o->resume,
+                  "Continue the batch in --out: skip finished episodes, re-run error records");
+  bench
+      ->add_option("--shard", o->shard,
+                   "Run slice K of N (1-based): episodes with index % N == K-1")
+      ->capture_default_str();
+  bench
+      ->add_option("--timeout-wall", o->timeout_wall,
+                   "Kill a worker after this wall time and record an error [s]")
+      ->capture_default_str();
+  bench->add_flag("--summary-only", o->summary_only,
+                  "Only rewrite the summary and plots of --out from its results.jsonl");
+  bench->callback([o] { Bench(*o); });
+}
+
+}  // namespace dgap::tools

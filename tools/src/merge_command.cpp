@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// `dgap merge OUT_DIR IN...`: the result files of several shards (or runs) as one batch.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/tools/bench_results.hpp"
+#include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/commands.hpp"
+
+namespace dgap::tools {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> inputs;
+};
+
+/// Inputs that mix builds or configurations merge, but the user should know.
+void WarnOnMixedProvenance(const std::vector<json>& records) {
+  std::set<std::string> revisions;
+  std::set<std::string> configs;
+  for (const auto& r : records) {
+    if (r.value("outcome", "") == "error") continue;
+    revisions.insert(r.value(json::json_pointer("/provenance/build/git_revision"), std::string()));
+    const json config = r.value("config", json::object());
+    configs.insert(config.value("sim", json()).dump() + config.value("episode", json()).dump());
+  }
+  if (revisions.size() > 1) {
+    std::fprintf(stderr, "dgap: warning: the inputs come from %zu git revisions\n",
+                 revisions.size());
+  }
+  if (configs.size() > 1) {
+    std::fprintf(stderr, "dgap: warning: the inputs were run with %zu configurations\n",
+                 configs.size());
+  }
+}
+
+std::vector<RecordSource> ReadInputs(const MergeOptions& o, const std::string& out_path) {
+  std::vector<RecordSource> sources;
+  bool out_is_input = false;
+  for (const auto& input : o.inputs) {
+    const std::string path = ResultsPathOf(input);
+    if (!fs::is_regular_file(path)) throw sim::InputError(path, 0, "merge", "no such results file");
+    if (fs::exists(out_path) && fs::equivalent(path, out_path)) out_is_input = true;
+    ResultsFile file = ReadResults(path);
+    if (file.partial_tail) {
+      std::fprintf(stderr, "dgap: warning: %s: ignored a partial last line\n", path.c_str());
+    }
+    sources.push_back({path, std::move(file.records)});
+  }
+  if (fs::exists(out_path) && !out_is_input) {
+    throw sim::InputError(out_path, 0, "merge",
+                          "exists and is not one of the inputs: merge writes into a fresh folder "
+                          "(or list this file among the inputs)");
+  }
+  return sources;
+}
+
+void Merge(const MergeOptions& o) {
+  const std::string out_path = (fs::path(o.out) / kResultsFileName).string();
+  const std::vector<RecordSource> sources = ReadInputs(o, out_path);
+  const std::vector<json> records = MergeRecords(sources);
+  if (records.empty()) throw sim::InputError("", 0, "merge", "the inputs hold no records");
+  WarnOnMixedProvenance(records);
+  fs::create_directories(o.out);
+  WriteResultsAtomically(out_path, records);
+  std::fprintf(stderr, "dgap merge: %zu episodes from %zu files into %s\n", records.size(),
+               sources.size(), out_path.c_str());
+  SummariseResults(o.out);
+}
+
+}  // namespace
+
+void AddMergeCommand(CLI::App& app) {
+  auto o = std::make_shared<MergeOptions>();
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine dgap bench result files (shards) into one, with its summary and plots");
+  merge->add_option("out_dir", o->out, "Output folder")->required();
+  merge->add_option("inputs", o->inputs, "results.jsonl files or folders holding one")->required();
+  merge->callback([o] { Merge(*o); });
+}
+
+}  // namespace dgap::tools
