@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/scenario.hpp"
+#include "dgap/sim/static_map.hpp"
+#include "dgap/tools/path_follower.hpp"
+#include "support/test_paths.hpp"
+
+namespace dgap::tools {
+namespace {
+
+/// A committed scenario with a shortened timeout, so the test stays quick.
+sim::Scenario ShortScenario(const std::string& relative, double timeout) {
+  sim::Scenario s = sim::LoadScenario(test::SourcePath(relative));
+  s.timeout = timeout;
+  return s;
+}
+
+EpisodeResult RunPath(const sim::Scenario& scenario) {
+  const sim::StaticMap map = sim::LoadWorld(scenario.world);
+  PathFollower follower;
+  return RunEpisode(map, scenario, sim::SimConfig{}, EpisodeConfig{}, follower);
+}
+
+std::string Hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+TEST(EpisodeTest, PathFollowerReachesGoalInEmptyRoomWithoutAgents) {
+  sim::Scenario s = ShortScenario("scenarios/empty/empty_00.yaml", 120.0);
+  s.agents.clear();
+  const EpisodeResult r = RunPath(s);
+  EXPECT_TRUE(r.reached_goal);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_EQ(r.collisions, 0);
+  // Straight-line distance is a lower bound on the path; at ≤ 1 m/s the time is too.
+  const double straight = (s.goal - s.start).norm() - EpisodeConfig{}.goal_radius;
+  EXPECT_GE(r.path_length, straight - 1e-6);
+  EXPECT_GE(r.time_to_goal, straight / sim::RobotConfig{}.max_speed);
+  EXPECT_LE(r.time_to_goal, 2.0 * straight);
+  EXPECT_GT(r.mean_speed, 0.5);
+}
+
+TEST(EpisodeTest, TimeoutComesFirst) {
+  const EpisodeResult r = RunPath(ShortScenario("scenarios/hospital/hospital_00.yaml", 5.0));
+  EXPECT_FALSE(r.reached_goal);
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_NEAR(r.duration, 5.0, 1e-9);
+  EXPECT_EQ(r.plan_calls, 25);  // 5 s at 5 Hz
+}
+
+TEST(EpisodeTest, TwoRunsInOneProcessAgreeBitForBit) {
+  const sim::Scenario s = ShortScenario("scenarios/factory/factory_03.yaml", 30.0);
+  const EpisodeResult a = RunPath(s);
+  const EpisodeResult b = RunPath(s);
+  EXPECT_EQ(a.trajectory_hash, b.trajectory_hash);
+  EXPECT_EQ(a.collisions, b.collisions);
+  EXPECT_EQ(a.path_length, b.path_length);
+  EXPECT_EQ(a.min_pedestrian_distance, b.min_pedestrian_distance);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].robot.x(), b.samples[i].robot.x()) << i;
+    ASSERT_EQ(a.samples[i].robot.y(), b.samples[i].robot.y()) << i;
+  }
+}
+
+TEST(EpisodeTest, SeedChangesThePedestrians) {
+  sim::Scenario s = ShortScenario("scenarios/empty/empty_01.yaml", 20.0);
+  const EpisodeResult a = RunPath(s);
+  s.seed += 1;
+  const EpisodeResult b = RunPath(s);
+  EXPECT_NE(a.trajectory_hash, b.trajectory_hash);
+}
+
+// Golden hashes of three short episodes. A change here means the simulation changed: update
+// the values deliberately, in the same commit, and say why.
+TEST(EpisodeTest, GoldenTrajectoryHashes) {
+  struct Case {
+    const char* scenario;
+    const char* hash;
+  };
+  const Case cases[] = {
+      {"scenarios/empty/empty_00.yaml", "f46646414469d910"},
+      {"scenarios/factory/factory_00.yaml", "205bf09bdb09d70b"},
+      {"scenarios/hospital/hospital_00.yaml", "16e628c035d00443"},
+  };
+  for (const Case& c : cases) {
+    const EpisodeResult r = RunPath(ShortScenario(c.scenario, 20.0));
+    EXPECT_EQ(Hex(r.trajectory_hash), c.hash) << c.scenario;
+  }
+}
+
+TEST(EpisodeTest, RejectsRatesThatAreNotWholeSteps) {
+  EpisodeConfig config;
+  config.scan_rate = 30.0;  // 1/30 s is not a multiple of 0.005 s
+  config.plan_rate = 0.0;
+  const auto errors = Validate(config, 0.005);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("scan_rate"), std::string::npos);
+  EXPECT_NE(errors[1].find("plan_rate"), std::string::npos);
+
+  const sim::Scenario s = ShortScenario("scenarios/empty/empty_00.yaml", 1.0);
+  const sim::StaticMap map = sim::LoadWorld(s.world);
+  PathFollower follower;
+  EXPECT_THROW(RunEpisode(map, s, sim::SimConfig{}, config, follower), sim::InputError);
+}
+
+TEST(EpisodeTest, SummariseGivesMeanP95Max) {
+  std::vector<double> v;
+  for (int i = 1; i <= 100; ++i) v.push_back(i);
+  const TimingStats s = Summarise(v);
+  EXPECT_DOUBLE_EQ(s.mean, 50.5);
+  EXPECT_DOUBLE_EQ(s.p95, 95.0);
+  EXPECT_DOUBLE_EQ(s.max, 100.0);
+  EXPECT_EQ(s.count, 100);
+}
+
+}  // namespace
+}  // namespace dgap::tools
