@@ -1,9 +1,74 @@
 // SPDX-License-Identifier: MIT
-// PLACEHOLDER: replaced by the real implementation.
+// `dgap exp1`: Experiment 1 of the spec (§8), counts per outcome to stdout and a JSON file.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dgap/sim/input_error.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/exp1.hpp"
 
 namespace dgap::tools {
 
-void AddExp1Command(CLI::App& app) { app.add_subcommand("exp1", "(not implemented yet)"); }
+void AddExp1Command(CLI::App& app) {
+  auto options = std::make_shared<Exp1Options>();
+  auto out = std::make_shared<std::string>("exp1.json");
+  CLI::App* cmd = app.add_subcommand(
+      "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
+  cmd->add_option("--trials", options->trials, "number of random gaps")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", options->seed, "root seed");
+  cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", *out, "JSON result file");
+  cmd->callback([options, out] {
+    const Exp1Summary s = RunExp1(*options);
+    nlohmann::json counts;
+    for (int k = 0; k < kExp1OutcomeCount; ++k) {
+      const std::string name(Exp1OutcomeName(static_cast<Exp1Outcome>(k)));
+      counts[name] = s.counts[static_cast<std::size_t>(k)];
+      fmt::print("{:<28} {:>7}\n", name, s.counts[static_cast<std::size_t>(k)]);
+    }
+    fmt::print("{} trials in {:.3f} s\n", options->trials, s.seconds);
+    const nlohmann::json infeasible{
+        {"no_intercept", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kKinematicallyInfeasible)]},
+        {"closes_before_intercept", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kClosesBeforeIntercept)]},
+        {"gap_end_crosses_path", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kEndsInTheWay)]}};
+    fmt::print("  infeasible split: {}\n", infeasible.dump());
+    nlohmann::json config;
+    const PlannerConfig planner_config = Exp1PlannerConfig(*options);
+    VisitFields(planner_config, [&](const char* key, const auto& v) { config[key] = v; });
+    const nlohmann::json result{
+        {"experiment", "exp1"},
+        {"trials", options->trials},
+        {"seed", options->seed},
+        {"counts", counts},
+        {"kinematically_infeasible_split", infeasible},
+        {"seconds", s.seconds},
+        {"choices",
+         {{"robot_speed_mps", options->robot_speed},
+          {"robot_radius_m", options->robot_radius},
+          {"horizon_s", options->horizon},
+          {"goal_stop_radius_m", options->goal_stop_radius},
+          {"judge_step_s", options->judge_step},
+          {"local_waypoint", "on the gap bisector, 10 m out (no global path)"},
+          {"passing_through",
+           "first instant the robot centre crosses the chord between the moving un-inflated gap "
+           "points (between them, from the start side) or is farther out than both inside the "
+           "gap's angular span; at the latest the parallel-navigation intercept time, when it "
+           "reaches the gap goal (beyond the gap by construction); must be within the horizon"},
+          {"robot_motion",
+           "library pursuit trajectory (integrate_stept samples, stop radius 0.01 m), continued "
+           "at constant velocity to the horizon"},
+          {"collision",
+           "robot centre closer than robot_radius to either moving un-inflated gap point, exact "
+           "closest approach per trajectory segment, up to the pass time"}}},
+        {"planner_config", config}};
+    std::ofstream f(*out);
+    if (!f) throw sim::InputError(*out, 0, "", "cannot write the result file");
+    f << result.dump(2) << "\n";
+  });
+}
 
 }  // namespace dgap::tools

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The dynamic gap planner (spec §1–5): perception at the scan rate (UpdateScan: clean → detect
+// → simplify → associate → EKF, for raw and simplified gaps), planning at its own rate (Plan:
+// propagate → manipulate → feasibility → generate → score → select/keep). Plain inputs, no
+// simulator types. All planning happens in R, the robot frame at the last scan; the selected
+// trajectory is returned in R and in the odometry frame O, with absolute times. Steady clock
+// reads only fill the debug timings and never influence a decision. After construction no call
+// allocates on the heap.
+
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dgap/config.hpp"
+#include "dgap/gap_estimator.hpp"
+#include "dgap/gap_feasibility.hpp"
+#include "dgap/gap_manipulator.hpp"
+#include "dgap/gap_propagator.hpp"
+#include "dgap/trajectory_scorer.hpp"
+#include "dgap/trajectory_selector.hpp"
+#include "dgap/types.hpp"
+
+namespace dgap {
+
+/// What UpdateScan made of the scan.
+enum class ScanStatus {
+  kOk,
+  kRepaired,         ///< some ranges were NaN, ±Inf, negative or out of [range_min, range_max]
+  kEmpty,            ///< no ranges: the planner has no scan until the next good one
+  kInvalidGeometry,  ///< non-finite or non-positive increment, or non-finite range limits
+  kTooManyBeams,     ///< more beams than scan.max_beams
+  kInvalidEgo,       ///< non-finite ego state or time
+};
+
+/// What Plan produced.
+enum class PlanStatus {
+  kFollowingGap,   ///< a gap pursuit trajectory is followed
+  kGoToGoal,       ///< a straight go-to-goal trajectory is followed
+  kStandStill,     ///< standing still scored best; the trajectory holds the current position
+  kNoTrajectory,   ///< every candidate collides; trajectory empty, use a fallback command
+  kNoScan,         ///< no valid scan yet (or the last one was rejected)
+  kNoGlobalPath,   ///< the global path is empty
+};
+
+struct PlanInputs {
+  std::span<const Eigen::Vector2d> global_path_O;  ///< global path in the odometry frame [m]
+};
+
+/// Per-stage wall times of the last UpdateScan/Plan [s] (steady clock, debug only).
+struct StageTimings {
+  double clean{0.0}, detect{0.0}, simplify{0.0}, estimate{0.0};
+  double propagate{0.0}, manipulate{0.0}, feasibility{0.0}, generate{0.0}, score{0.0},
+      select{0.0};
+};
+
+/// What planning did with one simplified gap.
+struct GapPlan {
+  GapLifespan life;
+  bool converted{false};       ///< radial gap conversion applied
+  ManipulatedGap manipulated;
+  GapFeasibility feasibility;  ///< reject = why the gap yields no trajectory
+};
+
+/// One candidate trajectory.
+struct Candidate {
+  CandidateKind kind{CandidateKind::kStandStill};
+  int gap{-1};                              ///< index into simplified gaps, −1 for stand-still
+  TrajectoryScore score;
+  RejectReason reject{RejectReason::kNone};  ///< kCollision when the score is infinite
+  std::vector<TrajectoryPose> poses_R;       ///< times relative to the scan
+};
+
+struct PlanDebug {
+  std::span<const Gap> raw_gaps;         ///< with model ids and gap-only velocities
+  std::span<const Gap> simplified_gaps;  ///< idem
+  std::span<const GapPlan> gaps;         ///< one per simplified gap
+  /// Predicted ends of simplified gap k at t = j·dt: predicted[k·predicted_stride + j].
+  std::span<const PredictedGap> predicted;
+  int predicted_stride{0};
+  std::span<const Candidate> candidates;
+  int selected_candidate{-1};  ///< best candidate this cycle (−1: none), even if not adopted
+  SwitchReason selection{SwitchReason::kNoCurrent};
+  int moving_returns{0};       ///< scan returns predicted to move
+  int repaired_ranges{0};      ///< ranges of the last scan replaced while cleaning
+  bool gaps_truncated{false};  ///< more gaps than detection.max_gaps (extra ones dropped)
+  StageTimings timings;
+};
+
+struct PlanResult {
+  PlanStatus status{PlanStatus::kNoScan};
+  /// Followed trajectory in R (robot frame at scan_time) and O, absolute times [s].
+  std::vector<TrajectoryPose> trajectory_R;
+  std::vector<TrajectoryPose> trajectory_O;
+  double scan_time{0.0};                         ///< time of the scan planned on [s]
+  Eigen::Vector2d local_waypoint_R{0.0, 0.0};    ///< farthest visible global-path point [m]
+  bool robot_in_contact{false};  ///< a return closer than robot_radius
+  PlanDebug debug;
+};
+
+class Planner final {
+ public:
+  /// @throws std::invalid_argument listing every violation of `config` (see Validate).
+  explicit Planner(const PlannerConfig& config);
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// Perception for one scan taken at `time` [s], with the ego state at that time. A rejected
+  /// scan (kEmpty, kInvalid*, kTooManyBeams) leaves the planner without a scan and restarts
+  /// the gap models. Does not allocate.
+  ScanStatus UpdateScan(const ScanView& scan, const EgoState& ego, double time);
+
+  /// One planning cycle on the last accepted scan. The result stays valid until the next
+  /// call of any non-const method. Does not allocate.
+  const PlanResult& Plan(const PlanInputs& inputs);
+
+  /// Forgets the scan, every gap model and the followed trajectory.
+  void Reset();
+
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  void PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible);
+  Eigen::Vector2d LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
+                                const Transform2& X_RO) const;
+  bool Visible(const Eigen::Vector2d& p_R) const;
+  Candidate& NextCandidate(CandidateKind kind, int gap);
+  void Emit(PlanStatus status);
+
+  PlannerConfig config_;
+  // Perception state.
+  std::vector<double> ranges_;  // cleaned ranges of the last scan
+  ScanData scan_;
+  bool has_scan_{false};
+  double scan_time_{0.0};
+  EgoState ego_;
+  int repaired_{0};
+  bool truncated_{false};
+  std::vector<Gap> raw_gaps_, simplified_gaps_;
+  GapEstimator raw_estimator_, simplified_estimator_;
+  // Planning stages and buffers.
+  TrajectoryScorer scorer_;
+  TrajectorySelector selector_;
+  std::vector<GapPlan> gap_plans_;
+  std::vector<PredictedGap> predicted_;
+  std::vector<Candidate> candidates_;  // fixed slots; num_candidates_ in use
+  int num_candidates_{0};
+  std::vector<GapId> feasible_ids_;
+  StageTimings timings_;
+  PlanResult result_;
+};
+
+}  // namespace dgap

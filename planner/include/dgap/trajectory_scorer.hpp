@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Trajectory scoring against the propagated scan (spec §5, notes §7). Rays between two raw gap
+// points that look like one moving agent (ends closer than agent_width_factor·r_infl, both
+// faster than agent_min_speed, velocities within 90°) move with the nearer point's velocity;
+// all other returns are static. A pose at time t is scored against the scan predicted for t
+// (by time, not by pose index):
+//   c(d) = ∞ if d < r_infl, 0 if d > max_pose_to_scan_dist, Q·exp(−w(d − r_infl)) otherwise,
+//   J = Q_f·‖end − waypoint‖ + Σ c(d).
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "dgap/config.hpp"
+#include "dgap/types.hpp"
+
+namespace dgap {
+
+struct TrajectoryScore {
+  double cost{0.0};           ///< J, +∞ on collision
+  bool collision{false};
+  double min_clearance{0.0};  ///< smallest d over the scored poses [m]
+};
+
+class TrajectoryScorer final {
+ public:
+  /// Buffers for scan.max_beams returns and detection.max_gaps raw gaps.
+  explicit TrajectoryScorer(const PlannerConfig& config);
+
+  /// Splits the scan's returns into static and moving ones using the tracked raw gaps.
+  /// Does not allocate.
+  void SetScan(const ScanData& scan, std::span<const Gap> raw_gaps);
+
+  /// Distance from p_R to the nearest return predicted at time t after the scan [m].
+  double Clearance(const Eigen::Vector2d& p_R, double t) const;
+
+  /// Scores poses (robot frame, times relative to the scan) against the waypoint. The first
+  /// `skip` poses only count for the terminal cost (a candidate's pose 0 is the robot itself).
+  TrajectoryScore Score(std::span<const TrajectoryPose> poses, const Eigen::Vector2d& waypoint_R,
+                        int skip) const;
+
+  int moving_returns() const { return static_cast<int>(moving_.size()); }
+
+ private:
+  struct Moving {
+    Eigen::Vector2d p, v;
+  };
+  struct Keyed {
+    int index;
+    Eigen::Vector2d p, v;
+  };
+  PlannerConfig config_;
+  std::vector<Eigen::Vector2d> static_;
+  std::vector<Moving> moving_;
+  std::vector<Keyed> keys_;       // raw gap points sorted by scan index
+  std::vector<int> owner_;        // per beam: key of the agent it moves with, or −1
+};
+
+}  // namespace dgap

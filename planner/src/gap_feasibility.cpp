@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/gap_feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "dgap/angles.hpp"
+
+namespace dgap {
+
+Intercept ParallelNavigation(const Eigen::Vector2d& p, const Eigen::Vector2d& v, double speed) {
+  Intercept out;
+  const double lambda = std::atan2(p.y(), p.x());
+  const double target_speed = v.norm();
+  if (target_speed < 1e-9) {
+    out.feasible = speed > 0.0;
+    out.time = out.feasible ? p.norm() / speed : 0.0;
+    out.heading = lambda;
+    return out;
+  }
+  const double k = speed / target_speed;
+  const double theta_g = WrapAngle(std::atan2(v.y(), v.x()) - lambda);
+  const double s = std::sin(theta_g) / k;
+  if (!(std::abs(s) <= 1.0)) return out;
+  const double theta_e = std::asin(s);
+  const double closing = k * std::cos(theta_e) - std::cos(theta_g);  // closing speed / |v_g|
+  if (!(closing > 0.0)) return out;
+  out.feasible = true;
+  out.time = p.norm() / (target_speed * closing);
+  out.heading = lambda + theta_e;
+  return out;
+}
+
+GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGap& gap,
+                                const GapLifespan& life, const ScanData* scan) {
+  GapFeasibility f;
+  if (gap.reject != RejectReason::kNone) {
+    f.reject = gap.reject;
+    return f;
+  }
+  f.intercept = ParallelNavigation(gap.p_goal, gap.v_goal, config.robot.max_vel_x);
+  if (!f.intercept.feasible) {
+    f.reject = RejectReason::kKinematicallyInfeasible;
+    return f;
+  }
+  if (life.end == GapEnd::kClosed && f.intercept.time > life.lifespan) {
+    f.reject = RejectReason::kClosesBeforeIntercept;
+    return f;
+  }
+  const double heading = f.intercept.heading;
+  const Eigen::Vector2d u =
+      config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  const double t_end = std::min({f.intercept.time, life.lifespan, config.propagation.integrate_maxt});
+  const double r_infl = InflatedRadius(config);
+  const std::pair<Eigen::Vector2d, Eigen::Vector2d> ends[] = {{gap.p_left_end, gap.v_left},
+                                                              {gap.p_right_end, gap.v_right}};
+  for (const auto& [p, v] : ends) {
+    // Closest approach of the robot u·t to the end p + v·t over [0, t_end].
+    const Eigen::Vector2d w = u - v;
+    const double ww = w.squaredNorm();
+    const double t = ww > 0.0 ? std::clamp(p.dot(w) / ww, 0.0, t_end) : 0.0;
+    if ((w * t - p).norm() < r_infl) {
+      f.reject = RejectReason::kEndsInTheWay;
+      return f;
+    }
+  }
+  f.terminal_goal = gap.p_goal + gap.v_goal * std::min(f.intercept.time, life.lifespan);
+  if (scan != nullptr) {
+    const double margin = config.scoring.max_pose_to_scan_dist;
+    const double d = f.terminal_goal.norm();
+    const double free = scan->RangeAt(std::atan2(f.terminal_goal.y(), f.terminal_goal.x()));
+    if (free < d + margin && d > 1e-9) {
+      f.terminal_goal *= std::max(0.0, free - margin) / d;
+    }
+  }
+  return f;
+}
+
+}  // namespace dgap

@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dgap/angles.hpp"
+#include "dgap/gap_detector.hpp"
+#include "dgap/trajectory_generator.hpp"
+
+namespace dgap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+bool FiniteEgo(const EgoState& e) {
+  return Finite(e.v_R) && Finite(e.a_R) && Finite(e.p_OR) && std::isfinite(e.yaw_rate) &&
+         std::isfinite(e.yaw_OR);
+}
+
+// Closest point of segment ab to the origin.
+Eigen::Vector2d ClosestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (l2 <= 0.0) return a;
+  return a + std::clamp(-a.dot(ab) / l2, 0.0, 1.0) * ab;
+}
+
+}  // namespace
+
+Planner::Planner(const PlannerConfig& config)
+    : config_((ValidateOrThrow(config), config)),
+      raw_estimator_(config),
+      simplified_estimator_(config),
+      scorer_(config),
+      selector_(config) {
+  const auto beams = static_cast<std::size_t>(config.scan.max_beams);
+  const auto gaps = static_cast<std::size_t>(config.detection.max_gaps);
+  const auto stride = static_cast<std::size_t>(HorizonSteps(config) + 1);
+  ranges_.reserve(beams);
+  raw_gaps_.reserve(gaps);
+  simplified_gaps_.reserve(gaps);
+  gap_plans_.resize(gaps);
+  predicted_.resize(gaps * stride);
+  feasible_ids_.reserve(gaps);
+  // Per gap a pursuit and a go-to-goal, plus the stand-still.
+  candidates_.resize(2 * gaps + 1);
+  for (Candidate& c : candidates_) c.poses_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
+  result_.trajectory_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
+  result_.trajectory_O.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
+}
+
+void Planner::Reset() {
+  has_scan_ = false;
+  raw_gaps_.clear();
+  simplified_gaps_.clear();
+  raw_estimator_.Reset();
+  simplified_estimator_.Reset();
+  selector_.Clear();
+  num_candidates_ = 0;
+}
+
+ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double time) {
+  const Clock::time_point t0 = Clock::now();
+  timings_ = StageTimings{};
+  ScanStatus status = ScanStatus::kOk;
+  if (!FiniteEgo(ego) || !std::isfinite(time)) {
+    status = ScanStatus::kInvalidEgo;
+  } else if (view.ranges.empty()) {
+    status = ScanStatus::kEmpty;
+  } else if (!(std::isfinite(view.angle_increment) && view.angle_increment > 0.0 &&
+               std::isfinite(view.angle_min) && std::isfinite(view.range_max) &&
+               view.range_max > 0.0 && std::isfinite(view.range_min))) {
+    status = ScanStatus::kInvalidGeometry;
+  } else if (view.ranges.size() > ranges_.capacity()) {
+    status = ScanStatus::kTooManyBeams;
+  }
+  if (status != ScanStatus::kOk) {
+    has_scan_ = false;
+    raw_gaps_.clear();
+    simplified_gaps_.clear();
+    raw_estimator_.Reset();
+    simplified_estimator_.Reset();
+    return status;
+  }
+  // Clean: no return → range_max; readings below range_min are kept as obstacles at range_min.
+  ranges_.clear();
+  repaired_ = 0;
+  const double r_lo = std::clamp(view.range_min, 0.0, view.range_max);
+  for (const double r : view.ranges) {
+    double c = r;
+    if (!std::isfinite(r) || r < 0.0 || r > view.range_max) {
+      c = view.range_max;
+    } else if (r < r_lo) {
+      c = r_lo;
+    }
+    repaired_ += c != r;
+    ranges_.push_back(c);
+  }
+  const int n = static_cast<int>(ranges_.size());
+  scan_.angle_min = view.angle_min;
+  scan_.angle_increment = view.angle_increment;
+  scan_.range_max = view.range_max;
+  scan_.free_threshold = view.range_max - config_.scan.free_tolerance;
+  scan_.full_circle =
+      std::abs(view.angle_increment * n - kTwoPi) < config_.scan.full_circle_tolerance;
+  scan_.ranges = ranges_;
+  const Clock::time_point t1 = Clock::now();
+
+  truncated_ = !DetectGaps(config_, scan_, &raw_gaps_);
+  const Clock::time_point t2 = Clock::now();
+  truncated_ |= !SimplifyGaps(config_, scan_, raw_gaps_, &simplified_gaps_);
+  const Clock::time_point t3 = Clock::now();
+  raw_estimator_.Update(raw_gaps_, ego, time);
+  simplified_estimator_.Update(simplified_gaps_, ego, time);
+  const Clock::time_point t4 = Clock::now();
+
+  has_scan_ = true;
+  scan_time_ = time;
+  ego_ = ego;
+  timings_.clean = Seconds(t0, t1);
+  timings_.detect = Seconds(t1, t2);
+  timings_.simplify = Seconds(t2, t3);
+  timings_.estimate = Seconds(t3, t4);
+  return repaired_ > 0 ? ScanStatus::kRepaired : ScanStatus::kOk;
+}
+
+bool Planner::Visible(const Eigen::Vector2d& p_R) const {
+  const double d = p_R.norm();
+  if (d < 2.0 * config_.robot.robot_radius) return true;
+  const double margin = config_.trajectory.waypoint_visibility_factor * config_.robot.robot_radius;
+  return scan_.RangeAt(std::atan2(p_R.y(), p_R.x())) - margin > d;
+}
+
+Eigen::Vector2d Planner::LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
+                                       const Transform2& X_RO) const {
+  // Closest point of the polyline, then march forward while the path stays visible.
+  std::size_t seg = 0;
+  Eigen::Vector2d closest = X_RO * path_O[0];
+  for (std::size_t i = 0; i + 1 < path_O.size(); ++i) {
+    const Eigen::Vector2d c = ClosestOnSegment(X_RO * path_O[i], X_RO * path_O[i + 1]);
+    if (c.norm() < closest.norm()) {
+      closest = c;
+      seg = i;
+    }
+  }
+  Eigen::Vector2d best = closest;
+  if (!Visible(closest)) return best;
+  const double step = config_.trajectory.waypoint_step;
+  Eigen::Vector2d at = closest;
+  for (std::size_t i = seg; i + 1 < path_O.size(); ++i) {
+    const Eigen::Vector2d end = X_RO * path_O[i + 1];
+    while ((end - at).norm() > step) {
+      at += step * (end - at).normalized();
+      if (!Visible(at)) return best;
+      best = at;
+    }
+    at = end;
+    if (!Visible(at)) return best;
+    best = at;
+  }
+  return best;
+}
+
+Candidate& Planner::NextCandidate(CandidateKind kind, int gap) {
+  Candidate& c = candidates_[static_cast<std::size_t>(num_candidates_++)];
+  c.kind = kind;
+  c.gap = gap;
+  c.score = TrajectoryScore{};
+  c.reject = RejectReason::kNone;
+  c.poses_R.clear();
+  return c;
+}
+
+void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
+  const Eigen::Vector2d waypoint = result_.local_waypoint_R;
+  const std::size_t stride = static_cast<std::size_t>(HorizonSteps(config_) + 1);
+  const std::size_t n = simplified_gaps_.size();
+  Clock::time_point t = Clock::now();
+  auto lap = [&t](double* acc) {
+    const Clock::time_point now = Clock::now();
+    *acc += Seconds(t, now);
+    t = now;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    gap_plans_[i] = GapPlan{};
+    gap_plans_[i].life = PropagateGap(config_, simplified_gaps_[i],
+                                      std::span<PredictedGap>(predicted_.data() + i * stride, stride));
+  }
+  lap(&timings_.propagate);
+  for (std::size_t i = 0; i < n; ++i) {
+    Gap g = simplified_gaps_[i];
+    gap_plans_[i].converted = ConvertRadialGap(config_, scan_, &g);
+    gap_plans_[i].manipulated = ManipulateGap(config_, g, waypoint);
+  }
+  lap(&timings_.manipulate);
+  feasible_ids_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    GapPlan& gp = gap_plans_[i];
+    gp.feasibility = CheckFeasibility(config_, gp.manipulated, gp.life, &scan_);
+    if (gp.feasibility.reject == RejectReason::kNone) {
+      feasible_ids_.push_back(
+          GapId{simplified_gaps_[i].left.model_id, simplified_gaps_[i].right.model_id});
+    }
+  }
+  lap(&timings_.feasibility);
+  const double goal_bearing = std::atan2(goal_R.y(), goal_R.x());
+  for (std::size_t i = 0; i < n; ++i) {
+    const GapPlan& gp = gap_plans_[i];
+    if (gp.feasibility.reject != RejectReason::kNone) continue;
+    Candidate& c = NextCandidate(CandidateKind::kGap, static_cast<int>(i));
+    GeneratePursuit(config_, gp.manipulated, gp.feasibility, gp.life.lifespan, &c.poses_R);
+    const ManipulatedGap& m = gp.manipulated;
+    const double b_r = std::atan2(m.p_right.y(), m.p_right.x());
+    if (goal_visible && CcwAngle(b_r, goal_bearing) <= GapSpan(m.p_left, m.p_right)) {
+      GenerateGoToGoal(config_, goal_R, &NextCandidate(CandidateKind::kGoToGoal, static_cast<int>(i)).poses_R);
+    }
+  }
+  GenerateStandStill(config_, &NextCandidate(CandidateKind::kStandStill, -1).poses_R);
+  lap(&timings_.generate);
+  for (int k = 0; k < num_candidates_; ++k) {
+    Candidate& c = candidates_[static_cast<std::size_t>(k)];
+    c.score = scorer_.Score(c.poses_R, waypoint, 1);
+    if (c.score.collision) c.reject = RejectReason::kCollision;
+  }
+  lap(&timings_.score);
+}
+
+const PlanResult& Planner::Plan(const PlanInputs& inputs) {
+  timings_.propagate = timings_.manipulate = timings_.feasibility = 0.0;
+  timings_.generate = timings_.score = timings_.select = 0.0;
+  num_candidates_ = 0;
+  result_.trajectory_R.clear();
+  result_.trajectory_O.clear();
+  result_.debug = PlanDebug{};
+  result_.scan_time = scan_time_;
+  result_.local_waypoint_R.setZero();
+  result_.robot_in_contact = false;
+  if (!has_scan_) {
+    Emit(PlanStatus::kNoScan);
+    return result_;
+  }
+  for (const double r : ranges_) {
+    if (r < config_.robot.robot_radius) result_.robot_in_contact = true;
+  }
+  if (inputs.global_path_O.empty()) {
+    selector_.Clear();
+    Emit(PlanStatus::kNoGlobalPath);
+    return result_;
+  }
+  const Transform2 X_OR = Transform2::FromPose(ego_.p_OR, ego_.yaw_OR);
+  const Transform2 X_RO = X_OR.Inverse();
+  result_.local_waypoint_R = LocalWaypoint(inputs.global_path_O, X_RO);
+  const Eigen::Vector2d goal_R = X_RO * inputs.global_path_O.back();
+  scorer_.SetScan(scan_, raw_gaps_);
+  PlanGaps(goal_R, Visible(goal_R));
+
+  const Clock::time_point t0 = Clock::now();
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < num_candidates_; ++k) {
+    const Candidate& c = candidates_[static_cast<std::size_t>(k)];
+    if (c.reject == RejectReason::kNone && c.score.cost < best_cost) {
+      best_cost = c.score.cost;
+      best = k;
+    }
+  }
+  result_.debug.selected_candidate = best;
+  const SwitchReason why =
+      selector_.Decide(X_RO, scan_time_, feasible_ids_, scorer_, result_.local_waypoint_R);
+  result_.debug.selection = why;
+  if (why != SwitchReason::kKept) {
+    if (best < 0) {
+      selector_.Clear();
+    } else {
+      const Candidate& c = candidates_[static_cast<std::size_t>(best)];
+      GapId id;
+      if (c.gap >= 0) {
+        const Gap& g = simplified_gaps_[static_cast<std::size_t>(c.gap)];
+        id = GapId{g.left.model_id, g.right.model_id};
+      }
+      selector_.Adopt(c.kind, id, c.poses_R, X_OR, scan_time_);
+    }
+  }
+  for (const TrajectoryPose& p : selector_.poses_O()) {
+    result_.trajectory_O.push_back(p);
+    result_.trajectory_R.push_back(
+        TrajectoryPose{p.time, X_RO * p.p, WrapAngle(p.yaw - ego_.yaw_OR)});
+  }
+  timings_.select = Seconds(t0, Clock::now());
+  if (selector_.empty()) {
+    Emit(PlanStatus::kNoTrajectory);
+  } else if (selector_.kind() == CandidateKind::kStandStill) {
+    Emit(PlanStatus::kStandStill);
+  } else {
+    Emit(selector_.kind() == CandidateKind::kGoToGoal ? PlanStatus::kGoToGoal
+                                                      : PlanStatus::kFollowingGap);
+  }
+  return result_;
+}
+
+void Planner::Emit(PlanStatus status) {
+  result_.status = status;
+  PlanDebug& d = result_.debug;
+  d.raw_gaps = raw_gaps_;
+  d.simplified_gaps = simplified_gaps_;
+  const std::size_t n = has_scan_ ? simplified_gaps_.size() : 0;
+  const std::size_t stride = static_cast<std::size_t>(HorizonSteps(config_) + 1);
+  d.gaps = std::span<const GapPlan>(gap_plans_.data(), num_candidates_ > 0 ? n : 0);
+  d.predicted = std::span<const PredictedGap>(predicted_.data(), num_candidates_ > 0 ? n * stride : 0);
+  d.predicted_stride = static_cast<int>(stride);
+  d.candidates = std::span<const Candidate>(candidates_.data(), static_cast<std::size_t>(num_candidates_));
+  d.moving_returns = scorer_.moving_returns();
+  d.repaired_ranges = repaired_;
+  d.gaps_truncated = truncated_;
+  d.timings = timings_;
+}
+
+}  // namespace dgap

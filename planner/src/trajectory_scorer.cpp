@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/trajectory_scorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dgap {
+
+TrajectoryScorer::TrajectoryScorer(const PlannerConfig& config) : config_(config) {
+  const auto beams = static_cast<std::size_t>(config.scan.max_beams);
+  static_.reserve(beams);
+  moving_.reserve(beams);
+  keys_.reserve(static_cast<std::size_t>(2 * config.detection.max_gaps));
+  owner_.resize(beams);
+}
+
+void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_gaps) {
+  static_.clear();
+  moving_.clear();
+  keys_.clear();
+  const int n = scan.size();
+  for (const Gap& g : raw_gaps) {
+    PushBounded(&keys_, Keyed{g.left.index, g.left.p_R, g.left.v_R});
+    PushBounded(&keys_, Keyed{g.right.index, g.right.p_R, g.right.v_R});
+  }
+  // Insertion sort: few keys, and std::sort may allocate nothing but this is obviously so.
+  for (std::size_t i = 1; i < keys_.size(); ++i) {
+    for (std::size_t j = i; j > 0 && keys_[j - 1].index > keys_[j].index; --j) {
+      std::swap(keys_[j - 1], keys_[j]);
+    }
+  }
+  std::fill(owner_.begin(), owner_.begin() + n, -1);
+  const double max_width = config_.scoring.agent_width_factor * InflatedRadius(config_);
+  const double min_speed = config_.scoring.agent_min_speed;
+  auto moving = [&](const Keyed& k) { return k.v.norm() >= min_speed; };
+  const int m = static_cast<int>(keys_.size());
+  for (int a = 0; a < m; ++a) {
+    const Keyed& ka = keys_[static_cast<std::size_t>(a)];
+    if (moving(ka)) owner_[static_cast<std::size_t>(ka.index)] = a;
+    if (!scan.full_circle && a + 1 == m) break;
+    const int b = (a + 1) % m;
+    const Keyed& kb = keys_[static_cast<std::size_t>(b)];
+    const bool agent = moving(ka) && moving(kb) && ka.v.dot(kb.v) > 0.0 &&
+                       (ka.p - kb.p).norm() < max_width;
+    if (!agent || m < 2) continue;
+    for (int i = (ka.index + 1) % n; i != kb.index; i = (i + 1) % n) {
+      if (scan.Free(i)) continue;
+      const Eigen::Vector2d p = scan.Point(i);
+      owner_[static_cast<std::size_t>(i)] = (p - ka.p).norm() <= (p - kb.p).norm() ? a : b;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (scan.Free(i)) continue;
+    const int o = owner_[static_cast<std::size_t>(i)];
+    if (o < 0) {
+      static_.push_back(scan.Point(i));
+    } else {
+      moving_.push_back(Moving{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
+    }
+  }
+}
+
+double TrajectoryScorer::Clearance(const Eigen::Vector2d& p_R, double t) const {
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& s : static_) d2 = std::min(d2, (s - p_R).squaredNorm());
+  for (const Moving& mv : moving_) d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
+  return std::sqrt(d2);
+}
+
+TrajectoryScore TrajectoryScorer::Score(std::span<const TrajectoryPose> poses,
+                                        const Eigen::Vector2d& waypoint_R, int skip) const {
+  TrajectoryScore s;
+  s.min_clearance = std::numeric_limits<double>::infinity();
+  if (poses.empty()) {
+    s.cost = std::numeric_limits<double>::infinity();
+    return s;
+  }
+  const double r_infl = InflatedRadius(config_);
+  const auto& sc = config_.scoring;
+  double sum = 0.0;
+  for (std::size_t i = static_cast<std::size_t>(std::max(0, skip)); i < poses.size(); ++i) {
+    const double d = Clearance(poses[i].p, poses[i].time);
+    s.min_clearance = std::min(s.min_clearance, d);
+    if (d < r_infl) {
+      s.collision = true;
+      s.cost = std::numeric_limits<double>::infinity();
+      return s;
+    }
+    if (d <= sc.max_pose_to_scan_dist) sum += sc.Q * std::exp(-sc.pen_exp_weight * (d - r_infl));
+    // Between poses (0.5 m apart at full speed) only collisions are checked, densely.
+    // The segment leaving an unscored pose (the robot itself) is checked only beyond r_infl,
+    // so a robot already touching something can still move away.
+    if (i == 0) continue;
+    const TrajectoryPose& a = poses[i - 1];
+    const double length = (poses[i].p - a.p).norm();
+    const double exempt = static_cast<int>(i) == skip ? r_infl : 0.0;
+    const int checks = static_cast<int>(std::ceil(length / sc.collision_check_spacing));
+    for (int k = 1; k < checks; ++k) {
+      const double f = static_cast<double>(k) / checks;
+      if (f * length < exempt) continue;
+      const double dk = Clearance(a.p + f * (poses[i].p - a.p), a.time + f * (poses[i].time - a.time));
+      s.min_clearance = std::min(s.min_clearance, dk);
+      if (dk < r_infl) {
+        s.collision = true;
+        s.cost = std::numeric_limits<double>::infinity();
+        return s;
+      }
+    }
+  }
+  s.cost = sc.Q_f * (poses.back().p - waypoint_R).norm() + sum;
+  return s;
+}
+
+}  // namespace dgap

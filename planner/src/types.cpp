@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dgap/angles.hpp"
+
+namespace dgap {
+
+Eigen::Vector2d ScanData::Point(int i) const {
+  const double b = Bearing(i);
+  return Range(i) * Eigen::Vector2d(std::cos(b), std::sin(b));
+}
+
+int ScanData::IndexOf(double bearing) const {
+  const int n = size();
+  const double k = std::round(CcwAngle(angle_min, bearing) / angle_increment);
+  if (full_circle) {
+    const int i = static_cast<int>(k) % n;
+    return i < 0 ? i + n : i;
+  }
+  // Partial scan: a bearing outside the field goes to the nearer edge.
+  const double past_end = CcwAngle(angle_min, bearing) - angle_increment * (n - 1);
+  if (past_end <= 0.0) return static_cast<int>(k);
+  return past_end < kTwoPi - angle_increment * (n - 1) - past_end ? n - 1 : 0;
+}
+
+double ScanData::RangeAt(double bearing) const {
+  if (!full_circle) {
+    const double from_start = CcwAngle(angle_min, bearing);
+    if (from_start > angle_increment * (size() - 0.5) &&
+        from_start < kTwoPi - 0.5 * angle_increment) {
+      return range_max;
+    }
+  }
+  return Range(IndexOf(bearing));
+}
+
+double GapSpan(const Eigen::Vector2d& p_left, const Eigen::Vector2d& p_right) {
+  return CcwAngle(std::atan2(p_right.y(), p_right.x()), std::atan2(p_left.y(), p_left.x()));
+}
+
+void Classify(double radial_near_angle, Gap* gap) {
+  // Right type first: the radial test needs the near side (the original did it the other way
+  // round for fresh gaps, notes §0.2).
+  gap->right_type = gap->right.range < gap->left.range;
+  const double c_angle = GapSpan(gap->left.p_R, gap->right.p_R);
+  const double chord = (gap->left.p_R - gap->right.p_R).norm();
+  if (c_angle >= kPi || chord <= 1e-12) {
+    gap->radial = false;
+    return;
+  }
+  const double near = std::min(gap->left.range, gap->right.range);
+  // Angle at the far point (law of sines; acute since it faces the shorter side).
+  const double far_angle = std::asin(std::clamp(near * std::sin(c_angle) / chord, 0.0, 1.0));
+  const double near_angle = kPi - far_angle - c_angle;
+  gap->radial = near_angle > radial_near_angle;
+}
+
+}  // namespace dgap

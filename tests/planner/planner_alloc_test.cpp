@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// Proves that a planning cycle does not allocate after warm-up. Replaces the global allocation
+// functions of this test binary with malloc-based ones that count while a thread-local flag is
+// set (malloc is intercepted by ASan as well, so this also works in sanitizer builds).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "dgap/planner.hpp"
+#include "planner/scan_fixtures.hpp"
+
+namespace {
+thread_local bool t_counting = false;
+thread_local long t_allocations = 0;
+
+void* CountedAlloc(std::size_t size) {
+  if (t_counting) ++t_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) { return CountedAlloc(size); }
+void* operator new[](std::size_t size) { return CountedAlloc(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace dgap {
+namespace {
+
+class AllocationScope {
+ public:
+  AllocationScope() {
+    t_allocations = 0;
+    t_counting = true;
+  }
+  ~AllocationScope() { t_counting = false; }
+  long count() const { return t_allocations; }
+};
+
+TEST(PlannerAllocTest, PlanningCyclesDoNotAllocateAfterWarmUp) {
+  Planner planner{PlannerConfig{}};
+  // A hospital-like corridor with doorways and two pedestrians walking.
+  test::SyntheticScan walls(512);
+  walls.Segment({-8, 1.5}, {8, 1.5}).Segment({-8, -1.5}, {8, -1.5});
+  walls.Segment({2, 1.5}, {2, 0.8}).Segment({2, -0.1}, {2, -1.5});
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {1.5, 0.35}, {3, 0.35}, {8, 0}};
+  auto cycle = [&](int k) {
+    test::SyntheticScan s = walls;
+    s.Disc({3.0 - 0.04 * k, -0.8}, 0.3).Disc({1.0, 1.0 - 0.02 * k}, 0.3);
+    const std::vector<double> r = s.Cast(Eigen::Vector2d(0.02 * k, 0.0));  // allocates: outside
+    EgoState ego;
+    ego.v_R = {0.5, 0.0};
+    ego.p_OR = {0.02 * k, 0.0};
+    long n = 0;
+    {
+      AllocationScope scope;
+      planner.UpdateScan(s.View(r), ego, 0.04 * k);
+      const PlanResult& res = planner.Plan({path});
+      n = scope.count();
+      EXPECT_NE(res.status, PlanStatus::kNoScan);
+    }
+    return n;
+  };
+  for (int k = 0; k < 5; ++k) cycle(k);
+  long total = 0;
+  for (int k = 5; k < 40; ++k) total += cycle(k);
+  EXPECT_EQ(total, 0);
+  // The counter itself works.
+  AllocationScope scope;
+  std::vector<int>* v = new std::vector<int>(3);
+  delete v;
+  EXPECT_EQ(scope.count(), 2);
+}
+
+}  // namespace
+}  // namespace dgap

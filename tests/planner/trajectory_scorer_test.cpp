@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/trajectory_scorer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dgap/gap_detector.hpp"
+#include "planner/scan_fixtures.hpp"
+
+namespace dgap {
+namespace {
+
+std::vector<TrajectoryPose> Line(Eigen::Vector2d v, int n) {
+  std::vector<TrajectoryPose> poses;
+  for (int k = 0; k < n; ++k) poses.push_back({0.5 * k, v * (0.5 * k), 0.0});
+  return poses;
+}
+
+TEST(TrajectoryScorerTest, RejectsATrajectoryThroughAnObstacle) {
+  PlannerConfig c;
+  test::SyntheticScan s(512);
+  s.Segment({1.5, -3}, {1.5, 3});
+  const std::vector<double> r = s.Cast();
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(test::MakeScanData(r), {});
+  const TrajectoryScore through = scorer.Score(Line({1, 0}, 6), {3, 0}, 1);
+  EXPECT_TRUE(through.collision);
+  EXPECT_TRUE(std::isinf(through.cost));
+  const TrajectoryScore along = scorer.Score(Line({0, 1}, 6), {3, 0}, 1);
+  EXPECT_FALSE(along.collision);
+  EXPECT_TRUE(std::isfinite(along.cost));
+}
+
+TEST(TrajectoryScorerTest, PoseCostFollowsTheExponentialBand) {
+  PlannerConfig c;
+  test::SyntheticScan s(2048);
+  s.Segment({-5, 1.0}, {5, 1.0});
+  const std::vector<double> r = s.Cast();
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(test::MakeScanData(r), {});
+  // Poses 0.6 m from the wall cost nothing; at 0.35 m, Q·exp(−5·(0.35 − 0.225)).
+  const std::vector<TrajectoryPose> far{{0, {0, 0}, 0}, {0.5, {0.5, 0.4}, 0}};
+  EXPECT_NEAR(scorer.Score(far, {0.5, 0.4}, 1).cost, 0.0, 1e-9);
+  const std::vector<TrajectoryPose> near{{0, {0, 0}, 0}, {0.5, {0.5, 0.65}, 0}};
+  EXPECT_NEAR(scorer.Score(near, {0.5, 0.65}, 1).cost, std::exp(-5.0 * 0.125), 2e-3);
+}
+
+TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
+  // An agent at (2, 2) walking down at 1 m/s crosses y = 0 at t = 2 s. A pose at (2, 0) is in
+  // collision at t = 2 s but not at t = 0.5 s.
+  PlannerConfig c;
+  test::SyntheticScan s(512);
+  s.Disc({2.0, 2.0}, 0.3);
+  const std::vector<double> r = s.Cast();
+  const ScanData scan = test::MakeScanData(r);
+  std::vector<Gap> raw;
+  raw.reserve(16);
+  DetectGaps(c, scan, &raw);
+  ASSERT_EQ(raw.size(), 1u);
+  raw[0].left.v_R = {0.0, -1.0};
+  raw[0].right.v_R = {0.0, -1.0};
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(scan, raw);
+  EXPECT_GT(scorer.moving_returns(), 10);
+  EXPECT_LT(scorer.Clearance({1.788, -0.212}, 2.0), 0.1);  // its visible face
+  EXPECT_GT(scorer.Clearance({2.0, 0.0}, 0.5), 1.0);
+}
+
+}  // namespace
+}  // namespace dgap

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/exp1.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+namespace dgap::tools {
+namespace {
+
+TEST(Exp1Test, NoTrialCollidesAndEveryTrialIsClassified) {
+  Exp1Options o;
+  o.trials = 2000;
+  const Exp1Summary s = RunExp1(o);
+  EXPECT_EQ(std::accumulate(s.counts.begin(), s.counts.end(), 0), o.trials);
+  EXPECT_EQ(s.counts[static_cast<std::size_t>(Exp1Outcome::kCollision)], 0);
+  EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kSuccess)], o.trials * 8 / 10);
+  EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kTooNarrow)], 0);
+  EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kKinematicallyInfeasible)], 0);
+}
+
+TEST(Exp1Test, TrialsAreDeterministicAndExposeTheirGeometry) {
+  Exp1Options o;
+  const PlannerConfig c = Exp1PlannerConfig(o);
+  for (std::uint64_t i = 0; i < 50; ++i) {
+    const Exp1Trial a = RunExp1Trial(o, c, i);
+    const Exp1Trial b = RunExp1Trial(o, c, i);
+    EXPECT_EQ(a.outcome, b.outcome);
+    EXPECT_EQ(a.gap.left.p_R, b.gap.left.p_R);
+    // Sampling ranges of the spec.
+    EXPECT_GE(a.gap.left.range, 0.25);
+    EXPECT_LE(a.gap.left.range, 1.0);
+    EXPECT_LE(a.gap.left.p_R.x(), 1e-12);   // left point in the left half-plane
+    EXPECT_GE(a.gap.right.p_R.x(), -1e-12);
+    if (a.outcome == Exp1Outcome::kSuccess) {
+      EXPECT_FALSE(a.trajectory.empty());
+      EXPECT_GE(a.min_clearance, o.robot_radius);
+      EXPECT_GE(a.pass_time, 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dgap::tools
