@@ -2,11 +2,12 @@
 #include "dgap/tools/controllers.hpp"
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/path_follower.hpp"
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"path"}; }
+std::vector<std::string> ControllerNames() { return {"path", "dgap"}; }
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
@@ -14,6 +15,16 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     PathFollowerConfig config;
     config.speed = sim_config.robot.max_speed;
     return std::make_unique<PathFollower>(config);
+  }
+  if (name == "dgap") {
+    DgapControllerConfig config = DefaultDgapConfig(sim_config);
+    ApplyOverrides(scenario.planner, scenario.source, &config);
+    if (const auto errors = Validate(config); !errors.empty()) {
+      std::string all;
+      for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+      throw sim::InputError(scenario.source, 0, "planner", all);
+    }
+    return std::make_unique<DgapController>(config);
   }
   std::string known;
   for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;

@@ -79,6 +79,8 @@ TimingStats Summarise(std::vector<double> samples) {
   double sum = 0.0;
   for (double s : samples) sum += s;
   stats.mean = sum / static_cast<double>(samples.size());
+  const std::size_t mid = samples.size() / 2;
+  stats.median = samples.size() % 2 == 1 ? samples[mid] : 0.5 * (samples[mid - 1] + samples[mid]);
   const std::size_t i95 =
       std::min(samples.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * samples.size())) - 1);
   stats.p95 = samples[i95];
@@ -184,13 +186,15 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   result.planner_time = Summarise(std::move(plan_times));
   result.control_time = Summarise(std::move(control_times));
   result.trajectory_hash = sim::Mix64(hash ^ world.StateHash());
+  controller.Report(&result);
   return result;
 }
 
 namespace {
 
 nlohmann::json ToJson(const TimingStats& t) {
-  return {{"mean", t.mean}, {"p95", t.p95}, {"max", t.max}, {"count", t.count}};
+  return {{"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"max", t.max},
+          {"count", t.count}};
 }
 
 /// JSON has no infinity: a missing quantity is null.
@@ -203,6 +207,8 @@ nlohmann::json FiniteOrNull(double v) {
 nlohmann::json ToJson(const EpisodeResult& r) {
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.trajectory_hash));
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& [name, stats] : r.controller_timings) timings[name] = ToJson(stats);
   return {
       {"outcome", ToString(r.outcome)},
       {"reached_goal", r.reached_goal},
@@ -220,6 +226,8 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"plan_no_trajectory", r.plan_no_trajectory},
       {"plan_fallbacks", r.plan_fallbacks},
       {"warnings", r.warnings},
+      {"counters", r.counters},
+      {"controller_timings", timings},
       {"trajectory_hash", hash},
   };
 }

@@ -57,6 +57,7 @@ nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::strin
   if (scenario.planner && !scenario.planner.IsNull()) {
     effective["planner_overrides"] = YAML::Dump(scenario.planner);
   }
+  if (!result.controller_config.is_null()) effective["controller"] = result.controller_config;
   nlohmann::json record = {
       {"scenario", scenario.name},
       {"scenario_file", scenario.source},

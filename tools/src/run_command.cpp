@@ -8,6 +8,7 @@
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/render_episode.hpp"
 
 namespace dgap::tools {
 
@@ -20,6 +21,7 @@ struct RunOptions {
   std::uint64_t seed{0};
   bool seed_given{false};
   bool pretty{false};
+  RenderOptions render;  ///< drawn when render.out_dir is set (--render DIR)
 };
 
 void Run(const RunOptions& options) {
@@ -31,7 +33,10 @@ void Run(const RunOptions& options) {
   const sim::SimConfig sim_config;
   const EpisodeConfig config;
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
-  const EpisodeResult result = RunEpisode(map, scenario, sim_config, config, *controller);
+  const EpisodeResult result = options.render.out_dir.empty()
+                                   ? RunEpisode(map, scenario, sim_config, config, *controller)
+                                   : RunRenderedEpisode(map, scenario, sim_config, config,
+                                                        *controller, options.render, std::cerr);
   const nlohmann::json record =
       MakeEpisodeRecord(scenario, options.planner, sim_config, config, result);
   std::cout << record.dump(options.pretty ? 2 : -1) << "\n";
@@ -52,6 +57,12 @@ void AddRunCommand(CLI::App& app) {
       ->each([options](const std::string&) { options->seed_given = true; });
   run->add_option("--map", options->map, "ROS map_server YAML, for Arena-Rosnav JSON scenarios");
   run->add_flag("--pretty", options->pretty, "Indent the JSON record");
+  run->add_option("--render", options->render.out_dir,
+                  "Also draw the episode into this directory (as `dgap render --out`)");
+  run->add_option("--fps", options->render.fps, "Frames per simulated second with --render [Hz]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
   run->callback([options] { Run(*options); });
 }
 

@@ -10,9 +10,12 @@
 #include <span>
 #include <string_view>
 
+#include "dgap/planner.hpp"
 #include "dgap/sim/world.hpp"
 
 namespace dgap::tools {
+
+struct EpisodeResult;
 
 /// What a controller may observe at one instant.
 struct Observation {
@@ -35,7 +38,17 @@ class Controller {
   virtual PlanStatus Plan(const Observation& /*obs*/) { return PlanStatus::kOk; }
   /// The velocity command at the control rate.
   virtual sim::VelocityCommand Control(const Observation& obs) = 0;
+  /// Adds the controller's own metrics and effective config to the episode result, once at
+  /// the end of the episode (default: nothing).
+  virtual void Report(EpisodeResult* /*result*/) const {}
   virtual std::string_view name() const = 0;
+
+  /// The result of the last Plan call, for recorders (renderer); null when the controller has no
+  /// dynamic gap planner or has not planned yet. Valid until the next OnScan or Plan call.
+  virtual const dgap::PlanResult* last_plan() const { return nullptr; }
+  /// Positions the MPC predicted at its last solve, world frame [m]; empty without an MPC.
+  /// Valid until the next Control call.
+  virtual std::span<const Eigen::Vector2d> mpc_prediction_W() const { return {}; }
 };
 
 }  // namespace dgap::tools

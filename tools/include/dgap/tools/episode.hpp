@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@ const char* ToString(Outcome outcome);
 /// Summary statistics of a timed quantity [s].
 struct TimingStats {
   double mean{0.0};
+  double median{0.0};
   double p95{0.0};
   double max{0.0};
   int count{0};
@@ -66,6 +68,12 @@ struct EpisodeResult {
   int plan_no_trajectory{0};         ///< Plan calls that found no trajectory
   int plan_fallbacks{0};             ///< Plan calls that fell back
   int warnings{0};
+  /// Controller-reported counts by name (e.g. "mpc_status.solved", "safety_filter_active").
+  std::map<std::string, int> counters;
+  /// Controller-reported wall times by name (e.g. "mpc_solve") [s].
+  std::map<std::string, TimingStats> controller_timings;
+  /// The controller's effective configuration (null when it reports none).
+  nlohmann::json controller_config;
   std::uint64_t trajectory_hash{0};  ///< hash of the world state at every sample (determinism)
   std::vector<TrajectorySample> samples;  ///< at sample_rate
   std::vector<Eigen::Vector2d> global_path;
