@@ -45,8 +45,10 @@ struct MpcConfig {
 
   /// Ipopt iteration budget per solve [-]. Warm solves need 4–6; infeasible problems hit it.
   int max_iter{40};
-  /// Ipopt CPU-time budget per solve [s] (Ipopt 3.11 has no wall-time limit).
-  double max_cpu_time{0.03};
+  /// Ipopt CPU-time budget per solve [s] (Ipopt 3.11 has no wall-time limit). A last-resort
+  /// guard only: a budget that binds makes the result depend on machine load, so episodes
+  /// would no longer replay bit for bit. max_iter is the budget that shapes behaviour.
+  double max_cpu_time{0.5};
   /// Ipopt convergence tolerance `tol` [-]; also bounds the constraint violation of the
   /// returned trajectory (1e-4 m is far below any geometric margin).
   double tol{1e-4};
