@@ -46,8 +46,12 @@ void WriteAll(int fd, const std::string& bytes, const std::string& path) {
 
 /// TimingStats as ToJson writes them: {mean, p95, max, count}.
 bool IsTimingStats(const json& value) {
-  return value.is_object() && value.size() == 4 && value.contains("mean") &&
-         value.contains("p95") && value.contains("max") && value.contains("count");
+  // TimingStats as written by ToJson(TimingStats): mean, median, p95, max, count.
+  if (!value.is_object() || !value.contains("mean") || !value.contains("p95") ||
+      !value.contains("max") || !value.contains("count")) {
+    return false;
+  }
+  return value.size() == (value.contains("median") ? 5u : 4u);
 }
 
 void EraseTiming(json& value) {
