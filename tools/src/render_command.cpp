@@ -134,9 +134,7 @@ struct RenderCommandOptions {
 };
 
 void Render(const RenderCommandOptions& options) {
-  sim::Scenario scenario = options.map.empty()
-                               ? sim::LoadScenario(options.scenario)
-                               : sim::ImportArenaScenario(options.scenario, options.map);
+  sim::Scenario scenario = sim::LoadScenario(options.scenario, options.map);
   if (options.seed_given) scenario.seed = options.seed;
   const sim::StaticMap map = sim::LoadWorld(scenario.world);
   const sim::SimConfig sim_config;
