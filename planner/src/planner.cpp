@@ -120,6 +120,17 @@ ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double
   const Clock::time_point t3 = Clock::now();
   raw_estimator_.Update(raw_gaps_, ego, time);
   simplified_estimator_.Update(simplified_gaps_, ego, time);
+  if (config_.gap_model == GapModel::kStatic) {
+    // Potential gap: the association still gives each end an identity across scans (the
+    // selector needs it), but no motion, so propagation, feasibility and the propagated scan
+    // all see a static world.
+    for (std::vector<Gap>* gaps : {&raw_gaps_, &simplified_gaps_}) {
+      for (Gap& g : *gaps) {
+        g.left.v_R.setZero();
+        g.right.v_R.setZero();
+      }
+    }
+  }
   const Clock::time_point t4 = Clock::now();
 
   has_scan_ = true;
@@ -263,15 +274,7 @@ const PlanResult& Planner::Plan(const PlanInputs& inputs) {
   PlanGaps(goal_R, Visible(goal_R));
 
   const Clock::time_point t0 = Clock::now();
-  int best = -1;
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < num_candidates_; ++k) {
-    const Candidate& c = candidates_[static_cast<std::size_t>(k)];
-    if (c.reject == RejectReason::kNone && c.score.cost < best_cost) {
-      best_cost = c.score.cost;
-      best = k;
-    }
-  }
+  const int best = PickCandidate();
   result_.debug.selected_candidate = best;
   const SwitchReason why =
       selector_.Decide(X_RO, scan_time_, feasible_ids_, scorer_, result_.local_waypoint_R);
@@ -304,6 +307,19 @@ const PlanResult& Planner::Plan(const PlanInputs& inputs) {
                                                       : PlanStatus::kFollowingGap);
   }
   return result_;
+}
+
+int Planner::PickCandidate() const {
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < num_candidates_; ++k) {
+    const Candidate& c = candidates_[static_cast<std::size_t>(k)];
+    if (c.reject == RejectReason::kNone && c.score.cost < best_cost) {
+      best_cost = c.score.cost;
+      best = k;
+    }
+  }
+  return best;
 }
 
 void Planner::Emit(PlanStatus status) {

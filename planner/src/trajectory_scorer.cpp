@@ -79,7 +79,9 @@ TrajectoryScore TrajectoryScorer::Score(std::span<const TrajectoryPose> poses,
   const double r_infl = InflatedRadius(config_);
   const auto& sc = config_.scoring;
   double sum = 0.0;
+  int scored = 0;
   for (std::size_t i = static_cast<std::size_t>(std::max(0, skip)); i < poses.size(); ++i) {
+    ++scored;
     const double d = Clearance(poses[i].p, poses[i].time);
     s.min_clearance = std::min(s.min_clearance, d);
     if (d < r_infl) {
@@ -108,7 +110,7 @@ TrajectoryScore TrajectoryScorer::Score(std::span<const TrajectoryPose> poses,
       }
     }
   }
-  s.cost = sc.Q_f * (poses.back().p - waypoint_R).norm() + sum;
+  s.cost = sc.Q_f * (poses.back().p - waypoint_R).norm() + (scored > 0 ? sum / scored : 0.0);
   return s;
 }
 

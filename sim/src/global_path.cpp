@@ -16,14 +16,15 @@ namespace {
 constexpr double kSnapRadius = 0.5;  // [m]; how far start/goal may move out of an obstacle
 constexpr double kSqrt2 = 1.4142135623730951;
 
-/// Cells the robot centre may not occupy: occupied cells, and cells whose centre is closer than
-/// the effective clearance to a wall segment. The effective clearance adds the worst dip of a
-/// straight step between two neighbouring cell centres (length ≤ √2·res), so every step of the
-/// grid path itself keeps `clearance`.
-std::vector<std::uint8_t> InflatedCells(const StaticMap& map, double clearance) {
+/// Per cell, the distance from its centre to the nearest wall segment, computed exactly for
+/// cells within `reach` of a wall and +inf beyond; occupied cells get 0.
+std::vector<float> WallDistances(const StaticMap& map, double reach) {
   const OccupancyGrid& g = map.grid;
-  std::vector<std::uint8_t> blocked = g.cells;
-  const double c = std::sqrt(clearance * clearance + 0.5 * g.resolution * g.resolution);
+  std::vector<float> dist(g.cells.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < g.cells.size(); ++i) {
+    if (g.cells[i] != 0) dist[i] = 0.0F;
+  }
+  const double c = reach;
   for (const Segment& s : map.walls) {
     const int r0 = std::max(0, g.CellY(std::min(s.a.y(), s.b.y()) - c));
     const int r1 = std::min(g.height - 1, g.CellY(std::max(s.a.y(), s.b.y()) + c));
@@ -48,21 +49,52 @@ std::vector<std::uint8_t> InflatedCells(const StaticMap& map, double clearance) 
       const int c1 = std::min(g.width - 1, g.CellX(std::max(xa, xb) + c));
       for (int ix = c0; ix <= c1; ++ix) {
         const std::size_t i = static_cast<std::size_t>(iy) * g.width + ix;
-        if (blocked[i] == 0 && geometry::PointSegmentDistance(g.CellCenter(ix, iy), s.a, s.b) < c) {
-          blocked[i] = 1;
-        }
+        const double d = geometry::PointSegmentDistance(g.CellCenter(ix, iy), s.a, s.b);
+        if (d < dist[i]) dist[i] = static_cast<float>(d);
       }
     }
   }
-  return blocked;
+  return dist;
+}
+
+/// The cost field of the search: per cell, a step-length multiplier ≥ 1, or 0 where the robot
+/// centre may not be. Blocked: occupied cells, and cells whose centre is closer than the
+/// effective clearance to a wall. The effective clearance adds the worst dip of a straight step
+/// between two neighbouring cell centres (length ≤ √2·res), so every step of the grid path itself
+/// keeps `clearance`. Between the clearance and the preferred clearance the multiplier rises
+/// linearly to 1 + proximity_cost at the clearance.
+struct CostField {
+  std::vector<float> distance;   ///< WallDistances, capped at the preferred clearance
+  std::vector<float> multiplier;  ///< 0 = blocked
+};
+
+CostField MakeCostField(const StaticMap& map, const GlobalPathConfig& config) {
+  const double res = map.grid.resolution;
+  const double hard = std::sqrt(config.clearance * config.clearance + 0.5 * res * res);
+  const double soft = std::max(config.preferred_clearance, hard);
+  CostField field{WallDistances(map, soft), {}};
+  field.multiplier.resize(field.distance.size());
+  for (std::size_t i = 0; i < field.distance.size(); ++i) {
+    const double d = field.distance[i];
+    if (d < hard) {
+      field.multiplier[i] = 0.0F;
+    } else if (d < soft) {
+      field.multiplier[i] =
+          static_cast<float>(1.0 + config.proximity_cost * (soft - d) / (soft - hard));
+    } else {
+      field.multiplier[i] = 1.0F;
+    }
+  }
+  return field;
 }
 
 /// The cell of p when it is free, else the free cell nearest to p within kSnapRadius.
-std::optional<int> SnapToFree(const OccupancyGrid& g, const std::vector<std::uint8_t>& blocked,
+std::optional<int> SnapToFree(const OccupancyGrid& g, const std::vector<float>& multiplier,
                               const Eigen::Vector2d& p) {
+  const auto blocked = [&](std::size_t i) { return multiplier[i] == 0.0F; };
   const int px = g.CellX(p.x());
   const int py = g.CellY(p.y());
-  if (g.InBounds(px, py) && blocked[static_cast<std::size_t>(py) * g.width + px] == 0) {
+  if (g.InBounds(px, py) && !blocked(static_cast<std::size_t>(py) * g.width + px)) {
     return py * g.width + px;
   }
   const int reach = static_cast<int>(std::ceil(kSnapRadius / g.resolution)) + 1;
@@ -70,7 +102,7 @@ std::optional<int> SnapToFree(const OccupancyGrid& g, const std::vector<std::uin
   double best_d = kSnapRadius;
   for (int iy = py - reach; iy <= py + reach; ++iy) {
     for (int ix = px - reach; ix <= px + reach; ++ix) {
-      if (!g.InBounds(ix, iy) || blocked[static_cast<std::size_t>(iy) * g.width + ix] != 0)
+      if (!g.InBounds(ix, iy) || blocked(static_cast<std::size_t>(iy) * g.width + ix))
         continue;
       const double d = (g.CellCenter(ix, iy) - p).norm();
       if (d < best_d || (d == best_d && !best)) {
@@ -101,10 +133,12 @@ double Octile(int ax, int ay, int bx, int by) {
   return (dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy);
 }
 
-/// 8-connected A* in cell units; no corner cutting. Returns the cells from start to goal.
-std::vector<int> AStar(const OccupancyGrid& g, const std::vector<std::uint8_t>& blocked, int start,
+/// 8-connected A* in cell units, a step costing its length times the mean multiplier of its two
+/// cells; no corner cutting. The octile heuristic stays admissible (multipliers ≥ 1). Returns the
+/// cells from start to goal.
+std::vector<int> AStar(const OccupancyGrid& g, const std::vector<float>& multiplier, int start,
                        int goal) {
-  const std::size_t n = blocked.size();
+  const std::size_t n = multiplier.size();
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
   std::vector<std::uint8_t> closed(n, 0);
@@ -112,7 +146,7 @@ std::vector<int> AStar(const OccupancyGrid& g, const std::vector<std::uint8_t>& 
   const int gx = goal % g.width;
   const int gy = goal / g.width;
   const auto free_at = [&](int x, int y) {
-    return g.InBounds(x, y) && blocked[static_cast<std::size_t>(y) * g.width + x] == 0;
+    return g.InBounds(x, y) && multiplier[static_cast<std::size_t>(y) * g.width + x] != 0.0F;
   };
   cost[start] = 0.0;
   const double h0 = Octile(start % g.width, start / g.width, gx, gy);
@@ -135,7 +169,8 @@ std::vector<int> AStar(const OccupancyGrid& g, const std::vector<std::uint8_t>& 
       const bool diagonal = k >= 4;
       if (diagonal && (!free_at(nx, y) || !free_at(x, ny))) continue;
       const int next = ny * g.width + nx;
-      const double c = cost[cell] + (diagonal ? kSqrt2 : 1.0);
+      const double step = 0.5 * (static_cast<double>(multiplier[cell]) + multiplier[next]);
+      const double c = cost[cell] + (diagonal ? kSqrt2 : 1.0) * step;
       if (closed[next] != 0 || c >= cost[next]) continue;
       cost[next] = c;
       parent[next] = cell;
@@ -152,14 +187,23 @@ std::vector<int> AStar(const OccupancyGrid& g, const std::vector<std::uint8_t>& 
 }
 
 /// Greedy line-of-sight pruning: from each kept point, jump to the farthest later point still
-/// visible with `clearance` (scanning forward, stopping at the first blocked one).
+/// visible (scanning forward, stopping at the first blocked one). A shortcut must keep the
+/// smaller of the preferred clearance and the least clearance the grid path had over the
+/// stretch it replaces (never less than `clearance`), so pruning does not pull the path out of
+/// the middle of a doorway onto its corner.
 std::vector<Eigen::Vector2d> Shortcut(const StaticMap& map, const std::vector<Eigen::Vector2d>& pts,
-                                      double clearance) {
+                                      const std::vector<double>& keep, double clearance) {
   std::vector<Eigen::Vector2d> out{pts.front()};
   std::size_t i = 0;
   while (i + 1 < pts.size()) {
     std::size_t j = i + 1;
-    while (j + 1 < pts.size() && map.SegmentClear(pts[i], pts[j + 1], clearance)) ++j;
+    double need = std::min(keep[i], keep[j]);
+    while (j + 1 < pts.size()) {
+      const double next_need = std::min(need, keep[j + 1]);
+      if (!map.SegmentClear(pts[i], pts[j + 1], std::max(clearance, next_need))) break;
+      need = next_need;
+      ++j;
+    }
     out.push_back(pts[j]);
     i = j;
   }
@@ -170,28 +214,49 @@ std::vector<Eigen::Vector2d> Shortcut(const StaticMap& map, const std::vector<Ei
 
 std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
                                             const Eigen::Vector2d& goal, double clearance) {
+  GlobalPathConfig config;
+  config.clearance = clearance;
+  return PlanGlobalPath(map, start, goal, config);
+}
+
+std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
+                                            const Eigen::Vector2d& goal,
+                                            const GlobalPathConfig& config) {
   const OccupancyGrid& g = map.grid;
-  if (g.width <= 0 || g.height <= 0 || !(clearance >= 0.0)) return {};
-  const std::vector<std::uint8_t> blocked = InflatedCells(map, clearance);
-  const std::optional<int> s = SnapToFree(g, blocked, start);
-  const std::optional<int> t = SnapToFree(g, blocked, goal);
+  if (g.width <= 0 || g.height <= 0 || !(config.clearance >= 0.0) ||
+      !(config.preferred_clearance >= 0.0) || !(config.proximity_cost >= 0.0)) {
+    return {};
+  }
+  const CostField field = MakeCostField(map, config);
+  const std::optional<int> s = SnapToFree(g, field.multiplier, start);
+  const std::optional<int> t = SnapToFree(g, field.multiplier, goal);
   if (!s || !t) return {};
-  const std::vector<int> cells = AStar(g, blocked, *s, *t);
+  const std::vector<int> cells = AStar(g, field.multiplier, *s, *t);
   if (cells.empty()) return {};
 
   // The ends are the requested points; a snapped end keeps its cell centre as the next point.
+  // Each point carries the clearance a shortcut through it must keep (see Shortcut): its cell's
+  // wall distance less half a cell diagonal, capped at the preferred clearance.
   const auto centre = [&](int cell) { return g.CellCenter(cell % g.width, cell / g.width); };
+  const double slack = std::sqrt(0.5) * g.resolution;
+  const auto keep_at = [&](int cell) {
+    return std::min(config.preferred_clearance,
+                    static_cast<double>(field.distance[static_cast<std::size_t>(cell)]) - slack);
+  };
   const bool start_snapped = g.CellX(start.x()) + g.CellY(start.y()) * g.width != *s ||
                              !g.InBounds(g.CellX(start.x()), g.CellY(start.y()));
   const bool goal_snapped = g.CellX(goal.x()) + g.CellY(goal.y()) * g.width != *t ||
                             !g.InBounds(g.CellX(goal.x()), g.CellY(goal.y()));
   std::vector<Eigen::Vector2d> pts{start};
+  std::vector<double> keep{keep_at(*s)};
   for (std::size_t k = start_snapped ? 0 : 1; k + (goal_snapped ? 0 : 1) < cells.size(); ++k) {
     pts.push_back(centre(cells[k]));
+    keep.push_back(keep_at(cells[k]));
   }
   pts.push_back(goal);
+  keep.push_back(keep_at(*t));
   if (cells.size() == 1 && !start_snapped && !goal_snapped) return {start, goal};
-  return Shortcut(map, pts, clearance);
+  return Shortcut(map, pts, keep, config.clearance);
 }
 
 }  // namespace dgap::sim

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,27 @@ double Length(const std::vector<Eigen::Vector2d>& path) {
   return length;
 }
 
-TEST(GlobalPathTest, GoesThroughTheDoorKeepingClearanceWithFewWaypoints) {
+/// y where the path first crosses the vertical line x = 5 (NaN if it never does).
+double CrossingAtX5(const std::vector<Eigen::Vector2d>& path) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d& a = path[i - 1];
+    const Eigen::Vector2d& b = path[i];
+    if ((a.x() - 5.0) * (b.x() - 5.0) <= 0.0 && a.x() != b.x()) {
+      return a.y() + (5.0 - a.x()) / (b.x() - a.x()) * (b.y() - a.y());
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+TEST(GlobalPathTest, WithoutProximityCostTheTautPathKeepsClearanceWithFewWaypoints) {
   const StaticMap map = RoomWithDoor("path_door", 1.0, 2.0);
   const Eigen::Vector2d start(1.0, 5.0);
   const Eigen::Vector2d goal(9.0, 5.0);
   const double clearance = 0.3;
-  const std::vector<Eigen::Vector2d> path = PlanGlobalPath(map, start, goal, clearance);
+  GlobalPathConfig config;
+  config.clearance = clearance;
+  config.proximity_cost = 0.0;
+  const std::vector<Eigen::Vector2d> path = PlanGlobalPath(map, start, goal, config);
   ASSERT_GE(path.size(), 3u);
   EXPECT_LE(path.size(), 6u);
   EXPECT_EQ(path.front(), start);
@@ -57,7 +73,43 @@ TEST(GlobalPathTest, GoesThroughTheDoorKeepingClearanceWithFewWaypoints) {
                       (goal - Eigen::Vector2d(5.1, 1.7)).norm();
   EXPECT_GT(Length(path), taut - 0.05);
   EXPECT_LT(Length(path), 1.05 * taut);
-  EXPECT_EQ(path, PlanGlobalPath(map, start, goal, clearance));  // deterministic
+  EXPECT_EQ(path, PlanGlobalPath(map, start, goal, config));  // deterministic
+}
+
+TEST(GlobalPathTest, RunsThroughTheMiddleOfTheDoorway) {
+  const StaticMap map = RoomWithDoor("path_door_middle", 1.0, 2.0);
+  const Eigen::Vector2d start(1.0, 5.0);
+  const Eigen::Vector2d goal(9.0, 5.0);
+  const std::vector<Eigen::Vector2d> path = PlanGlobalPath(map, start, goal, 0.3);
+  ASSERT_GE(path.size(), 3u);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    EXPECT_TRUE(map.SegmentClear(path[i - 1], path[i], 0.3));
+  }
+  const double y = CrossingAtX5(path);
+  EXPECT_GT(y, 1.35);  // the taut path would cross at 1.7, 0.3 m from the upper post
+  EXPECT_LT(y, 1.65);
+  EXPECT_LT(Length(path), 12.5);  // the taut path is about 10.97 m
+  EXPECT_EQ(path, PlanGlobalPath(map, start, goal, 0.3));  // deterministic
+}
+
+TEST(GlobalPathTest, PrefersAWideDoorwayToANarrowOneForAShortDetour) {
+  // Wall at x = 5 with a 0.6 m door (y ∈ [2.0, 2.6]) on the straight line and a 1.6 m door
+  // (y ∈ [4.0, 5.6]) about 1.5 m of detour away.
+  const std::string file = test::TempDir("path_two_doors") + "/world.yaml";
+  std::ofstream(file) << "bounds: {min: [0, 0], max: [10, 6]}\nresolution: 0.05\nwalls:\n"
+                      << "  - polyline: [[0, 0], [10, 0], [10, 6], [0, 6]]\n    closed: true\n"
+                      << "  - rect: {min: [4.9, 0], max: [5.1, 2.0]}\n"
+                      << "  - rect: {min: [4.9, 2.6], max: [5.1, 4.0]}\n"
+                      << "  - rect: {min: [4.9, 5.6], max: [5.1, 6]}\n";
+  const StaticMap map = LoadWorld(file);
+  const Eigen::Vector2d start(1.0, 2.3);
+  const Eigen::Vector2d goal(9.0, 2.3);
+  EXPECT_GT(CrossingAtX5(PlanGlobalPath(map, start, goal, 0.225)), 4.0);
+  GlobalPathConfig taut;
+  taut.proximity_cost = 0.0;
+  const double y = CrossingAtX5(PlanGlobalPath(map, start, goal, taut));
+  EXPECT_GT(y, 2.0);
+  EXPECT_LT(y, 2.6);
 }
 
 TEST(GlobalPathTest, DirectLineOfSightGivesTwoPoints) {

@@ -7,7 +7,7 @@
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"path", "dgap"}; }
+std::vector<std::string> ControllerNames() { return {"path", "dgap", "pgap"}; }
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
@@ -16,8 +16,10 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     config.speed = sim_config.robot.max_speed;
     return std::make_unique<PathFollower>(config);
   }
-  if (name == "dgap") {
+  if (name == "dgap" || name == "pgap") {
+    // Potential gap is the same pipeline with static gaps; it reads the same override sections.
     DgapControllerConfig config = DefaultDgapConfig(sim_config);
+    if (name == "pgap") config.planner.gap_model = GapModel::kStatic;
     ApplyOverrides(scenario.planner, scenario.source, &config);
     if (const auto errors = Validate(config); !errors.empty()) {
       std::string all;

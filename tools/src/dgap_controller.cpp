@@ -172,6 +172,10 @@ nlohmann::json ToJson(const DgapControllerConfig& config) {
   return j;
 }
 
+std::string_view DgapController::name() const {
+  return config_.planner.gap_model == GapModel::kStatic ? "pgap" : "dgap";
+}
+
 DgapController::DgapController(const DgapControllerConfig& config)
     : config_(config), planner_(config.planner), solver_(config.mpc) {
   if (const auto errors = Validate(config_); !errors.empty()) {

@@ -47,9 +47,22 @@ render::GapSides SidesToWorld(const Pose2& X_WR, const Eigen::Vector2d& left_R,
   return {X_WR.ToWorld(left_R), X_WR.ToWorld(right_R)};
 }
 
-bool GapInfeasible(const dgap::GapPlan& plan) {
-  return plan.manipulated.reject != dgap::RejectReason::kNone ||
-         plan.feasibility.reject != dgap::RejectReason::kNone;
+dgap::RejectReason GapReject(const dgap::GapPlan& plan) {
+  return plan.manipulated.reject != dgap::RejectReason::kNone ? plan.manipulated.reject
+                                                               : plan.feasibility.reject;
+}
+
+/// A short word for the frame label of a rejected gap.
+const char* RejectWord(dgap::RejectReason reason) {
+  switch (reason) {
+    case dgap::RejectReason::kNone: return "";
+    case dgap::RejectReason::kTooNarrow: return " narrow";
+    case dgap::RejectReason::kKinematicallyInfeasible: return " no intercept";
+    case dgap::RejectReason::kClosesBeforeIntercept: return " closes";
+    case dgap::RejectReason::kEndsInTheWay: return " end in way";
+    case dgap::RejectReason::kCollision: return " collision";
+  }
+  return "";
 }
 
 }  // namespace
@@ -84,8 +97,10 @@ void MakePlannerDebugRecord(const dgap::PlanResult& plan, const Pose2& X_WR,
     const dgap::Gap& gap = debug.simplified_gaps[k];
     render::GapRecord& record = out->gaps.emplace_back();
     record.sides = SidesToWorld(X_WR, gap.left.p_R, gap.right.p_R);
-    record.label = gap.radial ? "radial" : "swept";
-    const bool infeasible = k < debug.gaps.size() && GapInfeasible(debug.gaps[k]);
+    const dgap::RejectReason reject =
+        k < debug.gaps.size() ? GapReject(debug.gaps[k]) : dgap::RejectReason::kNone;
+    const bool infeasible = reject != dgap::RejectReason::kNone;
+    record.label = std::string(gap.radial ? "radial" : "swept") + RejectWord(reject);
     record.feasibility =
         infeasible ? render::GapFeasibility::kInfeasible : render::GapFeasibility::kFeasible;
     // predicted[k·stride + 0] is the present; show a few later instants, nearest first.

@@ -13,7 +13,16 @@
 
 namespace dgap {
 
+/// How the planner models the motion of gaps.
+enum class GapModel {
+  kDynamic,  ///< dynamic gap: ends tracked with velocities, propagated, feasibility in time
+  kStatic,   ///< potential gap (the static predecessor): every gap end is taken as standing still
+};
+
 struct PlannerConfig {
+  /// Chosen by the planner's name (dgap / pgap), not a tuning key, so VisitFields skips it.
+  GapModel gap_model{GapModel::kDynamic};
+
   struct Robot {
     double robot_radius{0.225};  ///< inscribed robot radius r_inscr [m]
     double inf_ratio{1.0};       ///< inflation ratio: r_infl = robot_radius·inf_ratio [-]

@@ -127,6 +127,8 @@ class Planner final {
                                 const Transform2& X_RO) const;
   bool Visible(const Eigen::Vector2d& p_R) const;
   Candidate& NextCandidate(CandidateKind kind, int gap);
+  /// The lowest-cost usable candidate, or −1.
+  int PickCandidate() const;
   void Emit(PlanStatus status);
 
   PlannerConfig config_;

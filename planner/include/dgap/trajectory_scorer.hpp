@@ -7,7 +7,10 @@
 // all other returns are static. A pose at time t is scored against the scan predicted for t
 // (by time, not by pose index):
 //   c(d) = ∞ if d < r_infl, 0 if d > max_pose_to_scan_dist, Q·exp(−w(d − r_infl)) otherwise,
-//   J = Q_f·‖end − waypoint‖ + Σ c(d).
+//   J = Q_f·‖end − waypoint‖ + (1/n) Σ c(d)   over the n scored poses.
+// The mean, not the spec's sum, as the original code has done since 2025-04 (notes §7.2): with
+// the sum, a trajectory through a doorway pays for each of its poses near the posts, and standing
+// still away from the walls out-scores any progress through a narrow passage.
 
 #include <Eigen/Core>
 #include <span>

@@ -67,7 +67,8 @@ class DgapController final : public Controller {
   PlanStatus Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
-  std::string_view name() const override { return "dgap"; }
+  /// "dgap", or "pgap" for the potential gap baseline (planner.gap_model == kStatic).
+  std::string_view name() const override;
   const dgap::PlanResult* last_plan() const override { return last_plan_; }
   std::span<const Eigen::Vector2d> mpc_prediction_W() const override { return prediction_W_; }
 
