@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "dgap/baselines/dwa_planner.hpp"
 #include "dgap/planner.hpp"
 #include "planner/scan_fixtures.hpp"
 
@@ -77,6 +78,27 @@ TEST(PlannerAllocTest, PlanningCyclesDoNotAllocateAfterWarmUp) {
   std::vector<int>* v = new std::vector<int>(3);
   delete v;
   EXPECT_EQ(scope.count(), 2);
+}
+
+TEST(PlannerAllocTest, DwaPlanningCallsDoNotAllocate) {
+  baselines::DwaPlanner planner{baselines::DwaConfig{}};
+  std::vector<Eigen::Vector2d> wall;
+  for (int i = 0; i <= 120; ++i) wall.emplace_back(1.2, -3.0 + 0.05 * i);
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {1.0, 1.0}, {2.5, 1.5}};
+  long total = 0;
+  for (int k = 0; k < 20; ++k) {
+    baselines::DwaInputs in;
+    in.v_F = {0.05 * k, 0.0};
+    in.p_odom = {0.05 * k, 0.0};
+    in.obstacles_F = wall;
+    in.path_F = path;
+    in.goal_F = {4.0, 2.0};
+    AllocationScope scope;
+    const baselines::DwaResult& r = planner.Plan(in);
+    total += scope.count();
+    EXPECT_EQ(r.status, baselines::DwaStatus::kOk);
+  }
+  EXPECT_EQ(total, 0);
 }
 
 }  // namespace

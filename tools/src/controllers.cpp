@@ -3,11 +3,12 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/dgap_controller.hpp"
+#include "dgap/tools/dwa_controller.hpp"
 #include "dgap/tools/path_follower.hpp"
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"path", "dgap"}; }
+std::vector<std::string> ControllerNames() { return {"path", "dgap", "dwa"}; }
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
@@ -26,6 +27,7 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     }
     return std::make_unique<DgapController>(config);
   }
+  if (name == "dwa") return MakeDwaController(scenario, sim_config);
   std::string known;
   for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
   throw sim::InputError(scenario.source, 0, "--planner",

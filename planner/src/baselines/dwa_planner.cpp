@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/baselines/dwa_planner.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace dgap::baselines {
+
+namespace {
+
+/// costmap_2d's highest inflated cost (one below "inscribed").
+constexpr double kMaxInflatedCost = 252.0;
+/// Slack on the speed limit so the corner sample (max_vel_x, max_vel_y) passes [m/s].
+constexpr double kSpeedSlack = 1e-9;
+
+/// Distance from p to the segment a→b [m].
+double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       const Eigen::Vector2d& p) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+/// Distance from p to the polyline (to the point itself for a single vertex) [m].
+double PolylineDistance(std::span<const Eigen::Vector2d> line, const Eigen::Vector2d& p) {
+  if (line.size() == 1) return (line.front() - p).norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    best = std::min(best, SegmentDistance(line[i], line[i + 1], p));
+  }
+  return best;
+}
+
+/// Closest approach of any obstacle to the rollout segment origin→end [m] (+inf without any).
+double Clearance(std::span<const Eigen::Vector2d> obstacles, const Eigen::Vector2d& end) {
+  double best = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : obstacles) {
+    best = std::min(best, SegmentDistance(origin, end, p));
+  }
+  return best;
+}
+
+/// ROS ObstacleCostFunction's footprint scale: 1 up to scaling_speed, then linear to
+/// 1 + max_scaling_factor at max_vel_trans [-].
+double FootprintScale(const DwaConfig& c, double speed) {
+  if (speed <= c.scaling_speed) return 1.0;
+  const double ratio = (speed - c.scaling_speed) / (c.max_vel_trans - c.scaling_speed);
+  return 1.0 + c.max_scaling_factor * ratio;
+}
+
+/// costmap_2d inflation cost at distance d > robot_radius from the nearest obstacle [-].
+double InflationCost(const DwaConfig& c, double d) {
+  if (d > c.inflation_radius) return 0.0;
+  return kMaxInflatedCost * std::exp(-c.cost_scaling_factor * (d - c.robot_radius));
+}
+
+template <class T>
+std::string Violation(const char* key, const char* rule, T value) {
+  std::ostringstream os;
+  os << key << " must be " << rule << " (got " << value << ")";
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<std::string> Validate(const DwaConfig& c) {
+  std::vector<std::string> e;
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0.0)) e.push_back(Violation(key, "> 0", v));
+  };
+  auto non_negative = [&](const char* key, double v) {
+    if (!(v >= 0.0)) e.push_back(Violation(key, ">= 0", v));
+  };
+  if (!(c.min_vel_x <= c.max_vel_x))
+    e.push_back(Violation("min_vel_x", "<= max_vel_x", c.min_vel_x));
+  if (!(c.min_vel_y <= c.max_vel_y))
+    e.push_back(Violation("min_vel_y", "<= max_vel_y", c.min_vel_y));
+  positive("max_vel_trans", c.max_vel_trans);
+  non_negative("min_vel_trans", c.min_vel_trans);
+  if (!(c.min_vel_trans < c.max_vel_trans)) {
+    e.push_back(Violation("min_vel_trans", "< max_vel_trans", c.min_vel_trans));
+  }
+  positive("acc_lim_x", c.acc_lim_x);
+  positive("acc_lim_y", c.acc_lim_y);
+  positive("controller_frequency", c.controller_frequency);
+  positive("sim_time", c.sim_time);
+  positive("sim_granularity", c.sim_granularity);
+  if (c.vx_samples < 1) e.push_back(Violation("vx_samples", ">= 1", c.vx_samples));
+  if (c.vy_samples < 1) e.push_back(Violation("vy_samples", ">= 1", c.vy_samples));
+  non_negative("path_distance_bias", c.path_distance_bias);
+  non_negative("goal_distance_bias", c.goal_distance_bias);
+  non_negative("occdist_scale", c.occdist_scale);
+  non_negative("oscillation_reset_dist", c.oscillation_reset_dist);
+  non_negative("scaling_speed", c.scaling_speed);
+  if (!(c.scaling_speed < c.max_vel_trans)) {
+    e.push_back(Violation("scaling_speed", "< max_vel_trans", c.scaling_speed));
+  }
+  non_negative("max_scaling_factor", c.max_scaling_factor);
+  positive("robot_radius", c.robot_radius);
+  if (!(c.inflation_radius >= c.robot_radius)) {
+    e.push_back(Violation("inflation_radius", ">= robot_radius", c.inflation_radius));
+  }
+  non_negative("cost_scaling_factor", c.cost_scaling_factor);
+  non_negative("xy_goal_tolerance", c.xy_goal_tolerance);
+  return e;
+}
+
+const char* ToString(DwaStatus status) {
+  switch (status) {
+    case DwaStatus::kOk:
+      return "ok";
+    case DwaStatus::kGoalReached:
+      return "goal_reached";
+    case DwaStatus::kNoValidTrajectory:
+      return "no_valid_trajectory";
+  }
+  return "unknown";
+}
+
+DwaPlanner::DwaPlanner(const DwaConfig& config) : config_(config) {
+  if (const auto errors = Validate(config_); !errors.empty()) {
+    std::string all;
+    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument(all);
+  }
+  // Up to max(2, n) lattice values plus an inserted zero per axis.
+  vx_.reserve(static_cast<std::size_t>(std::max(2, config_.vx_samples) + 1));
+  vy_.reserve(static_cast<std::size_t>(std::max(2, config_.vy_samples) + 1));
+  const double reach = (config_.max_vel_trans + kSpeedSlack) * config_.sim_time;
+  result_.trajectory_F.reserve(
+      static_cast<std::size_t>(std::ceil(reach / config_.sim_granularity)) + 2);
+}
+
+void DwaPlanner::Reset() {
+  latch_x_ = AxisLatch{};
+  latch_y_ = AxisLatch{};
+}
+
+const DwaResult& DwaPlanner::Plan(const DwaInputs& in) {
+  result_.status = DwaStatus::kNoValidTrajectory;
+  result_.v_cmd.setZero();
+  result_.cost = result_.path_distance = result_.goal_distance = result_.obstacle_cost = 0.0;
+  result_.samples = 0;
+  result_.rejected = DwaRejections{};
+  result_.trajectory_F.clear();
+  if (in.goal_F.norm() <= config_.xy_goal_tolerance) {
+    result_.status = DwaStatus::kGoalReached;
+    return result_;
+  }
+  const Eigen::Vector2d local_goal = in.path_F.empty() ? in.goal_F : in.path_F.back();
+  SampleAxis(in.v_F.x(), config_.min_vel_x, config_.max_vel_x, config_.acc_lim_x,
+             config_.vx_samples, &vx_);
+  SampleAxis(in.v_F.y(), config_.min_vel_y, config_.max_vel_y, config_.acc_lim_y,
+             config_.vy_samples, &vy_);
+
+  Score best{std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
+  Eigen::Vector2d v_best = Eigen::Vector2d::Zero();
+  for (const double vx : vx_) {
+    for (const double vy : vy_) {
+      ++result_.samples;
+      const Eigen::Vector2d v(vx, vy);
+      Score score;
+      if (ScoreSample(v, in, local_goal, &score) && score.total < best.total) {
+        best = score;
+        v_best = v;
+      }
+    }
+  }
+  if (!std::isfinite(best.total)) return result_;
+  result_.status = DwaStatus::kOk;
+  result_.v_cmd = v_best;
+  result_.cost = best.total;
+  result_.path_distance = best.path;
+  result_.goal_distance = best.goal;
+  result_.obstacle_cost = best.obstacle;
+  FillTrajectory(v_best);
+  UpdateLatches(v_best, in.p_odom);
+  return result_;
+}
+
+void DwaPlanner::SampleAxis(double v, double lo_limit, double hi_limit, double acc, int n,
+                            std::vector<double>* out) const {
+  const double reach = acc / config_.controller_frequency;
+  double lo = std::max(lo_limit, v - reach);
+  double hi = std::min(hi_limit, v + reach);
+  if (lo > hi) lo = hi = std::clamp(v, lo_limit, hi_limit);  // outside the limits: nearest one
+  out->clear();
+  if (hi - lo <= 0.0) {
+    out->push_back(lo);
+    return;
+  }
+  const int count = std::max(2, n);
+  const double step = (hi - lo) / static_cast<double>(count - 1);
+  for (int i = 0; i < count; ++i) {
+    const double value = i + 1 == count ? hi : lo + step * static_cast<double>(i);
+    // Stopping on this axis stays an option when the window spans zero (ROS does the same).
+    if (!out->empty() && out->back() < 0.0 && value > 0.0) out->push_back(0.0);
+    out->push_back(value);
+  }
+  assert(out->size() <= out->capacity());
+}
+
+bool DwaPlanner::ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in,
+                             const Eigen::Vector2d& local_goal, Score* score) {
+  const double speed = v.norm();
+  if (speed > config_.max_vel_trans + kSpeedSlack || speed < config_.min_vel_trans) {
+    ++result_.rejected.speed;
+    return false;
+  }
+  if (Forbidden(v.x(), latch_x_) || Forbidden(v.y(), latch_y_)) {
+    ++result_.rejected.oscillation;
+    return false;
+  }
+  const Eigen::Vector2d end = v * config_.sim_time;
+  const double clearance = Clearance(in.obstacles_F, end);
+  if (clearance <= config_.robot_radius * FootprintScale(config_, speed)) {
+    ++result_.rejected.collision;
+    return false;
+  }
+  score->obstacle = InflationCost(config_, clearance);
+  score->path = in.path_F.empty() ? 0.0 : PolylineDistance(in.path_F, end);
+  score->goal = (end - local_goal).norm();
+  score->total = config_.path_distance_bias * score->path +
+                 config_.goal_distance_bias * score->goal + config_.occdist_scale * score->obstacle;
+  return true;
+}
+
+DwaPlanner::Direction DwaPlanner::SignOf(double v) {
+  if (v > 0.0) return Direction::kPositive;
+  if (v < 0.0) return Direction::kNegative;
+  return Direction::kNone;
+}
+
+bool DwaPlanner::Latch(double v, AxisLatch* latch) {
+  const Direction d = SignOf(v);
+  if (d == Direction::kNone) return false;
+  const bool reversed = latch->last != Direction::kNone && latch->last != d;
+  if (reversed) latch->only = d;
+  latch->last = d;
+  return reversed;
+}
+
+bool DwaPlanner::Forbidden(double v, const AxisLatch& latch) {
+  return (latch.only == Direction::kPositive && v < 0.0) ||
+         (latch.only == Direction::kNegative && v > 0.0);
+}
+
+void DwaPlanner::UpdateLatches(const Eigen::Vector2d& v, const Eigen::Vector2d& p_odom) {
+  const bool x_set = Latch(v.x(), &latch_x_);
+  const bool y_set = Latch(v.y(), &latch_y_);
+  if (x_set || y_set) latch_position_ = p_odom;
+  const bool latched = latch_x_.only != Direction::kNone || latch_y_.only != Direction::kNone;
+  if (latched && (p_odom - latch_position_).norm() > config_.oscillation_reset_dist) Reset();
+}
+
+void DwaPlanner::FillTrajectory(const Eigen::Vector2d& v) {
+  auto& poses = result_.trajectory_F;
+  const double length = v.norm() * config_.sim_time;
+  const auto wanted = static_cast<std::size_t>(std::ceil(length / config_.sim_granularity));
+  const std::size_t steps = std::clamp<std::size_t>(wanted, 1, poses.capacity() - 1);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = config_.sim_time * static_cast<double>(k) / static_cast<double>(steps);
+    poses.push_back(v * t);
+  }
+}
+
+}  // namespace dgap::baselines

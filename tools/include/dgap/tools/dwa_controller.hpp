@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The DWA baseline behind the Controller interface. OnScan keeps the scan's returns in the world
+// frame; Plan (at the plan rate, the ROS controller_frequency) cuts the local path out of the
+// global path, moves returns and path into F (robot-centred, world-aligned: the robot's
+// velocity limits are per world axis) and runs baselines::DwaPlanner; Control holds the last
+// command. Yaw stays fixed. After construction no call allocates on the heap.
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dgap/baselines/dwa_planner.hpp"
+#include "dgap/sim/scenario.hpp"
+#include "dgap/tools/controller.hpp"
+
+namespace dgap::tools {
+
+struct DwaControllerConfig {
+  baselines::DwaConfig dwa;
+  /// Half the side of the square local window around the robot; the local path is the global
+  /// path from the robot's closest point until it first leaves the window, and its end is the
+  /// local goal (ROS: half the rolling local costmap's width) [m].
+  double local_window{2.5};
+  int max_scan_points{2048};  ///< scan returns kept per scan (buffer capacity) [-]
+  int max_path_points{4096};  ///< local path points kept (buffer capacity) [-]
+};
+
+/// Every violated constraint, keys prefixed "dwa." (empty when valid).
+std::vector<std::string> Validate(const DwaControllerConfig& config);
+
+/// The defaults mapped to the simulated robot: per-axis speed and acceleration limits of both
+/// world axes, √2·max_speed as max_vel_trans, the robot radius as footprint.
+DwaControllerConfig DefaultDwaConfig(const sim::SimConfig& sim_config);
+
+/// Applies the `dwa` section of the scenario's `planner:` mapping (every field of
+/// DwaControllerConfig, flat). Unknown keys inside `dwa` and wrong types are errors; other
+/// top-level sections are left to their planners. @throws sim::InputError naming file, line, key.
+void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
+                       DwaControllerConfig* config);
+
+/// The effective configuration, as written into the episode record ({"dwa": {...}}).
+nlohmann::json ToJson(const DwaControllerConfig& config);
+
+class DwaController final : public Controller {
+ public:
+  /// @throws std::invalid_argument when `config` is invalid (see Validate).
+  explicit DwaController(const DwaControllerConfig& config);
+
+  void OnScan(const Observation& obs) override;
+  PlanStatus Plan(const Observation& obs) override;
+  sim::VelocityCommand Control(const Observation& obs) override;
+  void Report(EpisodeResult* result) const override;
+  std::string_view name() const override { return "dwa"; }
+
+  /// The last planning result (chosen rollout in F at the last Plan call).
+  const baselines::DwaResult* last_result() const { return last_result_; }
+
+ private:
+  void CutLocalPath(const Observation& obs);
+
+  DwaControllerConfig config_;
+  baselines::DwaPlanner planner_;
+  std::vector<Eigen::Vector2d> points_W_;  // returns of the last scan
+  std::vector<Eigen::Vector2d> points_F_;  // the same, relative to the robot at Plan
+  std::vector<Eigen::Vector2d> path_F_;    // local path relative to the robot
+  std::size_t segment_{0};                 // global path segment the robot is on (monotone)
+  Eigen::Vector2d v_cmd_W_{0.0, 0.0};
+  const baselines::DwaResult* last_result_{nullptr};  // owned by planner_
+
+  // Episode statistics.
+  std::array<int, baselines::kNumDwaStatus> status_counts_{};
+  baselines::DwaRejections rejected_;
+};
+
+/// The registry's entry: defaults for `sim_config`, the scenario's overrides, validation.
+/// @throws sim::InputError on bad overrides.
+std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
+                                              const sim::SimConfig& sim_config);
+
+}  // namespace dgap::tools

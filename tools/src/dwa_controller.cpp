@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/dwa_controller.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/episode.hpp"
+
+namespace dgap::tools {
+
+namespace {
+
+/// A ray is free (no return) when its range is this close to range_max [m].
+constexpr double kFreeTolerance = 1e-3;
+
+/// Calls `visit(key, field)` for every field of the `dwa` section: planner and adapter.
+template <class Config, class Visitor>
+void VisitDwaSection(Config& c, Visitor&& visit) {
+  baselines::VisitFields(c.dwa, visit);
+  visit("local_window", c.local_window);
+  visit("max_scan_points", c.max_scan_points);
+  visit("max_path_points", c.max_path_points);
+}
+
+/// Parameter of the point of segment a→b closest to p, clamped to [0, 1].
+double ClosestParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& p) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  return len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+}
+
+bool InsideWindow(const Eigen::Vector2d& p, double half) { return p.cwiseAbs().maxCoeff() <= half; }
+
+/// Largest t ∈ [0, 1] with a + t·(b − a) inside the square window, for a inside it.
+double ExitParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double half) {
+  const Eigen::Vector2d d = b - a;
+  double t = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] > 0.0) t = std::min(t, (half - a[axis]) / d[axis]);
+    if (d[axis] < 0.0) t = std::min(t, (-half - a[axis]) / d[axis]);
+  }
+  return std::clamp(t, 0.0, 1.0);
+}
+
+}  // namespace
+
+std::vector<std::string> Validate(const DwaControllerConfig& config) {
+  std::vector<std::string> errors;
+  for (const std::string& e : baselines::Validate(config.dwa)) errors.push_back("dwa." + e);
+  if (!(config.local_window > 0.0)) errors.push_back("dwa.local_window must be > 0");
+  if (config.max_scan_points <= 0) errors.push_back("dwa.max_scan_points must be > 0");
+  if (config.max_path_points < 2) errors.push_back("dwa.max_path_points must be >= 2");
+  return errors;
+}
+
+DwaControllerConfig DefaultDwaConfig(const sim::SimConfig& sim_config) {
+  const sim::RobotConfig& robot = sim_config.robot;
+  DwaControllerConfig c;
+  c.dwa.max_vel_x = c.dwa.max_vel_y = robot.max_speed;
+  c.dwa.min_vel_x = c.dwa.min_vel_y = -robot.max_speed;
+  c.dwa.max_vel_trans = std::sqrt(2.0) * robot.max_speed;
+  c.dwa.acc_lim_x = c.dwa.acc_lim_y = robot.max_accel;
+  c.dwa.robot_radius = robot.radius;
+  c.dwa.inflation_radius = std::max(c.dwa.inflation_radius, robot.radius);
+  c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
+  return c;
+}
+
+void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
+                       DwaControllerConfig* config) {
+  if (!overrides || overrides.IsNull()) return;
+  sim::YamlMap root(overrides, file, "planner");
+  if (!root.Has("dwa")) return;
+  sim::YamlMap map = root.Map("dwa");
+  VisitDwaSection(*config, [&](const char* key, auto& field) {
+    field = map.Get<std::remove_reference_t<decltype(field)>>(key, field);
+  });
+  map.Finish();  // other top-level sections belong to other planners: no root.Finish()
+}
+
+nlohmann::json ToJson(const DwaControllerConfig& config) {
+  nlohmann::json j;
+  VisitDwaSection(config, [&](const char* key, const auto& v) { j["dwa"][key] = v; });
+  return j;
+}
+
+DwaController::DwaController(const DwaControllerConfig& config)
+    : config_(config), planner_(config.dwa) {
+  if (const auto errors = Validate(config_); !errors.empty()) {
+    std::string all;
+    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument(all);
+  }
+  points_W_.reserve(static_cast<std::size_t>(config_.max_scan_points));
+  points_F_.reserve(static_cast<std::size_t>(config_.max_scan_points));
+  path_F_.reserve(static_cast<std::size_t>(config_.max_path_points));
+}
+
+void DwaController::OnScan(const Observation& obs) {
+  const sim::RobotState& robot = *obs.robot;
+  const sim::LaserScan& scan = *obs.scan;
+  const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
+  const double free_threshold = scan.range_max - kFreeTolerance;
+  points_W_.clear();
+  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r >= free_threshold) continue;
+    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+    const Eigen::Vector2d p_R(r * std::cos(bearing), r * std::sin(bearing));
+    points_W_.push_back(robot.p_W + R_WR * p_R);
+  }
+}
+
+void DwaController::CutLocalPath(const Observation& obs) {
+  path_F_.clear();
+  const auto& path = obs.global_path;
+  const Eigen::Vector2d p = obs.robot->p_W;
+  if (path.size() < 2) {
+    if (!path.empty()) path_F_.push_back(path.front() - p);
+    return;
+  }
+  auto distance_to = [&](std::size_t i) {
+    const double t = ClosestParameter(path[i], path[i + 1], p);
+    return (path[i] + t * (path[i + 1] - path[i]) - p).norm();
+  };
+  // Advance while the next segment is at least as close (monotone progress, as ROS prunes the
+  // plan behind the robot).
+  while (segment_ + 2 < path.size() && distance_to(segment_ + 1) <= distance_to(segment_)) {
+    ++segment_;
+  }
+  const Eigen::Vector2d& a = path[segment_];
+  const Eigen::Vector2d& b = path[segment_ + 1];
+  Eigen::Vector2d previous = a + ClosestParameter(a, b, p) * (b - a) - p;
+  path_F_.push_back(previous);
+  const double half = config_.local_window;
+  if (!InsideWindow(previous, half)) return;  // strayed from the path: pull back to it
+  for (std::size_t i = segment_ + 1; i < path.size() && path_F_.size() < path_F_.capacity(); ++i) {
+    const Eigen::Vector2d next = path[i] - p;
+    if (!InsideWindow(next, half)) {
+      path_F_.push_back(previous + ExitParameter(previous, next, half) * (next - previous));
+      return;
+    }
+    path_F_.push_back(next);
+    previous = next;
+  }
+}
+
+PlanStatus DwaController::Plan(const Observation& obs) {
+  const sim::RobotState& robot = *obs.robot;
+  points_F_.clear();
+  for (const Eigen::Vector2d& q : points_W_) points_F_.push_back(q - robot.p_W);
+  CutLocalPath(obs);
+  baselines::DwaInputs inputs;
+  inputs.v_F = robot.v_W;  // F is world-aligned
+  inputs.p_odom = robot.p_W;
+  inputs.obstacles_F = points_F_;
+  inputs.path_F = path_F_;
+  inputs.goal_F = obs.goal - robot.p_W;
+  const baselines::DwaResult& result = planner_.Plan(inputs);
+  last_result_ = &result;
+  ++status_counts_[static_cast<std::size_t>(result.status)];
+  rejected_.speed += result.rejected.speed;
+  rejected_.oscillation += result.rejected.oscillation;
+  rejected_.collision += result.rejected.collision;
+  v_cmd_W_ = result.v_cmd;
+  switch (result.status) {
+    case baselines::DwaStatus::kOk:
+    case baselines::DwaStatus::kGoalReached:
+      return PlanStatus::kOk;
+    case baselines::DwaStatus::kNoValidTrajectory:
+      return PlanStatus::kNoTrajectory;  // the planner's zero command is the fallback
+  }
+  return PlanStatus::kNoTrajectory;
+}
+
+sim::VelocityCommand DwaController::Control(const Observation& /*obs*/) {
+  return sim::VelocityCommand{v_cmd_W_, 0.0};
+}
+
+void DwaController::Report(EpisodeResult* result) const {
+  auto& counters = result->counters;
+  for (int s = 0; s < baselines::kNumDwaStatus; ++s) {
+    counters[std::string("dwa_status.") +
+             baselines::ToString(static_cast<baselines::DwaStatus>(s))] =
+        status_counts_[static_cast<std::size_t>(s)];
+  }
+  counters["dwa_rejected.speed"] = rejected_.speed;
+  counters["dwa_rejected.oscillation"] = rejected_.oscillation;
+  counters["dwa_rejected.collision"] = rejected_.collision;
+  result->controller_config = ToJson(config_);
+}
+
+std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
+                                              const sim::SimConfig& sim_config) {
+  DwaControllerConfig config = DefaultDwaConfig(sim_config);
+  ApplyDwaOverrides(scenario.planner, scenario.source, &config);
+  if (const auto errors = Validate(config); !errors.empty()) {
+    std::string all;
+    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw sim::InputError(scenario.source, 0, "planner.dwa", all);
+  }
+  return std::make_unique<DwaController>(config);
+}
+
+}  // namespace dgap::tools
