@@ -68,7 +68,7 @@ TEST(DwaPlannerTest, NeverPicksARolloutThroughAWallAhead) {
   DwaConfig config;
   DwaPlanner planner{config};
   Fixture f;
-  f.obstacles = Wall({0.8, -3.0}, {0.8, 3.0});
+  f.obstacles = Wall({0.8, -1.5}, {0.8, 1.5});  // the grid (±2.5 m) leads around it
   const DwaResult& r = planner.Plan(f.Inputs({0.5, 0.0}));
   ASSERT_EQ(r.status, DwaStatus::kOk);
   EXPECT_GT(r.rejected.collision, 0);  // the straight-ahead samples were there and rejected
@@ -105,8 +105,8 @@ TEST(DwaPlannerTest, ReportsNoValidTrajectoryWhenSurrounded) {
   EXPECT_EQ(r.status, DwaStatus::kNoValidTrajectory);
   EXPECT_EQ(r.v_cmd, Eigen::Vector2d::Zero());
   EXPECT_TRUE(r.trajectory_F.empty());
-  EXPECT_EQ(r.rejected.collision + r.rejected.speed, r.samples);
-  EXPECT_GT(r.rejected.collision, 0);
+  EXPECT_EQ(r.rejected.collision + r.rejected.speed + r.rejected.unreachable, r.samples);
+  EXPECT_GT(r.rejected.unreachable, 0);  // the goal wavefront cannot leave the ring
 }
 
 TEST(DwaPlannerTest, StopsAtTheGoal) {
@@ -134,6 +134,21 @@ TEST(DwaPlannerTest, OscillationLatchForbidsReversingUntilTheRobotMoved) {
   moved.p_odom = {-0.1, 0.0};  // farther than oscillation_reset_dist from the latch
   planner.Plan(moved);         // clears the latch after choosing
   EXPECT_GT(planner.Plan(moved).v_cmd.x(), 0.0);
+}
+
+// A wall ahead with an opening on the left: Euclidean goal distance would press the robot
+// against the wall, the wavefront leads it to the opening.
+TEST(DwaPlannerTest, GoalWavefrontLeadsAroundAWall) {
+  DwaPlanner planner{DwaConfig{}};
+  Fixture f;
+  f.obstacles = Wall({0.8, -2.5}, {0.8, 0.6});
+  f.path.clear();
+  DwaInputs in = f.Inputs({0.5, 0.0});
+  in.goal_F = {2.0, -1.0};
+  const DwaResult& r = planner.Plan(in);
+  ASSERT_EQ(r.status, DwaStatus::kOk);
+  EXPECT_GT(r.v_cmd.y(), 0.5);  // up towards the opening, away from the goal's side
+  EXPECT_GT(r.rejected.unreachable, 0);
 }
 
 TEST(DwaPlannerTest, ValidateNamesEveryViolation) {

@@ -83,7 +83,7 @@ TEST(PlannerAllocTest, PlanningCyclesDoNotAllocateAfterWarmUp) {
 TEST(PlannerAllocTest, DwaPlanningCallsDoNotAllocate) {
   baselines::DwaPlanner planner{baselines::DwaConfig{}};
   std::vector<Eigen::Vector2d> wall;
-  for (int i = 0; i <= 120; ++i) wall.emplace_back(1.2, -3.0 + 0.05 * i);
+  for (int i = 0; i <= 70; ++i) wall.emplace_back(1.2, -3.0 + 0.05 * i);  // open above y = 0.5
   const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {1.0, 1.0}, {2.5, 1.5}};
   long total = 0;
   for (int k = 0; k < 20; ++k) {

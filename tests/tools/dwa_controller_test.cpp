@@ -89,12 +89,12 @@ TEST(DwaControllerTest, ReportsEffectiveConfigAndStatusCounts) {
 
 TEST(DwaControllerTest, OverridesAreStrictInsideTheDwaSectionOnly) {
   DwaControllerConfig config = DefaultDwaConfig(sim::SimConfig{});
-  ApplyDwaOverrides(sim::LoadYamlString("dwa: {occdist_scale: 0.05, local_window: 3.0}\n"
+  ApplyDwaOverrides(sim::LoadYamlString("dwa: {occdist_scale: 0.05, local_costmap_size: 6.0}\n"
                                         "mpc: {anything: 1}\n",
                                         "overrides"),
                     "overrides", &config);
   EXPECT_EQ(config.dwa.occdist_scale, 0.05);
-  EXPECT_EQ(config.local_window, 3.0);
+  EXPECT_EQ(config.dwa.local_costmap_size, 6.0);
   try {
     ApplyDwaOverrides(sim::LoadYamlString("dwa:\n  sim_tme: 2.0\n", "overrides.yaml"),
                       "overrides.yaml", &config);

@@ -22,7 +22,6 @@ constexpr double kFreeTolerance = 1e-3;
 template <class Config, class Visitor>
 void VisitDwaSection(Config& c, Visitor&& visit) {
   baselines::VisitFields(c.dwa, visit);
-  visit("local_window", c.local_window);
   visit("max_scan_points", c.max_scan_points);
   visit("max_path_points", c.max_path_points);
 }
@@ -53,7 +52,6 @@ double ExitParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 std::vector<std::string> Validate(const DwaControllerConfig& config) {
   std::vector<std::string> errors;
   for (const std::string& e : baselines::Validate(config.dwa)) errors.push_back("dwa." + e);
-  if (!(config.local_window > 0.0)) errors.push_back("dwa.local_window must be > 0");
   if (config.max_scan_points <= 0) errors.push_back("dwa.max_scan_points must be > 0");
   if (config.max_path_points < 2) errors.push_back("dwa.max_path_points must be >= 2");
   return errors;
@@ -138,7 +136,7 @@ void DwaController::CutLocalPath(const Observation& obs) {
   const Eigen::Vector2d& b = path[segment_ + 1];
   Eigen::Vector2d previous = a + ClosestParameter(a, b, p) * (b - a) - p;
   path_F_.push_back(previous);
-  const double half = config_.local_window;
+  const double half = 0.5 * config_.dwa.local_costmap_size - config_.dwa.local_costmap_resolution;
   if (!InsideWindow(previous, half)) return;  // strayed from the path: pull back to it
   for (std::size_t i = segment_ + 1; i < path.size() && path_F_.size() < path_F_.capacity(); ++i) {
     const Eigen::Vector2d next = path[i] - p;
@@ -168,6 +166,7 @@ PlanStatus DwaController::Plan(const Observation& obs) {
   rejected_.speed += result.rejected.speed;
   rejected_.oscillation += result.rejected.oscillation;
   rejected_.collision += result.rejected.collision;
+  rejected_.unreachable += result.rejected.unreachable;
   v_cmd_W_ = result.v_cmd;
   switch (result.status) {
     case baselines::DwaStatus::kOk:
@@ -193,6 +192,7 @@ void DwaController::Report(EpisodeResult* result) const {
   counters["dwa_rejected.speed"] = rejected_.speed;
   counters["dwa_rejected.oscillation"] = rejected_.oscillation;
   counters["dwa_rejected.collision"] = rejected_.collision;
+  counters["dwa_rejected.unreachable"] = rejected_.unreachable;
   result->controller_config = ToJson(config_);
 }
 

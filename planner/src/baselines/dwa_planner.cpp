@@ -16,6 +16,8 @@ namespace {
 constexpr double kMaxInflatedCost = 252.0;
 /// Slack on the speed limit so the corner sample (max_vel_x, max_vel_y) passes [m/s].
 constexpr double kSpeedSlack = 1e-9;
+/// Wavefront value of a cell no seed reaches.
+constexpr int kUnreached = std::numeric_limits<int>::max();
 
 /// Distance from p to the segment a→b [m].
 double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -24,16 +26,6 @@ double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
-}
-
-/// Distance from p to the polyline (to the point itself for a single vertex) [m].
-double PolylineDistance(std::span<const Eigen::Vector2d> line, const Eigen::Vector2d& p) {
-  if (line.size() == 1) return (line.front() - p).norm();
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    best = std::min(best, SegmentDistance(line[i], line[i + 1], p));
-  }
-  return best;
 }
 
 /// Closest approach of any obstacle to the rollout segment origin→end [m] (+inf without any).
@@ -108,7 +100,17 @@ std::vector<std::string> Validate(const DwaConfig& c) {
   }
   non_negative("cost_scaling_factor", c.cost_scaling_factor);
   non_negative("xy_goal_tolerance", c.xy_goal_tolerance);
+  positive("local_costmap_resolution", c.local_costmap_resolution);
+  if (!(c.local_costmap_size >= 2.0 * c.local_costmap_resolution)) {
+    e.push_back(Violation("local_costmap_size", ">= 2 cells", c.local_costmap_size));
+  } else if (LocalGridCells(c) > 2000) {
+    e.push_back(Violation("local_costmap_size", "<= 2000 cells per side", c.local_costmap_size));
+  }
   return e;
+}
+
+int LocalGridCells(const DwaConfig& c) {
+  return static_cast<int>(std::ceil(c.local_costmap_size / c.local_costmap_resolution - 1e-9));
 }
 
 const char* ToString(DwaStatus status) {
@@ -132,6 +134,12 @@ DwaPlanner::DwaPlanner(const DwaConfig& config) : config_(config) {
   // Up to max(2, n) lattice values plus an inserted zero per axis.
   vx_.reserve(static_cast<std::size_t>(std::max(2, config_.vx_samples) + 1));
   vy_.reserve(static_cast<std::size_t>(std::max(2, config_.vy_samples) + 1));
+  cells_ = LocalGridCells(config_);
+  const auto grid = static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_);
+  blocked_.resize(grid);
+  path_cells_.resize(grid);
+  goal_cells_.resize(grid);
+  queue_.reserve(grid);
   const double reach = (config_.max_vel_trans + kSpeedSlack) * config_.sim_time;
   result_.trajectory_F.reserve(
       static_cast<std::size_t>(std::ceil(reach / config_.sim_granularity)) + 2);
@@ -154,6 +162,13 @@ const DwaResult& DwaPlanner::Plan(const DwaInputs& in) {
     return result_;
   }
   const Eigen::Vector2d local_goal = in.path_F.empty() ? in.goal_F : in.path_F.back();
+  BlockObstacles(in.obstacles_F);
+  std::fill(goal_cells_.begin(), goal_cells_.end(), kUnreached);
+  goal_cells_[static_cast<std::size_t>(ClampedCellOf(local_goal))] = 0;
+  Propagate(&goal_cells_);
+  SeedPath(in.path_F, &path_cells_);
+  has_path_field_ = std::find(path_cells_.begin(), path_cells_.end(), 0) != path_cells_.end();
+  if (has_path_field_) Propagate(&path_cells_);
   SampleAxis(in.v_F.x(), config_.min_vel_x, config_.max_vel_x, config_.acc_lim_x,
              config_.vx_samples, &vx_);
   SampleAxis(in.v_F.y(), config_.min_vel_y, config_.max_vel_y, config_.acc_lim_y,
@@ -166,7 +181,7 @@ const DwaResult& DwaPlanner::Plan(const DwaInputs& in) {
       ++result_.samples;
       const Eigen::Vector2d v(vx, vy);
       Score score;
-      if (ScoreSample(v, in, local_goal, &score) && score.total < best.total) {
+      if (ScoreSample(v, in, &score) && score.total < best.total) {
         best = score;
         v_best = v;
       }
@@ -206,8 +221,7 @@ void DwaPlanner::SampleAxis(double v, double lo_limit, double hi_limit, double a
   assert(out->size() <= out->capacity());
 }
 
-bool DwaPlanner::ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in,
-                             const Eigen::Vector2d& local_goal, Score* score) {
+bool DwaPlanner::ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in, Score* score) {
   const double speed = v.norm();
   if (speed > config_.max_vel_trans + kSpeedSlack || speed < config_.min_vel_trans) {
     ++result_.rejected.speed;
@@ -218,14 +232,22 @@ bool DwaPlanner::ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in,
     return false;
   }
   const Eigen::Vector2d end = v * config_.sim_time;
+  const int cell = CellOf(end);
+  const auto c = static_cast<std::size_t>(cell);
+  if (cell < 0 || blocked_[c] != 0 || goal_cells_[c] == kUnreached ||
+      (has_path_field_ && path_cells_[c] == kUnreached)) {
+    ++result_.rejected.unreachable;
+    return false;
+  }
   const double clearance = Clearance(in.obstacles_F, end);
   if (clearance <= config_.robot_radius * FootprintScale(config_, speed)) {
     ++result_.rejected.collision;
     return false;
   }
   score->obstacle = InflationCost(config_, clearance);
-  score->path = in.path_F.empty() ? 0.0 : PolylineDistance(in.path_F, end);
-  score->goal = (end - local_goal).norm();
+  const double resolution = config_.local_costmap_resolution;
+  score->path = has_path_field_ ? resolution * path_cells_[c] : 0.0;
+  score->goal = resolution * goal_cells_[c];
   score->total = config_.path_distance_bias * score->path +
                  config_.goal_distance_bias * score->goal + config_.occdist_scale * score->obstacle;
   return true;
@@ -267,6 +289,79 @@ void DwaPlanner::FillTrajectory(const Eigen::Vector2d& v) {
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = config_.sim_time * static_cast<double>(k) / static_cast<double>(steps);
     poses.push_back(v * t);
+  }
+}
+
+int DwaPlanner::CellOf(const Eigen::Vector2d& p_F) const {
+  const double half = 0.5 * config_.local_costmap_resolution * cells_;
+  const double i = std::floor((p_F.x() + half) / config_.local_costmap_resolution);
+  const double j = std::floor((p_F.y() + half) / config_.local_costmap_resolution);
+  if (!(i >= 0.0 && j >= 0.0 && i < cells_ && j < cells_)) return -1;
+  return static_cast<int>(j) * cells_ + static_cast<int>(i);
+}
+
+int DwaPlanner::ClampedCellOf(const Eigen::Vector2d& p_F) const {
+  const double half = 0.5 * config_.local_costmap_resolution * cells_ - 1e-6;
+  return CellOf(p_F.cwiseMax(-half).cwiseMin(half));
+}
+
+void DwaPlanner::BlockObstacles(std::span<const Eigen::Vector2d> obstacles_F) {
+  std::fill(blocked_.begin(), blocked_.end(), static_cast<unsigned char>(0));
+  const double res = config_.local_costmap_resolution;
+  const double half = 0.5 * res * cells_;
+  const double r = config_.robot_radius;
+  auto index = [&](double x) { return static_cast<int>(std::floor((x + half) / res)); };
+  for (const Eigen::Vector2d& p : obstacles_F) {
+    const int i0 = std::max(0, index(p.x() - r)), i1 = std::min(cells_ - 1, index(p.x() + r));
+    const int j0 = std::max(0, index(p.y() - r)), j1 = std::min(cells_ - 1, index(p.y() + r));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const Eigen::Vector2d centre(-half + (i + 0.5) * res, -half + (j + 0.5) * res);
+        if ((centre - p).squaredNorm() <= r * r) {
+          blocked_[static_cast<std::size_t>(j * cells_ + i)] = 1;
+        }
+      }
+    }
+  }
+}
+
+void DwaPlanner::SeedPath(std::span<const Eigen::Vector2d> path_F, std::vector<int>* field) const {
+  std::fill(field->begin(), field->end(), kUnreached);
+  auto seed = [&](const Eigen::Vector2d& p) {
+    const int cell = CellOf(p);
+    if (cell >= 0 && blocked_[static_cast<std::size_t>(cell)] == 0) {
+      (*field)[static_cast<std::size_t>(cell)] = 0;
+    }
+  };
+  if (path_F.size() == 1) seed(path_F.front());
+  const double step = 0.5 * config_.local_costmap_resolution;
+  for (std::size_t k = 0; k + 1 < path_F.size(); ++k) {
+    const Eigen::Vector2d d = path_F[k + 1] - path_F[k];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
+    for (int s = 0; s <= n; ++s) seed(path_F[k] + d * (static_cast<double>(s) / n));
+  }
+}
+
+void DwaPlanner::Propagate(std::vector<int>* field) {
+  std::vector<int>& f = *field;
+  queue_.clear();
+  for (int c = 0; c < cells_ * cells_; ++c) {
+    if (f[static_cast<std::size_t>(c)] == 0) queue_.push_back(c);
+  }
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const int c = queue_[head];
+    const int i = c % cells_, j = c / cells_;
+    const int next = f[static_cast<std::size_t>(c)] + 1;
+    auto visit = [&](int n) {
+      const auto k = static_cast<std::size_t>(n);
+      if (blocked_[k] != 0 || f[k] != kUnreached) return;
+      f[k] = next;
+      queue_.push_back(n);
+    };
+    if (i > 0) visit(c - 1);
+    if (i + 1 < cells_) visit(c + 1);
+    if (j > 0) visit(c - cells_);
+    if (j + 1 < cells_) visit(c + cells_);
   }
 }
 

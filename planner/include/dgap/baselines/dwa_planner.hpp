@@ -15,14 +15,16 @@
 // constant velocity out for sim_time (a straight segment, since yaw is fixed and the footprint is
 // a disc), reject samples that are too fast, too slow, flip an oscillation latch or bring an
 // obstacle inside the (speed-scaled) footprint, and score the rest as
-//   path_distance_bias·d(end, local path) + goal_distance_bias·|end − local goal|
+//   path_distance_bias·d(end, local path) + goal_distance_bias·d(end, local goal)
 //   + occdist_scale·inflation_cost(clearance).
 // The lowest cost wins; ties keep the first sample in lattice order (v_x outer, v_y inner).
 //
 // Mapping from the ROS planner (costmap cells × resolution are metres here):
-//  * path / goal distance: ROS propagates distances over the costmap grid from the plan and the
-//    local goal (the last plan point inside the local costmap); here both are Euclidean, to the
-//    polyline of the local path and to its last point. Obstacles therefore do not bend them.
+//  * path / goal distance: as ROS's MapGrid, a 4-connected wavefront over a rolling local grid
+//    (local_costmap_size wide, local_costmap_resolution cells) from the cells of the local path
+//    and from the local goal (the path's last point); cells within robot_radius of a scan return
+//    block it (costmap "inscribed"). The rollout's end cell gives cells × resolution [m]; an end
+//    cell outside the grid, blocked or unreachable rejects the sample.
 //  * obstacle cost: the costmap inflation cost of the centre cell, from the distance d between
 //    the rollout segment and the nearest scan return: 252·exp(−cost_scaling_factor·(d − r)) for
 //    r < d ≤ inflation_radius, 0 beyond (max over the rollout, i.e. at the closest approach).
@@ -78,7 +80,14 @@ struct DwaConfig {
   double cost_scaling_factor{10.0};  ///< decay of the inflation cost [1/m]
 
   double xy_goal_tolerance{0.1};  ///< within this distance of the goal: stop [m]
+
+  // Rolling local grid of the path and goal wavefronts (ROS local costmap).
+  double local_costmap_size{5.0};         ///< side of the square grid centred on the robot [m]
+  double local_costmap_resolution{0.05};  ///< cell side [m]
 };
+
+/// Cells per side of the local grid, ⌈size/resolution⌉ [-].
+int LocalGridCells(const DwaConfig& config);
 
 /// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
 template <class Config, class Visitor>
@@ -107,6 +116,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("inflation_radius", c.inflation_radius);
   visit("cost_scaling_factor", c.cost_scaling_factor);
   visit("xy_goal_tolerance", c.xy_goal_tolerance);
+  visit("local_costmap_size", c.local_costmap_size);
+  visit("local_costmap_resolution", c.local_costmap_resolution);
 }
 
 /// Every violated constraint, naming the key and the value (empty when valid).
@@ -117,8 +128,9 @@ struct DwaInputs {
   Eigen::Vector2d v_F{0.0, 0.0};                 ///< current robot velocity [m/s]
   Eigen::Vector2d p_odom{0.0, 0.0};              ///< robot position in a fixed frame [m]
   std::span<const Eigen::Vector2d> obstacles_F;  ///< scan returns [m]
-  /// The local part of the global path, from near the robot forwards; its last point is the
-  /// local goal. May be empty: then `goal_F` is the local goal and path cost is zero [m].
+  /// The local part of the global path, from near the robot forwards, inside the local grid;
+  /// its last point is the local goal. May be empty: then `goal_F` is the local goal and the path
+  /// cost is zero [m].
   std::span<const Eigen::Vector2d> path_F;
   Eigen::Vector2d goal_F{0.0, 0.0};  ///< final goal [m]
 };
@@ -136,6 +148,7 @@ struct DwaRejections {
   int speed{0};        ///< |v| outside [min_vel_trans, max_vel_trans]
   int oscillation{0};  ///< against a latched direction
   int collision{0};    ///< an obstacle inside the footprint along the rollout
+  int unreachable{0};  ///< end cell outside the grid, blocked or cut off from path or goal
 };
 
 struct DwaResult {
@@ -183,14 +196,27 @@ class DwaPlanner {
   void SampleAxis(double v, double lo_limit, double hi_limit, double acc, int n,
                   std::vector<double>* out) const;
   /// The sample's score, or false when it is rejected (counted in result_.rejected).
-  bool ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in, const Eigen::Vector2d& goal,
-                   Score* score);
+  bool ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in, Score* score);
   void UpdateLatches(const Eigen::Vector2d& v, const Eigen::Vector2d& p_odom);
   void FillTrajectory(const Eigen::Vector2d& v);
+  /// Cell index of a point of F, or −1 outside the grid.
+  int CellOf(const Eigen::Vector2d& p_F) const;
+  /// Cell index of the grid cell nearest to a point of F (inside the grid).
+  int ClampedCellOf(const Eigen::Vector2d& p_F) const;
+  void BlockObstacles(std::span<const Eigen::Vector2d> obstacles_F);
+  /// Wavefront over free cells from the seeded cells of `field` (0 = seed, others unreached).
+  void Propagate(std::vector<int>* field);
+  void SeedPath(std::span<const Eigen::Vector2d> path_F, std::vector<int>* field) const;
 
   DwaConfig config_;
   std::vector<double> vx_;  // samples of the current window
   std::vector<double> vy_;
+  int cells_{0};                        // grid cells per side
+  std::vector<unsigned char> blocked_;  // 1: within robot_radius of a return
+  std::vector<int> path_cells_;         // wavefront distance from the local path [cells]
+  std::vector<int> goal_cells_;         // wavefront distance from the local goal [cells]
+  std::vector<int> queue_;              // wavefront FIFO
+  bool has_path_field_{false};          // some path cell seeded path_cells_ this call
   AxisLatch latch_x_, latch_y_;
   Eigen::Vector2d latch_position_{0.0, 0.0};
   DwaResult result_;

@@ -21,12 +21,10 @@
 
 namespace dgap::tools {
 
+/// The local path is the global path from the robot's closest point until it first leaves the
+/// planner's local grid (one cell inside its border); its end is the local goal.
 struct DwaControllerConfig {
   baselines::DwaConfig dwa;
-  /// Half the side of the square local window around the robot; the local path is the global
-  /// path from the robot's closest point until it first leaves the window, and its end is the
-  /// local goal (ROS: half the rolling local costmap's width) [m].
-  double local_window{2.5};
   int max_scan_points{2048};  ///< scan returns kept per scan (buffer capacity) [-]
   int max_path_points{4096};  ///< local path points kept (buffer capacity) [-]
 };
