@@ -10,19 +10,24 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/exp1.hpp"
+#include "dgap/tools/exp1_figure.hpp"
 
 namespace dgap::tools {
 
 void AddExp1Command(CLI::App& app) {
   auto options = std::make_shared<Exp1Options>();
   auto out = std::make_shared<std::string>("exp1.json");
+  auto figure = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
   cmd->add_option("--trials", options->trials, "number of random gaps")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "root seed");
   cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(CLI::PositiveNumber);
   cmd->add_option("--out", *out, "JSON result file");
-  cmd->callback([options, out] {
+  cmd->add_option("--figure", *figure,
+                  "Also draw a few trials (one per outcome class) into this PNG file");
+  cmd->callback([options, out, figure] {
+    if (!figure->empty()) CheckExp1FigureSupported();  // fail before the trials run
     const Exp1Summary s = RunExp1(*options);
     nlohmann::json counts;
     for (int k = 0; k < kExp1OutcomeCount; ++k) {
@@ -68,6 +73,10 @@ void AddExp1Command(CLI::App& app) {
     std::ofstream f(*out);
     if (!f) throw sim::InputError(*out, 0, "", "cannot write the result file");
     f << result.dump(2) << "\n";
+    if (!figure->empty()) {
+      WriteExp1Figure(*options, *figure);
+      fmt::print("figure: {}\n", *figure);
+    }
   });
 }
 
