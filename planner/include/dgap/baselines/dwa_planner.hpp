@@ -13,8 +13,9 @@
 // One Plan call: sample (v_x, v_y) on a grid inside the dynamic window
 // [v − acc_lim/controller_frequency, v + acc_lim/controller_frequency] ∩ limits, roll each
 // constant velocity out for sim_time (a straight segment, since yaw is fixed and the footprint is
-// a disc), reject samples that are too fast, too slow, flip an oscillation latch or bring an
-// obstacle inside the (speed-scaled) footprint, and score the rest as
+// a disc), reject samples that are too fast, too slow, flip an oscillation latch, end in a cell
+// the wavefronts do not reach or bring an obstacle inside the (speed-scaled) footprint, and
+// score the rest as
 //   path_distance_bias·d(end, local path) + goal_distance_bias·d(end, local goal)
 //   + occdist_scale·inflation_cost(clearance).
 // The lowest cost wins; ties keep the first sample in lattice order (v_x outer, v_y inner).
