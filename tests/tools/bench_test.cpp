@@ -108,7 +108,7 @@ TEST(ListEpisodes, RejectsBadInputNamingIt) {
   EXPECT_THAT(ErrorOf([&] {
                 ListEpisodes({{x, ""}}, {"path", "warp"}, 1);
               }),
-              HasSubstr("unknown planner 'warp' (known: path"));
+              HasSubstr("unknown planner 'warp' (known: dgap"));
   EXPECT_THAT(ErrorOf([&] { ListEpisodes({{x, ""}}, {"path"}, 0); }), HasSubstr("--trials"));
 }
 

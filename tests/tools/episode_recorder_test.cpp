@@ -215,7 +215,7 @@ TEST(EpisodeRecorderTest, PlannerDebugIsTransformedFromTheScanFrameToTheWorld) {
   EXPECT_TRUE(record.gaps[0].sides.left_W.isApprox(Eigen::Vector2d(2.0, 4.0)));
   EXPECT_TRUE(record.gaps[0].sides.right_W.isApprox(Eigen::Vector2d(3.0, 3.0)));
   EXPECT_EQ(record.gaps[0].label, "radial");
-  EXPECT_EQ(record.gaps[1].label, "swept");
+  EXPECT_EQ(record.gaps[1].label, "swept closes");  // rejected gaps say why
   EXPECT_EQ(record.gaps[0].feasibility, render::GapFeasibility::kFeasible);
   EXPECT_EQ(record.gaps[1].feasibility, render::GapFeasibility::kInfeasible);
   ASSERT_EQ(record.gaps[0].propagated.size(), 3u);

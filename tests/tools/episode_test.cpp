@@ -8,6 +8,7 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/path_follower.hpp"
 #include "support/test_paths.hpp"
 
@@ -88,12 +89,27 @@ TEST(EpisodeTest, GoldenTrajectoryHashes) {
   };
   const Case cases[] = {
       {"scenarios/empty/empty_00.yaml", "f46646414469d910"},
-      {"scenarios/factory/factory_00.yaml", "205bf09bdb09d70b"},
-      {"scenarios/hospital/hospital_00.yaml", "16e628c035d00443"},
+      {"scenarios/factory/factory_00.yaml", "e56e17ed433d7dfb"},
+      {"scenarios/hospital/hospital_00.yaml", "f455d998b209570c"},
   };
   for (const Case& c : cases) {
     const EpisodeResult r = RunPath(ShortScenario(c.scenario, 20.0));
     EXPECT_EQ(Hex(r.trajectory_hash), c.hash) << c.scenario;
+  }
+}
+
+// Every planner replays bit for bit: two runs of the same episode, each with a fresh controller
+// (dynamic gap's MPC included: its CPU-time budget must never bind), give one trajectory hash.
+TEST(EpisodeTest, EveryPlannerReplaysBitForBit) {
+  const sim::Scenario s = ShortScenario("scenarios/factory/factory_00.yaml", 8.0);
+  const sim::StaticMap map = sim::LoadWorld(s.world);
+  for (const std::string& name : ControllerNames()) {
+    std::uint64_t hashes[2] = {0, 0};
+    for (std::uint64_t& h : hashes) {
+      const auto controller = MakeController(name, s, sim::SimConfig{});
+      h = RunEpisode(map, s, sim::SimConfig{}, EpisodeConfig{}, *controller).trajectory_hash;
+    }
+    EXPECT_EQ(hashes[0], hashes[1]) << name;
   }
 }
 

@@ -120,11 +120,6 @@ void CheckNumbers(const BenchOptions& o) {
   if (!(o.timeout_wall > 0.0)) throw sim::InputError("", 0, "--timeout-wall", "must be > 0 s");
 }
 
-/// The configuration `dgap run` uses, as MakeEpisodeRecord writes it under "config".
-nlohmann::json RunConfig() {
-  return {{"sim", ToJson(sim::SimConfig{})}, {"episode", ToJson(EpisodeConfig{})}};
-}
-
 std::string OutcomeCounts(const BatchProgress& p) {
   std::string counts;
   for (const auto& [outcome, n] : p.outcomes) {
@@ -167,7 +162,7 @@ void Bench(const BenchOptions& o) {
   spec.jobs = o.jobs;
   spec.out_dir = o.out;
   spec.resume = o.resume;
-  spec.expected_config = RunConfig();
+  spec.expected_config = DefaultRunConfig();
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;

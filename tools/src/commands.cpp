@@ -10,6 +10,7 @@ void AddAllCommands(CLI::App& app) {
   AddRenderCommand(app);
   AddBenchCommand(app);
   AddMergeCommand(app);
+  AddCheckCommand(app);
 }
 
 }  // namespace dgap::tools

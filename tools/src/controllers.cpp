@@ -2,16 +2,36 @@
 #include "dgap/tools/controllers.hpp"
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/dwa_controller.hpp"
 #include "dgap/tools/path_follower.hpp"
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"path", "dgap", "pgap", "dwa"}; }
+std::vector<std::string> ControllerNames() { return {"dgap", "pgap", "dwa", "path"}; }
+
+namespace {
+
+/// The top-level sections of a scenario's `planner:` overrides, whichever planner runs: a
+/// scenario may tune several planners, and a misspelt section is an error for all of them.
+constexpr const char* kPlannerSections[] = {"dgap", "mpc",  "projection", "controller",
+                                            "dwa",  "teb", "mpc_local"};
+
+void CheckPlannerSections(const sim::Scenario& scenario) {
+  if (!scenario.planner || scenario.planner.IsNull()) return;
+  sim::YamlMap root(scenario.planner, scenario.source, "planner");
+  for (const char* section : kPlannerSections) {
+    if (root.Has(section)) root.Node(section);
+  }
+  root.Finish();
+}
+
+}  // namespace
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
+  CheckPlannerSections(scenario);
   if (name == "path") {
     PathFollowerConfig config;
     config.speed = sim_config.robot.max_speed;

@@ -159,7 +159,7 @@ void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
               [](auto& c, auto&& visit) { VisitProjectionFields(c, visit); });
   ReadSection(root, "controller", config,
               [](auto& c, auto&& visit) { VisitControllerFields(c, visit); });
-  root.Finish();
+  // Other top-level sections belong to other planners; MakeController checks them all.
 }
 
 nlohmann::json ToJson(const DgapControllerConfig& config) {

@@ -50,6 +50,10 @@ nlohmann::json ToJson(const EpisodeConfig& c) {
           {"personal_space", c.personal_space}, {"sample_rate", c.sample_rate}};
 }
 
+nlohmann::json DefaultRunConfig() {
+  return {{"sim", ToJson(sim::SimConfig{})}, {"episode", ToJson(EpisodeConfig{})}};
+}
+
 nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
                                  const sim::SimConfig& sim_config, const EpisodeConfig& config,
                                  const EpisodeResult& result) {

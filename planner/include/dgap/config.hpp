@@ -52,13 +52,16 @@ struct PlannerConfig {
   struct Estimation {
     double initial_position_variance{0.01};  ///< P0 position entries [m²]
     double initial_velocity_variance{0.1};   ///< P0 velocity entries [m²/s²]
-    double Q{0.5};             ///< white-noise intensity on gap-point velocity [m²/s³]
-    double R{0.1};             ///< measurement noise variance per axis [m²]
+    /// Defaults chosen by closed-loop trials (README, "Tuning"): the simulated laser has no
+    /// noise, so a gap point's jitter is about one beam spacing (≈ 6 cm at 5 m), and walking
+    /// pedestrians turn within a second.
+    double Q{2.0};             ///< white-noise intensity on gap-point velocity [m²/s³]
+    double R{0.01};            ///< measurement noise variance per axis [m²]
     double max_substep{0.01};  ///< longest prediction sub-step [s]
     double max_scan_interval{1.0};  ///< a longer gap between scans restarts every model [s]
     /// Models younger than this report a static world point (the [P24] rule, 2 s there): a
     /// freshly seen point is usually an occlusion edge whose first velocities are transients [s].
-    double young_model_age{1.0};
+    double young_model_age{0.4};
   } estimation;
 
   struct Propagation {

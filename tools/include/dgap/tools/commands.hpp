@@ -14,6 +14,7 @@ void AddExp1Command(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
+void AddCheckCommand(CLI::App& app);
 
 /// Registers every subcommand above.
 void AddAllCommands(CLI::App& app);

@@ -51,7 +51,7 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config);
 
 /// Applies the scenario's `planner:` overrides, a mapping with the optional sections `dgap`
 /// (PlannerConfig, nested by section), `mpc`, `projection` and `controller`. Unknown keys and
-/// wrong types are errors. @throws sim::InputError naming file, line and key.
+/// wrong types inside them are errors; other top-level sections are left to other planners. @throws sim::InputError naming file, line and key.
 void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
                     DgapControllerConfig* config);
 

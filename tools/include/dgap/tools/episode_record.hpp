@@ -17,6 +17,10 @@ namespace dgap::tools {
 nlohmann::json ToJson(const sim::SimConfig& config);
 nlohmann::json ToJson(const EpisodeConfig& config);
 
+/// {"sim": ..., "episode": ...} of the defaults `dgap run` uses, as MakeEpisodeRecord writes it
+/// under "config".
+nlohmann::json DefaultRunConfig();
+
 /// Scenario, world and planner identity plus provenance, merged with the result's metrics.
 nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
                                  const sim::SimConfig& sim_config, const EpisodeConfig& config,
