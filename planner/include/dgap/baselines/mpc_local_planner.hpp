@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Classical baseline: an MPC local planner in the manner of mpc_local_planner (Rösmann et al.,
+// rst-tu-dortmund), for the holonomic robot. Full discretisation over `grid_size_ref` stages
+// of `dt_ref`, single-integrator model p_{k+1} = p_k + dt·v_k (state p, control v: the robot
+// takes velocity commands), per-axis speed bounds, per-axis acceleration bounds on successive
+// controls (the first one against the measured velocity), and a minimum distance
+// robot_radius + min_obstacle_dist to the scan points near each predicted position as
+// linearised half-planes. Quadratic cost tracking reference positions that advance along the
+// global path at `reference_speed`. A convex QP, solved with Ipopt (constant Hessian and
+// Jacobians), warm-started from the previous solution shifted by the time since it was
+// computed. Every position (state, path, scan points) is in one caller-chosen frame; the
+// velocity limits are per axis of that frame. Not thread-safe: no two Ipopt solvers may run
+// concurrently in one process (MUMPS in Debian's Ipopt 3.11 has global state).
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "dgap/baselines/solve_status.hpp"
+
+namespace dgap::baselines {
+
+/// MPC local planner parameters (names follow mpc_local_planner where one exists).
+struct MpcLocalConfig {
+  /// Number of control stages N (mpc_local_planner `grid_size_ref`, 20) [-].
+  int grid_size_ref{20};
+  /// Stage duration (mpc_local_planner `dt_ref`, 0.3) [s]. Horizon = N·dt_ref = 6 s.
+  double dt_ref{0.3};
+  /// Per-axis speed limit |v_x|, |v_y| ≤ max_vel_x [m/s].
+  double max_vel_x{1.0};
+  /// Per-axis acceleration limit |v_k − v_{k−1}| ≤ acc_lim_x·dt_ref [m/s²]. Below the robot's
+  /// 5 m/s², whose first-order velocity tracker (gain 5/s) lags the command by ~0.2 s.
+  double acc_lim_x{2.0};
+  /// Robot disc radius [m].
+  double robot_radius{0.225};
+  /// Required clearance beyond the robot radius: centre distance to every selected scan
+  /// point ≥ robot_radius + min_obstacle_dist [m].
+  double min_obstacle_dist{0.3};
+  /// Scan points farther than this from a predicted position get no constraint at that
+  /// stage (mpc_local_planner `obstacle cutoff_dist`, 2.5) [m].
+  double obstacle_cutoff_dist{2.5};
+  /// Scan points constrained per stage: the nearest ones to the predicted position [-].
+  int obstacles_per_stage{4};
+  /// Minimum spacing between the points selected for one stage, so that one dense wall does
+  /// not take every slot [m].
+  double obstacle_spacing{0.3};
+  /// When the measured position already violates a half-plane (a pedestrian came close),
+  /// the required distance at stage k is relaxed to the current one plus
+  /// k·dt_ref·recovery_speed, so the QP stays feasible while the robot backs off [m/s].
+  double recovery_speed{0.5};
+  /// Speed at which the reference positions advance along the global path [m/s].
+  double reference_speed{1.0};
+  /// Stage position weight on ‖p_k − p_k^ref‖², k = 1..N−1 (mpc_local_planner Q = 2) [1/m²].
+  double weight_position{2.0};
+  /// Terminal position weight on ‖p_N − p_N^ref‖² (mpc_local_planner Q_f = 10) [1/m²].
+  double weight_terminal{10.0};
+  /// Control weight on ‖v_k‖², k = 0..N−1 (mpc_local_planner R = 0.1) [s²/m²].
+  double weight_velocity{0.1};
+  /// Ipopt convergence tolerance `tol` (mpc_local_planner 1e-4) [-].
+  double tol{1e-4};
+  /// Ipopt iteration budget per solve (mpc_local_planner 100); the budget that shapes
+  /// behaviour: warm solves need a handful of iterations [-].
+  int max_iter{100};
+  /// Ipopt CPU-time guard per solve [s]. A last resort: if it binds, results depend on
+  /// machine load and episodes no longer replay bit for bit.
+  double max_cpu_time{0.5};
+};
+
+/// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
+template <class Config, class Visitor>
+void VisitFields(Config& c, Visitor&& visit) requires
+    std::is_same_v<std::remove_const_t<Config>, MpcLocalConfig> {
+  visit("grid_size_ref", c.grid_size_ref);
+  visit("dt_ref", c.dt_ref);
+  visit("max_vel_x", c.max_vel_x);
+  visit("acc_lim_x", c.acc_lim_x);
+  visit("robot_radius", c.robot_radius);
+  visit("min_obstacle_dist", c.min_obstacle_dist);
+  visit("obstacle_cutoff_dist", c.obstacle_cutoff_dist);
+  visit("obstacles_per_stage", c.obstacles_per_stage);
+  visit("obstacle_spacing", c.obstacle_spacing);
+  visit("recovery_speed", c.recovery_speed);
+  visit("reference_speed", c.reference_speed);
+  visit("weight_position", c.weight_position);
+  visit("weight_terminal", c.weight_terminal);
+  visit("weight_velocity", c.weight_velocity);
+  visit("tol", c.tol);
+  visit("max_iter", c.max_iter);
+  visit("max_cpu_time", c.max_cpu_time);
+}
+
+/// Every violated constraint, one message each (empty if valid), e.g.
+/// "mpc_local.grid_size_ref must be in [1, 100] (got 0)".
+std::vector<std::string> Validate(const MpcLocalConfig& config);
+
+/// One solve's inputs; spans must stay valid during Solve only.
+struct MpcLocalInputs {
+  Eigen::Vector2d p{Eigen::Vector2d::Zero()};  ///< measured robot position [m]
+  Eigen::Vector2d v{Eigen::Vector2d::Zero()};  ///< measured robot velocity [m/s]
+  /// Global path, start to goal, at least one point [m].
+  std::span<const Eigen::Vector2d> path;
+  /// Obstacle (scan) points [m]; non-finite ones are skipped.
+  std::span<const Eigen::Vector2d> obstacles;
+  /// Time of this solve, for the warm-start shift (only differences matter) [s].
+  double time{0.0};
+};
+
+/// One solve's outputs. All numbers finite, whatever the status.
+struct MpcLocalResult {
+  SolveStatus status{SolveStatus::kFailed};
+  /// Planned controls v_0..v_{N−1} when solved; the braking profile otherwise [m/s].
+  std::vector<Eigen::Vector2d> velocities;
+  /// Predicted positions p_0..p_N (N + 1 entries) [m].
+  std::vector<Eigen::Vector2d> positions;
+  int iterations{0};            ///< Ipopt iterations of this solve [-]
+  int obstacle_constraints{0};  ///< half-plane rows in use [-]
+  bool warm_started{false};     ///< started from the shifted previous solution
+  double objective{0.0};        ///< when solved [-]
+
+  /// The command at `elapsed` [s] after the solve: the planned control of that stage.
+  Eigen::Vector2d VelocityAt(double elapsed, double dt_ref) const;
+};
+
+class MpcLocalIpopt;
+
+/// Receding-horizon MPC local planner. One per controller; Solve every planning cycle.
+class MpcLocalPlanner final {
+ public:
+  /// @throws std::invalid_argument listing every violation of Validate(config).
+  explicit MpcLocalPlanner(const MpcLocalConfig& config);
+  ~MpcLocalPlanner();
+  MpcLocalPlanner(const MpcLocalPlanner&) = delete;
+  MpcLocalPlanner& operator=(const MpcLocalPlanner&) = delete;
+
+  /// Solves one problem. Never throws; the result is owned by the planner and valid until
+  /// the next Solve. No heap allocation in this class's code (Ipopt allocates internally).
+  const MpcLocalResult& Solve(const MpcLocalInputs& inputs) noexcept;
+
+  /// Forgets the warm start and the path progress (call at episode start).
+  void Reset() noexcept;
+
+  /// Overrides one Ipopt option, for tests and benchmarks. False if Ipopt rejects it.
+  bool SetIpoptOption(std::string_view name, std::string_view value);
+
+  const MpcLocalConfig& config() const { return config_; }
+
+ private:
+  struct Problem;
+  bool InputsAreValid(const MpcLocalInputs& in) const;
+  void BuildReference(const MpcLocalInputs& in);
+  void BuildStart(const MpcLocalInputs& in, bool warm);
+  void BuildObstacleRows(const MpcLocalInputs& in);
+  bool ExtractSolution(const MpcLocalInputs& in);
+  void FillFallback(const MpcLocalInputs& in, SolveStatus status);
+
+  MpcLocalConfig config_;
+  std::unique_ptr<Problem> problem_;
+  std::unique_ptr<MpcLocalIpopt> backend_;
+  int path_segment_{0};
+  bool have_previous_{false};
+  double previous_time_{0.0};
+  std::vector<Eigen::Vector2d> reference_;  ///< p_1^ref..p_N^ref
+  std::vector<Eigen::Vector2d> anchor_;     ///< linearisation points p̄_1..p̄_N
+  std::vector<Eigen::Vector2d> selected_;   ///< scratch for SelectNearestPoints
+  MpcLocalResult result_;
+};
+
+}  // namespace dgap::baselines

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Private to the MPC local planner: the QP in solver-neutral sparse form and the Ipopt
+// backend behind a pImpl (mpc_local_ipopt.cpp is the only file that includes Ipopt).
+//   min ½ zᵀ diag(h) z + cᵀz + c0   s.t.  g_L ≤ J z ≤ g_U,  z_L ≤ z ≤ z_U
+
+#include <Eigen/Core>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "dgap/baselines/mpc_local_planner.hpp"
+
+namespace dgap::baselines {
+
+/// Value Ipopt treats as an infinite bound (its default nlp_upper_bound_inf is 1e19).
+inline constexpr double kIpoptInfinity = 2e19;
+
+struct MpcLocalQp {
+  int num_variables{0};
+  int num_constraints{0};
+  std::vector<double> hess_diag;  ///< h, size num_variables
+  std::vector<double> linear;     ///< c
+  double constant{0.0};           ///< c0
+  std::vector<int> jac_rows, jac_cols;
+  std::vector<double> jac_values;
+  std::vector<double> z_lower, z_upper, g_lower, g_upper;
+
+  double Objective(const double* z) const;
+  void Gradient(const double* z, double* grad) const;
+  void Constraints(const double* z, double* g) const;
+};
+
+/// A primal-dual point: variables, bound multipliers, constraint multipliers.
+struct QpIterate {
+  Eigen::VectorXd z, z_lower, z_upper, lambda;
+  double objective{0.0};
+  void Resize(int num_variables, int num_constraints) {
+    z.setZero(num_variables);
+    z_lower.setZero(num_variables);
+    z_upper.setZero(num_variables);
+    lambda.setZero(num_constraints);
+  }
+};
+
+struct BackendOutcome {
+  SolveStatus status{SolveStatus::kFailed};
+  int iterations{0};
+};
+
+class MpcLocalIpopt final {
+ public:
+  /// `qp` must outlive the backend. @throws std::runtime_error if Ipopt fails to initialise.
+  MpcLocalIpopt(const MpcLocalConfig& config, const MpcLocalQp* qp);
+  ~MpcLocalIpopt();
+  MpcLocalIpopt(const MpcLocalIpopt&) = delete;
+  MpcLocalIpopt& operator=(const MpcLocalIpopt&) = delete;
+
+  /// Solves from `start` (primal and dual when `warm`) into `solution`. Never throws.
+  BackendOutcome Solve(const QpIterate& start, bool warm, QpIterate* solution) noexcept;
+  bool SetOption(std::string_view name, std::string_view value);
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dgap::baselines

@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/baselines/mpc_local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "dgap/baselines/local_geometry.hpp"
+#include "mpc_local_ipopt.hpp"
+
+namespace dgap::baselines {
+namespace {
+
+template <typename T>
+void Require(bool ok, const char* name, const char* rule, T value,
+             std::vector<std::string>* errors) {
+  if (ok) return;
+  std::ostringstream message;
+  message << "mpc_local." << name << " must be " << rule << " (got " << value << ")";
+  errors->push_back(message.str());
+}
+
+bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
+bool NonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+
+Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
+  return v.cwiseMax(-limit).cwiseMin(limit);
+}
+
+// Inactive obstacle rows: zero coefficients and the trivially true 0 ≥ −1.
+constexpr double kInactiveLower = -1.0;
+
+}  // namespace
+
+std::vector<std::string> Validate(const MpcLocalConfig& c) {
+  std::vector<std::string> e;
+  Require(c.grid_size_ref >= 1 && c.grid_size_ref <= 100, "grid_size_ref", "in [1, 100]",
+          c.grid_size_ref, &e);
+  Require(Positive(c.dt_ref), "dt_ref", "> 0", c.dt_ref, &e);
+  Require(Positive(c.max_vel_x), "max_vel_x", "> 0", c.max_vel_x, &e);
+  Require(Positive(c.acc_lim_x), "acc_lim_x", "> 0", c.acc_lim_x, &e);
+  Require(NonNegative(c.robot_radius), "robot_radius", ">= 0", c.robot_radius, &e);
+  Require(NonNegative(c.min_obstacle_dist), "min_obstacle_dist", ">= 0", c.min_obstacle_dist, &e);
+  Require(NonNegative(c.obstacle_cutoff_dist), "obstacle_cutoff_dist", ">= 0",
+          c.obstacle_cutoff_dist, &e);
+  Require(c.obstacles_per_stage >= 0 && c.obstacles_per_stage <= 32, "obstacles_per_stage",
+          "in [0, 32]", c.obstacles_per_stage, &e);
+  Require(NonNegative(c.obstacle_spacing), "obstacle_spacing", ">= 0", c.obstacle_spacing, &e);
+  Require(NonNegative(c.recovery_speed), "recovery_speed", ">= 0", c.recovery_speed, &e);
+  Require(Positive(c.reference_speed), "reference_speed", "> 0", c.reference_speed, &e);
+  Require(NonNegative(c.weight_position), "weight_position", ">= 0", c.weight_position, &e);
+  Require(NonNegative(c.weight_terminal), "weight_terminal", ">= 0", c.weight_terminal, &e);
+  // R > 0 keeps the QP strictly convex in the controls: a unique solution.
+  Require(Positive(c.weight_velocity), "weight_velocity", "> 0", c.weight_velocity, &e);
+  Require(Positive(c.tol), "tol", "> 0", c.tol, &e);
+  Require(c.max_iter >= 0, "max_iter", ">= 0", c.max_iter, &e);
+  Require(Positive(c.max_cpu_time), "max_cpu_time", "> 0", c.max_cpu_time, &e);
+  return e;
+}
+
+Eigen::Vector2d MpcLocalResult::VelocityAt(double elapsed, double dt_ref) const {
+  if (velocities.empty()) return Eigen::Vector2d::Zero();
+  const int last = static_cast<int>(velocities.size()) - 1;
+  const int k = std::clamp(static_cast<int>(std::floor(std::max(elapsed, 0.0) / dt_ref)), 0, last);
+  return velocities[static_cast<std::size_t>(k)];
+}
+
+/// Variable layout z = [v_0 .. v_{N−1}, p_1 .. p_N]; rows: 2N dynamics, 2N acceleration,
+/// K·N obstacle half-planes (stage k = 1..N, slot j).
+struct MpcLocalPlanner::Problem {
+  int n{0};  ///< stages N
+  int k{0};  ///< obstacle slots per stage
+  MpcLocalQp qp;
+  QpIterate start, solution;
+  std::vector<int> obstacle_nz;  ///< first Jacobian entry of each obstacle row
+
+  int V(int stage) const { return 2 * stage; }
+  int P(int stage) const { return 2 * n + 2 * (stage - 1); }
+  int DynamicsRow(int stage) const { return 2 * stage; }
+  int AccelRow(int stage) const { return 2 * n + 2 * stage; }
+  int ObstacleRow(int stage, int slot) const { return 4 * n + (stage - 1) * k + slot; }
+
+  void Add(int row, int col, double value) {
+    qp.jac_rows.push_back(row);
+    qp.jac_cols.push_back(col);
+    qp.jac_values.push_back(value);
+  }
+
+  Problem(const MpcLocalConfig& c) : n(c.grid_size_ref), k(c.obstacles_per_stage) {
+    qp.num_variables = 4 * n;
+    qp.num_constraints = 4 * n + k * n;
+    const auto nv = static_cast<std::size_t>(qp.num_variables);
+    const auto nc = static_cast<std::size_t>(qp.num_constraints);
+    qp.hess_diag.assign(nv, 0.0);
+    qp.linear.assign(nv, 0.0);
+    qp.z_lower.assign(nv, -kIpoptInfinity);
+    qp.z_upper.assign(nv, kIpoptInfinity);
+    qp.g_lower.assign(nc, 0.0);
+    qp.g_upper.assign(nc, 0.0);
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < 2; ++a) {
+        qp.z_lower[V(s) + a] = -c.max_vel_x;
+        qp.z_upper[V(s) + a] = c.max_vel_x;
+        qp.hess_diag[V(s) + a] = 2.0 * c.weight_velocity;
+        const double w = s + 1 == n ? c.weight_terminal : c.weight_position;
+        qp.hess_diag[P(s + 1) + a] = 2.0 * w;
+      }
+    }
+    // Dynamics p_{s+1} − p_s − dt·v_s = 0 (p_0 is data, moved into the bounds).
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < 2; ++a) {
+        Add(DynamicsRow(s) + a, P(s + 1) + a, 1.0);
+        if (s > 0) Add(DynamicsRow(s) + a, P(s) + a, -1.0);
+        Add(DynamicsRow(s) + a, V(s) + a, -c.dt_ref);
+      }
+    }
+    // Acceleration v_s − v_{s−1} ∈ ±acc_lim·dt (v_{−1} is the measured velocity).
+    const double dv = c.acc_lim_x * c.dt_ref;
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < 2; ++a) {
+        Add(AccelRow(s) + a, V(s) + a, 1.0);
+        if (s > 0) Add(AccelRow(s) + a, V(s - 1) + a, -1.0);
+        qp.g_lower[AccelRow(s) + a] = -dv;
+        qp.g_upper[AccelRow(s) + a] = dv;
+      }
+    }
+    for (int s = 1; s <= n; ++s) {
+      for (int j = 0; j < k; ++j) {
+        obstacle_nz.push_back(static_cast<int>(qp.jac_values.size()));
+        Add(ObstacleRow(s, j), P(s), 0.0);
+        Add(ObstacleRow(s, j), P(s) + 1, 0.0);
+        qp.g_lower[ObstacleRow(s, j)] = kInactiveLower;
+        qp.g_upper[ObstacleRow(s, j)] = kIpoptInfinity;
+      }
+    }
+    start.Resize(qp.num_variables, qp.num_constraints);
+    solution.Resize(qp.num_variables, qp.num_constraints);
+  }
+};
+
+namespace {
+
+const MpcLocalConfig& Validated(const MpcLocalConfig& config) {
+  const std::vector<std::string> errors = Validate(config);
+  if (!errors.empty()) {
+    std::string message = "invalid MPC local planner config:";
+    for (const std::string& e : errors) message += "\n  " + e;
+    throw std::invalid_argument(message);
+  }
+  return config;
+}
+
+// dst block s = src at fractional block s + shift (linear interpolation, clamped at the last
+// block), for `count` blocks of `block` doubles.
+void ShiftBlocks(const double* src, double* dst, int count, int block, double shift) {
+  for (int s = 0; s < count; ++s) {
+    const double pos = s + shift;
+    const int i = std::min(static_cast<int>(pos), count - 1);
+    const int i1 = std::min(i + 1, count - 1);
+    const double f = std::clamp(pos - i, 0.0, 1.0);
+    for (int c = 0; c < block; ++c) {
+      dst[s * block + c] = (1.0 - f) * src[i * block + c] + f * src[i1 * block + c];
+    }
+  }
+}
+
+}  // namespace
+
+MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
+    : config_(Validated(config)),
+      problem_(std::make_unique<Problem>(config_)),
+      backend_(std::make_unique<MpcLocalIpopt>(config_, &problem_->qp)) {
+  const auto n = static_cast<std::size_t>(config_.grid_size_ref);
+  reference_.assign(n, Eigen::Vector2d::Zero());
+  anchor_.assign(n, Eigen::Vector2d::Zero());
+  selected_.reserve(static_cast<std::size_t>(config_.obstacles_per_stage));
+  result_.velocities.assign(n, Eigen::Vector2d::Zero());
+  result_.positions.assign(n + 1, Eigen::Vector2d::Zero());
+}
+
+MpcLocalPlanner::~MpcLocalPlanner() = default;
+
+void MpcLocalPlanner::Reset() noexcept {
+  have_previous_ = false;
+  path_segment_ = 0;
+}
+
+bool MpcLocalPlanner::SetIpoptOption(std::string_view name, std::string_view value) {
+  return backend_->SetOption(name, value);
+}
+
+bool MpcLocalPlanner::InputsAreValid(const MpcLocalInputs& in) const {
+  if (!in.p.allFinite() || !in.v.allFinite() || !std::isfinite(in.time)) return false;
+  if (in.path.empty()) return false;
+  return std::all_of(in.path.begin(), in.path.end(),
+                     [](const Eigen::Vector2d& q) { return q.allFinite(); });
+}
+
+const MpcLocalResult& MpcLocalPlanner::Solve(const MpcLocalInputs& in) noexcept {
+  result_.iterations = 0;
+  result_.obstacle_constraints = 0;
+  result_.warm_started = false;
+  result_.objective = 0.0;
+  if (!InputsAreValid(in)) {
+    have_previous_ = false;
+    FillFallback(in, SolveStatus::kInvalidInput);
+    return result_;
+  }
+  Problem& pr = *problem_;
+  const bool warm = have_previous_ && in.time >= previous_time_;
+  BuildReference(in);
+  BuildStart(in, warm);
+  BuildObstacleRows(in);
+  result_.warm_started = warm;
+
+  const BackendOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
+  result_.iterations = outcome.iterations;
+  SolveStatus status = outcome.status;
+  if (HasSolution(status) && !ExtractSolution(in)) status = SolveStatus::kFailed;
+  have_previous_ = HasSolution(status);
+  previous_time_ = in.time;
+  if (have_previous_) {
+    result_.status = status;
+    result_.objective = pr.solution.objective;
+  } else {
+    FillFallback(in, status);
+  }
+  return result_;
+}
+
+void MpcLocalPlanner::BuildReference(const MpcLocalInputs& in) {
+  Problem& pr = *problem_;
+  const double s0 = ProjectOntoPath(in.path, in.p, &path_segment_);
+  pr.qp.constant = 0.0;
+  for (int s = 1; s <= pr.n; ++s) {
+    const Eigen::Vector2d r =
+        PointAtArcLength(in.path, s0 + s * config_.dt_ref * config_.reference_speed);
+    reference_[static_cast<std::size_t>(s - 1)] = r;
+    for (int a = 0; a < 2; ++a) {
+      const double h = pr.qp.hess_diag[pr.P(s) + a];  // 2w
+      pr.qp.linear[pr.P(s) + a] = -h * r[a];
+      pr.qp.constant += 0.5 * h * r[a] * r[a];
+    }
+  }
+  // p_0 and v_{−1} enter through the bounds of the first dynamics and acceleration rows.
+  const Eigen::Vector2d v0 = ClipBox(in.v, config_.max_vel_x);
+  const double dv = config_.acc_lim_x * config_.dt_ref;
+  for (int a = 0; a < 2; ++a) {
+    pr.qp.g_lower[pr.DynamicsRow(0) + a] = pr.qp.g_upper[pr.DynamicsRow(0) + a] = in.p[a];
+    pr.qp.g_lower[pr.AccelRow(0) + a] = v0[a] - dv;
+    pr.qp.g_upper[pr.AccelRow(0) + a] = v0[a] + dv;
+  }
+}
+
+void MpcLocalPlanner::BuildStart(const MpcLocalInputs& in, bool warm) {
+  Problem& pr = *problem_;
+  const int n = pr.n;
+  if (warm) {
+    const double shift = (in.time - previous_time_) / config_.dt_ref;
+    ShiftBlocks(&pr.solution.z[pr.V(0)], &pr.start.z[pr.V(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_lower[pr.V(0)], &pr.start.z_lower[pr.V(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_upper[pr.V(0)], &pr.start.z_upper[pr.V(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_lower[pr.P(1)], &pr.start.z_lower[pr.P(1)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_upper[pr.P(1)], &pr.start.z_upper[pr.P(1)], n, 2, shift);
+    ShiftBlocks(&pr.solution.lambda[0], &pr.start.lambda[0], 2 * n, 2, shift);
+    ShiftBlocks(&pr.solution.lambda[pr.ObstacleRow(1, 0)], &pr.start.lambda[pr.ObstacleRow(1, 0)],
+                n, pr.k, shift);
+  } else {
+    // Cold: hold the measured velocity (clipped), zero multipliers.
+    const Eigen::Vector2d v0 = ClipBox(in.v, config_.max_vel_x);
+    for (int s = 0; s < n; ++s) pr.start.z.segment<2>(pr.V(s)) = v0;
+    pr.start.z_lower.setZero();
+    pr.start.z_upper.setZero();
+    pr.start.lambda.setZero();
+  }
+  // Positions: the controls rolled out from the measured p_0, so the start satisfies the
+  // dynamics exactly; they are also the linearisation points of the obstacle half-planes.
+  Eigen::Vector2d p = in.p;
+  for (int s = 1; s <= n; ++s) {
+    p += config_.dt_ref * pr.start.z.segment<2>(pr.V(s - 1));
+    pr.start.z.segment<2>(pr.P(s)) = p;
+    anchor_[static_cast<std::size_t>(s - 1)] = warm ? p : in.p;
+  }
+}
+
+void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
+  Problem& pr = *problem_;
+  const double d_min = config_.robot_radius + config_.min_obstacle_dist;
+  int active = 0;
+  for (int s = 1; s <= pr.n; ++s) {
+    const Eigen::Vector2d& anchor = anchor_[static_cast<std::size_t>(s - 1)];
+    SelectNearestPoints(anchor, in.obstacles, pr.k, config_.obstacle_spacing,
+                        config_.obstacle_cutoff_dist, &selected_);
+    for (int j = 0; j < pr.k; ++j) {
+      const int row = pr.ObstacleRow(s, j);
+      const int nz = pr.obstacle_nz[static_cast<std::size_t>((s - 1) * pr.k + j)];
+      Eigen::Vector2d normal = Eigen::Vector2d::Zero();
+      double lower = kInactiveLower;
+      if (j < static_cast<int>(selected_.size())) {
+        const Eigen::Vector2d& o = selected_[static_cast<std::size_t>(j)];
+        // The outward normal at the linearisation point; when that point is itself too
+        // close (a newly seen obstacle lies across the previous plan, so the anchor may be
+        // inside it), the side facing the robot is the side known to be free.
+        Eigen::Vector2d away = anchor - o;
+        if (away.norm() < d_min) away = in.p - o;
+        if (away.norm() >= 1e-6) {
+          normal = away.normalized();
+          // Required n·p_s ≥ n·o + d_min, relaxed when p_0 itself is closer than that.
+          const double required = normal.dot(o) + d_min;
+          const double reachable = normal.dot(in.p) + s * config_.dt_ref * config_.recovery_speed;
+          lower = std::min(required, reachable);
+          ++active;
+        }
+      }
+      pr.qp.jac_values[static_cast<std::size_t>(nz)] = normal.x();
+      pr.qp.jac_values[static_cast<std::size_t>(nz) + 1] = normal.y();
+      pr.qp.g_lower[row] = lower;
+    }
+  }
+  result_.obstacle_constraints = active;
+}
+
+bool MpcLocalPlanner::ExtractSolution(const MpcLocalInputs& in) {
+  const Problem& pr = *problem_;
+  if (!pr.solution.z.allFinite() || !std::isfinite(pr.solution.objective)) return false;
+  result_.positions[0] = in.p;
+  for (int s = 0; s < pr.n; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    result_.velocities[i] = ClipBox(pr.solution.z.segment<2>(pr.V(s)), config_.max_vel_x);
+    result_.positions[i + 1] = pr.solution.z.segment<2>(pr.P(s + 1));
+  }
+  return true;
+}
+
+void MpcLocalPlanner::FillFallback(const MpcLocalInputs& in, SolveStatus status) {
+  result_.status = status;
+  const Eigen::Vector2d p0 = in.p.allFinite() ? in.p : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d v0 =
+      in.v.allFinite() ? ClipBox(in.v, config_.max_vel_x) : Eigen::Vector2d::Zero();
+  // Brake along the current velocity at acc_lim_x, one stage at a time.
+  const double speed = v0.norm();
+  Eigen::Vector2d p = p0;
+  result_.positions[0] = p;
+  for (std::size_t s = 0; s < result_.velocities.size(); ++s) {
+    const double braked =
+        std::max(0.0, speed - config_.acc_lim_x * config_.dt_ref * static_cast<double>(s + 1));
+    result_.velocities[s] =
+        speed > 0.0 ? Eigen::Vector2d(v0 * (braked / speed)) : Eigen::Vector2d::Zero();
+    p += config_.dt_ref * result_.velocities[s];
+    result_.positions[s + 1] = p;
+  }
+  result_.objective = 0.0;
+}
+
+}  // namespace dgap::baselines

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/baselines/mpc_local_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/baselines/baseline_scenes.hpp"
+
+namespace dgap::baselines {
+namespace {
+
+constexpr double kPlanPeriod = 0.2;     // [s], the episode runner's 5 Hz
+constexpr double kControlPeriod = 0.1;  // [s], 10 Hz
+
+struct LoopOutcome {
+  bool reached{false};
+  double min_clearance{std::numeric_limits<double>::infinity()};  ///< to the scene's points
+  int solves{0};
+  int failures{0};
+  double max_speed_axis{0.0};
+};
+
+// Closed loop with a robot that follows each command exactly: plan at 5 Hz, command at 10 Hz.
+LoopOutcome RunLoop(MpcLocalPlanner& planner, const std::vector<Eigen::Vector2d>& path,
+                    const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d p, double t_max) {
+  LoopOutcome out;
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  const MpcLocalResult* result = nullptr;
+  double t_plan = 0.0;
+  for (double t = 0.0; t < t_max; t += kControlPeriod) {
+    if (std::fmod(t + 1e-9, kPlanPeriod) < 1e-6 || result == nullptr) {
+      MpcLocalInputs in{.p = p, .v = v, .path = path, .obstacles = points, .time = t};
+      result = &planner.Solve(in);
+      t_plan = t;
+      ++out.solves;
+      if (!HasSolution(result->status)) {
+        ++out.failures;
+        ADD_FAILURE() << "t=" << t << " p=" << p.transpose() << " " << ToString(result->status);
+      }
+    }
+    v = result->VelocityAt(t - t_plan, planner.config().dt_ref);
+    EXPECT_TRUE(v.allFinite());
+    out.max_speed_axis = std::max(out.max_speed_axis, v.cwiseAbs().maxCoeff());
+    p += kControlPeriod * v;
+    if (!points.empty())
+      out.min_clearance = std::min(out.min_clearance, test::NearestDistance(p, points));
+    if ((p - path.back()).norm() < 0.2) {
+      out.reached = true;
+      break;
+    }
+  }
+  return out;
+}
+
+TEST(MpcLocalPlannerTest, ReachesTheGoalInAnEmptyWorld) {
+  MpcLocalPlanner planner(MpcLocalConfig{});
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {6.0, 3.0}, {10.0, 3.0}};
+  const LoopOutcome out = RunLoop(planner, path, {}, {0.0, 0.0}, 40.0);
+  EXPECT_TRUE(out.reached);
+  EXPECT_EQ(out.failures, 0);
+  EXPECT_LE(out.max_speed_axis, planner.config().max_vel_x + 1e-9);
+}
+
+TEST(MpcLocalPlannerTest, PassesABlockInACorridorKeepingTheMinimumDistance) {
+  const MpcLocalConfig config;
+  MpcLocalPlanner planner(config);
+  const test::CorridorScene scene;
+  const LoopOutcome out = RunLoop(planner, scene.path, scene.points, scene.start, 60.0);
+  EXPECT_TRUE(out.reached);
+  EXPECT_EQ(out.failures, 0);
+  // Half-planes hold at the predicted stages; between them the robot may cut a few cm.
+  EXPECT_GT(out.min_clearance, config.robot_radius + config.min_obstacle_dist - 0.05);
+}
+
+TEST(MpcLocalPlannerTest, WarmStartsFromThePreviousSolution) {
+  MpcLocalPlanner planner(MpcLocalConfig{});
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {10.0, 0.0}};
+  MpcLocalInputs in{.p = {0.0, 0.0}, .v = {0.0, 0.0}, .path = path, .obstacles = {}, .time = 0.0};
+  const int cold = planner.Solve(in).iterations;
+  in.time = 0.2;
+  const MpcLocalResult& warm = planner.Solve(in);
+  EXPECT_TRUE(warm.warm_started);
+  EXPECT_EQ(warm.status, SolveStatus::kSolved);
+  EXPECT_LE(warm.iterations, cold);
+}
+
+TEST(MpcLocalPlannerTest, IterationBudgetExhaustedIsAStatusAndBrakes) {
+  MpcLocalConfig config;
+  config.max_iter = 0;
+  MpcLocalPlanner planner(config);
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {10.0, 0.0}};
+  MpcLocalInputs in{.p = {0.0, 0.0}, .v = {0.8, 0.0}, .path = path, .obstacles = {}, .time = 0.0};
+  const MpcLocalResult& r = planner.Solve(in);
+  EXPECT_EQ(r.status, SolveStatus::kMaxIter);
+  ASSERT_FALSE(r.velocities.empty());
+  EXPECT_LT(r.velocities.front().norm(), 0.8);  // braking, not accelerating
+  EXPECT_GE(r.velocities.front().x(), 0.0);
+  EXPECT_NEAR(r.velocities.back().norm(), 0.0, 1e-12);
+}
+
+TEST(MpcLocalPlannerTest, ImpossibleStartIsAStatusNotAnException) {
+  const MpcLocalConfig config;
+  MpcLocalPlanner planner(config);
+  // Driving at full speed at a wall just outside the minimum distance: at acc_lim_x the
+  // robot cannot stop before the first stage violates it.
+  const double d_min = config.robot_radius + config.min_obstacle_dist;
+  std::vector<Eigen::Vector2d> points;
+  for (double y = -2.0; y <= 2.0; y += 0.05) points.emplace_back(d_min + 0.01, y);
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {-10.0, 0.0}};
+  MpcLocalInputs in{
+      .p = {0.0, 0.0}, .v = {1.0, 0.0}, .path = path, .obstacles = points, .time = 0.0};
+  const MpcLocalResult& r = planner.Solve(in);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << ToString(r.status);
+  for (const Eigen::Vector2d& v : r.velocities) EXPECT_TRUE(v.allFinite());
+  // The fallback brakes along the current velocity.
+  EXPECT_LT(r.VelocityAt(0.0, config.dt_ref).x(), 1.0);
+  EXPECT_GE(r.VelocityAt(0.0, config.dt_ref).x(), 0.0);
+}
+
+TEST(MpcLocalPlannerTest, NonFiniteInputIsRejectedWithoutSolving) {
+  MpcLocalPlanner planner(MpcLocalConfig{});
+  const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {10.0, 0.0}};
+  MpcLocalInputs in{
+      .p = {std::nan(""), 0.0}, .v = {0.0, 0.0}, .path = path, .obstacles = {}, .time = 0.0};
+  const MpcLocalResult& r = planner.Solve(in);
+  EXPECT_EQ(r.status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(r.iterations, 0);
+  for (const Eigen::Vector2d& p : r.positions) EXPECT_TRUE(p.allFinite());
+}
+
+TEST(MpcLocalPlannerTest, ValidateNamesEveryViolation) {
+  MpcLocalConfig config;
+  config.grid_size_ref = 0;
+  config.dt_ref = -1.0;
+  config.weight_velocity = 0.0;
+  const std::vector<std::string> errors = Validate(config);
+  EXPECT_EQ(errors.size(), 3u);
+  EXPECT_NE(errors.front().find("mpc_local.grid_size_ref"), std::string::npos);
+  EXPECT_THROW(MpcLocalPlanner{config}, std::invalid_argument);
+  EXPECT_TRUE(Validate(MpcLocalConfig{}).empty());
+}
+
+}  // namespace
+}  // namespace dgap::baselines

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Shared plumbing of the classical baseline controllers (MPC local planner, TEB): strict
+// reading of one flat `planner:` section, scan → world points, per-status counters.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "dgap/baselines/solve_status.hpp"
+#include "dgap/sim/world.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+
+namespace dgap::tools {
+
+/// Reads the top-level section `section` of the scenario's `planner:` mapping into `config`
+/// with VisitFields; unknown keys inside the section are errors (file, line, key). Other
+/// top-level sections are left alone (they belong to other planners).
+/// @throws sim::InputError.
+template <class Config>
+void ReadPlannerSection(const YAML::Node& planner, const std::string& file,
+                        const std::string& section, Config* config) {
+  if (!planner || planner.IsNull()) return;
+  sim::YamlMap root(planner, file, "planner");
+  if (!root.Has(section)) return;
+  sim::YamlMap map = root.Map(section);
+  VisitFields(*config, [&](const char* key, auto& field) {
+    field = map.Get<std::remove_reference_t<decltype(field)>>(key, field);
+  });
+  map.Finish();
+}
+
+/// The fields of `config` as a JSON object.
+template <class Config>
+nlohmann::json FieldsToJson(const Config& config) {
+  nlohmann::json j = nlohmann::json::object();
+  VisitFields(config, [&](const char* key, const auto& value) { j[key] = value; });
+  return j;
+}
+
+/// Appends the returns of `scan` (taken at `robot`) as world points to `points_W` (cleared,
+/// never grown past its capacity). Beams reporting range_max (no return) are skipped.
+void ScanToWorldPoints(const sim::LaserScan& scan, const sim::RobotState& robot,
+                       std::vector<Eigen::Vector2d>* points_W);
+
+/// Appends without ever growing the buffer (statistics stop at capacity).
+inline void PushSample(std::vector<double>* samples, double value) {
+  if (samples->size() < samples->capacity()) samples->push_back(value);
+}
+
+/// Per-status solve counters, written as "<prefix>.<status>".
+struct SolveStatusCounts {
+  int counts[baselines::kNumSolveStatus]{};
+  void Add(baselines::SolveStatus status) { ++counts[static_cast<int>(status)]; }
+  void WriteTo(const std::string& prefix, std::map<std::string, int>* counters) const;
+};
+
+}  // namespace dgap::tools

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/mpc_local_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "dgap/tools/episode.hpp"
+
+namespace dgap::tools {
+
+baselines::MpcLocalConfig DefaultMpcLocalConfig(const sim::SimConfig& sim_config) {
+  baselines::MpcLocalConfig c;
+  c.robot_radius = sim_config.robot.radius;
+  c.max_vel_x = sim_config.robot.max_speed;
+  c.reference_speed = sim_config.robot.max_speed;
+  c.acc_lim_x = std::min(c.acc_lim_x, sim_config.robot.max_accel);
+  return c;
+}
+
+void ApplyMpcLocalOverrides(const YAML::Node& planner, const std::string& file,
+                            baselines::MpcLocalConfig* config) {
+  ReadPlannerSection(planner, file, "mpc_local", config);
+}
+
+MpcLocalController::MpcLocalController(const baselines::MpcLocalConfig& config, int max_scan_points,
+                                       int max_timing_samples)
+    : planner_(config) {
+  points_W_.reserve(static_cast<std::size_t>(std::max(max_scan_points, 1)));
+  prediction_W_.reserve(static_cast<std::size_t>(config.grid_size_ref) + 1);
+  solve_times_.reserve(static_cast<std::size_t>(std::max(max_timing_samples, 1)));
+  planner_.Reset();
+}
+
+void MpcLocalController::OnScan(const Observation& obs) {
+  ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
+}
+
+PlanStatus MpcLocalController::Plan(const Observation& obs) {
+  const auto start = std::chrono::steady_clock::now();
+  baselines::MpcLocalInputs in;
+  in.p = obs.robot->p_W;
+  in.v = obs.robot->v_W;
+  in.path = obs.global_path;
+  in.obstacles = points_W_;
+  in.time = obs.time;
+  result_ = &planner_.Solve(in);
+  PushSample(&solve_times_,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  solve_time_ = obs.time;
+  status_counts_.Add(result_->status);
+  total_iterations_ += result_->iterations;
+  prediction_W_.assign(result_->positions.begin(), result_->positions.end());
+  return baselines::HasSolution(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
+}
+
+sim::VelocityCommand MpcLocalController::Control(const Observation& obs) {
+  sim::VelocityCommand command;
+  if (result_ == nullptr) return command;
+  command.v_W = result_->VelocityAt(obs.time - solve_time_, planner_.config().dt_ref);
+  if (!command.v_W.allFinite()) {
+    ++nonfinite_commands_;
+    command.v_W.setZero();
+  }
+  return command;
+}
+
+void MpcLocalController::Report(EpisodeResult* result) const {
+  status_counts_.WriteTo("mpc_local_status", &result->counters);
+  result->counters["mpc_local_iterations"] = static_cast<int>(total_iterations_);
+  result->counters["nonfinite_commands"] = nonfinite_commands_;
+  result->controller_timings["mpc_local_solve"] = Summarise(solve_times_);
+  result->controller_config = nlohmann::json{{"mpc_local", FieldsToJson(planner_.config())}};
+}
+
+}  // namespace dgap::tools

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/teb_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "dgap/tools/episode.hpp"
+
+namespace dgap::tools {
+
+baselines::TebConfig DefaultTebConfig(const sim::SimConfig& sim_config) {
+  baselines::TebConfig c;
+  c.robot_radius = sim_config.robot.radius;
+  c.max_vel_x = sim_config.robot.max_speed;
+  c.acc_lim_x = std::min(c.acc_lim_x, sim_config.robot.max_accel);
+  c.max_global_plan_lookahead_dist = sim_config.laser.range_max;
+  return c;
+}
+
+void ApplyTebOverrides(const YAML::Node& planner, const std::string& file,
+                       baselines::TebConfig* config) {
+  ReadPlannerSection(planner, file, "teb", config);
+}
+
+TebController::TebController(const baselines::TebConfig& config, int max_scan_points,
+                             int max_timing_samples)
+    : planner_(config) {
+  points_W_.reserve(static_cast<std::size_t>(std::max(max_scan_points, 1)));
+  solve_times_.reserve(static_cast<std::size_t>(std::max(max_timing_samples, 1)));
+  planner_.Reset();
+}
+
+void TebController::OnScan(const Observation& obs) {
+  ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
+}
+
+PlanStatus TebController::Plan(const Observation& obs) {
+  const auto start = std::chrono::steady_clock::now();
+  baselines::TebInputs in;
+  in.p = obs.robot->p_W;
+  in.v = obs.robot->v_W;
+  in.path = obs.global_path;
+  in.obstacles = points_W_;
+  result_ = &planner_.Plan(in);
+  PushSample(&solve_times_,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  plan_time_ = obs.time;
+  status_counts_.Add(result_->status);
+  total_iterations_ += result_->iterations;
+  if (result_->reinitialised) ++reinitialisations_;
+  return baselines::HasSolution(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
+}
+
+sim::VelocityCommand TebController::Control(const Observation& obs) {
+  sim::VelocityCommand command;
+  if (result_ == nullptr) return command;
+  command.v_W = result_->VelocityAt(obs.time - plan_time_, planner_.config().max_vel_x);
+  if (!command.v_W.allFinite()) {
+    ++nonfinite_commands_;
+    command.v_W.setZero();
+  }
+  return command;
+}
+
+void TebController::Report(EpisodeResult* result) const {
+  status_counts_.WriteTo("teb_status", &result->counters);
+  result->counters["teb_iterations"] = static_cast<int>(total_iterations_);
+  result->counters["teb_reinitialisations"] = reinitialisations_;
+  result->counters["nonfinite_commands"] = nonfinite_commands_;
+  result->controller_timings["teb_plan"] = Summarise(solve_times_);
+  result->controller_config = nlohmann::json{{"teb", FieldsToJson(planner_.config())}};
+}
+
+}  // namespace dgap::tools
