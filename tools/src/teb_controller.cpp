@@ -48,7 +48,7 @@ PlanStatus TebController::Plan(const Observation& obs) {
   status_counts_.Add(result_->status);
   total_iterations_ += result_->iterations;
   if (result_->reinitialised) ++reinitialisations_;
-  return baselines::HasSolution(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
+  return baselines::TebBandUsable(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
 }
 
 sim::VelocityCommand TebController::Control(const Observation& obs) {

@@ -157,10 +157,12 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     const TebSolveOutcome outcome = backend_->Solve();
     result_.iterations += outcome.iterations;
     result_.objective = outcome.objective;
-    status = outcome.status;
-    if (!HasSolution(status)) break;
+    // Like g2o's fixed iteration count in the original, a used-up inner budget still
+    // leaves a usable band: Ipopt's iterates keep the linear velocity rows satisfied.
+    if (outcome.status != SolveStatus::kSolved) status = outcome.status;
+    if (!TebBandUsable(status)) break;
   }
-  if (!HasSolution(status)) {
+  if (!TebBandUsable(status)) {
     have_band_ = false;  // rebuild from the global path next time
     FillFallback(in, status);
     return result_;

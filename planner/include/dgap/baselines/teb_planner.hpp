@@ -71,9 +71,10 @@ struct TebConfig {
   double weight_obstacle{50.0};
   /// Outer iterations per call: resize, re-associate, solve (original 4) [-].
   int no_outer_iterations{2};
-  /// Ipopt iteration budget per outer iteration (original: 5 g2o iterations, always used
-  /// up; here a budget — if it binds the status is kMaxIter and the robot brakes) [-].
-  int no_inner_iterations{25};
+  /// Ipopt iterations per outer iteration (original: 5 g2o iterations). As in the original
+  /// the band after this many iterations is used even if not converged (status kMaxIter);
+  /// Ipopt's iterates stay feasible for the linear velocity rows [-].
+  int no_inner_iterations{10};
   /// Ipopt convergence tolerance `tol` [-].
   double tol{1e-3};
   /// Ipopt CPU-time guard per solve [s]. A last resort: if it binds, results depend on
@@ -123,6 +124,8 @@ struct TebInputs {
 
 /// One call's outputs. All numbers finite, whatever the status.
 struct TebResult {
+  /// kSolved when every outer solve converged, kMaxIter when an inner budget was used up
+  /// (band still followed, see TebBandUsable), otherwise the failure that caused braking.
   SolveStatus status{SolveStatus::kFailed};
   /// Band positions p_0..p_n (a braking profile on failure) [m].
   std::vector<Eigen::Vector2d> poses;
@@ -136,6 +139,12 @@ struct TebResult {
   /// clipped per axis to `max_vel` [m/s]; zero past the band's end.
   Eigen::Vector2d VelocityAt(double elapsed, double max_vel) const;
 };
+
+/// Whether a TEB status leaves a band to follow: converged, or the inner iteration budget
+/// used up (the original's fixed-iteration semantics). Every other status brakes.
+inline bool TebBandUsable(SolveStatus status) {
+  return HasSolution(status) || status == SolveStatus::kMaxIter;
+}
 
 class TebIpopt;
 struct TebProblem;
