@@ -6,7 +6,8 @@
 // Counters: median / p95 / max CPU ms per call, mean Ipopt iterations per call, the share of
 // calls without a solution, and the episode outcome.
 //
-//   build/bench/classic_bench [--planner-yaml='teb: {no_outer_iterations: 1}'] [gbench flags]
+//   build/bench/classic_bench [--planner-yaml='teb: {no_outer_iterations: 1}']
+//                             [--ipopt=name=value ...] [gbench flags]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
+#include "dgap/tools/mpc_local_controller.hpp"
+#include "dgap/tools/teb_controller.hpp"
 
 namespace {
 
@@ -30,6 +33,31 @@ using dgap::tools::Observation;
 std::string& PlannerYaml() {
   static std::string yaml;
   return yaml;
+}
+
+// Ipopt overrides from the command line (--ipopt=name=value), for tuning.
+std::vector<std::pair<std::string, std::string>>& IpoptOptions() {
+  static std::vector<std::pair<std::string, std::string>> options;
+  return options;
+}
+
+// The registry's controller, or (with --ipopt options) the same one built directly so the
+// options can be applied to its solver.
+std::unique_ptr<Controller> Make(const std::string& planner, const dgap::sim::Scenario& scenario,
+                                 const dgap::sim::SimConfig& sim_config) {
+  if (IpoptOptions().empty()) return dgap::tools::MakeController(planner, scenario, sim_config);
+  if (planner == "mpc") {
+    auto config = dgap::tools::DefaultMpcLocalConfig(sim_config);
+    dgap::tools::ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
+    auto c = std::make_unique<dgap::tools::MpcLocalController>(config, sim_config.laser.beams);
+    for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
+    return c;
+  }
+  auto config = dgap::tools::DefaultTebConfig(sim_config);
+  dgap::tools::ApplyTebOverrides(scenario.planner, scenario.source, &config);
+  auto c = std::make_unique<dgap::tools::TebController>(config, sim_config.laser.beams);
+  for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
+  return c;
 }
 
 double ThreadCpuSeconds() {
@@ -80,10 +108,11 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
   const dgap::sim::SimConfig sim_config;
   std::vector<double> times;
   times.reserve(100000);
-  long iterations = 0, calls = 0, unsolved = 0, successes = 0, collisions = 0, episodes = 0;
+  long iterations = 0, calls = 0, unconverged = 0, fallbacks = 0, successes = 0, collisions = 0,
+       episodes = 0;
   const std::string prefix = planner == "mpc" ? "mpc_local" : planner;
   for (auto _ : state) {
-    CpuTimedController controller(dgap::tools::MakeController(planner, scenario, sim_config),
+    CpuTimedController controller(Make(planner, scenario, sim_config),
                                   &times);
     const dgap::tools::EpisodeResult r = dgap::tools::RunEpisode(
         map, scenario, sim_config, dgap::tools::EpisodeConfig{}, controller);
@@ -91,8 +120,9 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
     for (const auto& [name, count] : r.counters) {
       if (!name.starts_with(prefix + "_status.")) continue;
       calls += count;
-      if (!name.ends_with(".solved") && !name.ends_with(".acceptable")) unsolved += count;
+      if (!name.ends_with(".solved") && !name.ends_with(".acceptable")) unconverged += count;
     }
+    fallbacks += r.plan_fallbacks;
     successes += r.outcome == dgap::tools::Outcome::kSuccess ? 1 : 0;
     collisions += r.collisions;
     ++episodes;
@@ -102,7 +132,9 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
   state.counters["cpu_max_ms"] = 1e3 * Percentile(times, 1.0);
   state.counters["calls"] = static_cast<double>(calls);
   state.counters["mean_iter"] = calls > 0 ? static_cast<double>(iterations) / calls : 0.0;
-  state.counters["unsolved_frac"] = calls > 0 ? static_cast<double>(unsolved) / calls : 0.0;
+  // Not converged to tol (TEB still follows a band after its inner budget), and braked.
+  state.counters["unconverged_frac"] = calls > 0 ? static_cast<double>(unconverged) / calls : 0.0;
+  state.counters["fallback_frac"] = calls > 0 ? static_cast<double>(fallbacks) / calls : 0.0;
   state.counters["success_frac"] = static_cast<double>(successes) / static_cast<double>(episodes);
   state.counters["collisions"] = static_cast<double>(collisions);
 }
@@ -128,8 +160,12 @@ int main(int argc, char** argv) {
   const std::string flag = "--planner-yaml=";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    const std::string ipopt = "--ipopt=";
+    const auto eq = arg.find('=', ipopt.size());
     if (arg.rfind(flag, 0) == 0) {
       PlannerYaml() = arg.substr(flag.size());
+    } else if (arg.rfind(ipopt, 0) == 0 && eq != std::string::npos) {
+      IpoptOptions().emplace_back(arg.substr(ipopt.size(), eq - ipopt.size()), arg.substr(eq + 1));
     } else {
       argv[kept++] = argv[i];
     }

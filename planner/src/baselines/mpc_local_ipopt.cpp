@@ -198,7 +198,9 @@ class MpcLocalIpopt::Impl {
     try {
       Ipopt::OptionsList& o = *app_->Options();
       o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-      o.SetNumericValue("mu_init", warm ? 1e-6 : 0.1);
+      // Warm μ measured with bench/classic_bench.cpp: 1e-4 needs fewer iterations than
+      // 1e-6 (the shifted point is not central once pedestrians move the half-planes).
+      o.SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
       tnlp_->Prepare(&start, solution);
       // A fresh TNLPAdapter per call, so the constant Jacobian is re-read every solve (the
       // obstacle half-planes change between solves).

@@ -69,12 +69,14 @@ struct TebConfig {
   double weight_acc_lim_x{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
-  /// Outer iterations per call: resize, re-associate, solve (original 4) [-].
+  /// Outer iterations per call: resize, re-associate, solve (original 4; 2 here to stay
+  /// within ~10 ms per call, see bench/classic_bench.cpp) [-].
   int no_outer_iterations{2};
-  /// Ipopt iterations per outer iteration (original: 5 g2o iterations). As in the original
-  /// the band after this many iterations is used even if not converged (status kMaxIter);
-  /// Ipopt's iterates stay feasible for the linear velocity rows [-].
-  int no_inner_iterations{10};
+  /// Ipopt iterations per outer iteration (original: 5 g2o iterations; 4 here, ~1 ms of
+  /// Ipopt each). As in the original the band after this many iterations is used even if
+  /// not converged (status kMaxIter); Ipopt's iterates stay feasible for the linear
+  /// velocity rows [-].
+  int no_inner_iterations{4};
   /// Ipopt convergence tolerance `tol` [-].
   double tol{1e-3};
   /// Ipopt CPU-time guard per solve [s]. A last resort: if it binds, results depend on
