@@ -112,8 +112,7 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
        episodes = 0;
   const std::string prefix = planner == "mpc" ? "mpc_local" : planner;
   for (auto _ : state) {
-    CpuTimedController controller(Make(planner, scenario, sim_config),
-                                  &times);
+    CpuTimedController controller(Make(planner, scenario, sim_config), &times);
     const dgap::tools::EpisodeResult r = dgap::tools::RunEpisode(
         map, scenario, sim_config, dgap::tools::EpisodeConfig{}, controller);
     iterations += r.counters.at(prefix + "_iterations");
