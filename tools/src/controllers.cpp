@@ -5,11 +5,15 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/dwa_controller.hpp"
+#include "dgap/tools/mpc_local_controller.hpp"
 #include "dgap/tools/path_follower.hpp"
+#include "dgap/tools/teb_controller.hpp"
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"dgap", "pgap", "dwa", "path"}; }
+std::vector<std::string> ControllerNames() {
+  return {"dgap", "pgap", "dwa", "teb", "mpc", "path"};
+}
 
 namespace {
 
@@ -27,6 +31,15 @@ void CheckPlannerSections(const sim::Scenario& scenario) {
   root.Finish();
 }
 
+/// Every violated constraint of a planner's config in one InputError at `key`.
+void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario,
+                    const char* key) {
+  if (errors.empty()) return;
+  std::string all;
+  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+  throw sim::InputError(scenario.source, 0, key, all);
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
@@ -42,14 +55,22 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     DgapControllerConfig config = DefaultDgapConfig(sim_config);
     if (name == "pgap") config.planner.gap_model = GapModel::kStatic;
     ApplyOverrides(scenario.planner, scenario.source, &config);
-    if (const auto errors = Validate(config); !errors.empty()) {
-      std::string all;
-      for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-      throw sim::InputError(scenario.source, 0, "planner", all);
-    }
+    ThrowIfInvalid(Validate(config), scenario, "planner");
     return std::make_unique<DgapController>(config);
   }
   if (name == "dwa") return MakeDwaController(scenario, sim_config);
+  if (name == "mpc") {
+    baselines::MpcLocalConfig config = DefaultMpcLocalConfig(sim_config);
+    ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
+    ThrowIfInvalid(baselines::Validate(config), scenario, "planner.mpc_local");
+    return std::make_unique<MpcLocalController>(config, sim_config.laser.beams);
+  }
+  if (name == "teb") {
+    baselines::TebConfig config = DefaultTebConfig(sim_config);
+    ApplyTebOverrides(scenario.planner, scenario.source, &config);
+    ThrowIfInvalid(baselines::Validate(config), scenario, "planner.teb");
+    return std::make_unique<TebController>(config, sim_config.laser.beams);
+  }
   std::string known;
   for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
   throw sim::InputError(scenario.source, 0, "--planner",
