@@ -103,7 +103,9 @@ void BM_PlanningCycle_512Beams(benchmark::State& state) {
     state.counters["candidates"] = static_cast<double>(res.debug.candidates.size());
   }
 }
-BENCHMARK(BM_PlanningCycle_512Beams)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+BENCHMARK(BM_PlanningCycle_512Beams)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_UpdateScanOnly_512Beams(benchmark::State& state) {

@@ -51,10 +51,11 @@ FrameRecord BusyFrame() {
   f.global_path_W = {{17.0, 12.0}, {22.0, 14.0}, {28.0, 18.0}, {32.0, 20.0}};
   for (int i = 0; i < 15; ++i) {
     const double a = 2.0 * std::numbers::pi * i / 15.0;
-    f.pedestrians.push_back({.id = i,
-                             .p_W = f.robot.p_W + (2.0 + 0.3 * i) * Point2(std::cos(a), std::sin(a)),
-                             .v_W = {std::cos(a + 1.5), std::sin(a + 1.5)},
-                             .radius = 0.3});
+    f.pedestrians.push_back(
+        {.id = i,
+         .p_W = f.robot.p_W + (2.0 + 0.3 * i) * Point2(std::cos(a), std::sin(a)),
+         .v_W = {std::cos(a + 1.5), std::sin(a + 1.5)},
+         .radius = 0.3});
   }
   for (int i = 0; i < 512; ++i) {
     const double a = 2.0 * std::numbers::pi * i / 512.0;
@@ -84,12 +85,13 @@ FrameRecord BusyFrame() {
       const double t = 0.1 * k;
       cand.path_W.push_back(f.robot.p_W + Point2(t, 0.15 * (c - 2.5) * t * t));
     }
-    cand.status = c == 4 ? dgap::render::CandidateStatus::kRejected
-                         : dgap::render::CandidateStatus::kKept;
+    cand.status =
+        c == 4 ? dgap::render::CandidateStatus::kRejected : dgap::render::CandidateStatus::kKept;
     f.planner.candidates.push_back(cand);
   }
   f.planner.selected_W = f.planner.candidates[2].path_W;
-  for (int k = 0; k <= 20; ++k) f.planner.mpc_prediction_W.push_back(f.robot.p_W + Point2(0.1 * k, 0.02 * k));
+  for (int k = 0; k <= 20; ++k)
+    f.planner.mpc_prediction_W.push_back(f.robot.p_W + Point2(0.1 * k, 0.02 * k));
   return f;
 }
 
@@ -123,19 +125,25 @@ BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->
 
 // The figure the target applies to: draw + read back + text + PNG file.
 void BM_FrameWithPng(benchmark::State& state) {
-  const auto view = state.range(0) == 0 ? dgap::render::ViewMode::kFitMap
-                                        : dgap::render::ViewMode::kFollowRobot;
+  const auto view =
+      state.range(0) == 0 ? dgap::render::ViewMode::kFitMap : dgap::render::ViewMode::kFollowRobot;
   dgap::render::Renderer renderer(BenchConfig(true, view), HospitalSizedMap());
   const FrameRecord frame = BusyFrame();
   dgap::render::Image image;
-  const std::string path = "/tmp/dgap_render_bench_frame_" + std::to_string(state.range(0)) + ".png";
+  const std::string path =
+      "/tmp/dgap_render_bench_frame_" + std::to_string(state.range(0)) + ".png";
   for (auto _ : state) {
     renderer.DrawFrame(frame, &image);
     dgap::render::WritePng(path, image);
   }
 }
-BENCHMARK(BM_FrameWithPng)->Arg(0)->Arg(1)->ArgName("follow")->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_FrameWithPng)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("follow")
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_DrawSummary(benchmark::State& state) {
   dgap::render::EpisodeRecord episode;

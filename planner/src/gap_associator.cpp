@@ -35,7 +35,8 @@ void GapAssociator::Associate(std::span<const Eigen::Vector2d> current,
   for (int j = 0; j < cols; ++j) {
     const Eigen::Vector2d p_C = X_CP * previous[static_cast<std::size_t>(j)];
     for (int i = 0; i < rows; ++i) {
-      cost_[static_cast<std::size_t>(i * cols + j)] = (current[static_cast<std::size_t>(i)] - p_C).norm();
+      cost_[static_cast<std::size_t>(i * cols + j)] =
+          (current[static_cast<std::size_t>(i)] - p_C).norm();
     }
   }
   solver_.Solve(std::span<const double>(cost_.data(), static_cast<std::size_t>(rows * cols)), rows,

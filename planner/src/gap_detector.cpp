@@ -136,8 +136,8 @@ bool SimplifyGaps(const PlannerConfig& config, const ScanData& scan, std::span<c
       for (int j = static_cast<int>(s.size()) - 1; j >= 0; --j) {
         rho_min = std::min(rho_min, MinRangeCcw(scan, s[j].left.index, cursor));
         cursor = s[j].left.index;
-        const bool clear = g.left.range <= rho_min - clearance &&
-                           s[j].right.range <= rho_min - clearance;
+        const bool clear =
+            g.left.range <= rho_min - clearance && s[j].right.range <= rho_min - clearance;
         if (clear && (s[j].right_type || !s[j].radial)) best = j;
       }
       if (best >= 0) {
@@ -150,8 +150,7 @@ bool SimplifyGaps(const PlannerConfig& config, const ScanData& scan, std::span<c
       continue;
     }
     Gap& back = s.back();
-    if (std::abs(g.left.range - back.right.range) < swept_match && back.radial &&
-        back.right_type) {
+    if (std::abs(g.left.range - back.right.range) < swept_match && back.radial && back.right_type) {
       back.left = g.left;
       Classify(radial_angle, &back);
     } else {

@@ -34,7 +34,8 @@ void GapPointEkf::Predict(const PlannerConfig::Estimation& c, double dt, double 
   qd.bottomLeftCorner<2, 2>().diagonal().setConstant(q * h * h / 2.0);
   qd.bottomRightCorner<2, 2>().diagonal().setConstant(q * h);
   // Input −a_e, integrated with the frame rotation sampled inside the sub-step.
-  const Eigen::Vector2d dp = -(0.5 * h * h) * (Eigen::Rotation2Dd(-omega * h * 2.0 / 3.0) * a_ego_R);
+  const Eigen::Vector2d dp =
+      -(0.5 * h * h) * (Eigen::Rotation2Dd(-omega * h * 2.0 / 3.0) * a_ego_R);
   const Eigen::Vector2d dv = -h * (Eigen::Rotation2Dd(-omega * h * 0.5) * a_ego_R);
   for (int k = 0; k < steps; ++k) {
     x_ = phi * x_;

@@ -52,7 +52,8 @@ Planner::Planner(const PlannerConfig& config)
   feasible_ids_.reserve(gaps);
   // Per gap a pursuit and a go-to-goal, plus the stand-still.
   candidates_.resize(2 * gaps + 1);
-  for (Candidate& c : candidates_) c.poses_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
+  for (Candidate& c : candidates_)
+    c.poses_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
   result_.trajectory_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
   result_.trajectory_O.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
 }
@@ -202,8 +203,9 @@ void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
   };
   for (std::size_t i = 0; i < n; ++i) {
     gap_plans_[i] = GapPlan{};
-    gap_plans_[i].life = PropagateGap(config_, simplified_gaps_[i],
-                                      std::span<PredictedGap>(predicted_.data() + i * stride, stride));
+    gap_plans_[i].life =
+        PropagateGap(config_, simplified_gaps_[i],
+                     std::span<PredictedGap>(predicted_.data() + i * stride, stride));
   }
   lap(&timings_.propagate);
   for (std::size_t i = 0; i < n; ++i) {
@@ -231,7 +233,8 @@ void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
     const ManipulatedGap& m = gp.manipulated;
     const double b_r = std::atan2(m.p_right.y(), m.p_right.x());
     if (goal_visible && CcwAngle(b_r, goal_bearing) <= GapSpan(m.p_left, m.p_right)) {
-      GenerateGoToGoal(config_, goal_R, &NextCandidate(CandidateKind::kGoToGoal, static_cast<int>(i)).poses_R);
+      GenerateGoToGoal(config_, goal_R,
+                       &NextCandidate(CandidateKind::kGoToGoal, static_cast<int>(i)).poses_R);
     }
   }
   GenerateStandStill(config_, &NextCandidate(CandidateKind::kStandStill, -1).poses_R);
@@ -330,9 +333,11 @@ void Planner::Emit(PlanStatus status) {
   const std::size_t n = has_scan_ ? simplified_gaps_.size() : 0;
   const std::size_t stride = static_cast<std::size_t>(HorizonSteps(config_) + 1);
   d.gaps = std::span<const GapPlan>(gap_plans_.data(), num_candidates_ > 0 ? n : 0);
-  d.predicted = std::span<const PredictedGap>(predicted_.data(), num_candidates_ > 0 ? n * stride : 0);
+  d.predicted =
+      std::span<const PredictedGap>(predicted_.data(), num_candidates_ > 0 ? n * stride : 0);
   d.predicted_stride = static_cast<int>(stride);
-  d.candidates = std::span<const Candidate>(candidates_.data(), static_cast<std::size_t>(num_candidates_));
+  d.candidates =
+      std::span<const Candidate>(candidates_.data(), static_cast<std::size_t>(num_candidates_));
   d.moving_returns = scorer_.moving_returns();
   d.repaired_ranges = repaired_;
   d.gaps_truncated = truncated_;

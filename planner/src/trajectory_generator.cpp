@@ -45,9 +45,11 @@ void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
                      const GapFeasibility& feasibility, double lifespan,
                      std::vector<TrajectoryPose>* out) {
   const double heading = feasibility.intercept.heading;
-  const Eigen::Vector2d u = config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d u =
+      config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
   const double t_max = std::min(lifespan, config.propagation.integrate_maxt);
-  const double t_stop = TimeWithin(u, feasibility.terminal_goal, config.trajectory.goal_stop_radius);
+  const double t_stop =
+      TimeWithin(u, feasibility.terminal_goal, config.trajectory.goal_stop_radius);
   auto past = [&](double t, const Eigen::Vector2d& p) {
     const double r = p.norm();
     return r > (gap.p_left + gap.v_left * t).norm() && r > (gap.p_right + gap.v_right * t).norm();
@@ -61,13 +63,15 @@ void GenerateGoToGoal(const PlannerConfig& config, const Eigen::Vector2d& goal_R
   const double v = config.robot.max_vel_x;
   const Eigen::Vector2d u = d > 1e-12 ? Eigen::Vector2d(goal_R * (v / d)) : Eigen::Vector2d::Zero();
   const double reach = std::max(0.0, d - config.trajectory.go_to_goal_stop_radius) / v;
-  SampleLine(config, u, std::min(reach, config.propagation.integrate_maxt),
-             [](double, const Eigen::Vector2d&) { return false; }, out);
+  SampleLine(
+      config, u, std::min(reach, config.propagation.integrate_maxt),
+      [](double, const Eigen::Vector2d&) { return false; }, out);
 }
 
 void GenerateStandStill(const PlannerConfig& config, std::vector<TrajectoryPose>* out) {
-  SampleLine(config, Eigen::Vector2d::Zero(), config.propagation.integrate_maxt,
-             [](double, const Eigen::Vector2d&) { return false; }, out);
+  SampleLine(
+      config, Eigen::Vector2d::Zero(), config.propagation.integrate_maxt,
+      [](double, const Eigen::Vector2d&) { return false; }, out);
 }
 
 }  // namespace dgap

@@ -41,8 +41,8 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
     if (!scan.full_circle && a + 1 == m) break;
     const int b = (a + 1) % m;
     const Keyed& kb = keys_[static_cast<std::size_t>(b)];
-    const bool agent = moving(ka) && moving(kb) && ka.v.dot(kb.v) > 0.0 &&
-                       (ka.p - kb.p).norm() < max_width;
+    const bool agent =
+        moving(ka) && moving(kb) && ka.v.dot(kb.v) > 0.0 && (ka.p - kb.p).norm() < max_width;
     if (!agent || m < 2) continue;
     for (int i = (ka.index + 1) % n; i != kb.index; i = (i + 1) % n) {
       if (scan.Free(i)) continue;
@@ -101,7 +101,8 @@ TrajectoryScore TrajectoryScorer::Score(std::span<const TrajectoryPose> poses,
     for (int k = 1; k < checks; ++k) {
       const double f = static_cast<double>(k) / checks;
       if (f * length < exempt) continue;
-      const double dk = Clearance(a.p + f * (poses[i].p - a.p), a.time + f * (poses[i].time - a.time));
+      const double dk =
+          Clearance(a.p + f * (poses[i].p - a.p), a.time + f * (poses[i].time - a.time));
       s.min_clearance = std::min(s.min_clearance, dk);
       if (dk < r_infl) {
         s.collision = true;

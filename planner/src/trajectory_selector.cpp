@@ -36,8 +36,8 @@ SwitchReason TrajectorySelector::Decide(const Transform2& X_RO, double scan_time
   for (std::size_t i = 0; i < poses_O_.size(); ++i) {
     const TrajectoryPose& p = poses_O_[i];
     const Eigen::Vector2d p_R = X_RO * p.p;
-    scratch_R_.push_back(TrajectoryPose{p.time - scan_time, p_R,
-                                        p.yaw + std::atan2(X_RO.rotation(1, 0), X_RO.rotation(0, 0))});
+    scratch_R_.push_back(TrajectoryPose{
+        p.time - scan_time, p_R, p.yaw + std::atan2(X_RO.rotation(1, 0), X_RO.rotation(0, 0))});
     if (p_R.norm() < best) {
       best = p_R.norm();
       closest = i;

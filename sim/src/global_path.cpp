@@ -64,7 +64,7 @@ std::vector<float> WallDistances(const StaticMap& map, double reach) {
 /// keeps `clearance`. Between the clearance and the preferred clearance the multiplier rises
 /// linearly to 1 + proximity_cost at the clearance.
 struct CostField {
-  std::vector<float> distance;   ///< WallDistances, capped at the preferred clearance
+  std::vector<float> distance;    ///< WallDistances, capped at the preferred clearance
   std::vector<float> multiplier;  ///< 0 = blocked
 };
 
@@ -102,8 +102,7 @@ std::optional<int> SnapToFree(const OccupancyGrid& g, const std::vector<float>& 
   double best_d = kSnapRadius;
   for (int iy = py - reach; iy <= py + reach; ++iy) {
     for (int ix = px - reach; ix <= px + reach; ++ix) {
-      if (!g.InBounds(ix, iy) || blocked(static_cast<std::size_t>(iy) * g.width + ix))
-        continue;
+      if (!g.InBounds(ix, iy) || blocked(static_cast<std::size_t>(iy) * g.width + ix)) continue;
       const double d = (g.CellCenter(ix, iy) - p).norm();
       if (d < best_d || (d == best_d && !best)) {
         best_d = d;

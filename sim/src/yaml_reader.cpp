@@ -36,8 +36,7 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
     if (!node || node.IsNull()) throw InputError(name, 0, "", "empty document");
     return node;
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                     "malformed YAML: " + e.msg);
+    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
   }
 }
 
@@ -62,9 +61,9 @@ std::vector<double> ReadDoubles(const YAML::Node& node, const std::string& file,
                                 const std::string& key, int n) {
   if (!node.IsSequence()) throw InputError(file, LineOf(node), key, "expected a list of numbers");
   if (n >= 0 && static_cast<int>(node.size()) != n) {
-    throw InputError(file, LineOf(node), key,
-                     "expected " + std::to_string(n) + " numbers, got " +
-                         std::to_string(node.size()));
+    throw InputError(
+        file, LineOf(node), key,
+        "expected " + std::to_string(n) + " numbers, got " + std::to_string(node.size()));
   }
   std::vector<double> out;
   out.reserve(node.size());

@@ -65,8 +65,8 @@ TEST(GapDetectorTest, CorridorHasAGapAheadAndBehind) {
   int ahead = 0, behind = 0;
   for (const Gap& g : d.simplified) {
     const Eigen::Vector2d mid = g.left.p_R.normalized() + g.right.p_R.normalized();
-    const double c = std::atan2(g.left.p_R.y(), g.left.p_R.x()) -
-                     0.5 * GapSpan(g.left.p_R, g.right.p_R);
+    const double c =
+        std::atan2(g.left.p_R.y(), g.left.p_R.x()) - 0.5 * GapSpan(g.left.p_R, g.right.p_R);
     (std::cos(c) > 0.0 ? ahead : behind)++;
     EXPECT_NEAR(std::abs(g.left.p_R.y()), 1.0, 1e-6);
     EXPECT_NEAR(std::abs(g.right.p_R.y()), 1.0, 1e-6);

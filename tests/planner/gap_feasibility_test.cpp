@@ -36,7 +36,8 @@ TEST(ParallelNavigationTest, InterceptMeetsTheTargetAndMatchesSimulatedPursuit) 
     const Intercept ic = ParallelNavigation(p, v, 1.0);
     if (!ic.feasible) continue;
     ++feasible;
-    const Eigen::Vector2d robot = ic.time * Eigen::Vector2d(std::cos(ic.heading), std::sin(ic.heading));
+    const Eigen::Vector2d robot =
+        ic.time * Eigen::Vector2d(std::cos(ic.heading), std::sin(ic.heading));
     EXPECT_LT((robot - (p + v * ic.time)).norm(), 1e-9);
     EXPECT_NEAR(SimulatedInterceptTime(p, v, 1.0), ic.time, 2e-3 + 1e-3 * ic.time);
   }

@@ -85,7 +85,8 @@ TEST(PlannerTest, RobotFollowingItsTrajectoriesPassesTheDoorway) {
     Eigen::Vector2d target = traj.empty() ? ego.p_OR : traj.back().p;
     for (std::size_t i = 0; i + 1 < traj.size(); ++i) {
       if (traj[i + 1].time >= t + 0.2) {
-        const double f = std::clamp((t + 0.2 - traj[i].time) / (traj[i + 1].time - traj[i].time), 0.0, 1.0);
+        const double f =
+            std::clamp((t + 0.2 - traj[i].time) / (traj[i + 1].time - traj[i].time), 0.0, 1.0);
         target = traj[i].p + f * (traj[i + 1].p - traj[i].p);
         break;
       }
@@ -101,8 +102,8 @@ TEST(PlannerTest, RobotFollowingItsTrajectoriesPassesTheDoorway) {
     EXPECT_LT(std::abs(ego.p_OR.y()), 1.2 - 0.2) << t;
     const double to_posts = std::min((ego.p_OR - Eigen::Vector2d(2.0, -0.1)).norm(),
                                      (ego.p_OR - Eigen::Vector2d(2.0, -0.9)).norm());
-    const bool in_wall_band = std::abs(ego.p_OR.x() - 2.0) < 0.225 &&
-                              (ego.p_OR.y() > -0.1 || ego.p_OR.y() < -0.9);
+    const bool in_wall_band =
+        std::abs(ego.p_OR.x() - 2.0) < 0.225 && (ego.p_OR.y() > -0.1 || ego.p_OR.y() < -0.9);
     EXPECT_FALSE(in_wall_band) << t;
     EXPECT_GT(to_posts, 0.225) << t << " at " << ego.p_OR.transpose();
   }

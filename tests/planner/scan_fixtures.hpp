@@ -28,7 +28,9 @@ class SyntheticScan {
   }
   /// Axis-aligned box outline.
   SyntheticScan& Box(double x0, double y0, double x1, double y1) {
-    return Segment({x0, y0}, {x1, y0}).Segment({x1, y0}, {x1, y1}).Segment({x1, y1}, {x0, y1})
+    return Segment({x0, y0}, {x1, y0})
+        .Segment({x1, y0}, {x1, y1})
+        .Segment({x1, y1}, {x0, y1})
         .Segment({x0, y1}, {x0, y0});
   }
 

@@ -44,7 +44,8 @@ TEST(TrajectoryScorerTest, PoseCostFollowsTheExponentialBand) {
   EXPECT_NEAR(scorer.Score(near, {0.5, 0.65}, 1).cost, std::exp(-5.0 * 0.125), 2e-3);
   // The pose cost is the mean over the scored poses: one near pose and one far pose halve it,
   // and a trajectory with more poses near the wall costs no more than one with a single one.
-  const std::vector<TrajectoryPose> mixed{{0, {0, 0}, 0}, {0.5, {0.5, 0.65}, 0}, {1, {0.5, 0.4}, 0}};
+  const std::vector<TrajectoryPose> mixed{
+      {0, {0, 0}, 0}, {0.5, {0.5, 0.65}, 0}, {1, {0.5, 0.4}, 0}};
   EXPECT_NEAR(scorer.Score(mixed, {0.5, 0.4}, 1).cost, 0.5 * std::exp(-5.0 * 0.125), 2e-3);
   const std::vector<TrajectoryPose> along{
       {0, {0, 0}, 0}, {0.5, {0.5, 0.65}, 0}, {1, {1.0, 0.65}, 0}, {1.5, {1.5, 0.65}, 0}};

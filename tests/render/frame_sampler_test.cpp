@@ -21,11 +21,12 @@ TEST(FrameSamplerTest, OneFramePerPeriodOverTenSecondsAtFiveMilliseconds) {
   const FrameSampler sampler(10.0, 0.005);
   const auto frames = FrameSteps(sampler, 2000);  // t in [0, 10) s
   ASSERT_EQ(frames.size(), 100u);
-  for (std::size_t n = 0; n < frames.size(); ++n) EXPECT_EQ(frames[n], 20 * static_cast<std::int64_t>(n));
+  for (std::size_t n = 0; n < frames.size(); ++n)
+    EXPECT_EQ(frames[n], 20 * static_cast<std::int64_t>(n));
 }
 
 TEST(FrameSamplerTest, OneFramePerPeriodWhenThePeriodIsNotAMultipleOfDt) {
-  const FrameSampler sampler(10.0, 0.03);  // 3.33 steps per frame
+  const FrameSampler sampler(10.0, 0.03);        // 3.33 steps per frame
   const auto frames = FrameSteps(sampler, 334);  // steps 0..333: t = 0 .. 9.99 s
   ASSERT_EQ(frames.size(), 100u);                // frames for t = 0, 0.1, ..., 9.9
   for (std::size_t n = 1; n < frames.size(); ++n) {

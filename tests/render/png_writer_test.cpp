@@ -15,8 +15,10 @@ Image Pattern(std::uint8_t alpha_of_odd) {
   image.Resize(37, 21);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      image.Set(x, y, {static_cast<std::uint8_t>(7 * x), static_cast<std::uint8_t>(11 * y),
-                       static_cast<std::uint8_t>(x ^ y), static_cast<std::uint8_t>((x + y) % 2 ? alpha_of_odd : 255)});
+      image.Set(x, y,
+                {static_cast<std::uint8_t>(7 * x), static_cast<std::uint8_t>(11 * y),
+                 static_cast<std::uint8_t>(x ^ y),
+                 static_cast<std::uint8_t>((x + y) % 2 ? alpha_of_odd : 255)});
     }
   }
   return image;

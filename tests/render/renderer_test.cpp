@@ -50,8 +50,7 @@ TEST_F(RendererTest, DrawsRobotColourAtTheRobotsPixel) {
   // Behind the centre, away from the heading line (heading points to +x).
   EXPECT_EQ(PixelAt(image_, view, frame_.robot.p_W - Point2(0.15, 0.0)), config_.palette.robot);
   // Just outside the disc there is background again.
-  EXPECT_EQ(PixelAt(image_, view, frame_.robot.p_W - Point2(0.5, 0.0)),
-            config_.palette.background);
+  EXPECT_EQ(PixelAt(image_, view, frame_.robot.p_W - Point2(0.5, 0.0)), config_.palette.background);
 }
 
 TEST_F(RendererTest, RobotPixelMovesWithTheRobot) {
@@ -99,7 +98,10 @@ TEST_F(RendererTest, StatusLineHasTextPixels) {
 }
 
 TEST_F(RendererTest, OccupiedCellsUseOccupiedColour) {
-  map_.occupancy = {.resolution = 0.5, .origin = {0.0, 0.0}, .width = 20, .height = 20,
+  map_.occupancy = {.resolution = 0.5,
+                    .origin = {0.0, 0.0},
+                    .width = 20,
+                    .height = 20,
                     .cells = std::vector<std::uint8_t>(400, 0)};
   map_.occupancy.cells[2 * 20 + 14] = 1;  // cell (14, 2): x in [7, 7.5), y in [1, 1.5)
   Renderer renderer(config_, map_);

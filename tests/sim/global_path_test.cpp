@@ -88,7 +88,7 @@ TEST(GlobalPathTest, RunsThroughTheMiddleOfTheDoorway) {
   const double y = CrossingAtX5(path);
   EXPECT_GT(y, 1.35);  // the taut path would cross at 1.7, 0.3 m from the upper post
   EXPECT_LT(y, 1.65);
-  EXPECT_LT(Length(path), 12.5);  // the taut path is about 10.97 m
+  EXPECT_LT(Length(path), 12.5);                           // the taut path is about 10.97 m
   EXPECT_EQ(path, PlanGlobalPath(map, start, goal, 0.3));  // deterministic
 }
 

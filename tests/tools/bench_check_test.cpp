@@ -27,7 +27,8 @@ json Record(const std::string& planner, const std::string& world, int i,
 std::vector<json> Batch(const std::string& planner, const std::string& world, int n,
                         int successes) {
   std::vector<json> out;
-  for (int i = 0; i < n; ++i) out.push_back(Record(planner, world, i, i < successes ? "success" : "collision"));
+  for (int i = 0; i < n; ++i)
+    out.push_back(Record(planner, world, i, i < successes ? "success" : "collision"));
   return out;
 }
 
@@ -58,7 +59,7 @@ TEST(BenchCheckTest, LosingOneSuccessPassesLosingTwoFails) {
 
 TEST(BenchCheckTest, MissingAndErrorEpisodesCountAsFailuresOtherPlannersAreIgnored) {
   const auto baseline = Join(Batch("dgap", "empty", 3, 3), Batch("path", "empty", 3, 0));
-  std::vector<json> current = Batch("dgap", "empty", 1, 1);           // two missing
+  std::vector<json> current = Batch("dgap", "empty", 1, 1);  // two missing
   current.push_back(Record("dgap", "empty", 1, "error"));
   current = Join(current, Batch("path", "empty", 3, 3));  // other planner: ignored
   const CheckReport r = CompareWithBaseline(baseline, current, "dgap", 1);

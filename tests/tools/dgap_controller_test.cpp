@@ -144,9 +144,9 @@ TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
   EXPECT_EQ(config.mpc.q_position, 2.5);
   EXPECT_EQ(config.projection.r_zero, 0.8);
   EXPECT_EQ(config.planner.robot.inf_ratio, 1.3);
-  EXPECT_THROW(ApplyOverrides(sim::LoadYamlString("mpc: {q_pos: 2.5}\n", "overrides"),
-                              "overrides", &config),
-               sim::InputError);
+  EXPECT_THROW(
+      ApplyOverrides(sim::LoadYamlString("mpc: {q_pos: 2.5}\n", "overrides"), "overrides", &config),
+      sim::InputError);
   EXPECT_THROW(ApplyOverrides(sim::LoadYamlString("dgap: {robot: {radius: 1}}\n", "overrides"),
                               "overrides", &config),
                sim::InputError);

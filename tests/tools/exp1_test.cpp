@@ -30,7 +30,7 @@ TEST(Exp1Test, TrialsAreDeterministicAndExposeTheirGeometry) {
     // Sampling ranges of the spec.
     EXPECT_GE(a.gap.left.range, 0.25);
     EXPECT_LE(a.gap.left.range, 1.0);
-    EXPECT_LE(a.gap.left.p_R.x(), 1e-12);   // left point in the left half-plane
+    EXPECT_LE(a.gap.left.p_R.x(), 1e-12);  // left point in the left half-plane
     EXPECT_GE(a.gap.right.p_R.x(), -1e-12);
     if (a.outcome == Exp1Outcome::kSuccess) {
       EXPECT_FALSE(a.trajectory.empty());

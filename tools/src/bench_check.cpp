@@ -57,8 +57,8 @@ CheckReport CompareWithBaseline(const std::vector<json>& baseline, const std::ve
 
 std::string FormatCheckReport(const CheckReport& report, const std::string& planner,
                               int tolerance) {
-  std::string out = fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", "world", "episodes",
-                                "baseline", "now", "");
+  std::string out =
+      fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", "world", "episodes", "baseline", "now", "");
   for (const WorldCheck& w : report.worlds) {
     out += fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", w.world, w.episodes,
                        w.baseline_successes, w.current_successes, w.passed ? "ok" : "FAIL");
@@ -69,16 +69,15 @@ std::string FormatCheckReport(const CheckReport& report, const std::string& plan
     out += fmt::format("{} episodes changed their outcome:\n", report.changes.size());
     for (const auto& c : report.changes) out += "  " + c + "\n";
   }
-  out += report.passed
-             ? fmt::format("check passed: no world lost more than {} {} successes\n", tolerance,
-                           planner)
-             : fmt::format("check FAILED: a world lost more than {} {} successes\n", tolerance,
-                           planner);
+  out += report.passed ? fmt::format("check passed: no world lost more than {} {} successes\n",
+                                     tolerance, planner)
+                       : fmt::format("check FAILED: a world lost more than {} {} successes\n",
+                                     tolerance, planner);
   return out;
 }
 
-std::vector<json> UpdatedBaseline(const std::vector<json>& baseline, const std::vector<json>& current,
-                                  const std::string& planner) {
+std::vector<json> UpdatedBaseline(const std::vector<json>& baseline,
+                                  const std::vector<json>& current, const std::string& planner) {
   std::vector<json> out;
   for (const json& r : baseline) {
     if (r.value("planner", std::string()) != planner) out.push_back(r);

@@ -47,7 +47,8 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
     e.planner = planner;
     e.world = r.value("world", std::string());
     e.scenario = r.value("scenario", std::string());
-    const fs::path file = fs::path(DGAP_SOURCE_DIR) / "scenarios" / e.world / (e.scenario + ".yaml");
+    const fs::path file =
+        fs::path(DGAP_SOURCE_DIR) / "scenarios" / e.world / (e.scenario + ".yaml");
     if (!fs::is_regular_file(file)) {
       throw sim::InputError(baseline_path, 0, r.value("episode_key", std::string("episode")),
                             "no scenario file " + file.string() +
@@ -97,8 +98,7 @@ void Check(const CheckOptions& o) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
   const std::vector<json> baseline = ReadResults(baseline_path).records;
-  const std::vector<json> current =
-      RunEpisodes(o, EpisodesOf(baseline, o.planner, baseline_path));
+  const std::vector<json> current = RunEpisodes(o, EpisodesOf(baseline, o.planner, baseline_path));
   if (o.update) {
     WriteResultsAtomically(baseline_path, UpdatedBaseline(baseline, current, o.planner));
     std::fprintf(stderr, "dgap check: replaced the %s episodes of %s\n", o.planner.c_str(),

@@ -11,15 +11,13 @@
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() {
-  return {"dgap", "pgap", "dwa", "teb", "mpc", "path"};
-}
+std::vector<std::string> ControllerNames() { return {"dgap", "pgap", "dwa", "teb", "mpc", "path"}; }
 
 namespace {
 
 /// The top-level sections of a scenario's `planner:` overrides, whichever planner runs: a
 /// scenario may tune several planners, and a misspelt section is an error for all of them.
-constexpr const char* kPlannerSections[] = {"dgap", "mpc",  "projection", "controller",
+constexpr const char* kPlannerSections[] = {"dgap", "mpc", "projection", "controller",
                                             "dwa",  "teb", "mpc_local"};
 
 void CheckPlannerSections(const sim::Scenario& scenario) {

@@ -153,8 +153,7 @@ void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
   if (!overrides || overrides.IsNull()) return;
   sim::YamlMap root(overrides, file, "planner");
   ReadPlannerSection(root, &config->planner);
-  ReadSection(root, "mpc", &config->mpc,
-              [](auto& c, auto&& visit) { VisitMpcFields(c, visit); });
+  ReadSection(root, "mpc", &config->mpc, [](auto& c, auto&& visit) { VisitMpcFields(c, visit); });
   ReadSection(root, "projection", &config->projection,
               [](auto& c, auto&& visit) { VisitProjectionFields(c, visit); });
   ReadSection(root, "controller", config,
@@ -221,13 +220,12 @@ void DgapController::OnScan(const Observation& obs) {
   scan_yaw_ = robot.yaw;
   points_W_.clear();
   const double free_threshold = scan.range_max - config_.planner.scan.free_tolerance;
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity();
-       ++i) {
+  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
     const double r = scan.ranges[i];
     if (!std::isfinite(r) || r < scan.range_min || r >= free_threshold) continue;
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    points_W_.push_back(robot.p_W + R_WR * Eigen::Vector2d(r * std::cos(bearing),
-                                                           r * std::sin(bearing)));
+    points_W_.push_back(robot.p_W +
+                        R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
   }
   PushSample(&perception_times_, Seconds(start));
 }
@@ -370,8 +368,8 @@ Eigen::Vector2d DgapController::TrackTrajectory(const Observation& obs, double d
   const mpc::MpcResult& result = solver_.Solve(inputs);
   ++mpc_status_counts_[static_cast<std::size_t>(result.status)];
   PushSample(&mpc_times_, result.solve_time);
-  last_source_ = mpc::HasSolution(result.status) ? CommandSource::kMpc
-                                                 : CommandSource::kMpcFallback;
+  last_source_ =
+      mpc::HasSolution(result.status) ? CommandSource::kMpc : CommandSource::kMpcFallback;
   prediction_W_.clear();
   for (const mpc::State& x : result.states) {
     if (prediction_W_.size() == prediction_W_.capacity()) break;

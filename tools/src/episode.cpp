@@ -177,7 +177,7 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
 
   result.duration = world.time();
   result.collisions = world.collision_count();
-  result.outcome = !result.reached_goal  ? Outcome::kTimeout
+  result.outcome = !result.reached_goal    ? Outcome::kTimeout
                    : result.collisions > 0 ? Outcome::kCollision
                                            : Outcome::kSuccess;
   result.mean_speed = result.duration > 0.0 ? result.path_length / result.duration : 0.0;
@@ -193,8 +193,8 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
 namespace {
 
 nlohmann::json ToJson(const TimingStats& t) {
-  return {{"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"max", t.max},
-          {"count", t.count}};
+  return {
+      {"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"max", t.max}, {"count", t.count}};
 }
 
 /// JSON has no infinity: a missing quantity is null.

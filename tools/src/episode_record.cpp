@@ -45,8 +45,8 @@ nlohmann::json ToJson(const sim::SimConfig& c) {
 }
 
 nlohmann::json ToJson(const EpisodeConfig& c) {
-  return {{"scan_rate", c.scan_rate},         {"plan_rate", c.plan_rate},
-          {"control_rate", c.control_rate},   {"goal_radius", c.goal_radius},
+  return {{"scan_rate", c.scan_rate},           {"plan_rate", c.plan_rate},
+          {"control_rate", c.control_rate},     {"goal_radius", c.goal_radius},
           {"personal_space", c.personal_space}, {"sample_rate", c.sample_rate}};
 }
 

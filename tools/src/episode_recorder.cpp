@@ -49,18 +49,24 @@ render::GapSides SidesToWorld(const Pose2& X_WR, const Eigen::Vector2d& left_R,
 
 dgap::RejectReason GapReject(const dgap::GapPlan& plan) {
   return plan.manipulated.reject != dgap::RejectReason::kNone ? plan.manipulated.reject
-                                                               : plan.feasibility.reject;
+                                                              : plan.feasibility.reject;
 }
 
 /// A short word for the frame label of a rejected gap.
 const char* RejectWord(dgap::RejectReason reason) {
   switch (reason) {
-    case dgap::RejectReason::kNone: return "";
-    case dgap::RejectReason::kTooNarrow: return " narrow";
-    case dgap::RejectReason::kKinematicallyInfeasible: return " no intercept";
-    case dgap::RejectReason::kClosesBeforeIntercept: return " closes";
-    case dgap::RejectReason::kEndsInTheWay: return " end in way";
-    case dgap::RejectReason::kCollision: return " collision";
+    case dgap::RejectReason::kNone:
+      return "";
+    case dgap::RejectReason::kTooNarrow:
+      return " narrow";
+    case dgap::RejectReason::kKinematicallyInfeasible:
+      return " no intercept";
+    case dgap::RejectReason::kClosesBeforeIntercept:
+      return " closes";
+    case dgap::RejectReason::kEndsInTheWay:
+      return " end in way";
+    case dgap::RejectReason::kCollision:
+      return " collision";
   }
   return "";
 }

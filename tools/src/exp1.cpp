@@ -55,7 +55,8 @@ bool Passed(const Eigen::Vector2d& p, const Eigen::Vector2d& l, const Eigen::Vec
     return e.x() * d.y() - e.y() * d.x();
   };
   const double along = e.squaredNorm() > 0.0 ? (p - r).dot(e) / e.squaredNorm() : -1.0;
-  const bool crossed = side(Eigen::Vector2d::Zero()) * side(p) < 0.0 && along >= 0.0 && along <= 1.0;
+  const bool crossed =
+      side(Eigen::Vector2d::Zero()) * side(p) < 0.0 && along >= 0.0 && along <= 1.0;
   const double b = std::atan2(p.y(), p.x());
   const double b_r = std::atan2(r.y(), r.x());
   const bool inside = CcwAngle(b_r, b) <= GapSpan(l, r);
@@ -67,11 +68,16 @@ bool Passed(const Eigen::Vector2d& p, const Eigen::Vector2d& l, const Eigen::Vec
 
 std::string_view Exp1OutcomeName(Exp1Outcome o) {
   switch (o) {
-    case Exp1Outcome::kSuccess: return "success";
-    case Exp1Outcome::kKinematicallyInfeasible: return "kinematically_infeasible";
-    case Exp1Outcome::kTooNarrow: return "too_narrow";
-    case Exp1Outcome::kCollision: return "collision";
-    case Exp1Outcome::kNotThrough: return "not_through_within_horizon";
+    case Exp1Outcome::kSuccess:
+      return "success";
+    case Exp1Outcome::kKinematicallyInfeasible:
+      return "kinematically_infeasible";
+    case Exp1Outcome::kTooNarrow:
+      return "too_narrow";
+    case Exp1Outcome::kCollision:
+      return "collision";
+    case Exp1Outcome::kNotThrough:
+      return "not_through_within_horizon";
   }
   return "unknown";
 }
@@ -95,8 +101,8 @@ Exp1Trial RunExp1Trial(const Exp1Options& o, const PlannerConfig& config, std::u
   Classify(config.detection.radial_near_angle, &g);
   trial.life = PropagateGap(config, g);
   // No global path: the local waypoint lies far out on the gap's bisector.
-  const double bisector = std::atan2(g.left.p_R.y(), g.left.p_R.x()) -
-                          0.5 * GapSpan(g.left.p_R, g.right.p_R);
+  const double bisector =
+      std::atan2(g.left.p_R.y(), g.left.p_R.x()) - 0.5 * GapSpan(g.left.p_R, g.right.p_R);
   trial.inflated = ManipulateGap(config, g, Polar(10.0, bisector));
   if (trial.inflated.reject == RejectReason::kTooNarrow) {
     trial.outcome = Exp1Outcome::kTooNarrow;
@@ -109,7 +115,8 @@ Exp1Trial RunExp1Trial(const Exp1Options& o, const PlannerConfig& config, std::u
     return trial;
   }
   trial.trajectory.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
-  GeneratePursuit(config, trial.inflated, trial.feasibility, trial.life.lifespan, &trial.trajectory);
+  GeneratePursuit(config, trial.inflated, trial.feasibility, trial.life.lifespan,
+                  &trial.trajectory);
   // The ideal constant-speed robot does not stop at the end of the pursuit line: it keeps its
   // velocity until the horizon.
   std::vector<TrajectoryPose>& traj = trial.trajectory;
@@ -145,8 +152,9 @@ Exp1Trial RunExp1Trial(const Exp1Options& o, const PlannerConfig& config, std::u
     const double t1 = std::min(traj[i + 1].time, t_check);
     const double len = t1 - t0;
     const Eigen::Vector2d v_robot =
-        traj[i + 1].time > t0 ? Eigen::Vector2d((traj[i + 1].p - traj[i].p) / (traj[i + 1].time - t0))
-                              : Eigen::Vector2d::Zero();
+        traj[i + 1].time > t0
+            ? Eigen::Vector2d((traj[i + 1].p - traj[i].p) / (traj[i + 1].time - t0))
+            : Eigen::Vector2d::Zero();
     for (const GapPoint* gp : {&g.left, &g.right}) {
       const Eigen::Vector2d d0 = traj[i].p - (gp->p_R + gp->v_R * t0);
       clearance = std::min(clearance, MinDistance(d0, v_robot - gp->v_R, len));

@@ -37,9 +37,12 @@ void AddExp1Command(CLI::App& app) {
     }
     fmt::print("{} trials in {:.3f} s\n", options->trials, s.seconds);
     const nlohmann::json infeasible{
-        {"no_intercept", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kKinematicallyInfeasible)]},
-        {"closes_before_intercept", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kClosesBeforeIntercept)]},
-        {"gap_end_crosses_path", s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kEndsInTheWay)]}};
+        {"no_intercept",
+         s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kKinematicallyInfeasible)]},
+        {"closes_before_intercept",
+         s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kClosesBeforeIntercept)]},
+        {"gap_end_crosses_path",
+         s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kEndsInTheWay)]}};
     fmt::print("  infeasible split: {}\n", infeasible.dump());
     nlohmann::json config;
     const PlannerConfig planner_config = Exp1PlannerConfig(*options);

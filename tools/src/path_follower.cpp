@@ -42,8 +42,9 @@ sim::VelocityCommand PathFollower::Control(const Observation& obs) {
     while (true) {
       const double left = (path[i + 1] - q).norm();
       if (remaining <= left || i + 2 >= path.size()) {
-        target = left > 0.0 ? Eigen::Vector2d(q + std::min(remaining, left) / left * (path[i + 1] - q))
-                            : Eigen::Vector2d(path[i + 1]);
+        target = left > 0.0
+                     ? Eigen::Vector2d(q + std::min(remaining, left) / left * (path[i + 1] - q))
+                     : Eigen::Vector2d(path[i + 1]);
         break;
       }
       remaining -= left;

@@ -30,19 +30,20 @@ struct PlannerConfig {
   } robot;
 
   struct Scan {
-    int max_beams{2048};             ///< capacity of the scan buffers [beams]
-    double free_tolerance{1e-3};     ///< a ray is free when r ≥ range_max − free_tolerance [m]
+    int max_beams{2048};          ///< capacity of the scan buffers [beams]
+    double free_tolerance{1e-3};  ///< a ray is free when r ≥ range_max − free_tolerance [m]
     double full_circle_tolerance{1e-3};  ///< |N·increment − 2π| below this: scan wraps [rad]
   } scan;
 
   struct Detection {
-    int max_gaps{128};                 ///< capacity of every gap list [gaps]
-    double radial_jump_factor{3.0};    ///< range discontinuity threshold, × robot_radius [-]
-    double swept_chord_factor{3.0};    ///< min chord of a swept gap, × robot_radius [-]
+    int max_gaps{128};               ///< capacity of every gap list [gaps]
+    double radial_jump_factor{3.0};  ///< range discontinuity threshold, × robot_radius [-]
+    double swept_chord_factor{3.0};  ///< min chord of a swept gap, × robot_radius [-]
     double large_swept_span{1.5 * std::numbers::pi};  ///< swept gaps wider than this are kept [rad]
     double merge_clearance_factor{2.0};  ///< merge clearance behind merged ends, × radius [-]
-    double swept_merge_factor{3.0};    ///< range match to merge a swept gap, × robot_radius [-]
-    double radial_near_angle{0.75 * std::numbers::pi};  ///< near-side angle above which radial [rad]
+    double swept_merge_factor{3.0};      ///< range match to merge a swept gap, × robot_radius [-]
+    double radial_near_angle{0.75 *
+                             std::numbers::pi};  ///< near-side angle above which radial [rad]
   } detection;
 
   struct Association {
@@ -55,9 +56,9 @@ struct PlannerConfig {
     /// Defaults chosen by closed-loop trials (README, "Tuning"): the simulated laser has no
     /// noise, so a gap point's jitter is about one beam spacing (≈ 6 cm at 5 m), and walking
     /// pedestrians turn within a second.
-    double Q{2.0};             ///< white-noise intensity on gap-point velocity [m²/s³]
-    double R{0.01};            ///< measurement noise variance per axis [m²]
-    double max_substep{0.01};  ///< longest prediction sub-step [s]
+    double Q{2.0};                  ///< white-noise intensity on gap-point velocity [m²/s³]
+    double R{0.01};                 ///< measurement noise variance per axis [m²]
+    double max_substep{0.01};       ///< longest prediction sub-step [s]
     double max_scan_interval{1.0};  ///< a longer gap between scans restarts every model [s]
     /// Models younger than this report a static world point (the [P24] rule, 2 s there): a
     /// freshly seen point is usually an occlusion edge whose first velocities are transients [s].
@@ -80,20 +81,20 @@ struct PlannerConfig {
   } manipulation;
 
   struct Trajectory {
-    double goal_stop_radius{0.25};        ///< pursuit stops this close to the terminal goal [m]
-    double go_to_goal_stop_radius{0.1};   ///< go-to-goal stops this close to the goal [m]
-    double waypoint_step{0.1};            ///< sampling of the global path for visibility [m]
+    double goal_stop_radius{0.25};           ///< pursuit stops this close to the terminal goal [m]
+    double go_to_goal_stop_radius{0.1};      ///< go-to-goal stops this close to the goal [m]
+    double waypoint_step{0.1};               ///< sampling of the global path for visibility [m]
     double waypoint_visibility_factor{0.5};  ///< visible if range − factor·radius > distance [-]
   } trajectory;
 
   struct Scoring {
-    double max_pose_to_scan_dist{0.5};  ///< pose-cost cut-off and terminal pull-in [m]
+    double max_pose_to_scan_dist{0.5};     ///< pose-cost cut-off and terminal pull-in [m]
     double collision_check_spacing{0.05};  ///< collision checks between poses this dense [m]
-    double Q{1.0};                      ///< pose-cost scale [-]
-    double Q_f{1.0};                    ///< terminal-cost weight [1/m]
-    double pen_exp_weight{5.0};         ///< pose-cost decay [1/m]
-    double agent_width_factor{4.0};     ///< moving agent: its ends closer than this × r_infl [-]
-    double agent_min_speed{0.1};        ///< moving agent: both ends faster than this [m/s]
+    double Q{1.0};                         ///< pose-cost scale [-]
+    double Q_f{1.0};                       ///< terminal-cost weight [1/m]
+    double pen_exp_weight{5.0};            ///< pose-cost decay [1/m]
+    double agent_width_factor{4.0};  ///< moving agent: its ends closer than this × r_infl [-]
+    double agent_min_speed{0.1};     ///< moving agent: both ends faster than this [m/s]
   } scoring;
 };
 
@@ -112,7 +113,7 @@ inline int HorizonSteps(const PlannerConfig& c) {
 /// reference to the double or int. One field list, used for YAML loading, result files and
 /// validation messages. Works on const and non-const configs.
 template <class Config, class Visitor>
-  requires std::is_same_v<std::remove_const_t<Config>, PlannerConfig>
+requires std::is_same_v<std::remove_const_t<Config>, PlannerConfig>
 void VisitFields(Config& c, Visitor&& visit) {
   visit("robot.robot_radius", c.robot.robot_radius);
   visit("robot.inf_ratio", c.robot.inf_ratio);

@@ -31,8 +31,9 @@ class GapAssociator final {
   /// For each current point, the index of its previous point, or −1 (no partner within
   /// assoc_thresh). `X_CP` maps previous-frame positions into the current robot frame.
   /// Does not allocate.
-  void Associate(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> previous,
-                 const Transform2& X_CP, std::span<int> current_to_previous);
+  void Associate(std::span<const Eigen::Vector2d> current,
+                 std::span<const Eigen::Vector2d> previous, const Transform2& X_CP,
+                 std::span<int> current_to_previous);
 
  private:
   double assoc_thresh_;

@@ -13,11 +13,11 @@ namespace dgap {
 
 /// A gap prepared for planning, in the robot frame of the scan.
 struct ManipulatedGap {
-  Eigen::Vector2d p_left{0.0, 0.0}, p_right{0.0, 0.0};  ///< inflated ends [m]
+  Eigen::Vector2d p_left{0.0, 0.0}, p_right{0.0, 0.0};          ///< inflated ends [m]
   Eigen::Vector2d p_left_end{0.0, 0.0}, p_right_end{0.0, 0.0};  ///< the ends before inflation [m]
-  Eigen::Vector2d v_left{0.0, 0.0}, v_right{0.0, 0.0};  ///< their velocities [m/s]
-  Eigen::Vector2d p_goal{0.0, 0.0};                     ///< gap goal [m]
-  Eigen::Vector2d v_goal{0.0, 0.0};                     ///< gap goal velocity [m/s]
+  Eigen::Vector2d v_left{0.0, 0.0}, v_right{0.0, 0.0};          ///< their velocities [m/s]
+  Eigen::Vector2d p_goal{0.0, 0.0};                             ///< gap goal [m]
+  Eigen::Vector2d v_goal{0.0, 0.0};                             ///< gap goal velocity [m/s]
   bool converted{false};  ///< radial gap conversion moved the far end (now static)
   RejectReason reject{RejectReason::kNone};  ///< kTooNarrow if inflation failed
 };

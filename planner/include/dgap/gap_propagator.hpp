@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Gap lifespans (spec §4), checked every propagation.check_step: both ends move at their constant gap-only velocity with the robot
-// frozen; the gap is "closed" when its ends cross in front of the robot (lifespan rewound to
-// the last instant it was open and wider than 2·r_infl) and "overlapped" when it widens
-// through the back; otherwise it lives the whole horizon.
+// Gap lifespans (spec §4), checked every propagation.check_step: both ends move at their constant
+// gap-only velocity with the robot frozen; the gap is "closed" when its ends cross in front of the
+// robot (lifespan rewound to the last instant it was open and wider than 2·r_infl) and "overlapped"
+// when it widens through the back; otherwise it lives the whole horizon.
 
 #include <span>
 

@@ -37,12 +37,12 @@ enum class ScanStatus {
 
 /// What Plan produced.
 enum class PlanStatus {
-  kFollowingGap,   ///< a gap pursuit trajectory is followed
-  kGoToGoal,       ///< a straight go-to-goal trajectory is followed
-  kStandStill,     ///< standing still scored best; the trajectory holds the current position
-  kNoTrajectory,   ///< every candidate collides; trajectory empty, use a fallback command
-  kNoScan,         ///< no valid scan yet (or the last one was rejected)
-  kNoGlobalPath,   ///< the global path is empty
+  kFollowingGap,  ///< a gap pursuit trajectory is followed
+  kGoToGoal,      ///< a straight go-to-goal trajectory is followed
+  kStandStill,    ///< standing still scored best; the trajectory holds the current position
+  kNoTrajectory,  ///< every candidate collides; trajectory empty, use a fallback command
+  kNoScan,        ///< no valid scan yet (or the last one was rejected)
+  kNoGlobalPath,  ///< the global path is empty
 };
 
 struct PlanInputs {
@@ -52,14 +52,13 @@ struct PlanInputs {
 /// Per-stage wall times of the last UpdateScan/Plan [s] (steady clock, debug only).
 struct StageTimings {
   double clean{0.0}, detect{0.0}, simplify{0.0}, estimate{0.0};
-  double propagate{0.0}, manipulate{0.0}, feasibility{0.0}, generate{0.0}, score{0.0},
-      select{0.0};
+  double propagate{0.0}, manipulate{0.0}, feasibility{0.0}, generate{0.0}, score{0.0}, select{0.0};
 };
 
 /// What planning did with one simplified gap.
 struct GapPlan {
   GapLifespan life;
-  bool converted{false};       ///< radial gap conversion applied
+  bool converted{false};  ///< radial gap conversion applied
   ManipulatedGap manipulated;
   GapFeasibility feasibility;  ///< reject = why the gap yields no trajectory
 };
@@ -67,7 +66,7 @@ struct GapPlan {
 /// One candidate trajectory.
 struct Candidate {
   CandidateKind kind{CandidateKind::kStandStill};
-  int gap{-1};                              ///< index into simplified gaps, −1 for stand-still
+  int gap{-1};  ///< index into simplified gaps, −1 for stand-still
   TrajectoryScore score;
   RejectReason reject{RejectReason::kNone};  ///< kCollision when the score is infinite
   std::vector<TrajectoryPose> poses_R;       ///< times relative to the scan
@@ -94,9 +93,9 @@ struct PlanResult {
   /// Followed trajectory in R (robot frame at scan_time) and O, absolute times [s].
   std::vector<TrajectoryPose> trajectory_R;
   std::vector<TrajectoryPose> trajectory_O;
-  double scan_time{0.0};                         ///< time of the scan planned on [s]
-  Eigen::Vector2d local_waypoint_R{0.0, 0.0};    ///< farthest visible global-path point [m]
-  bool robot_in_contact{false};  ///< a return closer than robot_radius
+  double scan_time{0.0};                       ///< time of the scan planned on [s]
+  Eigen::Vector2d local_waypoint_R{0.0, 0.0};  ///< farthest visible global-path point [m]
+  bool robot_in_contact{false};                ///< a return closer than robot_radius
   PlanDebug debug;
 };
 

@@ -22,7 +22,7 @@
 namespace dgap {
 
 struct TrajectoryScore {
-  double cost{0.0};           ///< J, +∞ on collision
+  double cost{0.0};  ///< J, +∞ on collision
   bool collision{false};
   double min_clearance{0.0};  ///< smallest d over the scored poses [m]
 };
@@ -57,8 +57,8 @@ class TrajectoryScorer final {
   PlannerConfig config_;
   std::vector<Eigen::Vector2d> static_;
   std::vector<Moving> moving_;
-  std::vector<Keyed> keys_;       // raw gap points sorted by scan index
-  std::vector<int> owner_;        // per beam: key of the agent it moves with, or −1
+  std::vector<Keyed> keys_;  // raw gap points sorted by scan index
+  std::vector<int> owner_;   // per beam: key of the agent it moves with, or −1
 };
 
 }  // namespace dgap

@@ -14,17 +14,17 @@ namespace dgap {
 
 /// A laser scan as handed in by the caller (not copied until UpdateScan cleans it).
 struct ScanView {
-  double angle_min{0.0};        ///< bearing of ranges[0] in the robot frame [rad]
-  double angle_increment{0.0};  ///< bearing step, > 0, counter-clockwise [rad]
-  double range_min{0.0};        ///< [m]
-  double range_max{0.0};        ///< a ray at range_max (or NaN/Inf/negative) has no return [m]
+  double angle_min{0.0};           ///< bearing of ranges[0] in the robot frame [rad]
+  double angle_increment{0.0};     ///< bearing step, > 0, counter-clockwise [rad]
+  double range_min{0.0};           ///< [m]
+  double range_max{0.0};           ///< a ray at range_max (or NaN/Inf/negative) has no return [m]
   std::span<const double> ranges;  ///< [m]
 };
 
 /// Ego motion at one instant.
 struct EgoState {
-  Eigen::Vector2d v_R{0.0, 0.0};   ///< robot velocity expressed in the robot frame [m/s]
-  double yaw_rate{0.0};            ///< robot angular velocity ω [rad/s]
+  Eigen::Vector2d v_R{0.0, 0.0};  ///< robot velocity expressed in the robot frame [m/s]
+  double yaw_rate{0.0};           ///< robot angular velocity ω [rad/s]
   /// Robot inertial acceleration expressed in the robot frame, R_ORᵀ·a_O [m/s²] (for circular
   /// motion at constant body velocity this is the centripetal ω × v, not zero).
   Eigen::Vector2d a_R{0.0, 0.0};
@@ -54,11 +54,11 @@ struct ScanData {
 
 /// One end of a gap: its measurement and, once tracked, its model and estimated velocity.
 struct GapPoint {
-  int index{0};                    ///< scan index
-  double range{0.0};               ///< [m]
-  Eigen::Vector2d p_R{0.0, 0.0};   ///< measured position [m]
-  Eigen::Vector2d v_R{0.0, 0.0};   ///< gap-only velocity v_s = v_{s/e} + v_e (frozen robot) [m/s]
-  std::int64_t model_id{-1};       ///< EKF identity, stable across scans while associated
+  int index{0};                   ///< scan index
+  double range{0.0};              ///< [m]
+  Eigen::Vector2d p_R{0.0, 0.0};  ///< measured position [m]
+  Eigen::Vector2d v_R{0.0, 0.0};  ///< gap-only velocity v_s = v_{s/e} + v_e (frozen robot) [m/s]
+  std::int64_t model_id{-1};      ///< EKF identity, stable across scans while associated
 };
 
 /// A gap: free space counter-clockwise from `right` to `left` (may wrap through index 0).
@@ -71,9 +71,9 @@ struct Gap {
 
 /// A pose of a trajectory. Time is absolute, on the clock of UpdateScan's `time`.
 struct TrajectoryPose {
-  double time{0.0};               ///< [s]
-  Eigen::Vector2d p{0.0, 0.0};    ///< position [m] (frame given by the container)
-  double yaw{0.0};                ///< heading [rad]
+  double time{0.0};             ///< [s]
+  Eigen::Vector2d p{0.0, 0.0};  ///< position [m] (frame given by the container)
+  double yaw{0.0};              ///< heading [rad]
 };
 
 /// Clockwise angle swept from the left end's bearing to the right end's, in [0, 2π): the

@@ -108,7 +108,8 @@ std::runtime_error IoError(const char* verb, const std::string& path, const char
 void WritePng(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    throw std::invalid_argument("cannot write PNG file '" + path + "': image is empty or its "
+    throw std::invalid_argument("cannot write PNG file '" + path +
+                                "': image is empty or its "
                                 "buffer does not match its size");
   }
   std::FILE* file = std::fopen(path.c_str(), "wb");

@@ -28,7 +28,7 @@ namespace {
 constexpr int kDiscSegments = 24;
 constexpr double kArcStep = 3.0 * std::numbers::pi / 180.0;  // gap arc tessellation [rad]
 constexpr int kMaxArcSegments = 120;
-constexpr GLushort kDashPattern = 0x0F0F;                      // 4 on, 4 off (× stipple factor)
+constexpr GLushort kDashPattern = 0x0F0F;  // 4 on, 4 off (× stipple factor)
 constexpr std::size_t kTextReserve = 128;
 
 struct UnitCircle {
@@ -149,15 +149,18 @@ Point2 GapArc(const Point2& centre, const GapSides& sides) {
 
 /// Colour ramp for time in the summary: deep blue → cyan → green → yellow → red, f in [0, 1].
 Rgba8 TimeColour(double f) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {{
-      {20, 40, 150}, {0, 170, 200}, {60, 190, 60}, {240, 200, 0}, {220, 40, 30}}};
+  static constexpr std::array<std::array<double, 3>, 5> kStops = {
+      {{20, 40, 150}, {0, 170, 200}, {60, 190, 60}, {240, 200, 0}, {220, 40, 30}}};
   f = std::clamp(f, 0.0, 1.0) * (kStops.size() - 1);
   const auto i = std::min(static_cast<std::size_t>(f), kStops.size() - 2);
   const double t = f - static_cast<double>(i);
   Rgba8 c;
-  c.r = static_cast<std::uint8_t>(std::lround(kStops[i][0] + t * (kStops[i + 1][0] - kStops[i][0])));
-  c.g = static_cast<std::uint8_t>(std::lround(kStops[i][1] + t * (kStops[i + 1][1] - kStops[i][1])));
-  c.b = static_cast<std::uint8_t>(std::lround(kStops[i][2] + t * (kStops[i + 1][2] - kStops[i][2])));
+  c.r =
+      static_cast<std::uint8_t>(std::lround(kStops[i][0] + t * (kStops[i + 1][0] - kStops[i][0])));
+  c.g =
+      static_cast<std::uint8_t>(std::lround(kStops[i][1] + t * (kStops[i + 1][1] - kStops[i][1])));
+  c.b =
+      static_cast<std::uint8_t>(std::lround(kStops[i][2] + t * (kStops[i + 1][2] - kStops[i][2])));
   return c;
 }
 
@@ -179,17 +182,18 @@ void PixelSpace(int width, int height) {
 void ValidateMap(const MapRecord& map) {
   const bool finite = map.min_W.allFinite() && map.max_W.allFinite();
   if (!finite || !(map.max_W.x() > map.min_W.x()) || !(map.max_W.y() > map.min_W.y())) {
-    throw std::invalid_argument("render map extent must be finite with max > min (got min (" +
-                                std::to_string(map.min_W.x()) + ", " + std::to_string(map.min_W.y()) +
-                                "), max (" + std::to_string(map.max_W.x()) + ", " +
-                                std::to_string(map.max_W.y()) + "))");
+    throw std::invalid_argument(
+        "render map extent must be finite with max > min (got min (" +
+        std::to_string(map.min_W.x()) + ", " + std::to_string(map.min_W.y()) + "), max (" +
+        std::to_string(map.max_W.x()) + ", " + std::to_string(map.max_W.y()) + "))");
   }
   const OccupancyRecord& g = map.occupancy;
   if (g.width < 0 || g.height < 0 ||
       g.cells.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) ||
       ((g.width > 0) && !(g.resolution > 0.0))) {
-    throw std::invalid_argument("render map occupancy grid needs width*height cells and a "
-                                "resolution > 0 [m]");
+    throw std::invalid_argument(
+        "render map occupancy grid needs width*height cells and a "
+        "resolution > 0 [m]");
   }
 }
 
@@ -223,8 +227,7 @@ void CompositeOver(const Image& background, Image* out) {
 ViewTransform ValidatedMapView(const RenderConfig& config, const MapRecord& map) {
   Validate(config);
   ValidateMap(map);
-  return ViewTransform::FitExtent(map.min_W, map.max_W, config.width, config.height,
-                                  config.margin);
+  return ViewTransform::FitExtent(map.min_W, map.max_W, config.width, config.height, config.margin);
 }
 
 enum class Swatch { kDisc, kLine, kDashed, kBold, kDot, kCross };
@@ -434,12 +437,14 @@ void Renderer::DrawPlannerDebug(const FrameRecord& frame, const ViewTransform& v
     }
     if (!gap.label.empty()) {
       // Label just outside the arc's mid point, away from the robot.
-      const Point2 out = (mid - centre).norm() > 1e-9 ? Point2((mid - centre).normalized()) : Point2(1, 0);
+      const Point2 out =
+          (mid - centre).norm() > 1e-9 ? Point2((mid - centre).normalized()) : Point2(1, 0);
       const Eigen::Vector2d p = view.WorldToPixel(mid + 10.0 * px * out);
       const int w = TextWidth(gap.label, config_.text_scale);
-      text_.push_back({static_cast<int>(p.x()) - (out.x() < 0 ? w : 0),
-                       static_cast<int>(p.y()) - (out.y() > 0 ? kGlyphHeight * config_.text_scale : 0),
-                       gap.label, c});
+      text_.push_back(
+          {static_cast<int>(p.x()) - (out.x() < 0 ? w : 0),
+           static_cast<int>(p.y()) - (out.y() > 0 ? kGlyphHeight * config_.text_scale : 0),
+           gap.label, c});
     }
   }
 }
@@ -561,9 +566,9 @@ void Renderer::DrawFrame(const FrameRecord& frame, Image* out) {
   Segment(robot.p_W,
           robot.p_W + robot.radius * Point2(std::cos(robot.heading), std::sin(robot.heading)));
 
-  const int n = std::snprintf(status_buffer_.data(), status_buffer_.size(),
-                              "t = %.2f s   v = %.2f m/s   %s", frame.time, frame.speed,
-                              frame.status.c_str());
+  const int n =
+      std::snprintf(status_buffer_.data(), status_buffer_.size(), "t = %.2f s   v = %.2f m/s   %s",
+                    frame.time, frame.speed, frame.status.c_str());
   const std::string_view status = Written(status_buffer_, n);
   const int s = config_.text_scale;
   DrawStatusPanel(TextWidth(status, s));

@@ -84,8 +84,10 @@ bool EncodeVideo(const std::string& frames_dir, double fps, const std::string& o
                  std::string* message) {
   const std::string ffmpeg = FindInPath("ffmpeg");
   if (ffmpeg.empty()) {
-    SetMessage(message, "ffmpeg not found in PATH; install it with `apt-get install ffmpeg` to get "
-                        "a video; frames are in " + frames_dir);
+    SetMessage(message,
+               "ffmpeg not found in PATH; install it with `apt-get install ffmpeg` to get "
+               "a video; frames are in " +
+                   frames_dir);
     return false;
   }
   if (!(std::isfinite(fps) && fps > 0.0)) {
@@ -102,10 +104,22 @@ bool EncodeVideo(const std::string& frames_dir, double fps, const std::string& o
   std::snprintf(fps_text, sizeof(fps_text), "%g", fps);
   const std::string log_path = out_mp4 + ".log";
   // yuv420p for player compatibility; H.264 needs even sides, hence the pad filter.
-  const std::vector<std::string> args = {
-      ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text, "-i",
-      frames_dir + "/frame_%06d.png", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-      "-pix_fmt", "yuv420p", out_mp4};
+  const std::vector<std::string> args = {ffmpeg,
+                                         "-nostdin",
+                                         "-y",
+                                         "-loglevel",
+                                         "error",
+                                         "-framerate",
+                                         fps_text,
+                                         "-i",
+                                         frames_dir + "/frame_%06d.png",
+                                         "-vf",
+                                         "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                         "-c:v",
+                                         "libx264",
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         out_mp4};
   const int status = RunProcess(args, log_path);
   if (status == -1) {
     SetMessage(message, "cannot run " + ffmpeg + ": " + std::strerror(errno));

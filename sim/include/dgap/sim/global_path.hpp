@@ -14,8 +14,8 @@
 namespace dgap::sim {
 
 struct GlobalPathConfig {
-  double clearance{0.225};           ///< the robot centre never comes closer to a wall [m]
-  double preferred_clearance{0.6};   ///< closer than this to a wall costs extra [m]
+  double clearance{0.225};          ///< the robot centre never comes closer to a wall [m]
+  double preferred_clearance{0.6};  ///< closer than this to a wall costs extra [m]
   /// Extra cost per metre travelled at `clearance`, falling linearly to 0 at the preferred
   /// clearance: a step there costs (1 + proximity_cost) times its length [-].
   double proximity_cost{3.0};

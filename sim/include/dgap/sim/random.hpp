@@ -13,7 +13,12 @@
 namespace dgap::sim {
 
 /// Named random streams of an episode.
-enum class Stream : std::uint64_t { kPedestrians = 1, kLaserNoise = 2, kScenario = 3, kPlanner = 4 };
+enum class Stream : std::uint64_t {
+  kPedestrians = 1,
+  kLaserNoise = 2,
+  kScenario = 3,
+  kPlanner = 4
+};
 
 /// SplitMix64 finaliser: a well-mixed 64-bit hash.
 constexpr std::uint64_t Mix64(std::uint64_t x) {

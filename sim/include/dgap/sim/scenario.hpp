@@ -20,18 +20,18 @@ struct AgentSpec {
 };
 
 struct Scenario {
-  std::string name;                    ///< e.g. "hospital_07"
-  std::string source;                  ///< file it was loaded from ("" when generated)
-  std::string world;                   ///< world file path, resolved relative to the scenario file
-  Eigen::Vector2d start{0.0, 0.0};     ///< robot start position [m]
-  double start_yaw{0.0};               ///< robot start heading [rad]
-  Eigen::Vector2d goal{0.0, 0.0};      ///< robot goal position [m]
-  double goal_yaw{0.0};                ///< goal heading [rad]; informational, the goal test
-                                       ///< ignores heading (Arena's yaw tolerance is 2π)
-  std::vector<AgentSpec> agents;       ///< pedestrians
-  std::uint64_t seed{0};               ///< root seed of the episode
-  double timeout{300.0};               ///< episode time limit [s]
-  YAML::Node planner;                  ///< planner overrides, passed through untouched (may be null)
+  std::string name;                 ///< e.g. "hospital_07"
+  std::string source;               ///< file it was loaded from ("" when generated)
+  std::string world;                ///< world file path, resolved relative to the scenario file
+  Eigen::Vector2d start{0.0, 0.0};  ///< robot start position [m]
+  double start_yaw{0.0};            ///< robot start heading [rad]
+  Eigen::Vector2d goal{0.0, 0.0};   ///< robot goal position [m]
+  double goal_yaw{0.0};             ///< goal heading [rad]; informational, the goal test
+                                    ///< ignores heading (Arena's yaw tolerance is 2π)
+  std::vector<AgentSpec> agents;    ///< pedestrians
+  std::uint64_t seed{0};            ///< root seed of the episode
+  double timeout{300.0};            ///< episode time limit [s]
+  YAML::Node planner;               ///< planner overrides, passed through untouched (may be null)
 };
 
 /// Loads our YAML scenario. @throws InputError (file, line, key) on bad input, also when `path`

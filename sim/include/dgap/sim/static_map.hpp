@@ -20,11 +20,11 @@ struct Segment {
 
 /// Occupancy grid: cells_[iy * width + ix] != 0 means obstacle.
 struct OccupancyGrid {
-  double resolution{0.05};               ///< cell edge [m]
-  Eigen::Vector2d origin{0.0, 0.0};      ///< world position of the bottom-left corner of cell (0,0) [m]
-  int width{0};                          ///< cells along x
-  int height{0};                         ///< cells along y
-  std::vector<std::uint8_t> cells;       ///< width*height, row-major from the bottom row
+  double resolution{0.05};           ///< cell edge [m]
+  Eigen::Vector2d origin{0.0, 0.0};  ///< world position of the bottom-left corner of cell (0,0) [m]
+  int width{0};                      ///< cells along x
+  int height{0};                     ///< cells along y
+  std::vector<std::uint8_t> cells;   ///< width*height, row-major from the bottom row
 
   bool InBounds(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
   /// Out-of-bounds cells count as occupied.
@@ -41,27 +41,27 @@ struct OccupancyGrid {
 /// near the query instead of all of them. Chosen over a distance transform on the grid because it
 /// gives exact distances to the zero-thickness wall segments at any resolution.
 struct SegmentIndex {
-  Eigen::Vector2d origin{0.0, 0.0};   ///< lower-left corner of bucket (0,0) [m]
-  double bucket{0.5};                 ///< bucket edge [m]
-  int nx{0};                          ///< buckets along x
-  int ny{0};                          ///< buckets along y
-  std::size_t wall_count{0};          ///< walls.size() when built; a mismatch means stale
-  std::vector<std::uint32_t> first;   ///< nx*ny+1 offsets into `items`, row-major from the bottom
-  std::vector<std::uint32_t> items;   ///< segment indices per bucket, ascending
+  Eigen::Vector2d origin{0.0, 0.0};  ///< lower-left corner of bucket (0,0) [m]
+  double bucket{0.5};                ///< bucket edge [m]
+  int nx{0};                         ///< buckets along x
+  int ny{0};                         ///< buckets along y
+  std::size_t wall_count{0};         ///< walls.size() when built; a mismatch means stale
+  std::vector<std::uint32_t> first;  ///< nx*ny+1 offsets into `items`, row-major from the bottom
+  std::vector<std::uint32_t> items;  ///< segment indices per bucket, ascending
 
   bool Empty() const { return nx == 0 || ny == 0; }
 };
 
 /// Static geometry of one world, whatever file it came from.
 struct StaticMap {
-  std::string name;                   ///< world name, e.g. "hospital"
-  std::string source;                 ///< path of the file it was loaded from
-  Eigen::Vector2d min{0.0, 0.0};      ///< lower-left corner of the map's extent [m]
-  Eigen::Vector2d max{0.0, 0.0};      ///< upper-right corner of the map's extent [m]
-  std::vector<Segment> walls;         ///< every wall edge (solid for robot, pedestrians, laser)
-  OccupancyGrid grid;                 ///< rasterised obstacles (walls and filled shapes)
+  std::string name;               ///< world name, e.g. "hospital"
+  std::string source;             ///< path of the file it was loaded from
+  Eigen::Vector2d min{0.0, 0.0};  ///< lower-left corner of the map's extent [m]
+  Eigen::Vector2d max{0.0, 0.0};  ///< upper-right corner of the map's extent [m]
+  std::vector<Segment> walls;     ///< every wall edge (solid for robot, pedestrians, laser)
+  OccupancyGrid grid;             ///< rasterised obstacles (walls and filled shapes)
   std::vector<Eigen::Vector2d> free_hints;  ///< points known to be in free space (may be empty)
-  SegmentIndex index;                 ///< bucket index of `walls` (see BuildIndex)
+  SegmentIndex index;                       ///< bucket index of `walls` (see BuildIndex)
 
   /// (Re)builds `index` from `walls` and the extent. LoadWorld calls it; call it again after
   /// editing `walls` by hand. Queries fall back to a linear scan while the index is stale.

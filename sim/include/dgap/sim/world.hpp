@@ -18,46 +18,47 @@ namespace dgap::sim {
 
 /// Holonomic robot, defaults of Arena's `rto`.
 struct RobotConfig {
-  double radius{0.225};        ///< disc radius [m]
-  double max_speed{1.0};       ///< per-axis linear speed limit [m/s]
-  double max_yaw_rate{1.0};    ///< angular speed limit [rad/s]
-  double velocity_gain{5.0};   ///< P gain of the velocity tracker, a = gain·(v_cmd − v) [1/s]
-  double max_accel{5.0};       ///< per-axis acceleration limit [m/s²]
-  double max_yaw_accel{5.0};   ///< angular acceleration limit [rad/s²]
+  double radius{0.225};       ///< disc radius [m]
+  double max_speed{1.0};      ///< per-axis linear speed limit [m/s]
+  double max_yaw_rate{1.0};   ///< angular speed limit [rad/s]
+  double velocity_gain{5.0};  ///< P gain of the velocity tracker, a = gain·(v_cmd − v) [1/s]
+  double max_accel{5.0};      ///< per-axis acceleration limit [m/s²]
+  double max_yaw_accel{5.0};  ///< angular acceleration limit [rad/s²]
 };
 
 /// 360° laser at the robot centre.
 struct LaserConfig {
-  int beams{512};              ///< rays over 2π, first at −π, counter-clockwise
-  double range_max{5.0};       ///< [m]; a ray with no return reports range_max
-  double range_min{0.0};       ///< [m]
-  double noise_stddev{0.0};    ///< Gaussian range noise [m], seeded from the episode seed
+  int beams{512};            ///< rays over 2π, first at −π, counter-clockwise
+  double range_max{5.0};     ///< [m]; a ray with no return reports range_max
+  double range_min{0.0};     ///< [m]
+  double noise_stddev{0.0};  ///< Gaussian range noise [m], seeded from the episode seed
 };
 
 enum class PedestrianBody { kDisc, kLegs };
 
 /// Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3).
 struct PedestrianConfig {
-  double v0{0.5};                    ///< walking desired speed [m/s]
-  double run_factor{2.0};            ///< running speed = run_factor·v0
-  double run_toggle_probability{0.1};///< chance to toggle walk/run per toggle period
-  double run_toggle_period{0.5};     ///< [s]
-  double tau{0.5};                   ///< relaxation time of the desired force [s]
-  double arrival_radius{0.3};        ///< waypoint reached within this distance [m]
-  double radius{0.3};                ///< body radius for laser and collisions [m]
+  double v0{0.5};                      ///< walking desired speed [m/s]
+  double run_factor{2.0};              ///< running speed = run_factor·v0
+  double run_toggle_probability{0.1};  ///< chance to toggle walk/run per toggle period
+  double run_toggle_period{0.5};       ///< [s]
+  double tau{0.5};                     ///< relaxation time of the desired force [s]
+  double arrival_radius{0.3};          ///< waypoint reached within this distance [m]
+  double radius{0.3};                  ///< body radius for laser and collisions [m]
   PedestrianBody body{PedestrianBody::kDisc};
-  double leg_radius{0.13};           ///< leg circle radius for kLegs [m]
-  double leg_offset{0.19};           ///< leg centre distance from the body centre, across the heading, for kLegs [m]
-  double social_factor{5.0};         ///< weight of the Moussaïd social force
-  double obstacle_factor{1.0};       ///< weight of the nearest-wall repulsion
-  double random_factor{0.1};         ///< weight of the random force
-  double neighbour_range{10.0};      ///< social interaction range [m]
-  bool react_to_robot{false};        ///< treat the robot as one more pedestrian in social forces
-  bool plan_around_walls{false};     ///< follow an A* path to the next waypoint instead of a line
+  double leg_radius{0.13};  ///< leg circle radius for kLegs [m]
+  double leg_offset{
+      0.19};  ///< leg centre distance from the body centre, across the heading, for kLegs [m]
+  double social_factor{5.0};      ///< weight of the Moussaïd social force
+  double obstacle_factor{1.0};    ///< weight of the nearest-wall repulsion
+  double random_factor{0.1};      ///< weight of the random force
+  double neighbour_range{10.0};   ///< social interaction range [m]
+  bool react_to_robot{false};     ///< treat the robot as one more pedestrian in social forces
+  bool plan_around_walls{false};  ///< follow an A* path to the next waypoint instead of a line
 };
 
 struct SimConfig {
-  double physics_dt{0.005};          ///< fixed physics step [s]
+  double physics_dt{0.005};  ///< fixed physics step [s]
   RobotConfig robot;
   LaserConfig laser;
   PedestrianConfig pedestrians;
@@ -65,19 +66,19 @@ struct SimConfig {
 
 /// Robot state in the world frame W.
 struct RobotState {
-  Eigen::Vector2d p_W{0.0, 0.0};     ///< position [m]
-  Eigen::Vector2d v_W{0.0, 0.0};     ///< velocity [m/s]
-  Eigen::Vector2d a_W{0.0, 0.0};     ///< acceleration applied in the last step [m/s²]
-  double yaw{0.0};                   ///< heading [rad]
-  double yaw_rate{0.0};              ///< [rad/s]
+  Eigen::Vector2d p_W{0.0, 0.0};  ///< position [m]
+  Eigen::Vector2d v_W{0.0, 0.0};  ///< velocity [m/s]
+  Eigen::Vector2d a_W{0.0, 0.0};  ///< acceleration applied in the last step [m/s²]
+  double yaw{0.0};                ///< heading [rad]
+  double yaw_rate{0.0};           ///< [rad/s]
 };
 
 struct PedestrianState {
-  Eigen::Vector2d p_W{0.0, 0.0};     ///< position [m]
-  Eigen::Vector2d v_W{0.0, 0.0};     ///< velocity [m/s]
-  double yaw{0.0};                   ///< heading: direction of the last non-negligible velocity [rad]
-  int target{0};                     ///< index of the waypoint it walks to
-  bool running{false};               ///< running at run_factor·v0 instead of walking at v0
+  Eigen::Vector2d p_W{0.0, 0.0};  ///< position [m]
+  Eigen::Vector2d v_W{0.0, 0.0};  ///< velocity [m/s]
+  double yaw{0.0};                ///< heading: direction of the last non-negligible velocity [rad]
+  int target{0};                  ///< index of the waypoint it walks to
+  bool running{false};            ///< running at run_factor·v0 instead of walking at v0
 };
 
 /// A laser scan in the robot frame: index i ↔ bearing angle_min + i·angle_increment.
@@ -86,13 +87,13 @@ struct LaserScan {
   double angle_increment{0.0};
   double range_min{0.0};
   double range_max{0.0};
-  std::vector<double> ranges;        ///< no return = range_max
+  std::vector<double> ranges;  ///< no return = range_max
 };
 
 /// Robot velocity command in the world frame.
 struct VelocityCommand {
-  Eigen::Vector2d v_W{0.0, 0.0};     ///< [m/s]
-  double yaw_rate{0.0};              ///< [rad/s]
+  Eigen::Vector2d v_W{0.0, 0.0};  ///< [m/s]
+  double yaw_rate{0.0};           ///< [rad/s]
 };
 
 class World final {
@@ -110,12 +111,12 @@ class World final {
   /// allocate after the first call.
   void Scan(LaserScan* out);
 
-  double time() const;                            ///< step_count × dt [s]
+  double time() const;  ///< step_count × dt [s]
   std::int64_t step_count() const;
   const RobotState& robot() const;
   std::span<const PedestrianState> pedestrians() const;
-  int collision_count() const;                    ///< rising edges of robot contact so far
-  bool in_contact() const;                        ///< robot overlaps a wall or pedestrian now
+  int collision_count() const;  ///< rising edges of robot contact so far
+  bool in_contact() const;      ///< robot overlaps a wall or pedestrian now
   /// Distance from the robot centre to the nearest pedestrian centre [m] (+inf with none).
   double NearestPedestrianDistance() const;
   /// Hash of every body's position and velocity bits, for determinism tests.

@@ -55,7 +55,9 @@ class YamlMap {
                            const std::string& what) const;
 
   const std::string& file() const { return file_; }
-  std::string KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string KeyPath(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
 
  private:
   void Touch(const std::string& key) { read_.insert(key); }

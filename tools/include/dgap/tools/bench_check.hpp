@@ -13,16 +13,16 @@ namespace dgap::tools {
 
 struct WorldCheck {
   std::string world;
-  int episodes{0};             ///< episodes of the baseline in this world
+  int episodes{0};  ///< episodes of the baseline in this world
   int baseline_successes{0};
-  int current_successes{0};    ///< a missing or error record counts as no success
-  bool passed{true};           ///< current ≥ baseline − tolerance
+  int current_successes{0};  ///< a missing or error record counts as no success
+  bool passed{true};         ///< current ≥ baseline − tolerance
 };
 
 struct CheckReport {
-  std::vector<WorldCheck> worlds;     ///< alphabetical
-  std::vector<std::string> changes;   ///< "hospital/hospital_03: success → collision"
-  bool passed{true};                  ///< every world passed
+  std::vector<WorldCheck> worlds;    ///< alphabetical
+  std::vector<std::string> changes;  ///< "hospital/hospital_03: success → collision"
+  bool passed{true};                 ///< every world passed
 };
 
 /// Compares the records of `planner` in `current` with those in `baseline`, keyed by world and
@@ -32,8 +32,7 @@ CheckReport CompareWithBaseline(const std::vector<nlohmann::json>& baseline,
                                 const std::string& planner, int tolerance);
 
 /// A table of the worlds and the list of changes, for the terminal.
-std::string FormatCheckReport(const CheckReport& report, const std::string& planner,
-                              int tolerance);
+std::string FormatCheckReport(const CheckReport& report, const std::string& planner, int tolerance);
 
 /// `baseline` with the records of `planner` replaced by those in `current`, sorted by key: what
 /// `dgap check --update` writes.

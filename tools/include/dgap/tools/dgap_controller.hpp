@@ -51,7 +51,8 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config);
 
 /// Applies the scenario's `planner:` overrides, a mapping with the optional sections `dgap`
 /// (PlannerConfig, nested by section), `mpc`, `projection` and `controller`. Unknown keys and
-/// wrong types inside them are errors; other top-level sections are left to other planners. @throws sim::InputError naming file, line and key.
+/// wrong types inside them are errors; other top-level sections are left to other planners. @throws
+/// sim::InputError naming file, line and key.
 void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
                     DgapControllerConfig* config);
 
@@ -106,7 +107,7 @@ class DgapController final : public Controller {
 
   std::vector<TrajectoryPose> trajectory_W_;  // followed trajectory, absolute times
   FollowedGap gap_;
-  const PlanResult* last_plan_{nullptr};     // owned by planner_
+  const PlanResult* last_plan_{nullptr};  // owned by planner_
   std::vector<Eigen::Vector2d> p_des_F_;
   std::vector<Eigen::Vector2d> prediction_W_;  // MPC positions x_0..x_N of the last solve
   Eigen::Vector2d v_prev_cmd_W_{0.0, 0.0};

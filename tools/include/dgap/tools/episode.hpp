@@ -4,11 +4,10 @@
 // One episode: a World, a Controller and the fixed-rate loop between them, with the outcome
 // (timeout → collision → success) and the per-episode metrics of the spec.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -20,12 +19,12 @@ namespace dgap::tools {
 /// Rates and thresholds of the episode loop. Every period must be a whole number of physics
 /// steps (checked by Validate).
 struct EpisodeConfig {
-  double scan_rate{25.0};       ///< laser rate [Hz]
-  double plan_rate{5.0};        ///< planner rate [Hz] (the original's controller rate)
-  double control_rate{10.0};    ///< controller (MPC + safety filter) rate [Hz]
-  double goal_radius{1.0};      ///< success radius around the goal [m]
-  double personal_space{1.0};   ///< "within 1 m of a pedestrian" radius [m]
-  double sample_rate{10.0};     ///< rate of the recorded trajectory samples [Hz]
+  double scan_rate{25.0};      ///< laser rate [Hz]
+  double plan_rate{5.0};       ///< planner rate [Hz] (the original's controller rate)
+  double control_rate{10.0};   ///< controller (MPC + safety filter) rate [Hz]
+  double goal_radius{1.0};     ///< success radius around the goal [m]
+  double personal_space{1.0};  ///< "within 1 m of a pedestrian" radius [m]
+  double sample_rate{10.0};    ///< rate of the recorded trajectory samples [Hz]
 };
 
 /// Every violation of `config` against `physics_dt` (empty when valid).
@@ -54,19 +53,19 @@ struct TrajectorySample {
 struct EpisodeResult {
   Outcome outcome{Outcome::kTimeout};
   bool reached_goal{false};
-  double time_to_goal{0.0};          ///< [s], valid when reached_goal
-  double duration{0.0};              ///< simulated time of the episode [s]
-  int collisions{0};                 ///< rising edges of robot contact
-  double path_length{0.0};           ///< [m], integrated every physics step
-  double mean_speed{0.0};            ///< path_length / duration [m/s]
+  double time_to_goal{0.0};             ///< [s], valid when reached_goal
+  double duration{0.0};                 ///< simulated time of the episode [s]
+  int collisions{0};                    ///< rising edges of robot contact
+  double path_length{0.0};              ///< [m], integrated every physics step
+  double mean_speed{0.0};               ///< path_length / duration [m/s]
   double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
   double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
-  double mean_jerk{0.0};             ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
-  TimingStats planner_time;          ///< wall time per Plan call [s]
-  TimingStats control_time;          ///< wall time per Control call [s]
+  double mean_jerk{0.0};     ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  TimingStats planner_time;  ///< wall time per Plan call [s]
+  TimingStats control_time;  ///< wall time per Control call [s]
   int plan_calls{0};
-  int plan_no_trajectory{0};         ///< Plan calls that found no trajectory
-  int plan_fallbacks{0};             ///< Plan calls that fell back
+  int plan_no_trajectory{0};  ///< Plan calls that found no trajectory
+  int plan_fallbacks{0};      ///< Plan calls that fell back
   int warnings{0};
   /// Controller-reported counts by name (e.g. "mpc_status.solved", "safety_filter_active").
   std::map<std::string, int> counters;
@@ -74,7 +73,7 @@ struct EpisodeResult {
   std::map<std::string, TimingStats> controller_timings;
   /// The controller's effective configuration (null when it reports none).
   nlohmann::json controller_config;
-  std::uint64_t trajectory_hash{0};  ///< hash of the world state at every sample (determinism)
+  std::uint64_t trajectory_hash{0};       ///< hash of the world state at every sample (determinism)
   std::vector<TrajectorySample> samples;  ///< at sample_rate
   std::vector<Eigen::Vector2d> global_path;
 };

@@ -5,7 +5,6 @@
 // effective configuration, input hashes, build) and what happened (outcome and metrics).
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "dgap/sim/scenario.hpp"

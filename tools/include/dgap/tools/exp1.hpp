@@ -34,17 +34,17 @@ std::string_view Exp1OutcomeName(Exp1Outcome o);
 struct Exp1Options {
   int trials{10000};
   std::uint64_t seed{1};
-  double robot_radius{0.2};   ///< [m], handled by inflation (inf_ratio 1)
-  double robot_speed{1.0};    ///< constant robot speed v_e [m/s]
-  double horizon{5.0};        ///< planning horizon T [s] (integrate_maxt)
+  double robot_radius{0.2};       ///< [m], handled by inflation (inf_ratio 1)
+  double robot_speed{1.0};        ///< constant robot speed v_e [m/s]
+  double horizon{5.0};            ///< planning horizon T [s] (integrate_maxt)
   double goal_stop_radius{0.01};  ///< the robot follows the pursuit line to the intercept [m]
-  double judge_step{0.002};   ///< sampling of the "passed through" test [s]
+  double judge_step{0.002};       ///< sampling of the "passed through" test [s]
 };
 
 /// Everything about one trial, for counting and for drawing.
 struct Exp1Trial {
   Exp1Outcome outcome{Exp1Outcome::kSuccess};
-  Gap gap;                          ///< sampled gap (points and velocities at t = 0)
+  Gap gap;  ///< sampled gap (points and velocities at t = 0)
   GapLifespan life;
   ManipulatedGap inflated;
   GapFeasibility feasibility;
@@ -52,14 +52,14 @@ struct Exp1Trial {
   /// Robot poses: the library's pursuit trajectory, continued at constant velocity to the
   /// horizon (empty if rejected).
   std::vector<TrajectoryPose> trajectory;
-  double pass_time{-1.0};           ///< when the robot passed the gap [s], −1 if it did not
-  double min_clearance{0.0};        ///< closest robot-centre to gap-point distance before passing [m]
+  double pass_time{-1.0};     ///< when the robot passed the gap [s], −1 if it did not
+  double min_clearance{0.0};  ///< closest robot-centre to gap-point distance before passing [m]
 };
 
 struct Exp1Summary {
   std::array<int, kExp1OutcomeCount> counts{};
   std::array<int, 8> infeasible_by_reason{};  ///< kKinematicallyInfeasible split by RejectReason
-  double seconds{0.0};  ///< wall time of the trials [s]
+  double seconds{0.0};                        ///< wall time of the trials [s]
 };
 
 /// The planner config the experiment uses (defaults plus the options above).

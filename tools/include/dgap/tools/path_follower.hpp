@@ -8,9 +8,9 @@
 namespace dgap::tools {
 
 struct PathFollowerConfig {
-  double speed{1.0};          ///< cruise speed along the path [m/s]
-  double lookahead{0.6};      ///< carrot distance along the path [m]
-  double slow_radius{1.0};    ///< slow down linearly inside this distance of the goal [m]
+  double speed{1.0};        ///< cruise speed along the path [m/s]
+  double lookahead{0.6};    ///< carrot distance along the path [m]
+  double slow_radius{1.0};  ///< slow down linearly inside this distance of the goal [m]
 };
 
 class PathFollower final : public Controller {

@@ -3,9 +3,8 @@
 
 // Where a result came from: git revision, build, and content hashes of its inputs.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace dgap::tools {

@@ -40,7 +40,7 @@ enum class LaserHit : std::uint8_t { kHit, kNoHit };
 
 /// One laser return: the ray's end point in the world frame.
 struct LaserReturn {
-  Point2 p_W{0.0, 0.0};         ///< hit point, or the ray end at max range for kNoHit [m]
+  Point2 p_W{0.0, 0.0};          ///< hit point, or the ray end at max range for kNoHit [m]
   LaserHit hit{LaserHit::kHit};  ///< kNoHit returns are drawn fainter
 };
 
@@ -55,9 +55,10 @@ enum class GapFeasibility : std::uint8_t { kFeasible, kInfeasible };
 
 /// One detected gap, as the planner's debug record describes it.
 struct GapRecord {
-  GapSides sides;                                        ///< current side points
-  std::string label;                                     ///< e.g. "radial", "swept"
-  GapFeasibility feasibility{GapFeasibility::kFeasible}; ///< infeasible gaps are drawn red and crossed
+  GapSides sides;     ///< current side points
+  std::string label;  ///< e.g. "radial", "swept"
+  GapFeasibility feasibility{
+      GapFeasibility::kFeasible};    ///< infeasible gaps are drawn red and crossed
   std::vector<GapSides> propagated;  ///< predicted future sides, nearest first; drawn fading out
 };
 
@@ -66,16 +67,16 @@ enum class CandidateStatus : std::uint8_t { kKept, kRejected };
 
 /// One candidate trajectory of the planner.
 struct CandidateTrajectory {
-  Polyline path_W;                            ///< positions along the trajectory [m]
+  Polyline path_W;                                 ///< positions along the trajectory [m]
   CandidateStatus status{CandidateStatus::kKept};  ///< rejected candidates are drawn greyed
 };
 
 /// Optional planner debug output for one frame.
 struct PlannerDebugRecord {
-  std::vector<GapRecord> gaps;                   ///< detected gaps
-  std::vector<CandidateTrajectory> candidates;   ///< drawn dashed
-  Polyline selected_W;                           ///< chosen trajectory, drawn bold (may be empty)
-  Polyline mpc_prediction_W;                     ///< MPC predicted positions (may be empty)
+  std::vector<GapRecord> gaps;                  ///< detected gaps
+  std::vector<CandidateTrajectory> candidates;  ///< drawn dashed
+  Polyline selected_W;                          ///< chosen trajectory, drawn bold (may be empty)
+  Polyline mpc_prediction_W;                    ///< MPC predicted positions (may be empty)
 };
 
 /// Everything drawn for one instant. Strings and vectors are read only during DrawFrame.
@@ -95,11 +96,11 @@ struct FrameRecord {
 
 /// Optional occupancy raster of the static map. Row 0 is the bottom row (y = origin.y).
 struct OccupancyRecord {
-  double resolution{0.05};             ///< cell edge [m]
-  Point2 origin{0.0, 0.0};             ///< world position of the lower-left corner of cell (0,0) [m]
-  int width{0};                        ///< cells along x
-  int height{0};                       ///< cells along y
-  std::vector<std::uint8_t> cells;     ///< width*height, row-major from the bottom; != 0 occupied
+  double resolution{0.05};          ///< cell edge [m]
+  Point2 origin{0.0, 0.0};          ///< world position of the lower-left corner of cell (0,0) [m]
+  int width{0};                     ///< cells along x
+  int height{0};                    ///< cells along y
+  std::vector<std::uint8_t> cells;  ///< width*height, row-major from the bottom; != 0 occupied
 };
 
 /// A straight wall edge [m].
@@ -110,10 +111,10 @@ struct WallSegment {
 
 /// The static world, drawn once per Renderer and cached.
 struct MapRecord {
-  Point2 min_W{0.0, 0.0};             ///< lower-left corner of the extent to show [m]
-  Point2 max_W{10.0, 10.0};           ///< upper-right corner of the extent to show [m]
-  std::vector<WallSegment> walls;     ///< wall edges
-  OccupancyRecord occupancy;          ///< drawn when occupancy.width * height > 0
+  Point2 min_W{0.0, 0.0};          ///< lower-left corner of the extent to show [m]
+  Point2 max_W{10.0, 10.0};        ///< upper-right corner of the extent to show [m]
+  std::vector<WallSegment> walls;  ///< wall edges
+  OccupancyRecord occupancy;       ///< drawn when occupancy.width * height > 0
 };
 
 /// One sample of a moving body's track.
@@ -136,15 +137,15 @@ struct CollisionRecord {
 
 /// A whole episode for the summary picture (frames are optional; tracks are what is drawn).
 struct EpisodeRecord {
-  MapRecord map;                           ///< static world
-  std::vector<FrameRecord> frames;         ///< recorded frames (may be empty)
-  Track robot_track;                       ///< robot path, coloured by time in the summary
-  std::vector<Track> pedestrian_tracks;    ///< pedestrian paths, drawn thin and faded
-  std::vector<CollisionRecord> collisions; ///< marked with red crosses
-  Point2 start_W{0.0, 0.0};                ///< robot start [m]
-  Point2 goal_W{0.0, 0.0};                 ///< goal [m]
-  double goal_radius{0.3};                 ///< goal tolerance circle [m]
-  std::string outcome;                     ///< e.g. "success", "collision", "timeout"
+  MapRecord map;                            ///< static world
+  std::vector<FrameRecord> frames;          ///< recorded frames (may be empty)
+  Track robot_track;                        ///< robot path, coloured by time in the summary
+  std::vector<Track> pedestrian_tracks;     ///< pedestrian paths, drawn thin and faded
+  std::vector<CollisionRecord> collisions;  ///< marked with red crosses
+  Point2 start_W{0.0, 0.0};                 ///< robot start [m]
+  Point2 goal_W{0.0, 0.0};                  ///< goal [m]
+  double goal_radius{0.3};                  ///< goal tolerance circle [m]
+  std::string outcome;                      ///< e.g. "success", "collision", "timeout"
 };
 
 /// Appends the robot and pedestrian positions of `frame` to the tracks of `episode`, creating a

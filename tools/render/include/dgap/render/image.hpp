@@ -33,7 +33,8 @@ struct Image {
   /// Byte offset of pixel (x, y). Precondition: inside the image.
   std::size_t Offset(int x, int y) const {
     return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-            static_cast<std::size_t>(x)) * 4;
+            static_cast<std::size_t>(x)) *
+           4;
   }
   /// True when (x, y) lies inside the image.
   bool Contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }

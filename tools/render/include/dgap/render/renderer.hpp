@@ -87,9 +87,9 @@ class Renderer final {
   Image background_;                           // map-view picture of background + map
   Point2 grid_min_W_{0.0, 0.0};                // grid texture corners [m]
   Point2 grid_max_W_{0.0, 0.0};
-  std::vector<TextItem> text_;                 // scratch: text to blit this picture
-  std::array<char, 256> status_buffer_{};      // scratch: formatted status line
-  std::array<char, 32> colour_bar_end_{};      // scratch: colour-bar end label
+  std::vector<TextItem> text_;             // scratch: text to blit this picture
+  std::array<char, 256> status_buffer_{};  // scratch: formatted status line
+  std::array<char, 32> colour_bar_end_{};  // scratch: colour-bar end label
 };
 
 }  // namespace dgap::render
