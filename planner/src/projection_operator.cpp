@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "require_field.hpp"
+
 namespace dgap {
 namespace {
 
@@ -74,10 +76,7 @@ Eigen::Vector2d Repel(const Source& source, const ProjectionConfig& config) {
 template <typename T>
 void Require(bool ok, const char* name, const char* rule, T value,
              std::vector<std::string>* errors) {
-  if (ok) return;
-  std::ostringstream message;
-  message << "projection." << name << " must be " << rule << " (got " << value << ")";
-  errors->push_back(message.str());
+  detail::RequireField("projection", ok, name, rule, value, errors);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../require_field.hpp"
 #include "dgap/baselines/local_geometry.hpp"
 #include "teb_problem.hpp"
 
@@ -15,14 +16,11 @@ namespace {
 template <typename T>
 void Require(bool ok, const char* name, const char* rule, T value,
              std::vector<std::string>* errors) {
-  if (ok) return;
-  std::ostringstream message;
-  message << "teb." << name << " must be " << rule << " (got " << value << ")";
-  errors->push_back(message.str());
+  detail::RequireField("teb", ok, name, rule, value, errors);
 }
 
-bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool NonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+constexpr auto Positive = detail::PositiveFinite;
+constexpr auto NonNegative = detail::NonNegativeFinite;
 
 Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);

@@ -4,21 +4,19 @@
 #include <cmath>
 #include <sstream>
 
+#include "../require_field.hpp"
+
 namespace dgap::mpc {
 namespace {
 
-// Appends "mpc.<name> must be <rule> (got <value>)" when `ok` is false.
 template <typename T>
 void Require(bool ok, const char* name, const char* rule, T value,
              std::vector<std::string>* errors) {
-  if (ok) return;
-  std::ostringstream message;
-  message << "mpc." << name << " must be " << rule << " (got " << value << ")";
-  errors->push_back(message.str());
+  detail::RequireField("mpc", ok, name, rule, value, errors);
 }
 
-bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
-bool NonNegativeFinite(double x) { return std::isfinite(x) && x >= 0.0; }
+using detail::NonNegativeFinite;
+using detail::PositiveFinite;
 
 }  // namespace
 
