@@ -68,6 +68,11 @@ void Planner::Reset() {
   num_candidates_ = 0;
 }
 
+std::span<const MovingReturn> Planner::moving_returns_R() const {
+  if (!has_scan_) return {};
+  return scorer_.moving();
+}
+
 ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double time) {
   const Clock::time_point t0 = Clock::now();
   timings_ = StageTimings{};
@@ -132,6 +137,9 @@ ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double
       }
     }
   }
+  // Split the returns into static and moving ones now, not at planning: the controller's
+  // safety filter reads the moving ones at the scan rate.
+  scorer_.SetScan(scan_, raw_gaps_);
   const Clock::time_point t4 = Clock::now();
 
   has_scan_ = true;
@@ -273,7 +281,6 @@ const PlanResult& Planner::Plan(const PlanInputs& inputs) {
   const Transform2 X_RO = X_OR.Inverse();
   result_.local_waypoint_R = LocalWaypoint(inputs.global_path_O, X_RO);
   const Eigen::Vector2d goal_R = X_RO * inputs.global_path_O.back();
-  scorer_.SetScan(scan_, raw_gaps_);
   PlanGaps(goal_R, Visible(goal_R));
 
   const Clock::time_point t0 = Clock::now();

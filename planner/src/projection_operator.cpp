@@ -31,6 +31,29 @@ void ForEachPoint(const ScanView& scan, F&& f) {
   }
 }
 
+// The relative-velocity step against the nearest moving return: updates *v, records what it
+// did in *out.
+void ProjectMoving(std::span<const MovingReturn> moving, const ProjectionConfig& config,
+                   Eigen::Vector2d* v, SafetyFilterResult* out) {
+  out->moving_distance = std::numeric_limits<double>::infinity();
+  const MovingReturn* nearest = nullptr;
+  for (const MovingReturn& m : moving) {
+    if (!m.p.allFinite() || !m.v.allFinite()) continue;
+    const double d = m.p.norm();
+    if (d >= kMinDistance && d < out->moving_distance) {
+      out->moving_distance = d;
+      nearest = &m;
+    }
+  }
+  if (nearest == nullptr) return;
+  const Eigen::Vector2d n = nearest->p / out->moving_distance;
+  const double psi = ProjectionPsi(out->moving_distance, config);
+  const double approach = (*v - nearest->v).dot(n);
+  if (psi < 0.0 || approach <= 0.0) return;
+  *v -= psi * approach * n;
+  out->moving_active = true;
+}
+
 template <typename Source>
 SafetyFilterResult Project(const Eigen::Vector2d& v_cmd, const Source& source,
                            const ProjectionConfig& config) {
@@ -114,6 +137,21 @@ SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
 SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R, const ScanView& scan,
                                            const ProjectionConfig& config) {
   return Project(v_cmd_R, scan, config);
+}
+
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
+                                           std::span<const Eigen::Vector2d> points_R,
+                                           std::span<const MovingReturn> moving_R,
+                                           const ProjectionConfig& config) {
+  // Moving step first, so that the static step — and its guarantee of no approach toward a
+  // return inside r_u — has the last word: backing away from an agent must not hit a wall.
+  SafetyFilterResult moving_step;
+  Eigen::Vector2d v = v_cmd_R.allFinite() ? v_cmd_R : Eigen::Vector2d::Zero();
+  if (config.moving_returns) ProjectMoving(moving_R, config, &v, &moving_step);
+  SafetyFilterResult out = Project(v, points_R, config);
+  out.moving_active = moving_step.moving_active;
+  out.moving_distance = moving_step.moving_distance;
+  return out;
 }
 
 Eigen::Vector2d RepulsionCommand(std::span<const Eigen::Vector2d> points_R,

@@ -56,7 +56,7 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
     if (o < 0) {
       static_.push_back(scan.Point(i));
     } else {
-      moving_.push_back(Moving{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
+      moving_.push_back(MovingReturn{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
     }
   }
 }
@@ -64,7 +64,9 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
 double TrajectoryScorer::Clearance(const Eigen::Vector2d& p_R, double t) const {
   double d2 = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& s : static_) d2 = std::min(d2, (s - p_R).squaredNorm());
-  for (const Moving& mv : moving_) d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
+  for (const MovingReturn& mv : moving_) {
+    d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
+  }
   return std::sqrt(d2);
 }
 

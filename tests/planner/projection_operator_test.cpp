@@ -150,6 +150,86 @@ TEST(ProjectionOperatorTest, ScanViewMatchesCartesianPoints) {
               1e-12);
 }
 
+// An agent ahead on +x at distance d approaching at `closing` m/s.
+std::vector<MovingReturn> Agent(double d, double closing) {
+  return {MovingReturn{{d, 0.0}, {-closing, 0.0}}};
+}
+
+TEST(ProjectionOperatorMovingTest, StandingStillBacksAwayAtTheClosingSpeedAtUnityRadius) {
+  const ProjectionConfig config;
+  const auto agent = Agent(config.r_unity, 0.8);
+  const std::vector<Eigen::Vector2d> points = {agent[0].p};
+  const SafetyFilterResult r =
+      ApplyProjectionOperator(Eigen::Vector2d::Zero(), points, agent, config);
+  EXPECT_TRUE(r.moving_active);
+  EXPECT_NEAR(r.moving_distance, config.r_unity, 1e-12);
+  EXPECT_NEAR(r.v_safe.x(), -0.8, 1e-12);
+  EXPECT_NEAR(r.v_safe.y(), 0.0, 1e-12);
+}
+
+TEST(ProjectionOperatorMovingTest, RelativeApproachIsScaledByPsiInBetween) {
+  const ProjectionConfig config;
+  const double d = 0.6;
+  const double psi = ProjectionPsi(d, config);
+  const Eigen::Vector2d v(0.3, 0.4);  // toward the agent and sideways
+  const auto agent = Agent(d, 0.5);
+  const SafetyFilterResult r = ApplyProjectionOperator(v, {}, agent, config);
+  // w·n = 0.3 + 0.5; the sideways part is untouched.
+  EXPECT_NEAR(r.v_safe.x(), 0.3 - psi * 0.8, 1e-12);
+  EXPECT_NEAR(r.v_safe.y(), 0.4, 1e-12);
+}
+
+TEST(ProjectionOperatorMovingTest, AStaticReturnGivesTheStaticLaw) {
+  const ProjectionConfig config;
+  const Eigen::Vector2d v(0.7, -0.2);
+  const std::vector<Eigen::Vector2d> far_points = {{5.0, 5.0}};
+  const std::vector<MovingReturn> still = {MovingReturn{{0.5, 0.1}, {0.0, 0.0}}};
+  const std::vector<Eigen::Vector2d> as_point = {still[0].p};
+  const SafetyFilterResult moving = ApplyProjectionOperator(v, far_points, still, config);
+  const SafetyFilterResult fixed = ApplyProjectionOperator(v, as_point, config);
+  EXPECT_NEAR((moving.v_safe - fixed.v_safe).norm(), 0.0, 1e-12);
+}
+
+TEST(ProjectionOperatorMovingTest, UnchangedForARecedingAgentOrBeyondZeroRadius) {
+  const ProjectionConfig config;
+  const Eigen::Vector2d v(0.5, 0.0);
+  // Walking away faster than the robot follows.
+  const SafetyFilterResult receding = ApplyProjectionOperator(v, {}, Agent(0.5, -0.8), config);
+  EXPECT_FALSE(receding.moving_active);
+  EXPECT_EQ(receding.v_safe, v);
+  const SafetyFilterResult far =
+      ApplyProjectionOperator(v, {}, Agent(config.r_zero + 0.1, 1.0), config);
+  EXPECT_FALSE(far.moving_active);
+  EXPECT_EQ(far.v_safe, v);
+}
+
+TEST(ProjectionOperatorMovingTest, BackingAwayNeverApproachesAWallInsideUnityRadius) {
+  // Agent ahead closing at 1 m/s, wall point right behind the robot: the static step has the
+  // last word, so the robot does not back into the wall.
+  const ProjectionConfig config;
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double angle = std::uniform_real_distribution<double>(-kPi, kPi)(rng);
+    const std::vector<MovingReturn> agent = {MovingReturn{Polar(0.5, angle), Polar(-1.0, angle)}};
+    const std::vector<Eigen::Vector2d> wall = {Polar(0.3, angle + kPi), agent[0].p};
+    const SafetyFilterResult r =
+        ApplyProjectionOperator(RandomCommand(1.0, &rng), wall, agent, config);
+    ASSERT_NEAR(r.distance, 0.3, 1e-12);
+    EXPECT_LE(r.v_safe.dot(r.toward_nearest), 1e-12) << "trial " << trial;
+    EXPECT_LE(r.v_safe.cwiseAbs().maxCoeff(), config.v_max + 1e-12);
+  }
+}
+
+TEST(ProjectionOperatorMovingTest, SwitchedOffItIsTheStaticFilter) {
+  ProjectionConfig config;
+  config.moving_returns = false;
+  const Eigen::Vector2d v(0.0, 0.0);
+  const auto agent = Agent(0.4, 1.0);
+  const SafetyFilterResult r = ApplyProjectionOperator(v, {}, agent, config);
+  EXPECT_FALSE(r.moving_active);
+  EXPECT_EQ(r.v_safe, v);
+}
+
 TEST(RepulsionCommandTest, PushesAwayFromTheMeanInverseSquare) {
   const ProjectionConfig config;
   const std::vector<Eigen::Vector2d> ahead = {{0.5, 0.0}};

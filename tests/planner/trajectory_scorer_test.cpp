@@ -71,6 +71,12 @@ TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
   EXPECT_GT(scorer.moving_returns(), 10);
   EXPECT_LT(scorer.Clearance({1.788, -0.212}, 2.0), 0.1);  // its visible face
   EXPECT_GT(scorer.Clearance({2.0, 0.0}, 0.5), 1.0);
+  // The moving returns are the disc's face, each with the agent's velocity.
+  ASSERT_EQ(static_cast<int>(scorer.moving().size()), scorer.moving_returns());
+  for (const MovingReturn& m : scorer.moving()) {
+    EXPECT_NEAR((m.p - Eigen::Vector2d(2.0, 2.0)).norm(), 0.3, 0.02);
+    EXPECT_EQ(m.v, Eigen::Vector2d(0.0, -1.0));
+  }
 }
 
 }  // namespace

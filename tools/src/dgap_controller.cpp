@@ -41,6 +41,7 @@ void VisitProjectionFields(Config& c, Visitor&& visit) {
   visit("v_max", c.v_max);
   visit("repulsion_range", c.repulsion_range);
   visit("repulsion_gain", c.repulsion_gain);
+  visit("moving_returns", c.moving_returns);
 }
 
 template <class Config, class Visitor>
@@ -185,6 +186,8 @@ DgapController::DgapController(const DgapControllerConfig& config)
   const auto points = static_cast<std::size_t>(config_.max_scan_points);
   points_W_.reserve(points);
   points_F_.reserve(points);
+  moving_W_.reserve(points);
+  moving_F_.reserve(points);
   const auto n = static_cast<std::size_t>(config_.mpc.horizon_steps);
   p_des_F_.reserve(n);
   prediction_W_.reserve(n + 1);
@@ -226,6 +229,12 @@ void DgapController::OnScan(const Observation& obs) {
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     points_W_.push_back(robot.p_W +
                         R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
+  }
+  scan_time_ = obs.time;
+  moving_W_.clear();
+  for (const MovingReturn& m : planner_.moving_returns_R()) {
+    if (moving_W_.size() == moving_W_.capacity()) break;
+    moving_W_.push_back(MovingReturn{robot.p_W + R_WR * m.p, R_WR * m.v});
   }
   PushSample(&perception_times_, Seconds(start));
 }
@@ -387,6 +396,11 @@ sim::VelocityCommand DgapController::Control(const Observation& obs) {
 
   points_F_.clear();
   for (const Eigen::Vector2d& p : points_W_) points_F_.push_back(p - robot.p_W);
+  moving_F_.clear();
+  const double age = obs.time - scan_time_;
+  for (const MovingReturn& m : moving_W_) {
+    moving_F_.push_back(MovingReturn{m.p + age * m.v - robot.p_W, m.v});
+  }
 
   Eigen::Vector2d v_F = Eigen::Vector2d::Zero();
   if (!trajectory_W_.empty()) {
@@ -399,8 +413,10 @@ sim::VelocityCommand DgapController::Control(const Observation& obs) {
     ++repulsion_commands_;
   }
   // F is world-aligned, so the filter's per-axis speed limit is the robot's.
-  const SafetyFilterResult filtered = ApplyProjectionOperator(v_F, points_F_, config_.projection);
+  const SafetyFilterResult filtered =
+      ApplyProjectionOperator(v_F, points_F_, moving_F_, config_.projection);
   if (filtered.active) ++filter_active_;
+  if (filtered.moving_active) ++filter_moving_active_;
   if (filtered.clipped) ++filter_clipped_;
   Eigen::Vector2d v_W = filtered.v_safe;
   if (!v_W.allFinite()) {
@@ -423,6 +439,7 @@ void DgapController::Report(EpisodeResult* result) const {
   }
   counters["safety_filter_active"] = filter_active_;
   counters["safety_filter_clipped"] = filter_clipped_;
+  counters["safety_filter_moving_active"] = filter_moving_active_;
   counters["repulsion_commands"] = repulsion_commands_;
   counters["nonfinite_commands"] = nonfinite_commands_;
   counters["scans_rejected"] = scans_rejected_;

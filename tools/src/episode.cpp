@@ -14,6 +14,37 @@ namespace dgap::tools {
 
 namespace {
 
+// Contact with a pedestrian when its centre is within the two radii plus this slack (Box2D
+// resolves overlaps within a step, so the bodies may already have separated slightly).
+constexpr double kPedestrianContactSlack = 0.05;  // [m]
+
+CollisionEvent DescribeCollision(const sim::World& world) {
+  const sim::RobotState& robot = world.robot();
+  CollisionEvent e;
+  e.time = world.time();
+  e.p_W = robot.p_W;
+  e.robot_speed = robot.v_W.norm();
+  const sim::PedestrianState* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const sim::PedestrianState& p : world.pedestrians()) {
+    const double d = (p.p_W - robot.p_W).norm();
+    if (d < best) {
+      best = d;
+      nearest = &p;
+    }
+  }
+  const double contact = world.config().robot.radius + world.config().pedestrians.radius;
+  if (nearest != nullptr && best < contact + kPedestrianContactSlack && best > 0.0) {
+    const Eigen::Vector2d n = (nearest->p_W - robot.p_W) / best;
+    e.pedestrian = true;
+    e.robot_closing = robot.v_W.dot(n);
+    e.pedestrian_closing = -nearest->v_W.dot(n);
+  } else {
+    e.robot_closing = e.robot_speed;
+  }
+  return e;
+}
+
 /// Number of physics steps in one period of `rate`; 0 when not a whole number.
 int StepsPerPeriod(double rate, double dt) {
   if (!(rate > 0.0) || !(dt > 0.0)) return 0;
@@ -161,6 +192,9 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
     const sim::RobotState& robot = world.robot();
     result.path_length += (robot.p_W - last_p).norm();
     last_p = robot.p_W;
+    if (world.collision_count() > static_cast<int>(result.collision_events.size())) {
+      result.collision_events.push_back(DescribeCollision(world));
+    }
     const double ped = world.NearestPedestrianDistance();
     min_ped = std::min(min_ped, ped);
     if (ped < config.personal_space) result.time_near_pedestrians += dt;
@@ -197,6 +231,16 @@ nlohmann::json ToJson(const TimingStats& t) {
       {"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"max", t.max}, {"count", t.count}};
 }
 
+nlohmann::json ToJson(const CollisionEvent& e) {
+  return {{"time", e.time},
+          {"x", e.p_W.x()},
+          {"y", e.p_W.y()},
+          {"with", e.pedestrian ? "pedestrian" : "wall"},
+          {"robot_speed", e.robot_speed},
+          {"robot_closing", e.robot_closing},
+          {"pedestrian_closing", e.pedestrian_closing}};
+}
+
 /// JSON has no infinity: a missing quantity is null.
 nlohmann::json FiniteOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -209,12 +253,15 @@ nlohmann::json ToJson(const EpisodeResult& r) {
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.trajectory_hash));
   nlohmann::json timings = nlohmann::json::object();
   for (const auto& [name, stats] : r.controller_timings) timings[name] = ToJson(stats);
+  nlohmann::json events = nlohmann::json::array();
+  for (const CollisionEvent& e : r.collision_events) events.push_back(ToJson(e));
   return {
       {"outcome", ToString(r.outcome)},
       {"reached_goal", r.reached_goal},
       {"time_to_goal", r.reached_goal ? nlohmann::json(r.time_to_goal) : nlohmann::json(nullptr)},
       {"duration", r.duration},
       {"collisions", r.collisions},
+      {"collision_events", events},
       {"path_length", r.path_length},
       {"mean_speed", r.mean_speed},
       {"min_pedestrian_distance", FiniteOrNull(r.min_pedestrian_distance)},

@@ -118,6 +118,11 @@ class Planner final {
   /// Forgets the scan, every gap model and the followed trajectory.
   void Reset();
 
+  /// Returns of the last accepted scan that move with a tracked agent (robot frame at the
+  /// scan's time, gap-only velocities); empty without a scan or for GapModel::kStatic. Valid
+  /// until the next UpdateScan or Reset.
+  std::span<const MovingReturn> moving_returns_R() const;
+
   const PlannerConfig& config() const { return config_; }
 
  private:

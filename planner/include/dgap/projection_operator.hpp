@@ -7,6 +7,7 @@
 // commands v_R. Stateless, allocation-free, never throws.
 
 #include <Eigen/Core>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ struct ProjectionConfig {
   /// Gain k of the repulsion v = k · mean_i(−n_i / d_i²): a single point at 0.5 m gives
   /// 1 m/s [m³/s].
   double repulsion_gain{0.25};
+  /// Also filter the command relative to the nearest moving return (its tracked velocity),
+  /// so that a pedestrian walking at the robot pushes it away (see ApplyProjectionOperator).
+  bool moving_returns{true};
 };
 
 /// Every violated constraint on `config` (empty if valid).
@@ -49,6 +53,10 @@ struct SafetyFilterResult {
   double distance{0.0};
   /// Unit vector from the robot toward the nearest point (zero if none) [-].
   Eigen::Vector2d toward_nearest{Eigen::Vector2d::Zero()};
+  /// The relative-velocity step changed the command (moving returns only).
+  bool moving_active{false};
+  /// Distance to the nearest moving return (infinity if none) [m].
+  double moving_distance{std::numeric_limits<double>::infinity()};
 };
 
 /// Ψ(d) = (r_u/d − r_u/r_z) / (1 − r_u/r_z): 1 at r_u, 0 at r_z, > 1 inside r_u.
@@ -63,6 +71,16 @@ SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
                                            const ProjectionConfig& config);
 /// Same, reading the points straight from a scan.
 SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R, const ScanView& scan,
+                                           const ProjectionConfig& config);
+/// First the law in the frame of the nearest moving return o (position p_o, velocity v_o, at
+/// distance d): with the relative command w = v − v_o, v ← v − Ψ(d)·(w·n)·n when Ψ ≥ 0 and
+/// w·n > 0 (skipped when config.moving_returns is false). Standing still, the robot then backs
+/// away from an agent approaching at closing speed s with Ψ·s, matching it at r_u; a static
+/// return (v_o = 0) gives exactly the static law. Then the filter above on `points_R` (every
+/// return, taken as static), which keeps its guarantee.
+SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
+                                           std::span<const Eigen::Vector2d> points_R,
+                                           std::span<const MovingReturn> moving_R,
                                            const ProjectionConfig& config);
 
 /// Fallback without a trajectory: k · mean over points within repulsion_range of −n_i/d_i²,

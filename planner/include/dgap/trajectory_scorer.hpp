@@ -45,18 +45,17 @@ class TrajectoryScorer final {
                         int skip) const;
 
   int moving_returns() const { return static_cast<int>(moving_.size()); }
+  /// The returns of the last SetScan that move, with their agent's velocity.
+  std::span<const MovingReturn> moving() const { return moving_; }
 
  private:
-  struct Moving {
-    Eigen::Vector2d p, v;
-  };
   struct Keyed {
     int index;
     Eigen::Vector2d p, v;
   };
   PlannerConfig config_;
   std::vector<Eigen::Vector2d> static_;
-  std::vector<Moving> moving_;
+  std::vector<MovingReturn> moving_;
   std::vector<Keyed> keys_;  // raw gap points sorted by scan index
   std::vector<int> owner_;   // per beam: key of the agent it moves with, or −1
 };

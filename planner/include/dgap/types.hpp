@@ -61,6 +61,13 @@ struct GapPoint {
   std::int64_t model_id{-1};      ///< EKF identity, stable across scans while associated
 };
 
+/// A scan return that moves with a tracked agent: where it was measured and how it moves
+/// (frame given by the container).
+struct MovingReturn {
+  Eigen::Vector2d p{0.0, 0.0};  ///< measured position [m]
+  Eigen::Vector2d v{0.0, 0.0};  ///< gap-only velocity of the agent it belongs to [m/s]
+};
+
 /// A gap: free space counter-clockwise from `right` to `left` (may wrap through index 0).
 struct Gap {
   GapPoint left;

@@ -104,6 +104,9 @@ class DgapController final : public Controller {
   double scan_yaw_{0.0};
   std::vector<Eigen::Vector2d> points_W_;
   std::vector<Eigen::Vector2d> points_F_;  // the same, relative to the robot now
+  double scan_time_{0.0};
+  std::vector<MovingReturn> moving_W_;  // its moving returns (positions, velocities) in W
+  std::vector<MovingReturn> moving_F_;  // predicted to now, relative to the robot
 
   std::vector<TrajectoryPose> trajectory_W_;  // followed trajectory, absolute times
   FollowedGap gap_;
@@ -119,6 +122,7 @@ class DgapController final : public Controller {
   std::array<int, kNumPlanStatus> plan_status_counts_{};
   int filter_active_{0};
   int filter_clipped_{0};
+  int filter_moving_active_{0};
   int repulsion_commands_{0};
   int nonfinite_commands_{0};
   int scans_rejected_{0};

@@ -50,14 +50,29 @@ struct TrajectorySample {
   Eigen::Vector2d robot_velocity{0.0, 0.0};
 };
 
+/// The circumstances of one collision event (rising edge of robot contact), for telling a robot
+/// that drove into something from a pedestrian that walked into a robot.
+struct CollisionEvent {
+  double time{0.0};               ///< simulated time of the rising edge [s]
+  Eigen::Vector2d p_W{0.0, 0.0};  ///< robot position [m]
+  bool pedestrian{false};   ///< true: the nearest body in contact is a pedestrian, else a wall
+  double robot_speed{0.0};  ///< |v_robot| [m/s]
+  /// Closing speed of the robot toward the contact (v_robot · n, n = unit robot→pedestrian
+  /// centre; for walls the direction of travel's component is reported as robot_speed) [m/s].
+  double robot_closing{0.0};
+  /// Closing speed of the pedestrian toward the robot (−v_ped · n); 0 for walls [m/s].
+  double pedestrian_closing{0.0};
+};
+
 struct EpisodeResult {
   Outcome outcome{Outcome::kTimeout};
   bool reached_goal{false};
-  double time_to_goal{0.0};             ///< [s], valid when reached_goal
-  double duration{0.0};                 ///< simulated time of the episode [s]
-  int collisions{0};                    ///< rising edges of robot contact
-  double path_length{0.0};              ///< [m], integrated every physics step
-  double mean_speed{0.0};               ///< path_length / duration [m/s]
+  double time_to_goal{0.0};                      ///< [s], valid when reached_goal
+  double duration{0.0};                          ///< simulated time of the episode [s]
+  int collisions{0};                             ///< rising edges of robot contact
+  std::vector<CollisionEvent> collision_events;  ///< one per collision, in time order
+  double path_length{0.0};                       ///< [m], integrated every physics step
+  double mean_speed{0.0};                        ///< path_length / duration [m/s]
   double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
   double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
   double mean_jerk{0.0};     ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
