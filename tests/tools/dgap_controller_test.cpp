@@ -66,6 +66,26 @@ TEST(DgapControllerTest, ReachesTheGoalInAnEmptyRoom) {
   EXPECT_EQ(run.nonfinite, 0);
 }
 
+// Empty room, the robot drives 18 m east; four pedestrians walk west along and across its
+// line, straight at it (pedestrians ignore the robot). With projection.moving_returns off the
+// same episode has 2 collisions (measured when this test was written).
+TEST(DgapControllerTest, OncomingPedestriansDoNotHitTheRobot) {
+  sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/empty/empty_00.yaml"));
+  s.start = {5.0, 11.0};
+  s.goal = {23.0, 11.0};
+  s.timeout = 90.0;
+  s.agents = {{{{11.0, 11.0}, {1.0, 11.0}}},
+              {{{14.0, 11.4}, {2.0, 10.6}}},
+              {{{17.0, 10.6}, {3.0, 11.4}}},
+              {{{12.0, 14.0}, {8.0, 8.0}}}};
+  const DgapRun run = RunDgap(sim::LoadWorld(s.world), s);
+  EXPECT_EQ(run.result.outcome, Outcome::kSuccess);
+  EXPECT_EQ(run.result.collisions, 0);
+  EXPECT_TRUE(run.result.collision_events.empty());
+  EXPECT_GT(run.result.counters.at("safety_filter_moving_active"), 0);
+  EXPECT_EQ(run.nonfinite, 0);
+}
+
 sim::Scenario CorridorScenario() {
   sim::Scenario s;
   s.name = "corridor_block";

@@ -49,6 +49,27 @@ TEST(EpisodeTest, PathFollowerReachesGoalInEmptyRoomWithoutAgents) {
   EXPECT_GT(r.mean_speed, 0.5);
 }
 
+TEST(EpisodeTest, RecordsWhoHitWhom) {
+  // The path follower drives east along y = 11 m; a pedestrian walks west along the same line.
+  sim::Scenario s = ShortScenario("scenarios/empty/empty_00.yaml", 40.0);
+  s.start = {5.0, 11.0};
+  s.goal = {23.0, 11.0};
+  s.agents = {{{{14.0, 11.0}, {1.0, 11.0}}}};
+  const EpisodeResult r = RunPath(s);
+  ASSERT_GE(r.collisions, 1);
+  ASSERT_EQ(static_cast<int>(r.collision_events.size()), r.collisions);
+  const CollisionEvent& first = r.collision_events.front();
+  EXPECT_TRUE(first.pedestrian);
+  EXPECT_GT(first.robot_closing, 0.0);       // the robot drove into it ...
+  EXPECT_GT(first.pedestrian_closing, 0.0);  // ... and it walked into the robot
+  EXPECT_NEAR(first.p_W.y(), 11.0, 0.5);
+  EXPECT_GT(first.time, 0.0);
+  const nlohmann::json j = ToJson(r);
+  ASSERT_EQ(j.at("collision_events").size(), r.collision_events.size());
+  EXPECT_EQ(j.at("collision_events")[0].at("with"), "pedestrian");
+  EXPECT_DOUBLE_EQ(j.at("collision_events")[0].at("time").get<double>(), first.time);
+}
+
 TEST(EpisodeTest, TimeoutComesFirst) {
   const EpisodeResult r = RunPath(ShortScenario("scenarios/hospital/hospital_00.yaml", 5.0));
   EXPECT_FALSE(r.reached_goal);
