@@ -196,6 +196,12 @@ BENCHMARK_CAPTURE(RunReplay, mumps_default_mem, false, Options{{"mumps_mem_perce
 BENCHMARK_CAPTURE(RunReplay, nlp_noscale, false, Options{{"nlp_scaling_method", "none"}})
     ->Iterations(1000)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(RunReplay, warm_mu_1e6, false, Options{{"warm_mu_init", "1e-6"}})
+    ->Iterations(1000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(RunReplay, refine_once, false, Options{{"min_refinement_steps", "1"}})
+    ->Iterations(1000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(RunReplay, warm_mu_1e3, false, Options{{"warm_mu_init", "1e-3"}})
     ->Iterations(1000)
     ->Unit(benchmark::kMillisecond);

@@ -2,7 +2,9 @@
 // The only file that includes Ipopt. A TNLP that forwards to MpcQp's flat arrays, and one
 // IpoptApplication configured for a convex QP.
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
+#include <IpUtils.hpp>
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
@@ -160,7 +162,9 @@ QpSolveStatus FromIpopt(Ipopt::ApplicationReturnStatus status) {
 class IpoptQpBackend::Impl {
  public:
   Impl(const MpcConfig& config, const MpcQp* qp)
-      : app_(new Ipopt::IpoptApplication()), tnlp_(new QpTnlp(qp)) {
+      : app_(new Ipopt::IpoptApplication()),
+        tnlp_(new QpTnlp(qp)),
+        max_cpu_time_(config.max_cpu_time) {
     Ipopt::OptionsList& o = *app_->Options();
     o.SetIntegerValue("print_level", 0);
     o.SetStringValue("sb", "yes");
@@ -179,6 +183,12 @@ class IpoptQpBackend::Impl {
     o.SetIntegerValue("mumps_mem_percent", 5);
     o.SetIntegerValue("mumps_permuting_scaling", 0);
     o.SetIntegerValue("mumps_scaling", 0);
+    // MUMPS dominates the solve (≈ 85 % of instructions), at a near-fixed cost per call: one
+    // back-solve costs a third of a factorisation on this 300-row KKT system. By default
+    // Ipopt always does one refinement solve per step; with 0 it still computes the residual
+    // and refines only if that is above residual_ratio_max, which a direct solve of this
+    // system never is. Same iteration counts on the replay, ≈ 20 % fewer instructions.
+    o.SetIntegerValue("min_refinement_steps", 0);
     o.SetNumericValue("warm_start_bound_push", 1e-6);
     o.SetNumericValue("warm_start_bound_frac", 1e-6);
     o.SetNumericValue("warm_start_slack_bound_push", 1e-6);
@@ -195,9 +205,22 @@ class IpoptQpBackend::Impl {
     o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     o.SetNumericValue("mu_init", warm ? warm_mu_init_ : cold_mu_init_);
     tnlp_->Prepare(&start, solution);
-    // A fresh TNLPAdapter per call: constant Jacobians are re-read once per solve (the
-    // barrier normals change between solves), which ReOptimizeTNLP would not do.
-    const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(tnlp_);
+    Ipopt::ApplicationReturnStatus status;
+    if (have_run_) {
+      // ReOptimizeTNLP keeps the TNLPAdapter and the algorithm objects. Re-initialising the
+      // algorithm drops Ipopt 3.11's cached constant Jacobians, so they are still re-read
+      // once per solve (the barrier and cone normals change between solves; a test pins this
+      // down). It does not restart the clock of max_cpu_time: Ipopt 3.11 measures from the
+      // first solve of the IpoptData it keeps, so the budget is re-based on the time spent.
+      // warm_start_same_structure would also skip re-reading the sparsity and MUMPS' setup,
+      // but saves under 1 % and freezes the NLP scaling at the first solve's.
+      const double spent = Ipopt::CpuTime() - app_->IpoptDataObject()->cpu_time_start();
+      o.SetNumericValue("max_cpu_time", spent + max_cpu_time_);
+      status = app_->ReOptimizeTNLP(tnlp_);
+    } else {
+      status = app_->OptimizeTNLP(tnlp_);
+      have_run_ = tnlp_->finalized();  // ReOptimizeTNLP needs a solve that got to an iterate
+    }
     QpSolveOutcome outcome;
     outcome.status = tnlp_->finalized() ? FromIpopt(status) : QpSolveStatus::kFailed;
     outcome.iterations = tnlp_->iterations();
@@ -209,6 +232,10 @@ class IpoptQpBackend::Impl {
     const std::string text(value);
     if (key == "mu_init") return ParseDouble(text, &cold_mu_init_);
     if (key == "warm_mu_init") return ParseDouble(text, &warm_mu_init_);
+    if (key == "max_cpu_time") {
+      return ParseDouble(text, &max_cpu_time_) &&
+             app_->Options()->SetNumericValue(key, max_cpu_time_);
+    }
     Ipopt::OptionsList& o = *app_->Options();
     int as_int = 0;
     const auto [int_end, int_error] =
@@ -230,8 +257,12 @@ class IpoptQpBackend::Impl {
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<QpTnlp> tnlp_;
-  double cold_mu_init_{0.1};   ///< Ipopt's default barrier parameter for a cold start
-  double warm_mu_init_{1e-6};  ///< small: the shifted solution is already near-central
+  double cold_mu_init_{0.1};  ///< Ipopt's default barrier parameter for a cold start
+  // Small: the shifted solution is already near-central. 1e-5 rather than smaller: fewer
+  // iterations on the bench replay (4.16 vs 4.43 at 1e-6; 1e-7 and 1e-4 both need more).
+  double warm_mu_init_{1e-5};
+  double max_cpu_time_;   ///< budget per solve [s]; see Solve() for the re-basing
+  bool have_run_{false};  ///< a solve has run: ReOptimizeTNLP from now on
 };
 
 IpoptQpBackend::IpoptQpBackend(const MpcConfig& config, const MpcQp* qp)

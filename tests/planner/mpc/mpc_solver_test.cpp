@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -273,6 +274,65 @@ TEST(MpcSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
     in.x0 = Advance(in.x0, w, in.dt_control);
   }
   EXPECT_LT(warm_iterations, cold_iterations);
+}
+
+// The backend re-solves with ReOptimizeTNLP: a problem solved after another one, with
+// different barrier and cone normals in the Jacobian, must come out exactly as from a solver
+// that never saw the first one (a stale Jacobian would give a different trajectory).
+TEST(MpcSolverTest, ReSolveMatchesAFreshSolverBitForBit) {
+  const MpcConfig config = TestConfig();
+  const std::vector<Eigen::Vector2d> obstacles_first = {{1.5, 0.5}, {1.4, -0.8}, {-0.6, 0.9}};
+  const std::vector<Eigen::Vector2d> obstacles_second = {
+      {1.0, 0.9}, {2.0, -0.4}, {0.3, -0.9}, {-1.0, -0.2}};
+  MpcInputs first;
+  first.x0 = State(0, 0, 0.4, -0.2);
+  first.obstacles = obstacles_first;
+  first.gap = GapCone{.p_left = {1.5, 0.5}, .p_right = {1.4, -0.8}};
+  const auto p_first = StraightPath({0, 0}, {0.8, 0.1}, config);
+  first.p_des = p_first;
+  MpcInputs second;
+  second.x0 = State(0.1, 0.2, 0.6, 0.2);
+  second.obstacles = obstacles_second;
+  second.gap = GapCone{.p_left = {1.8, 0.8}, .p_right = {2.0, -0.4}};
+  const auto p_second = StraightPath({0.1, 0.2}, {0.9, -0.2}, config);
+  second.p_des = p_second;
+
+  MpcSolver reused(config);
+  ASSERT_EQ(reused.Solve(first).status, MpcStatus::kSolved);
+  reused.Reset();
+  const MpcResult& r = reused.Solve(second);
+  MpcSolver fresh(config);
+  const MpcResult& f = fresh.Solve(second);
+  ASSERT_EQ(r.status, MpcStatus::kSolved);
+  ASSERT_EQ(f.status, MpcStatus::kSolved);
+  EXPECT_GT(r.cone_steps, 0);
+  EXPECT_EQ(r.iterations, f.iterations);
+  for (int k = 0; k < config.horizon_steps; ++k) {
+    EXPECT_EQ(r.inputs[k], f.inputs[k]) << "k = " << k;
+  }
+  EXPECT_EQ(r.v_cmd, f.v_cmd);
+}
+
+// max_cpu_time is a budget per solve, even though Ipopt 3.11 keeps one clock across
+// ReOptimizeTNLP calls: solves that together take far longer than it all succeed.
+TEST(MpcSolverTest, CpuTimeBudgetAppliesToEachSolve) {
+  MpcConfig config = TestConfig();
+  config.max_cpu_time = 0.2;
+  MpcSolver solver(config);
+  const std::vector<Eigen::Vector2d> obstacles = {{2.0, 0.6}, {2.0, -0.7}};
+  MpcInputs in;
+  in.x0 = State(0, 0, 0.5, 0);
+  in.obstacles = obstacles;
+  const auto p_des = StraightPath({0, 0}, {0.8, 0.0}, config);
+  in.p_des = p_des;
+  const std::clock_t begin = std::clock();
+  int solves = 0;
+  while (std::clock() - begin < 3 * config.max_cpu_time * CLOCKS_PER_SEC && solves < 10000) {
+    solver.Reset();  // cold: the costlier solve
+    ASSERT_EQ(solver.Solve(in).status, MpcStatus::kSolved) << "solve " << solves;
+    ++solves;
+  }
+  EXPECT_GT(solves, 1);
 }
 
 TEST(MpcSolverTest, SqueezedBetweenTwoObstaclesYieldsBrakingFallback) {
