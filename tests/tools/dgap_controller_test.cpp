@@ -132,7 +132,12 @@ TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
     if (name.starts_with("mpc_status.")) mpc_solves += count;
   }
   const int controls = r.control_time.count;
-  EXPECT_EQ(mpc_solves + r.counters.at("repulsion_commands"), controls);
+  const int held = r.counters.at("mpc_held_commands");
+  EXPECT_EQ(mpc_solves + held + r.counters.at("repulsion_commands"), controls);
+  // The MPC runs on every second control step (mpc_every 2); the filter on every step.
+  EXPECT_GT(held, 0);
+  EXPECT_LE(held, mpc_solves);
+  EXPECT_GE(held, mpc_solves - 1 - r.counters.at("repulsion_commands"));
   EXPECT_GT(r.counters.at("mpc_status.solved"), 0);
   int plans = 0;
   for (const auto& [name, count] : r.counters) {
@@ -154,6 +159,16 @@ TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
   EXPECT_TRUE(json["controller_timings"]["mpc_solve"].contains("p95"));
 }
 
+TEST(DgapControllerTest, MpcOnEveryControlStepHoldsNothing) {
+  sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/hospital/hospital_00.yaml"));
+  s.timeout = 5.0;
+  s.planner = sim::LoadYamlString("controller: {mpc_every: 1}\n", "overrides");
+  const EpisodeResult r = RunDgap(sim::LoadWorld(s.world), s).result;
+  EXPECT_EQ(r.counters.at("mpc_held_commands"), 0);
+  EXPECT_EQ(r.controller_timings.at("mpc_solve").count + r.counters.at("repulsion_commands"),
+            r.control_time.count);
+}
+
 TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
   DgapControllerConfig config = DefaultDgapConfig(sim::SimConfig{});
   ApplyOverrides(sim::LoadYamlString("mpc: {q_position: 2.5}\n"
@@ -173,6 +188,10 @@ TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
   sim::Scenario bad;
   bad.planner = sim::LoadYamlString("projection: {r_zero: 0.1}\n", "overrides");
   EXPECT_THROW(MakeController("dgap", bad, sim::SimConfig{}), sim::InputError);
+  for (const char* rate : {"controller: {mpc_every: 0}\n", "controller: {mpc_every: 6}\n"}) {
+    bad.planner = sim::LoadYamlString(rate, "overrides");
+    EXPECT_THROW(MakeController("dgap", bad, sim::SimConfig{}), sim::InputError) << rate;
+  }
 }
 
 }  // namespace

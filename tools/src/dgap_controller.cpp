@@ -47,6 +47,7 @@ void VisitProjectionFields(Config& c, Visitor&& visit) {
 template <class Config, class Visitor>
 void VisitControllerFields(Config& c, Visitor&& visit) {
   visit("control_period", c.control_period);
+  visit("mpc_every", c.mpc_every);
   visit("goal_approach_range", c.goal_approach_range);
   visit("max_scan_points", c.max_scan_points);
   visit("max_timing_samples", c.max_timing_samples);
@@ -125,6 +126,12 @@ std::vector<std::string> Validate(const DgapControllerConfig& config) {
   for (auto& e : mpc::Validate(config.mpc)) errors.push_back(std::move(e));
   for (auto& e : dgap::Validate(config.projection)) errors.push_back("projection." + e);
   if (!(config.control_period > 0.0)) errors.push_back("controller.control_period must be > 0");
+  if (config.mpc_every < 1) errors.push_back("controller.mpc_every must be >= 1");
+  if (config.mpc_every * config.control_period > config.mpc.dt + 1e-9) {
+    errors.push_back(
+        "controller.mpc_every × control_period must not exceed mpc.dt (the held "
+        "command follows the MPC's first stage)");
+  }
   if (!(config.goal_approach_range >= 0.0)) {
     errors.push_back("controller.goal_approach_range must be >= 0");
   }
@@ -357,7 +364,19 @@ Eigen::Vector2d DgapController::TrajectoryPositionAt(double time) const {
   return traj.back().p;
 }
 
+Eigen::Vector2d DgapController::HeldCommand(double time, double dt_control) const {
+  if (!solve_ok_) return solve_fallback_;
+  // One control period ahead on the first stage, as the MPC's own v_cmd = v_0 + a_0·Δt.
+  const Eigen::Vector2d v = solve_v0_ + solve_a0_ * (time - solve_time_ + dt_control);
+  return v.cwiseMax(-config_.mpc.v_max).cwiseMin(config_.mpc.v_max);
+}
+
 Eigen::Vector2d DgapController::TrackTrajectory(const Observation& obs, double dt_control) {
+  if (have_solve_ && controls_since_solve_ + 1 < config_.mpc_every) {
+    ++controls_since_solve_;
+    ++held_commands_;
+    return HeldCommand(obs.time, dt_control);
+  }
   const sim::RobotState& robot = *obs.robot;
   p_des_F_.clear();
   for (int k = 1; k <= config_.mpc.horizon_steps; ++k) {
@@ -373,7 +392,9 @@ Eigen::Vector2d DgapController::TrackTrajectory(const Observation& obs, double d
   }
   inputs.obstacles = points_F_;
   inputs.v_prev_cmd = v_prev_cmd_W_;
-  inputs.dt_control = dt_control;
+  // The next solve is mpc_every control periods away: the warm-start shift and the braking
+  // fallback's step.
+  inputs.dt_control = dt_control * config_.mpc_every;
   const mpc::MpcResult& result = solver_.Solve(inputs);
   ++mpc_status_counts_[static_cast<std::size_t>(result.status)];
   PushSample(&mpc_times_, result.solve_time);
@@ -384,7 +405,14 @@ Eigen::Vector2d DgapController::TrackTrajectory(const Observation& obs, double d
     if (prediction_W_.size() == prediction_W_.capacity()) break;
     prediction_W_.push_back(robot.p_W + x.head<2>());
   }
-  return result.v_cmd;
+  have_solve_ = true;
+  controls_since_solve_ = 0;
+  solve_time_ = obs.time;
+  solve_ok_ = mpc::HasSolution(result.status);
+  solve_v0_ = robot.v_W;
+  solve_a0_ = result.inputs.front();
+  solve_fallback_ = result.v_cmd;
+  return HeldCommand(obs.time, dt_control);
 }
 
 sim::VelocityCommand DgapController::Control(const Observation& obs) {
@@ -407,6 +435,7 @@ sim::VelocityCommand DgapController::Control(const Observation& obs) {
     v_F = TrackTrajectory(obs, dt_control);
   } else {
     solver_.Reset();  // the next trajectory starts a fresh horizon
+    have_solve_ = false;
     prediction_W_.clear();
     v_F = RepulsionCommand(points_F_, config_.projection);
     last_source_ = CommandSource::kRepulsion;
@@ -441,6 +470,7 @@ void DgapController::Report(EpisodeResult* result) const {
   counters["safety_filter_clipped"] = filter_clipped_;
   counters["safety_filter_moving_active"] = filter_moving_active_;
   counters["repulsion_commands"] = repulsion_commands_;
+  counters["mpc_held_commands"] = held_commands_;
   counters["nonfinite_commands"] = nonfinite_commands_;
   counters["scans_rejected"] = scans_rejected_;
   counters["goal_approaches"] = goal_approaches_;

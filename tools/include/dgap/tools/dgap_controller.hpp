@@ -32,6 +32,10 @@ struct DgapControllerConfig {
   /// Control period assumed before two Control calls have been seen; afterwards the measured
   /// period is used (the episode runner owns the rate) [s].
   double control_period{0.1};
+  /// The MPC is solved on every mpc_every-th control step; in between, the command follows
+  /// the last solution's first stage, v_0 + a_0·t (its stage is 0.5 s long), and the safety
+  /// filter still runs on every step with the latest scan [-]. Must be ≥ 1.
+  int mpc_every{2};
   /// Final approach: when the planner would stand still (or has no trajectory) but the goal is
   /// at most this far and in clear line of sight in the scan (a corridor r_infl wide), track a
   /// straight line to it instead. The planner only offers go-to-goal inside a gap, and with
@@ -94,6 +98,8 @@ class DgapController final : public Controller {
   bool GoalInSight(const Observation& obs) const;
   void FillGoalApproach(const Observation& obs);
   Eigen::Vector2d TrackTrajectory(const Observation& obs, double dt_control);
+  /// The command at `time` from the last solve (its first stage), or its braking fallback.
+  Eigen::Vector2d HeldCommand(double time, double dt_control) const;
 
   DgapControllerConfig config_;
   Planner planner_;
@@ -115,6 +121,12 @@ class DgapController final : public Controller {
   std::vector<Eigen::Vector2d> prediction_W_;  // MPC positions x_0..x_N of the last solve
   Eigen::Vector2d v_prev_cmd_W_{0.0, 0.0};
   double last_control_time_{-1.0};
+  // The last MPC solve: when, its status and first stage (W-aligned), control steps since.
+  double solve_time_{0.0};
+  bool solve_ok_{false};
+  bool have_solve_{false};
+  int controls_since_solve_{0};
+  Eigen::Vector2d solve_v0_{0.0, 0.0}, solve_a0_{0.0, 0.0}, solve_fallback_{0.0, 0.0};
   CommandSource last_source_{CommandSource::kNone};
 
   // Episode statistics.
@@ -124,6 +136,7 @@ class DgapController final : public Controller {
   int filter_clipped_{0};
   int filter_moving_active_{0};
   int repulsion_commands_{0};
+  int held_commands_{0};  // commands from the last MPC solution between solves
   int nonfinite_commands_{0};
   int scans_rejected_{0};
   int goal_approaches_{0};
