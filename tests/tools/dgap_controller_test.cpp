@@ -124,6 +124,7 @@ TEST(DgapControllerTest, FinalApproachReachesAGoalInFrontOfAWall) {
 TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/hospital/hospital_00.yaml"));
   s.timeout = 10.0;
+  s.planner = sim::LoadYamlString("controller: {mpc_every: 2}\n", "overrides");
   const DgapRun run = RunDgap(sim::LoadWorld(s.world), s);
   const EpisodeResult& r = run.result;
   EXPECT_EQ(run.nonfinite, 0);
@@ -134,7 +135,7 @@ TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
   const int controls = r.control_time.count;
   const int held = r.counters.at("mpc_held_commands");
   EXPECT_EQ(mpc_solves + held + r.counters.at("repulsion_commands"), controls);
-  // The MPC runs on every second control step (mpc_every 2); the filter on every step.
+  // The MPC runs on every second control step; the filter on every step.
   EXPECT_GT(held, 0);
   EXPECT_LE(held, mpc_solves);
   EXPECT_GE(held, mpc_solves - 1 - r.counters.at("repulsion_commands"));
@@ -159,10 +160,9 @@ TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
   EXPECT_TRUE(json["controller_timings"]["mpc_solve"].contains("p95"));
 }
 
-TEST(DgapControllerTest, MpcOnEveryControlStepHoldsNothing) {
+TEST(DgapControllerTest, MpcOnEveryControlStepByDefault) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/hospital/hospital_00.yaml"));
   s.timeout = 5.0;
-  s.planner = sim::LoadYamlString("controller: {mpc_every: 1}\n", "overrides");
   const EpisodeResult r = RunDgap(sim::LoadWorld(s.world), s).result;
   EXPECT_EQ(r.counters.at("mpc_held_commands"), 0);
   EXPECT_EQ(r.controller_timings.at("mpc_solve").count + r.counters.at("repulsion_commands"),
