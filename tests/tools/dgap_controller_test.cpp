@@ -68,7 +68,7 @@ TEST(DgapControllerTest, ReachesTheGoalInAnEmptyRoom) {
 
 // Empty room, the robot drives 18 m east; four pedestrians walk west along and across its
 // line, straight at it (pedestrians ignore the robot). With projection.moving_returns off the
-// same episode has 2 collisions (measured when this test was written).
+// same episode ends in a collision (measured when this test was written).
 TEST(DgapControllerTest, OncomingPedestriansDoNotHitTheRobot) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/empty/empty_00.yaml"));
   s.start = {5.0, 11.0};

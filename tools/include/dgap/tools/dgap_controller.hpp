@@ -36,7 +36,7 @@ struct DgapControllerConfig {
   /// the last solution's first stage, v_0 + a_0·t (its stage is 0.5 s long), and the safety
   /// filter still runs on every step with the latest scan [-]. Must be ≥ 1. 1 (the MPC and the
   /// filter at the control rate, as the paper's pipeline) is the default; 2 measured the same
-  /// success over the 75 committed scenarios at ≈ 20 % less CPU (README, Tuning).
+  /// success over the 75 committed scenarios at ≈ 30 % less wall time (README, Tuning).
   int mpc_every{1};
   /// Final approach: when the planner would stand still (or has no trajectory) but the goal is
   /// at most this far and in clear line of sight in the scan (a corridor r_infl wide), track a
