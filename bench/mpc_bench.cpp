@@ -182,36 +182,19 @@ void BM_MpcSolve_Cold(benchmark::State& state) { RunReplay(state, true, {}); }
 
 BENCHMARK(BM_MpcSolve_WarmTuned)->Iterations(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MpcSolve_Cold)->Iterations(1000)->Unit(benchmark::kMillisecond);
-// Tuning alternatives, each one change against the tuned defaults.
+// Tuning alternatives, each one change against the tuned defaults; registered in main().
 using Options = std::vector<std::pair<std::string, std::string>>;
-BENCHMARK_CAPTURE(RunReplay, tol_1e6, false, Options{{"tol", "1e-6"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, mu_adaptive, false, Options{{"mu_strategy", "adaptive"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, mumps_default_mem, false, Options{{"mumps_mem_percent", "1000"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, nlp_noscale, false, Options{{"nlp_scaling_method", "none"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, warm_mu_1e6, false, Options{{"warm_mu_init", "1e-6"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, refine_once, false, Options{{"min_refinement_steps", "1"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, warm_mu_1e3, false, Options{{"warm_mu_init", "1e-3"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, warm_mu_1e8, false, Options{{"warm_mu_init", "1e-8"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(RunReplay, mehrotra, false,
-                  Options{{"mehrotra_algorithm", "yes"}, {"mu_strategy", "adaptive"}})
-    ->Iterations(1000)
-    ->Unit(benchmark::kMillisecond);
+const std::pair<const char*, Options> kAlternatives[] = {
+    {"tol_1e6", {{"tol", "1e-6"}}},
+    {"mu_adaptive", {{"mu_strategy", "adaptive"}}},
+    {"mumps_default_mem", {{"mumps_mem_percent", "1000"}}},
+    {"nlp_noscale", {{"nlp_scaling_method", "none"}}},
+    {"warm_mu_1e6", {{"warm_mu_init", "1e-6"}}},
+    {"refine_once", {{"min_refinement_steps", "1"}}},
+    {"warm_mu_1e3", {{"warm_mu_init", "1e-3"}}},
+    {"warm_mu_1e8", {{"warm_mu_init", "1e-8"}}},
+    {"mehrotra", {{"mehrotra_algorithm", "yes"}, {"mu_strategy", "adaptive"}}},
+};
 
 int main(int argc, char** argv) {
   int kept = 1;
@@ -227,6 +210,13 @@ int main(int argc, char** argv) {
     }
   }
   argc = kept;
+  for (const auto& [name, options] : kAlternatives) {
+    benchmark::RegisterBenchmark(
+        (std::string("RunReplay/") + name).c_str(),
+        [options = options](benchmark::State& state) { RunReplay(state, false, options); })
+        ->Iterations(1000)
+        ->Unit(benchmark::kMillisecond);
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -236,12 +236,23 @@ bool World::in_contact() const { return impl_->contact; }
 const SimConfig& World::config() const { return impl_->config; }
 const StaticMap& World::map() const { return impl_->map; }
 
-double World::NearestPedestrianDistance() const {
+const PedestrianState* World::NearestPedestrian() const {
+  const PedestrianState* nearest = nullptr;
   double best = std::numeric_limits<double>::infinity();
   for (const PedestrianState& p : impl_->crowd.states()) {
-    best = std::min(best, (p.p_W - impl_->robot.p_W).norm());
+    const double d = (p.p_W - impl_->robot.p_W).squaredNorm();
+    if (d < best) {
+      best = d;
+      nearest = &p;
+    }
   }
-  return best;
+  return nearest;
+}
+
+double World::NearestPedestrianDistance() const {
+  const PedestrianState* p = NearestPedestrian();
+  return p != nullptr ? (p->p_W - impl_->robot.p_W).norm()
+                      : std::numeric_limits<double>::infinity();
 }
 
 std::uint64_t World::StateHash() const {

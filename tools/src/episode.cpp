@@ -24,15 +24,8 @@ CollisionEvent DescribeCollision(const sim::World& world) {
   e.time = world.time();
   e.p_W = robot.p_W;
   e.robot_speed = robot.v_W.norm();
-  const sim::PedestrianState* nearest = nullptr;
-  double best = std::numeric_limits<double>::infinity();
-  for (const sim::PedestrianState& p : world.pedestrians()) {
-    const double d = (p.p_W - robot.p_W).norm();
-    if (d < best) {
-      best = d;
-      nearest = &p;
-    }
-  }
+  const sim::PedestrianState* nearest = world.NearestPedestrian();
+  const double best = world.NearestPedestrianDistance();
   const double contact = world.config().robot.radius + world.config().pedestrians.radius;
   if (nearest != nullptr && best < contact + kPedestrianContactSlack && best > 0.0) {
     const Eigen::Vector2d n = (nearest->p_W - robot.p_W) / best;

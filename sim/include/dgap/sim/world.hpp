@@ -119,6 +119,8 @@ class World final {
   bool in_contact() const;      ///< robot overlaps a wall or pedestrian now
   /// Distance from the robot centre to the nearest pedestrian centre [m] (+inf with none).
   double NearestPedestrianDistance() const;
+  /// The pedestrian whose centre is nearest the robot's (null with none).
+  const PedestrianState* NearestPedestrian() const;
   /// Hash of every body's position and velocity bits, for determinism tests.
   std::uint64_t StateHash() const;
   const SimConfig& config() const;
