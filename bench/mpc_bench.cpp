@@ -5,7 +5,9 @@
 // Each benchmark iteration is one Solve; episodes restart (cold) after 100 steps. Counters
 // report median / p95 / max solve time over all solves, mean iterations and failures.
 //
-//   build-mpc/bench/mpc_bench --benchmark_filter=BM_MpcSolve [--ipopt=name=value ...]
+//   build/bench/mpc_bench --benchmark_filter=BM_MpcSolve [--ipopt=name=value ...]
+// WarmTuned and Cold use the defaults (the exact active-set shortcut first, Ipopt when it does
+// not settle); the IpoptOnly variants send every solve to Ipopt.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -117,11 +119,13 @@ std::vector<std::pair<std::string, std::string>>& CommandLineOptions() {
   return options;
 }
 
-// Runs the replay; `cold` resets the warm start before every solve; `options` are Ipopt
+// Runs the replay; `cold` resets the warm start (and the shortcut's working set) before every
+// solve; `ipopt_only` switches the exact active-set shortcut off; `options` are Ipopt
 // overrides applied on top of the solver's tuned defaults.
-void RunReplay(benchmark::State& state, bool cold,
+void RunReplay(benchmark::State& state, bool cold, bool ipopt_only,
                const std::vector<std::pair<std::string, std::string>>& options) {
   dgap::mpc::MpcConfig config;
+  if (ipopt_only) config.active_set_changes = 0;
   MpcSolver solver(config);
   auto all = options;
   all.insert(all.begin(), CommandLineOptions().begin(), CommandLineOptions().end());
@@ -132,9 +136,11 @@ void RunReplay(benchmark::State& state, bool cold,
     }
   }
   Episode episode(config);
-  std::vector<double> times, warm_times;
+  std::vector<double> times, warm_times, ipopt_times;
   times.reserve(20000);
   warm_times.reserve(20000);
+  ipopt_times.reserve(20000);
+  long shortcut_solves = 0, shortcut_changes = 0;
   long iterations = 0, failures = 0, barrier_points = 0, cone_solves = 0, episodes = 0;
   double progress = 0.0;
   long by_status[dgap::mpc::kNumMpcStatus] = {};
@@ -151,6 +157,9 @@ void RunReplay(benchmark::State& state, bool cold,
     benchmark::DoNotOptimize(r.v_cmd.data());
     times.push_back(r.solve_time);
     if (r.warm_started) warm_times.push_back(r.solve_time);
+    if (!r.active_set) ipopt_times.push_back(r.solve_time);
+    shortcut_solves += r.active_set ? 1 : 0;
+    shortcut_changes += r.active_set ? r.active_set_changes : 0;
     iterations += r.iterations;
     failures += dgap::mpc::HasSolution(r.status) ? 0 : 1;
     ++by_status[static_cast<int>(r.status)];
@@ -163,6 +172,10 @@ void RunReplay(benchmark::State& state, bool cold,
   state.counters["p95_ms"] = 1e3 * Percentile(times, 0.95);
   state.counters["max_ms"] = 1e3 * Percentile(times, 1.0);
   state.counters["warm_median_ms"] = 1e3 * Percentile(warm_times, 0.5);
+  state.counters["ipopt_median_ms"] = 1e3 * Percentile(ipopt_times, 0.5);
+  state.counters["shortcut_frac"] = static_cast<double>(shortcut_solves) / n;
+  state.counters["shortcut_changes"] =
+      shortcut_solves > 0 ? static_cast<double>(shortcut_changes) / shortcut_solves : 0.0;
   state.counters["mean_iter"] = static_cast<double>(iterations) / n;
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["mean_barriers"] = static_cast<double>(barrier_points) / n;
@@ -175,14 +188,19 @@ void RunReplay(benchmark::State& state, bool cold,
   }
 }
 
-void BM_MpcSolve_WarmTuned(benchmark::State& state) { RunReplay(state, false, {}); }
-void BM_MpcSolve_Cold(benchmark::State& state) { RunReplay(state, true, {}); }
+void BM_MpcSolve_WarmTuned(benchmark::State& state) { RunReplay(state, false, false, {}); }
+void BM_MpcSolve_Cold(benchmark::State& state) { RunReplay(state, true, false, {}); }
+void BM_MpcSolve_IpoptOnly(benchmark::State& state) { RunReplay(state, false, true, {}); }
+void BM_MpcSolve_IpoptOnlyCold(benchmark::State& state) { RunReplay(state, true, true, {}); }
 
 }  // namespace
 
 BENCHMARK(BM_MpcSolve_WarmTuned)->Iterations(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MpcSolve_Cold)->Iterations(1000)->Unit(benchmark::kMillisecond);
-// Tuning alternatives, each one change against the tuned defaults; registered in main().
+BENCHMARK(BM_MpcSolve_IpoptOnly)->Iterations(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MpcSolve_IpoptOnlyCold)->Iterations(1000)->Unit(benchmark::kMillisecond);
+// Ipopt tuning alternatives (shortcut off), each one change against the tuned defaults;
+// registered in main().
 using Options = std::vector<std::pair<std::string, std::string>>;
 const std::pair<const char*, Options> kAlternatives[] = {
     {"tol_1e6", {{"tol", "1e-6"}}},
@@ -213,7 +231,7 @@ int main(int argc, char** argv) {
   for (const auto& [name, options] : kAlternatives) {
     benchmark::RegisterBenchmark(
         (std::string("RunReplay/") + name).c_str(),
-        [options = options](benchmark::State& state) { RunReplay(state, false, options); })
+        [options = options](benchmark::State& state) { RunReplay(state, false, true, options); })
         ->Iterations(1000)
         ->Unit(benchmark::kMillisecond);
   }

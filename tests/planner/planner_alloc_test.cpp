@@ -8,6 +8,7 @@
 #include <new>
 
 #include "dgap/baselines/dwa_planner.hpp"
+#include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/planner.hpp"
 #include "planner/scan_fixtures.hpp"
 
@@ -99,6 +100,36 @@ TEST(PlannerAllocTest, DwaPlanningCallsDoNotAllocate) {
     EXPECT_EQ(r.status, baselines::DwaStatus::kOk);
   }
   EXPECT_EQ(total, 0);
+}
+
+// The MPC's active-set shortcut, along a receding horizon with a wall and the speed limit
+// binding: no allocation per solve.
+TEST(PlannerAllocTest, ActiveSetShortcutDoesNotAllocate) {
+  const mpc::MpcConfig config;
+  mpc::MpcQp qp(config);
+  mpc::ActiveSetQp shortcut(&qp, config.active_set_changes);
+  mpc::QpPoint point;
+  point.Resize(qp.num_variables(), qp.num_constraints());
+  std::vector<Eigen::Vector2d> wall;
+  for (int i = 0; i <= 60; ++i) wall.emplace_back(-1.0 + 0.1 * i, 0.6);
+  std::vector<Eigen::Vector2d> p_des(config.horizon_steps);
+  long total = 0;
+  int solved = 0, with_constraints = 0;
+  for (int k = 0; k < 30; ++k) {
+    const mpc::State x0(0.05 * k, 0.0, 0.9, 0.0);
+    for (int i = 0; i < config.horizon_steps; ++i) {
+      p_des[i] = Eigen::Vector2d(x0.x() + 1.5 * (i + 1) * config.dt, 0.8);  // too fast, in the wall
+    }
+    qp.Update(x0, p_des, nullptr, wall);
+    AllocationScope scope;
+    const bool ok = shortcut.Solve(&point);
+    total += scope.count();
+    solved += ok ? 1 : 0;
+    with_constraints += shortcut.working_set_size() > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(total, 0);
+  EXPECT_GT(solved, 20);
+  EXPECT_GT(with_constraints, 20);
 }
 
 }  // namespace

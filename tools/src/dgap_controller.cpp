@@ -29,6 +29,7 @@ void VisitMpcFields(Config& c, Visitor&& visit) {
   visit("num_barrier_points", c.num_barrier_points);
   visit("barrier_range", c.barrier_range);
   visit("r_infl", c.r_infl);
+  visit("active_set_changes", c.active_set_changes);
   visit("max_iter", c.max_iter);
   visit("max_cpu_time", c.max_cpu_time);
   visit("tol", c.tol);
@@ -397,6 +398,7 @@ Eigen::Vector2d DgapController::TrackTrajectory(const Observation& obs, double d
   inputs.dt_control = dt_control * config_.mpc_every;
   const mpc::MpcResult& result = solver_.Solve(inputs);
   ++mpc_status_counts_[static_cast<std::size_t>(result.status)];
+  if (result.active_set) ++active_set_solves_;
   PushSample(&mpc_times_, result.solve_time);
   last_source_ =
       mpc::HasSolution(result.status) ? CommandSource::kMpc : CommandSource::kMpcFallback;
@@ -471,6 +473,7 @@ void DgapController::Report(EpisodeResult* result) const {
   counters["safety_filter_moving_active"] = filter_moving_active_;
   counters["repulsion_commands"] = repulsion_commands_;
   counters["mpc_held_commands"] = held_commands_;
+  counters["mpc_active_set_solves"] = active_set_solves_;
   counters["nonfinite_commands"] = nonfinite_commands_;
   counters["scans_rejected"] = scans_rejected_;
   counters["goal_approaches"] = goal_approaches_;

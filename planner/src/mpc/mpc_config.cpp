@@ -37,6 +37,8 @@ std::vector<std::string> Validate(const MpcConfig& c) {
           "in [0, 64]", c.num_barrier_points, &errors);
   Require(NonNegativeFinite(c.barrier_range), "barrier_range", ">= 0", c.barrier_range, &errors);
   Require(NonNegativeFinite(c.r_infl), "r_infl", ">= 0", c.r_infl, &errors);
+  Require(c.active_set_changes >= 0 && c.active_set_changes <= 1000, "active_set_changes",
+          "in [0, 1000]", c.active_set_changes, &errors);
   Require(c.max_iter > 0, "max_iter", "> 0", c.max_iter, &errors);
   Require(PositiveFinite(c.max_cpu_time), "max_cpu_time", "> 0", c.max_cpu_time, &errors);
   Require(PositiveFinite(c.tol), "tol", "> 0", c.tol, &errors);

@@ -83,6 +83,7 @@ std::string_view ToString(MpcStatus status) {
 MpcSolver::MpcSolver(const MpcConfig& config)
     : config_(Validated(config)),
       qp_(config_),
+      active_set_(&qp_, config_.active_set_changes),
       backend_(std::make_unique<IpoptQpBackend>(config_, &qp_)),
       model_(config_.dt) {
   const int n = config_.horizon_steps;
@@ -95,7 +96,10 @@ MpcSolver::MpcSolver(const MpcConfig& config)
 
 MpcSolver::~MpcSolver() = default;
 
-void MpcSolver::Reset() noexcept { have_previous_ = false; }
+void MpcSolver::Reset() noexcept {
+  have_previous_ = false;
+  active_set_.ClearWorkingSet();
+}
 
 bool MpcSolver::SetIpoptOption(std::string_view name, std::string_view value) {
   return backend_->SetOption(name, value);
@@ -119,6 +123,8 @@ const MpcResult& MpcSolver::Solve(const MpcInputs& inputs) noexcept {
   result_.cone_steps = 0;
   result_.barrier_points = 0;
   result_.warm_started = false;
+  result_.active_set = false;
+  result_.active_set_changes = 0;
 
   if (!InputsAreValid(inputs)) {
     FillFallback(inputs, MpcStatus::kInvalidInput);
@@ -130,25 +136,17 @@ const MpcResult& MpcSolver::Solve(const MpcInputs& inputs) noexcept {
     result_.cone_steps = qp_.cone_steps();
     result_.barrier_points = qp_.active_barriers();
 
-    const bool warm = have_previous_;
-    BuildWarmStart(inputs.x0, warm ? inputs.dt_control : 0.0);
-    if (!warm) {
-      start_.z_lower.setZero();
-      start_.z_upper.setZero();
-      start_.lambda.setZero();
-    }
-    result_.warm_started = warm;
-
-    QpSolveOutcome outcome;
-    try {
-      outcome = backend_->Solve(start_, warm, &solution_);
-    } catch (const std::exception&) {
-      outcome.status = QpSolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt/MUMPS
-    }
-    result_.iterations = outcome.iterations;
-    MpcStatus status = FromBackend(outcome.status);
+    MpcStatus status = MpcStatus::kSolved;
+    result_.active_set = config_.active_set_changes > 0 && active_set_.Solve(&solution_);
+    result_.active_set_changes = active_set_.changes();
+    if (!result_.active_set) status = SolveWithIpopt(inputs.x0, inputs.dt_control);
     if (HasSolution(status) && !ExtractSolution(inputs)) status = MpcStatus::kFailed;
     have_previous_ = HasSolution(status);
+    if (!have_previous_) {
+      active_set_.ClearWorkingSet();
+    } else if (!result_.active_set) {
+      active_set_.SeedFrom(solution_);  // the next shortcut starts from Ipopt's active set
+    }
     if (have_previous_) {
       result_.status = status;
       result_.objective = solution_.objective;
@@ -159,6 +157,25 @@ const MpcResult& MpcSolver::Solve(const MpcInputs& inputs) noexcept {
   result_.solve_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
   return result_;
+}
+
+MpcStatus MpcSolver::SolveWithIpopt(const State& x0, double dt_control) {
+  const bool warm = have_previous_;
+  BuildWarmStart(x0, warm ? dt_control : 0.0);
+  if (!warm) {
+    start_.z_lower.setZero();
+    start_.z_upper.setZero();
+    start_.lambda.setZero();
+  }
+  result_.warm_started = warm;
+  QpSolveOutcome outcome;
+  try {
+    outcome = backend_->Solve(start_, warm, &solution_);
+  } catch (const std::exception&) {
+    outcome.status = QpSolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt/MUMPS
+  }
+  result_.iterations = outcome.iterations;
+  return FromBackend(outcome.status);
 }
 
 void MpcSolver::BuildWarmStart(const State& x0, double shift_time) {

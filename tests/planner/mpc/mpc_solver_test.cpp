@@ -23,6 +23,13 @@ MpcConfig TestConfig() {
   return config;
 }
 
+// For the tests of Ipopt's own behaviour (iterations, warm start, budgets): no shortcut.
+MpcConfig IpoptOnlyConfig() {
+  MpcConfig config = TestConfig();
+  config.active_set_changes = 0;
+  return config;
+}
+
 // Desired positions p_1..p_N on a straight line from `start` at constant velocity.
 std::vector<Eigen::Vector2d> StraightPath(const Eigen::Vector2d& start, const Eigen::Vector2d& vel,
                                           const MpcConfig& config) {
@@ -238,7 +245,7 @@ State Advance(const State& x0, const MpcResult& r, double dt_control) {
 }
 
 TEST(MpcSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
-  MpcConfig config = TestConfig();
+  MpcConfig config = IpoptOnlyConfig();
   config.tol = 1e-6;
   const std::vector<Eigen::Vector2d> obstacles = {
       {2.0, 0.6}, {2.0, -0.7}, {0.5, 1.0}, {0.6, -1.1}, {-1.0, 0.0}};
@@ -280,7 +287,7 @@ TEST(MpcSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
 // different barrier and cone normals in the Jacobian, must come out exactly as from a solver
 // that never saw the first one (a stale Jacobian would give a different trajectory).
 TEST(MpcSolverTest, ReSolveMatchesAFreshSolverBitForBit) {
-  const MpcConfig config = TestConfig();
+  const MpcConfig config = IpoptOnlyConfig();
   const std::vector<Eigen::Vector2d> obstacles_first = {{1.5, 0.5}, {1.4, -0.8}, {-0.6, 0.9}};
   const std::vector<Eigen::Vector2d> obstacles_second = {
       {1.0, 0.9}, {2.0, -0.4}, {0.3, -0.9}, {-1.0, -0.2}};
@@ -316,7 +323,7 @@ TEST(MpcSolverTest, ReSolveMatchesAFreshSolverBitForBit) {
 // max_cpu_time is a budget per solve, even though Ipopt 3.11 keeps one clock across
 // ReOptimizeTNLP calls: solves that together take far longer than it all succeed.
 TEST(MpcSolverTest, CpuTimeBudgetAppliesToEachSolve) {
-  MpcConfig config = TestConfig();
+  MpcConfig config = IpoptOnlyConfig();
   config.max_cpu_time = 0.2;
   MpcSolver solver(config);
   const std::vector<Eigen::Vector2d> obstacles = {{2.0, 0.6}, {2.0, -0.7}};

@@ -43,6 +43,10 @@ struct MpcConfig {
   /// Inflated robot radius r_infl = robot_radius · inf_ratio [m].
   double r_infl{0.225 * 1.2};
 
+  /// Working-set changes the exact active-set shortcut may make before the QP goes to Ipopt
+  /// (ActiveSetQp: starts from the previous solve's active constraints, accepts only a KKT
+  /// point, i.e. the QP's minimiser) [-]. 0 sends every solve to Ipopt.
+  int active_set_changes{200};
   /// Ipopt iteration budget per solve [-]. Warm solves need 4–6; infeasible problems hit it.
   int max_iter{40};
   /// Ipopt CPU-time budget per solve [s] (Ipopt 3.11 has no wall-time limit). A last-resort

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/mpc/double_integrator.hpp"
 #include "dgap/mpc/mpc_config.hpp"
 #include "dgap/mpc/mpc_qp.hpp"
@@ -71,7 +72,7 @@ struct MpcResult {
   std::vector<State> states;
   /// Planned inputs u_0..u_{N−1} (N entries) when solved; zero otherwise [m/s²].
   std::vector<Input> inputs;
-  /// Ipopt iterations of this solve (0 when not called) [-].
+  /// Ipopt iterations of this solve (0 when not called, e.g. solved by the shortcut) [-].
   int iterations{0};
   /// Wall-clock time of the whole Solve call, for metrics only [s].
   double solve_time{0.0};
@@ -81,8 +82,12 @@ struct MpcResult {
   int cone_steps{0};
   /// Scan points that got barrier half-planes [-].
   int barrier_points{0};
-  /// Whether this solve started from the shifted previous solution.
+  /// Whether Ipopt started from the shifted previous solution.
   bool warm_started{false};
+  /// Whether the exact active-set shortcut solved the QP (Ipopt was not called).
+  bool active_set{false};
+  /// Working-set changes the shortcut made, whether or not it succeeded [-].
+  int active_set_changes{0};
 };
 
 class IpoptQpBackend;
@@ -97,8 +102,9 @@ class MpcSolver final {
   MpcSolver& operator=(const MpcSolver&) = delete;
 
   /// Solves one MPC problem. Never throws; returns a reference to a result owned by the
-  /// solver, valid until the next Solve. Cost: a few Ipopt iterations of a
-  /// (6N)-variable sparse QP; no allocation in the NLP callbacks.
+  /// solver, valid until the next Solve. Cost: usually a few dense solves of the condensed
+  /// 2N-input QP (ActiveSetQp, no allocation); when its working set does not settle, a few
+  /// Ipopt iterations of the (6N)-variable sparse QP (no allocation in the NLP callbacks).
   const MpcResult& Solve(const MpcInputs& inputs) noexcept;
 
   /// Forgets the warm start: the next solve starts cold (call at episode start).
@@ -115,11 +121,14 @@ class MpcSolver final {
  private:
   void FillFallback(const MpcInputs& inputs, MpcStatus status);
   bool InputsAreValid(const MpcInputs& inputs) const;
+  /// Warm-starts and runs Ipopt on the current QP; writes solution_ and the iterations.
+  MpcStatus SolveWithIpopt(const State& x0, double dt_control);
   void BuildWarmStart(const State& x0, double dt_control);
   bool ExtractSolution(const MpcInputs& inputs);
 
   MpcConfig config_;
   MpcQp qp_;                                 ///< problem data, rebuilt in place each solve
+  ActiveSetQp active_set_;                   ///< exact shortcut tried before Ipopt
   std::unique_ptr<IpoptQpBackend> backend_;  ///< Ipopt application + TNLP, created once
   DoubleIntegrator model_;                   ///< prediction model at `dt`
   QpPoint start_;                            ///< starting point handed to Ipopt
