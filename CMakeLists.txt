@@ -9,12 +9,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Release with asserts: optimised, but NDEBUG is not defined.
   set(CMAKE_BUILD_TYPE RelWithAsserts CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELWITHASSERTS "-O2 -g" CACHE STRING "Release with asserts" FORCE)
-
 option(DGAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DGAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DGAP_BUILD_RENDER "Build the OSMesa renderer" ON)
 option(DGAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(DGAP_SANITIZE)
+  # Sanitizer builds exist to run the tests: -O1 with line tables compiles ≈ 2× faster than
+  # -O2 -g under ASan and still gives file:line in every report.
+  set(CMAKE_CXX_FLAGS_RELWITHASSERTS "-O1 -g1" CACHE STRING "Release with asserts" FORCE)
+else()
+  set(CMAKE_CXX_FLAGS_RELWITHASSERTS "-O2 -g" CACHE STRING "Release with asserts" FORCE)
+endif()
 
 # Reproducibility across builds: no fused multiply-add contraction, no fast-math (STYLE.md).
 add_compile_options(-ffp-contract=off)
