@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Private to the MPC local planner: the QP in solver-neutral sparse form and the Ipopt
-// backend behind a pImpl (mpc_local_ipopt.cpp is the only file that includes Ipopt).
+// Private to the MPC local planner: the QP in solver-neutral sparse form and its Ipopt
+// backend behind a pImpl (on the planners' shared IpoptSolver, planner/src/ipopt_solver.hpp).
 //   min ½ zᵀ diag(h) z + cᵀz + c0   s.t.  g_L ≤ J z ≤ g_U,  z_L ≤ z ≤ z_U
 
 #include <Eigen/Core>

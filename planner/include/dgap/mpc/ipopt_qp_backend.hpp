@@ -3,7 +3,8 @@
 
 // Ipopt behind a pImpl: solves an MpcQp as a QP with constant Hessian and Jacobians. The
 // IpoptApplication and the TNLP are created once and reused for every solve. No Ipopt type
-// appears here; planner/src/mpc/ipopt_nlp.cpp is the only file that includes Ipopt.
+// appears here: it runs on the planners' shared IpoptSolver (planner/src/ipopt_solver.cpp, the
+// only file that includes Ipopt).
 
 #include <memory>
 #include <string_view>
