@@ -65,6 +65,24 @@ TEST(Exp1FigureTest, DrawsTheRobotDiscOfEveryPanelWhereItIs) {
   EXPECT_EQ(back.At(px.x(), px.y()), style.palette.robot);
 }
 
+// Under the title, a legend swatch in each element's colour, above the first panel.
+TEST(Exp1FigureTest, LegendShowsEveryElementColourAboveThePanels) {
+  Exp1FigureRecord figure;
+  figure.title = "legend";
+  figure.panels = {Panel({5.0, 5.0})};
+  const Exp1FigureStyle style;
+  Image image;
+  DrawExp1Figure(figure, style, &image);
+  const Palette& p = style.palette;
+  for (const Rgba8 colour : {p.gap, p.candidate, p.selected, p.robot, p.start}) {
+    bool found = false;
+    for (int y = 0; y < Exp1FigureHeight(style, 1) - style.panel_size && !found; ++y) {
+      for (int x = 0; x < image.width && !found; ++x) found = image.At(x, y) == colour;
+    }
+    EXPECT_TRUE(found) << int{colour.r} << "," << int{colour.g} << "," << int{colour.b};
+  }
+}
+
 TEST(Exp1FigureTest, RejectsAnEmptyFigure) {
   Image image;
   EXPECT_THROW(DrawExp1Figure(Exp1FigureRecord{}, Exp1FigureStyle{}, &image),

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "dgap/render/bitmap_font.hpp"
 #include "dgap/render/gl_context.hpp"
@@ -67,7 +68,32 @@ void Validate(const Exp1FigureStyle& s) {
   if (!errors.empty()) throw std::invalid_argument(errors);
 }
 
-int TitleHeight(const Exp1FigureStyle& s) { return (kLineHeight + 6) * s.text_scale; }
+// Title line, then the legend line.
+int TitleHeight(const Exp1FigureStyle& s) { return 2 * (kLineHeight + 6) * s.text_scale; }
+
+// The legend under the title: a swatch in each element's colour, then its name.
+void DrawLegend(const Exp1FigureStyle& style, Image* out) {
+  const Palette& p = style.palette;
+  const std::pair<Rgba8, const char*> entries[] = {
+      {p.gap, "gap ends (fainter: earlier)"},
+      {p.candidate, "inflated gap"},
+      {p.selected, "robot path"},
+      {p.robot, "robot"},
+      {p.start, "start"},
+  };
+  const int s = style.text_scale;
+  const int y = (kLineHeight + 6) * s + 2 * s;
+  const int swatch = kGlyphHeight * s;
+  int x = 6;
+  for (const auto& [colour, name] : entries) {
+    for (int dy = 0; dy < swatch; ++dy) {
+      for (int dx = 0; dx < swatch; ++dx) out->Set(x + dx, y + dy, colour);
+    }
+    x += swatch + 2 * s;
+    DrawText(out, x, y, name, p.text, s);
+    x += TextWidth(name, s) + 2 * kGlyphAdvance * s;
+  }
+}
 
 int Rows(const Exp1FigureStyle& s, int panels) { return (panels + s.columns - 1) / s.columns; }
 
@@ -210,6 +236,7 @@ void DrawExp1Figure(const Exp1FigureRecord& figure, const Exp1FigureStyle& style
   const int s = style.text_scale;
   const Rgba8 text = style.palette.text;
   DrawText(out, 6, 3 * s, figure.title, text, s);
+  DrawLegend(style, out);
   for (int k = 0; k < n; ++k) {
     const Exp1PanelRecord& panel = figure.panels[static_cast<std::size_t>(k)];
     const Eigen::Vector2i o = PanelOrigin(style, k);
