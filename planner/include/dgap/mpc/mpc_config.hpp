@@ -46,7 +46,7 @@ struct MpcConfig {
   /// Working-set changes the exact active-set shortcut may make before the QP goes to Ipopt
   /// (ActiveSetQp: starts from the previous solve's active constraints, accepts only a KKT
   /// point, i.e. the QP's minimiser) [-]. 0 sends every solve to Ipopt.
-  int active_set_changes{200};
+  int active_set_changes{100};
   /// Ipopt iteration budget per solve [-]. Warm solves need 4–6; infeasible problems hit it.
   int max_iter{40};
   /// Ipopt CPU-time budget per solve [s] (Ipopt 3.11 has no wall-time limit). A last-resort
