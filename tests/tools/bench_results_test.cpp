@@ -25,6 +25,7 @@ json Record(const std::string& key, const std::string& outcome, double planner_m
       {"control_time", {{"mean", 0.1}, {"p95", 0.2}, {"max", 0.3}, {"count", 9}}},
       {"mpc",
        {{"solve_time", {{"mean", 1.0}, {"p95", 2.0}, {"max", 3.0}, {"count", 4}}}, {"solved", 4}}},
+      {"stage_seconds", {{"physics", 0.4 * planner_mean}, {"total", 1.0}}},
       {"worker_wall_time", 1.5}};
 }
 
@@ -79,6 +80,7 @@ TEST(CanonicalRecord, DropsEveryTimingField) {
   EXPECT_FALSE(c.contains("planner_time"));
   EXPECT_FALSE(c.contains("control_time"));
   EXPECT_FALSE(c.contains("worker_wall_time"));
+  EXPECT_FALSE(c.contains("stage_seconds"));
   EXPECT_FALSE(c["mpc"].contains("solve_time"));
   EXPECT_EQ(c["mpc"]["solved"], 4);
   EXPECT_EQ(c["outcome"], "success");

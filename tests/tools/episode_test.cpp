@@ -47,6 +47,12 @@ TEST(EpisodeTest, PathFollowerReachesGoalInEmptyRoomWithoutAgents) {
   EXPECT_GE(r.time_to_goal, straight / sim::RobotConfig{}.max_speed);
   EXPECT_LE(r.time_to_goal, 2.0 * straight);
   EXPECT_GT(r.mean_speed, 0.5);
+  // The stage split covers the episode: every stage ran, and together they fit in the total.
+  const StageSeconds& t = r.stage_seconds;
+  for (const double stage : {t.setup, t.scan, t.perception, t.planning, t.control, t.physics}) {
+    EXPECT_GT(stage, 0.0);
+  }
+  EXPECT_LE(t.setup + t.scan + t.perception + t.planning + t.control + t.physics, t.total);
 }
 
 TEST(EpisodeTest, RecordsWhoHitWhom) {

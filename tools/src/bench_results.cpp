@@ -57,7 +57,8 @@ bool IsTimingStats(const json& value) {
 void EraseTiming(json& value) {
   if (!value.is_object()) return;
   for (auto it = value.begin(); it != value.end();) {
-    if (it.key() == "worker_wall_time" || IsTimingStats(it.value())) {
+    if (it.key() == "worker_wall_time" || it.key() == "stage_seconds" ||
+        IsTimingStats(it.value())) {
       it = value.erase(it);
     } else {
       EraseTiming(it.value());

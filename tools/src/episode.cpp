@@ -126,7 +126,9 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   const int control_every = StepsPerPeriod(config.control_rate, dt);
   const int sample_every = StepsPerPeriod(config.sample_rate, dt);
 
+  const auto episode_start = std::chrono::steady_clock::now();
   EpisodeResult result;
+  StageSeconds& stage = result.stage_seconds;
   result.global_path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);
   if (result.global_path.empty()) {
@@ -137,6 +139,7 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   sim::World world(map, scenario, sim_config);
   sim::LaserScan scan;
   world.Scan(&scan);
+  stage.setup = SecondsSince(episode_start);
 
   Observation obs;
   obs.robot = &world.robot();
@@ -159,13 +162,18 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   for (std::int64_t step = 0; step < max_steps; ++step) {
     obs.time = world.time();
     if (step % scan_every == 0) {
+      const auto start = std::chrono::steady_clock::now();
       world.Scan(&scan);
+      const auto scanned = std::chrono::steady_clock::now();
       controller.OnScan(obs);
+      stage.scan += std::chrono::duration<double>(scanned - start).count();
+      stage.perception += SecondsSince(scanned);
     }
     if (step % plan_every == 0) {
       const auto start = std::chrono::steady_clock::now();
       const PlanStatus status = controller.Plan(obs);
       plan_times.push_back(SecondsSince(start));
+      stage.planning += plan_times.back();
       ++result.plan_calls;
       if (status == PlanStatus::kNoTrajectory) ++result.plan_no_trajectory;
       if (status == PlanStatus::kFallback) ++result.plan_fallbacks;
@@ -174,13 +182,16 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
       const auto start = std::chrono::steady_clock::now();
       command = controller.Control(obs);
       control_times.push_back(SecondsSince(start));
+      stage.control += control_times.back();
     }
     if (step % sample_every == 0) {
       result.samples.push_back({world.time(), world.robot().p_W, world.robot().v_W});
       hash = sim::Mix64(hash ^ world.StateHash());
     }
 
+    const auto step_start = std::chrono::steady_clock::now();
     world.Step(command);
+    stage.physics += SecondsSince(step_start);
 
     const sim::RobotState& robot = world.robot();
     result.path_length += (robot.p_W - last_p).norm();
@@ -214,6 +225,7 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   result.control_time = Summarise(std::move(control_times));
   result.trajectory_hash = sim::Mix64(hash ^ world.StateHash());
   controller.Report(&result);
+  stage.total = SecondsSince(episode_start);
   return result;
 }
 
@@ -222,6 +234,12 @@ namespace {
 nlohmann::json ToJson(const TimingStats& t) {
   return {
       {"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"max", t.max}, {"count", t.count}};
+}
+
+nlohmann::json ToJson(const StageSeconds& s) {
+  return {{"setup", s.setup},       {"scan", s.scan},       {"perception", s.perception},
+          {"planning", s.planning}, {"control", s.control}, {"physics", s.physics},
+          {"total", s.total}};
 }
 
 nlohmann::json ToJson(const CollisionEvent& e) {
@@ -262,6 +280,7 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"mean_jerk", r.mean_jerk},
       {"planner_time", ToJson(r.planner_time)},
       {"control_time", ToJson(r.control_time)},
+      {"stage_seconds", ToJson(r.stage_seconds)},
       {"plan_calls", r.plan_calls},
       {"plan_no_trajectory", r.plan_no_trajectory},
       {"plan_fallbacks", r.plan_fallbacks},

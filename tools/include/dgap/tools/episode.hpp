@@ -64,6 +64,18 @@ struct CollisionEvent {
   double pedestrian_closing{0.0};
 };
 
+/// Where an episode's wall time went, summed over the episode [s]. Timing only: never part of
+/// a determinism comparison.
+struct StageSeconds {
+  double setup{0.0};       ///< global path (A*) and world construction
+  double scan{0.0};        ///< laser ray casts
+  double perception{0.0};  ///< Controller::OnScan (for dgap: gap detection and tracking)
+  double planning{0.0};    ///< Controller::Plan
+  double control{0.0};     ///< Controller::Control (for dgap: MPC and safety filter)
+  double physics{0.0};     ///< World::Step (pedestrians, Box2D)
+  double total{0.0};       ///< the whole RunEpisode call; the rest is bookkeeping
+};
+
 struct EpisodeResult {
   Outcome outcome{Outcome::kTimeout};
   bool reached_goal{false};
@@ -78,6 +90,7 @@ struct EpisodeResult {
   double mean_jerk{0.0};     ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
   TimingStats planner_time;  ///< wall time per Plan call [s]
   TimingStats control_time;  ///< wall time per Control call [s]
+  StageSeconds stage_seconds;
   int plan_calls{0};
   int plan_no_trajectory{0};  ///< Plan calls that found no trajectory
   int plan_fallbacks{0};      ///< Plan calls that fell back
