@@ -19,6 +19,7 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/episode_recorder.hpp"
 #include "dgap/tools/path_follower.hpp"
@@ -37,13 +38,7 @@ sim::Scenario ShortScenario(const std::string& relative, double timeout) {
 }
 
 /// The metrics of a result without the wall-clock timings, which differ between any two runs.
-nlohmann::json Metrics(const EpisodeResult& result) {
-  nlohmann::json j = ToJson(result);
-  j.erase("planner_time");
-  j.erase("control_time");
-  j.erase("controller_timings");
-  return j;
-}
+nlohmann::json Metrics(const EpisodeResult& result) { return CanonicalRecord(ToJson(result)); }
 
 RenderOptions SmallRender(const std::string& dir) {
   RenderOptions options;
