@@ -43,7 +43,9 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
     const Keyed& kb = keys_[static_cast<std::size_t>(b)];
     const bool agent =
         moving(ka) && moving(kb) && ka.v.dot(kb.v) > 0.0 && (ka.p - kb.p).norm() < max_width;
-    if (!agent || m < 2) continue;
+    // Two keys on one beam (adjacent gaps sharing an end) enclose no beam; walking from one to
+    // the other would instead go once around the whole scan and make every wall move.
+    if (!agent || m < 2 || ka.index == kb.index) continue;
     for (int i = (ka.index + 1) % n; i != kb.index; i = (i + 1) % n) {
       if (scan.Free(i)) continue;
       const Eigen::Vector2d p = scan.Point(i);

@@ -79,5 +79,36 @@ TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
   }
 }
 
+TEST(TrajectoryScorerTest, GapsSharingAMovingEndDoNotMakeTheWallsMove) {
+  // Two adjacent gaps share their end at beam 120 (one gap's left is the next one's right), and
+  // both models of that end report the same phantom velocity. The beams between two keys on
+  // the same beam are none: only that beam's return moves, not the whole room.
+  PlannerConfig c;
+  test::SyntheticScan s(512);
+  s.Box(-3.0, -3.0, 3.0, 3.0);
+  const std::vector<double> r = s.Cast();
+  const ScanData scan = test::MakeScanData(r);
+  ASSERT_TRUE(scan.full_circle);
+  auto end = [&](int index, Eigen::Vector2d v) {
+    GapPoint p;
+    p.index = index;
+    p.p_R = scan.Point(index);
+    p.range = p.p_R.norm();
+    p.v_R = v;
+    return p;
+  };
+  const Eigen::Vector2d phantom(0.0, -2.2);
+  std::vector<Gap> raw(2);
+  raw[0].right = end(100, Eigen::Vector2d::Zero());
+  raw[0].left = end(120, phantom);
+  raw[1].right = end(120, phantom);
+  raw[1].left = end(140, Eigen::Vector2d::Zero());
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(scan, raw);
+  EXPECT_EQ(scorer.moving_returns(), 1);
+  // The wall 1 m from a pose on the far side is where it is, now and later.
+  EXPECT_NEAR(scorer.Clearance({-2.0, 0.0}, 2.0), 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace dgap
