@@ -24,21 +24,22 @@ enum class NlpStatus {
   kFailed,      ///< anything else, including a final iterate the problem rejected
 };
 
-/// The same verdict in a planner's own status enum (which has enumerators of these names).
-template <class Status>
-Status ToStatus(NlpStatus status) {
+/// The same verdict in another status enum with enumerators of these names (a planner's own
+/// status, or the MPC backend's).
+template <class Status, class From = NlpStatus>
+Status ToStatus(From status) {
   switch (status) {
-    case NlpStatus::kSolved:
+    case From::kSolved:
       return Status::kSolved;
-    case NlpStatus::kAcceptable:
+    case From::kAcceptable:
       return Status::kAcceptable;
-    case NlpStatus::kMaxIter:
+    case From::kMaxIter:
       return Status::kMaxIter;
-    case NlpStatus::kCpuTime:
+    case From::kCpuTime:
       return Status::kCpuTime;
-    case NlpStatus::kInfeasible:
+    case From::kInfeasible:
       return Status::kInfeasible;
-    case NlpStatus::kFailed:
+    case From::kFailed:
       return Status::kFailed;
   }
   return Status::kFailed;

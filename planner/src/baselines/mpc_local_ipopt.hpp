@@ -21,6 +21,7 @@ struct MpcLocalQp {
   int num_variables{0};
   int num_constraints{0};
   std::vector<double> hess_diag;  ///< h, size num_variables
+  std::vector<int> hess_index;    ///< 0, 1, …, num_variables − 1 (the diagonal's structure)
   std::vector<double> linear;     ///< c
   double constant{0.0};           ///< c0
   std::vector<int> jac_rows, jac_cols;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,6 +92,8 @@ struct MpcLocalPlanner::Problem {
     const auto nv = static_cast<std::size_t>(qp.num_variables);
     const auto nc = static_cast<std::size_t>(qp.num_constraints);
     qp.hess_diag.assign(nv, 0.0);
+    qp.hess_index.resize(nv);
+    std::iota(qp.hess_index.begin(), qp.hess_index.end(), 0);
     qp.linear.assign(nv, 0.0);
     qp.z_lower.assign(nv, -kIpoptInfinity);
     qp.z_upper.assign(nv, kIpoptInfinity);

@@ -7,6 +7,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "../ipopt_solver.hpp"
 #include "dgap/mpc/ipopt_qp_backend.hpp"
 
 namespace dgap::mpc {
@@ -28,24 +29,6 @@ void ShiftBlocks(const double* src, double* dst, int count, int block, double sh
 
 Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);
-}
-
-MpcStatus FromBackend(QpSolveStatus status) {
-  switch (status) {
-    case QpSolveStatus::kSolved:
-      return MpcStatus::kSolved;
-    case QpSolveStatus::kAcceptable:
-      return MpcStatus::kAcceptable;
-    case QpSolveStatus::kMaxIter:
-      return MpcStatus::kMaxIter;
-    case QpSolveStatus::kCpuTime:
-      return MpcStatus::kCpuTime;
-    case QpSolveStatus::kInfeasible:
-      return MpcStatus::kInfeasible;
-    case QpSolveStatus::kFailed:
-      return MpcStatus::kFailed;
-  }
-  return MpcStatus::kFailed;
 }
 
 const MpcConfig& Validated(const MpcConfig& config) {
@@ -175,7 +158,7 @@ MpcStatus MpcSolver::SolveWithIpopt(const State& x0, double dt_control) {
     outcome.status = QpSolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt/MUMPS
   }
   result_.iterations = outcome.iterations;
-  return FromBackend(outcome.status);
+  return detail::ToStatus<MpcStatus>(outcome.status);
 }
 
 void MpcSolver::BuildWarmStart(const State& x0, double shift_time) {
