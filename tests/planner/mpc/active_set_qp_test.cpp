@@ -55,6 +55,12 @@ Problem RandomProblem(std::mt19937& rng, const MpcConfig& config) {
   return p;
 }
 
+QpPoint PointFor(const MpcQp& qp) {
+  QpPoint point;
+  point.Resize(qp.num_variables(), qp.num_constraints());
+  return point;
+}
+
 void Update(MpcQp* qp, const Problem& p) {
   qp->Update(p.x0, p.p_des, p.gap ? &*p.gap : nullptr, p.obstacles);
 }
@@ -104,8 +110,7 @@ TEST(ActiveSetQpTest, UnconstrainedMinimiserNeedsNoWorkingSet) {
     p.p_des.push_back(Eigen::Vector2d(0.4, 0.2) * (k * config.dt));
   }
   Update(&qp, p);
-  QpPoint s;
-  s.Resize(qp.num_variables(), qp.num_constraints());
+  QpPoint s = PointFor(qp);
   ASSERT_TRUE(shortcut.Solve(&s));
   EXPECT_EQ(shortcut.changes(), 0);
   EXPECT_EQ(shortcut.working_set_size(), 0);
@@ -123,10 +128,7 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   ActiveSetQp shortcut(&qp, 100);
   IpoptQpBackend ipopt(config, &qp);
   std::mt19937 rng(20261215);
-  QpPoint start, reference, s;
-  start.Resize(qp.num_variables(), qp.num_constraints());
-  reference.Resize(qp.num_variables(), qp.num_constraints());
-  s.Resize(qp.num_variables(), qp.num_constraints());
+  QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int accepted = 0, active_constraints = 0, compared = 0;
   constexpr int kProblems = 200;
   for (int t = 0; t < kProblems; ++t) {
@@ -162,10 +164,7 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   ActiveSetQp shortcut(&qp, 50);
   IpoptQpBackend ipopt(config, &qp);
   std::mt19937 rng(7);
-  QpPoint start, reference, s;
-  start.Resize(qp.num_variables(), qp.num_constraints());
-  reference.Resize(qp.num_variables(), qp.num_constraints());
-  s.Resize(qp.num_variables(), qp.num_constraints());
+  QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int seeded = 0;
   for (int t = 0; t < 50; ++t) {
     const Problem p = RandomProblem(rng, config);
@@ -191,8 +190,7 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsLeftToIpopt) {
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(0.5 * k * config.dt, 0.0);
   p.obstacles = {{0.1, 0.0}, {-0.1, 0.0}};
   Update(&qp, p);
-  QpPoint s;
-  s.Resize(qp.num_variables(), qp.num_constraints());
+  QpPoint s = PointFor(qp);
   s.z.setConstant(42.0);
   EXPECT_FALSE(shortcut.Solve(&s));
   EXPECT_EQ(s.z[0], 42.0) << "a rejected solve leaves the point untouched";
@@ -205,8 +203,7 @@ TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {
   Problem p;  // from rest toward a point 3 m/s away: the acceleration bounds must bind
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(3.0 * k * config.dt, 0.0);
   Update(&qp, p);
-  QpPoint s;
-  s.Resize(qp.num_variables(), qp.num_constraints());
+  QpPoint s = PointFor(qp);
   EXPECT_FALSE(shortcut.Solve(&s));
   EXPECT_EQ(shortcut.changes(), 0);
 }
