@@ -91,11 +91,13 @@ ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
 void ActiveSetQp::ClearWorkingSet() {
   for (int id : working_) in_working_[id] = 0;
   working_.clear();
+  factored_ = false;
 }
 
 bool ActiveSetQp::AddToWorkingSet(int id) {
   if (working_set_size() >= nu_ || in_working_[id] != 0) return false;
   working_.push_back(id);
+  factored_ = false;
   in_working_[id] = 1;
   return true;
 }
@@ -103,6 +105,7 @@ bool ActiveSetQp::AddToWorkingSet(int id) {
 void ActiveSetQp::RemoveFromWorkingSet(int position) {
   in_working_[working_[position]] = 0;
   working_.erase(working_.begin() + position);
+  factored_ = false;
 }
 
 void ActiveSetQp::SeedFrom(const QpPoint& point) {
@@ -225,6 +228,7 @@ bool ActiveSetQp::Condense() {
 bool ActiveSetQp::FactorWorkingSet() {
   // V = L⁻¹ A_Wᵀ and the Cholesky factor of S = A_W H⁻¹ A_Wᵀ = VᵀV, in place in s_.
   const int w = static_cast<int>(working_.size());
+  factored_ = w == 0;
   if (w == 0) return true;
   auto v = v_.leftCols(w);
   for (int j = 0; j < w; ++j) v.col(j) = a_.row(working_[j]).transpose();
@@ -234,7 +238,8 @@ bool ActiveSetQp::FactorWorkingSet() {
   const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(s);
   if (llt.info() != Eigen::Success) return false;
   const auto pivots = s.diagonal().cwiseAbs2();
-  return pivots.minCoeff() >= kMinPivotRatio * pivots.maxCoeff();
+  factored_ = pivots.minCoeff() >= kMinPivotRatio * pivots.maxCoeff();
+  return factored_;
 }
 
 void ActiveSetQp::SolveSchur(Eigen::Ref<Eigen::VectorXd> rhs) const {
@@ -311,7 +316,7 @@ bool ActiveSetQp::Solve(QpPoint* solution) {
       if (changes_ == max_changes_) return false;
       ++changes_;
       const int w = working_set_size();
-      if (!FactorWorkingSet()) return false;
+      if (!factored_ && !FactorWorkingSet()) return false;
       // q = L⁻¹ a_p, dual direction r = S⁻¹ Vᵀ q, primal direction z = L⁻ᵀ(q − V r).
       q_ = a_.row(p).transpose();
       h_factor_.triangularView<Eigen::Lower>().solveInPlace(q_);

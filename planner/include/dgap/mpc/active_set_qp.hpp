@@ -101,6 +101,7 @@ class ActiveSetQp final {
 
   std::vector<int> working_;      ///< ids held as equalities, at most nu
   std::vector<char> in_working_;  ///< per id
+  bool factored_{false};          ///< v_ and s_ hold the factor of the current working set
   int changes_{0};
 };
 
