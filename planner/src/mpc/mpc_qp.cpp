@@ -147,7 +147,7 @@ void MpcQp::Update(const State& x0, std::span<const Eigen::Vector2d> p_des, cons
   for (int i = 0; i < 4; ++i) g_lower_[DynamicsRow(0) + i] = g_upper_[DynamicsRow(0) + i] = ax0[i];
 
   UpdateCone(x0, p_des, gap);
-  SelectBarrierPoints(x0.head<2>(), obstacles);
+  SelectBarrierPoints(x0.head<2>(), obstacles, p_des);
   UpdateBarriers(x0.head<2>());
 }
 
@@ -197,7 +197,8 @@ void MpcQp::UpdateCone(const State& x0, std::span<const Eigen::Vector2d> p_des,
 }
 
 void MpcQp::SelectBarrierPoints(const Eigen::Vector2d& p0,
-                                std::span<const Eigen::Vector2d> obstacles) {
+                                std::span<const Eigen::Vector2d> obstacles,
+                                std::span<const Eigen::Vector2d> p_des) {
   std::fill(barrier_active_.begin(), barrier_active_.end(), 0);
   std::fill(barrier_distance_.begin(), barrier_distance_.end(),
             std::numeric_limits<double>::infinity());
@@ -220,9 +221,36 @@ void MpcQp::SelectBarrierPoints(const Eigen::Vector2d& p0,
   }
   for (int j = 0; j < m_; ++j) {
     if (barrier_active_[j] == 0) continue;
-    barrier_normals_[j] = (p0 - barrier_points_[j]) / barrier_distance_[j];
+    barrier_normals_[j] = BarrierNormal(p0, barrier_points_[j], barrier_distance_[j], p_des);
     ++active_barriers_;
   }
+}
+
+Eigen::Vector2d MpcQp::BarrierNormal(const Eigen::Vector2d& p0, const Eigen::Vector2d& o, double d0,
+                                     std::span<const Eigen::Vector2d> p_des) const {
+  const double r = config_.r_infl;
+  const Eigen::Vector2d radial = (p0 - o) / d0;
+  if (d0 <= r) return radial;  // p_0 inside the margin: no tangent contains it
+  // Tangents with h(p_0) > 0 turn less than acos(r/d_0) from the radial direction; sampled
+  // at kSamples − 1 interior offsets, tried from the radial one outward.
+  constexpr int kSamples = 32;
+  const double alpha = std::acos(r / d0);
+  Eigen::Vector2d best = radial;
+  double best_margin = -std::numeric_limits<double>::infinity();
+  for (int step = 0; step < kSamples - 1; ++step) {
+    const int i = kSamples / 2 + (step % 2 == 0 ? step / 2 : -(step + 1) / 2);
+    const double offset = alpha * (2.0 * i / kSamples - 1.0);
+    const double c = std::cos(offset), s = std::sin(offset);
+    const Eigen::Vector2d n(c * radial.x() - s * radial.y(), s * radial.x() + c * radial.y());
+    double margin = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& d : p_des) margin = std::min(margin, n.dot(d - o) - r);
+    if (margin >= 0.0) return n;
+    if (margin > best_margin) {
+      best_margin = margin;
+      best = n;
+    }
+  }
+  return best;
 }
 
 void MpcQp::UpdateBarriers(const Eigen::Vector2d& p0) {

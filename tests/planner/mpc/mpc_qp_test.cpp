@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
@@ -101,9 +102,25 @@ TEST(MpcQpTest, BarrierPointsAreTheNearestPerBearingSector) {
   int found = 0;
   for (int j = 0; j < f.qp.num_barrier_slots(); ++j) {
     if (!f.qp.barrier_active(j)) continue;
-    EXPECT_NE(f.qp.barrier_point(j), Eigen::Vector2d(1.1, 0.25));
-    const Eigen::Vector2d expected_n = (f.x0.head<2>() - f.qp.barrier_point(j)).normalized();
-    EXPECT_NEAR((f.qp.barrier_normal(j) - expected_n).norm(), 0.0, 1e-12);
+    const Eigen::Vector2d o = f.qp.barrier_point(j);
+    EXPECT_NE(o, Eigen::Vector2d(1.1, 0.25));
+    const Eigen::Vector2d n = f.qp.barrier_normal(j);
+    const Eigen::Vector2d radial = (f.x0.head<2>() - o).normalized();
+    EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+    EXPECT_GT(n.dot(f.x0.head<2>() - o), f.config.r_infl) << "p_0 strictly inside";
+    if (o == Eigen::Vector2d(1.0, 0.2)) {
+      // The desired path passes 0.3 m below this point: the radial tangent cuts it off by
+      // more than a metre; the turned one keeps it (nearly: sampled tangents) outside.
+      auto worst = [&](const Eigen::Vector2d& normal) {
+        double m = 1e9;
+        for (const Eigen::Vector2d& d : f.p_des) m = std::min(m, normal.dot(d - o));
+        return m - f.config.r_infl;
+      };
+      EXPECT_LT(worst(radial), -1.0);
+      EXPECT_GT(worst(n), -0.02);
+    } else {
+      EXPECT_NEAR((n - radial).norm(), 0.0, 1e-12) << "radial when the path allows it";
+    }
     ++found;
   }
   EXPECT_EQ(found, 3);

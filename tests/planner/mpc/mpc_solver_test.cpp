@@ -373,9 +373,10 @@ TEST(MpcSolverTest, SqueezedBetweenTwoObstaclesYieldsBrakingFallback) {
 TEST(MpcSolverTest, FastApproachToAWallIsInfeasibleAndBrakes) {
   const MpcConfig config = TestConfig();
   MpcSolver solver(config);
-  // 1 m/s toward a point 0.45 m ahead: even full braking moves 0.25 m in the first step,
-  // while h_1 ≥ (1 − γ) h_0 allows only 0.054 m.
-  const std::vector<Eigen::Vector2d> obstacles = {{0.45, 0.0}};
+  // 1 m/s toward a wall 0.45 m ahead: even full braking moves 0.25 m in the first step,
+  // while h_1 ≥ (1 − γ) h_0 allows only 0.054 m, and the wall is too long to swerve past.
+  std::vector<Eigen::Vector2d> obstacles;
+  for (int i = -20; i <= 20; ++i) obstacles.emplace_back(0.45, 0.05 * i);
   const auto p_des = StraightPath({0, 0}, {1.0, 0.0}, config);
   MpcInputs in;
   in.x0 = State(0, 0, 1.0, 0);
@@ -386,6 +387,61 @@ TEST(MpcSolverTest, FastApproachToAWallIsInfeasibleAndBrakes) {
   EXPECT_FALSE(HasSolution(r.status)) << ToString(r.status);
   EXPECT_NEAR(r.v_cmd.x(), 1.0 - config.a_max * in.dt_control, 1e-12);
   EXPECT_EQ(r.v_cmd.y(), 0.0);
+}
+
+TEST(MpcSolverTest, SwervesPastALonePointThatAFixedTangentWouldMakeAWall) {
+  // The same 1 m/s approach toward a single point: tangents may turn away from the radial
+  // direction, so the robot swerves past it instead of having to stop within 0.18 m.
+  const MpcConfig config = TestConfig();
+  MpcSolver solver(config);
+  const std::vector<Eigen::Vector2d> obstacles = {{0.45, 0.0}};
+  const auto p_des = StraightPath({0, 0}, {1.0, 0.0}, config);
+  MpcInputs in;
+  in.x0 = State(0, 0, 1.0, 0);
+  in.p_des = p_des;
+  in.obstacles = obstacles;
+  const MpcResult& r = solver.Solve(in);
+  ASSERT_EQ(r.status, MpcStatus::kSolved);
+  EXPECT_GT(r.states.back().x(), 2.0) << "past the point, not stopped in front of it";
+  for (const State& x : r.states) {
+    EXPECT_GT((x.head<2>() - obstacles[0]).norm(), config.r_infl - kConstraintTol);
+  }
+}
+
+TEST(MpcSolverTest, RoundsDoorPostsIntoTheDoorway) {
+  // A wall x = 0.5 with a 1.0 m door |y| < 0.5; the robot stands off the door's axis and the
+  // desired path turns through the door. Each post corner is the nearest point of its
+  // sector, and its radial tangent at p_0 would cut across the doorway.
+  const MpcConfig config = TestConfig();
+  std::vector<Eigen::Vector2d> obstacles;
+  for (int i = 0; i <= 30; ++i) {
+    obstacles.emplace_back(0.5, 0.5 + 0.05 * i);
+    obstacles.emplace_back(0.5, -0.5 - 0.05 * i);
+  }
+  const Eigen::Vector2d p0(-0.3, -0.1);
+  std::vector<Eigen::Vector2d> p_des;
+  for (int k = 1; k <= config.horizon_steps; ++k) {
+    const double t = k * config.dt;  // to the door axis in 1 s, then through at 0.6 m/s
+    p_des.push_back(t <= 1.0 ? Eigen::Vector2d(p0 + (Eigen::Vector2d(0.2, 0.0) - p0) * t)
+                             : Eigen::Vector2d(0.2 + 0.6 * (t - 1.0), 0.0));
+  }
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, -0.5)}) {
+    const Eigen::Vector2d radial = (p0 - corner).normalized();
+    EXPECT_LT(radial.dot(p_des.back() - corner), config.r_infl) << "the radial tangent blocks";
+  }
+  MpcSolver solver(config);
+  MpcInputs in;
+  in.x0 = State(p0.x(), p0.y(), 0.0, 0.0);
+  in.p_des = p_des;
+  in.obstacles = obstacles;
+  const MpcResult& r = solver.Solve(in);
+  ASSERT_EQ(r.status, MpcStatus::kSolved) << ToString(r.status);
+  EXPECT_GT(r.states.back().x(), 1.5) << "through the door";
+  for (int k = 0; k <= config.horizon_steps; ++k) {
+    for (const Eigen::Vector2d& o : obstacles) {
+      EXPECT_GT((r.states[k].head<2>() - o).norm(), config.r_infl - kConstraintTol) << k;
+    }
+  }
 }
 
 TEST(MpcSolverTest, NonFiniteInputsYieldInvalidInputAndFiniteFallback) {

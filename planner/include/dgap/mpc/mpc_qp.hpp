@@ -53,7 +53,12 @@ class MpcQp final {
   /// The cone applies to v_1..v_{K−1}, K being the first step whose desired position lies
   /// past the gap line (p_r→p_l); it is dropped when p_0 is already past that line.
   /// Barriers: the nearest finite scan point within `barrier_range` in each of M bearing
-  /// sectors around p_0 (nearest-overall would put every barrier on the closest wall).
+  /// sectors around p_0 (nearest-overall would put every barrier on the closest wall), each
+  /// with the half-plane h(p) = n·(p − o) − r_infl ≥ 0 chained as h_{k+1} ≥ (1 − γ) h_k.
+  /// Every tangent normal n keeps ‖p − o‖ ≥ r_infl; of those with h(p_0) > 0 the one
+  /// closest to the radial direction (p_0 − o)/‖p_0 − o‖ that also keeps every desired
+  /// position outside, else the one with the largest worst-case desired margin. A tangent
+  /// fixed radially at p_0 would wall off a doorway whose post corner the path rounds.
   void Update(const State& x0, std::span<const Eigen::Vector2d> p_des, const GapCone* gap,
               std::span<const Eigen::Vector2d> obstacles);
 
@@ -91,8 +96,7 @@ class MpcQp final {
   /// Steps carrying the cone in the last Update, and barrier slots in use.
   int cone_steps() const { return cone_steps_; }
   int active_barriers() const { return active_barriers_; }
-  /// Obstacle point and unit normal (from the point toward p_0) of barrier slot j; only
-  /// meaningful if barrier_active(j).
+  /// Obstacle point and unit normal of barrier slot j; only meaningful if barrier_active(j).
   const Eigen::Vector2d& barrier_point(int j) const { return barrier_points_[j]; }
   const Eigen::Vector2d& barrier_normal(int j) const { return barrier_normals_[j]; }
   bool barrier_active(int j) const { return barrier_active_[j] != 0; }
@@ -100,8 +104,11 @@ class MpcQp final {
  private:
   int AddJacobianEntry(int row, int col, double value);
   void UpdateCone(const State& x0, std::span<const Eigen::Vector2d> p_des, const GapCone* gap);
-  void SelectBarrierPoints(const Eigen::Vector2d& p0, std::span<const Eigen::Vector2d> obstacles);
+  void SelectBarrierPoints(const Eigen::Vector2d& p0, std::span<const Eigen::Vector2d> obstacles,
+                           std::span<const Eigen::Vector2d> p_des);
   void UpdateBarriers(const Eigen::Vector2d& p0);
+  Eigen::Vector2d BarrierNormal(const Eigen::Vector2d& p0, const Eigen::Vector2d& o, double d0,
+                                std::span<const Eigen::Vector2d> p_des) const;
 
   MpcConfig config_;
   int n_;  ///< horizon N
