@@ -91,6 +91,8 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("trajectory.goal_stop_radius", c.trajectory.goal_stop_radius);
   check.Positive("trajectory.go_to_goal_stop_radius", c.trajectory.go_to_goal_stop_radius);
   check.Positive("trajectory.waypoint_step", c.trajectory.waypoint_step);
+  check.NonNegative("trajectory.stall_time", c.trajectory.stall_time);
+  check.Positive("trajectory.stall_speed", c.trajectory.stall_speed);
   check.NonNegative("trajectory.waypoint_visibility_factor",
                     c.trajectory.waypoint_visibility_factor);
   check.Positive("scoring.max_pose_to_scan_dist", c.scoring.max_pose_to_scan_dist);

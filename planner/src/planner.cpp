@@ -50,8 +50,8 @@ Planner::Planner(const PlannerConfig& config)
   gap_plans_.resize(gaps);
   predicted_.resize(gaps * stride);
   feasible_ids_.reserve(gaps);
-  // Per gap a pursuit and a go-to-goal, plus the stand-still.
-  candidates_.resize(2 * gaps + 1);
+  // Per gap a pursuit and a go-to-goal, plus the stand-still and the stall recovery's path.
+  candidates_.resize(2 * gaps + 2);
   for (Candidate& c : candidates_)
     c.poses_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
   result_.trajectory_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
@@ -66,6 +66,8 @@ void Planner::Reset() {
   simplified_estimator_.Reset();
   selector_.Clear();
   num_candidates_ = 0;
+  still_since_ = -1.0;
+  stall_recovery_ = false;
 }
 
 std::span<const MovingReturn> Planner::moving_returns_R() const {
@@ -159,9 +161,11 @@ bool Planner::Visible(const Eigen::Vector2d& p_R) const {
   return scan_.RangeAt(std::atan2(p_R.y(), p_R.x())) - margin > d;
 }
 
-Eigen::Vector2d Planner::LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
-                                       const Transform2& X_RO) const {
-  // Closest point of the polyline, then march forward while the path stays visible.
+template <class Visit>
+void Planner::MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
+                               Visit&& visit) const {
+  // Closest point of the polyline, then march forward while the path stays visible; `visit`
+  // gets every visible point and its arc length from the closest point.
   std::size_t seg = 0;
   Eigen::Vector2d closest = X_RO * path_O[0];
   for (std::size_t i = 0; i + 1 < path_O.size(); ++i) {
@@ -171,22 +175,56 @@ Eigen::Vector2d Planner::LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
       seg = i;
     }
   }
-  Eigen::Vector2d best = closest;
-  if (!Visible(closest)) return best;
+  visit(closest, 0.0);
+  if (!Visible(closest)) return;
   const double step = config_.trajectory.waypoint_step;
   Eigen::Vector2d at = closest;
+  double s = 0.0;
   for (std::size_t i = seg; i + 1 < path_O.size(); ++i) {
     const Eigen::Vector2d end = X_RO * path_O[i + 1];
     while ((end - at).norm() > step) {
       at += step * (end - at).normalized();
-      if (!Visible(at)) return best;
-      best = at;
+      s += step;
+      if (!Visible(at)) return;
+      visit(at, s);
     }
+    s += (end - at).norm();
     at = end;
-    if (!Visible(at)) return best;
-    best = at;
+    if (!Visible(at)) return;
+    visit(at, s);
   }
+}
+
+Eigen::Vector2d Planner::LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
+                                       const Transform2& X_RO) const {
+  Eigen::Vector2d best = Eigen::Vector2d::Zero();
+  MarchVisiblePath(path_O, X_RO, [&](const Eigen::Vector2d& p, double) { best = p; });
   return best;
+}
+
+void Planner::GeneratePathFollowing(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
+                                    std::vector<TrajectoryPose>* out) const {
+  out->clear();
+  PushBounded(out, TrajectoryPose{0.0, Eigen::Vector2d::Zero(), 0.0});
+  const double v = config_.trajectory.stall_speed;
+  const double dt = config_.propagation.integrate_stept;
+  const double s_max = v * config_.propagation.integrate_maxt;
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  double s_last = 0.0;
+  bool done = false;
+  auto push = [&](const Eigen::Vector2d& p, double s) {
+    const Eigen::Vector2d d = p - out->back().p;
+    const double yaw = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : out->back().yaw;
+    if (!PushBounded(out, TrajectoryPose{s / v, p, yaw})) done = true;
+  };
+  MarchVisiblePath(path_O, X_RO, [&](const Eigen::Vector2d& p, double s) {
+    if (done || s > s_max) return;
+    // A pose on every dt of arc length; the closest point itself is where the robot stands.
+    if (s > 0.0 && std::floor(s / (v * dt)) > std::floor(s_last / (v * dt))) push(p, s);
+    last = p;
+    s_last = s;
+  });
+  if (!done && s_last > 0.0 && out->back().p != last) push(last, s_last);
 }
 
 Candidate& Planner::NextCandidate(CandidateKind kind, int gap) {
@@ -282,6 +320,15 @@ const PlanResult& Planner::Plan(const PlanInputs& inputs) {
   result_.local_waypoint_R = LocalWaypoint(inputs.global_path_O, X_RO);
   const Eigen::Vector2d goal_R = X_RO * inputs.global_path_O.back();
   PlanGaps(goal_R, Visible(goal_R));
+  if (still_since_ >= 0.0 && scan_time_ - still_since_ >= config_.trajectory.stall_time) {
+    stall_recovery_ = true;
+  }
+  if (stall_recovery_) {
+    Candidate& c = NextCandidate(CandidateKind::kGlobalPath, -1);
+    GeneratePathFollowing(inputs.global_path_O, X_RO, &c.poses_R);
+    c.score = scorer_.Score(c.poses_R, result_.local_waypoint_R, 1);
+    if (c.score.collision) c.reject = RejectReason::kCollision;
+  }
 
   const Clock::time_point t0 = Clock::now();
   const int best = PickCandidate();
@@ -308,15 +355,33 @@ const PlanResult& Planner::Plan(const PlanInputs& inputs) {
         TrajectoryPose{p.time, X_RO * p.p, WrapAngle(p.yaw - ego_.yaw_OR)});
   }
   timings_.select = Seconds(t0, Clock::now());
+  if (!selector_.empty()) UpdateStall(selector_.kind());
   if (selector_.empty()) {
     Emit(PlanStatus::kNoTrajectory);
   } else if (selector_.kind() == CandidateKind::kStandStill) {
     Emit(PlanStatus::kStandStill);
+  } else if (selector_.kind() == CandidateKind::kGlobalPath) {
+    Emit(PlanStatus::kFollowingPath);
   } else {
     Emit(selector_.kind() == CandidateKind::kGoToGoal ? PlanStatus::kGoToGoal
                                                       : PlanStatus::kFollowingGap);
   }
   return result_;
+}
+
+void Planner::UpdateStall(CandidateKind selected) {
+  switch (selected) {
+    case CandidateKind::kStandStill:
+      if (still_since_ < 0.0) still_since_ = scan_time_;
+      return;
+    case CandidateKind::kGlobalPath:
+      return;  // recovering: stays armed until a gap or go-to-goal trajectory wins
+    case CandidateKind::kGap:
+    case CandidateKind::kGoToGoal:
+      still_since_ = -1.0;
+      stall_recovery_ = false;
+      return;
+  }
 }
 
 int Planner::PickCandidate() const {

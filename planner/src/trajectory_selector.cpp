@@ -26,7 +26,9 @@ SwitchReason TrajectorySelector::Decide(const Transform2& X_RO, double scan_time
                                         const TrajectoryScorer& scorer,
                                         const Eigen::Vector2d& waypoint_R) {
   if (poses_O_.empty()) return SwitchReason::kNoCurrent;
-  if (kind_ == CandidateKind::kStandStill) return SwitchReason::kCurrentStandStill;
+  if (kind_ == CandidateKind::kStandStill || kind_ == CandidateKind::kGlobalPath) {
+    return SwitchReason::kCurrentStandStill;
+  }
   if (std::find(feasible.begin(), feasible.end(), gap_) == feasible.end()) {
     return SwitchReason::kGapVanished;
   }

@@ -247,5 +247,46 @@ TEST(PlannerTest, KeepsTheCurrentTrajectoryWhileItsGapStaysFeasible) {
   EXPECT_EQ(res.debug.selection, SwitchReason::kKept);
 }
 
+// The robot in a corridor beside a 0.6 m door in its 0.4 m thick left wall (hospital_05): the
+// door, seen from the side, gives only a stub of a pursuit that cannot out-score standing
+// still, while the global path turns through the door's middle.
+TEST(PlannerTest, StallRecoveryFollowsTheGlobalPathThroughASideDoor) {
+  PlannerConfig config;
+  Planner planner{config};
+  SyntheticScan s(512);
+  s.Segment({-6, 0.55}, {-0.91, 0.55}).Segment({-0.31, 0.55}, {8, 0.55});
+  s.Segment({-6, 0.95}, {-0.91, 0.95}).Segment({-0.31, 0.95}, {8, 0.95});
+  s.Segment({-0.91, 0.55}, {-0.91, 0.95}).Segment({-0.31, 0.55}, {-0.31, 0.95});
+  s.Segment({-6, -0.65}, {8, -0.65}).Segment({-6, 3.5}, {8, 3.5});
+  const std::vector<double> r = s.Cast();
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {-0.61, 0}, {-0.61, 0.75}, {-0.61, 3}};
+  PlanStatus status = PlanStatus::kNoScan;
+  double t = 0.0;
+  for (; t < config.trajectory.stall_time - 1e-9; t += 0.2) {
+    planner.UpdateScan(s.View(r), EgoState{}, t);
+    status = planner.Plan({path}).status;
+    ASSERT_EQ(status, PlanStatus::kStandStill) << "t = " << t;
+  }
+  planner.UpdateScan(s.View(r), EgoState{}, t);
+  planner.Plan({path});  // stood still for stall_time (up to rounding)
+  planner.UpdateScan(s.View(r), EgoState{}, t + 0.2);
+  const PlanResult& res = planner.Plan({path});
+  ASSERT_EQ(res.status, PlanStatus::kFollowingPath);
+  ExpectFinite(res);
+  // It runs along the path: first left in the corridor, then up through the door's middle,
+  // at the recovery's speed.
+  bool through = false;
+  for (std::size_t i = 1; i < res.trajectory_R.size(); ++i) {
+    const TrajectoryPose& a = res.trajectory_R[i - 1];
+    const TrajectoryPose& b = res.trajectory_R[i];
+    EXPECT_LE((b.p - a.p).norm(), config.trajectory.stall_speed * (b.time - a.time) + 1e-6);
+    if (b.p.y() > 0.75) {
+      through = true;
+      EXPECT_NEAR(b.p.x(), -0.61, 0.1);
+    }
+  }
+  EXPECT_TRUE(through);
+}
+
 }  // namespace
 }  // namespace dgap

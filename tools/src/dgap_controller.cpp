@@ -60,6 +60,8 @@ const char* PlanStatusName(dgap::PlanStatus status) {
       return "following_gap";
     case dgap::PlanStatus::kGoToGoal:
       return "go_to_goal";
+    case dgap::PlanStatus::kFollowingPath:
+      return "following_path";
     case dgap::PlanStatus::kStandStill:
       return "stand_still";
     case dgap::PlanStatus::kNoTrajectory:
@@ -267,6 +269,7 @@ PlanStatus DgapController::Plan(const Observation& obs) {
   switch (plan.status) {
     case dgap::PlanStatus::kFollowingGap:
     case dgap::PlanStatus::kGoToGoal:
+    case dgap::PlanStatus::kFollowingPath:
     case dgap::PlanStatus::kStandStill:
       return PlanStatus::kOk;
     case dgap::PlanStatus::kNoTrajectory:

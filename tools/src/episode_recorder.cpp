@@ -28,6 +28,8 @@ const char* PlanStatusName(dgap::PlanStatus status) {
       return "following gap";
     case dgap::PlanStatus::kGoToGoal:
       return "go to goal";
+    case dgap::PlanStatus::kFollowingPath:
+      return "following path";
     case dgap::PlanStatus::kStandStill:
       return "stand still";
     case dgap::PlanStatus::kNoTrajectory:

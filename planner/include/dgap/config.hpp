@@ -85,6 +85,15 @@ struct PlannerConfig {
     double go_to_goal_stop_radius{0.1};      ///< go-to-goal stops this close to the goal [m]
     double waypoint_step{0.1};               ///< sampling of the global path for visibility [m]
     double waypoint_visibility_factor{0.5};  ///< visible if range − factor·radius > distance [-]
+    /// Stall recovery: after standing still this long, a candidate along the visible global
+    /// path (to the local waypoint, at stall_speed) is scored with the others until a gap or
+    /// go-to-goal trajectory wins again. Beside a narrow door the door's pursuit is a stub
+    /// that can never out-score standing still, while the global path runs through the
+    /// door's middle [s].
+    double stall_time{2.0};
+    /// Speed of the stall recovery's path candidate: below max_vel_x, since the path turns
+    /// sharply into doorways and a corner cut at full speed grazes the door post [m/s].
+    double stall_speed{0.5};
   } trajectory;
 
   struct Scoring {
@@ -147,6 +156,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("trajectory.go_to_goal_stop_radius", c.trajectory.go_to_goal_stop_radius);
   visit("trajectory.waypoint_step", c.trajectory.waypoint_step);
   visit("trajectory.waypoint_visibility_factor", c.trajectory.waypoint_visibility_factor);
+  visit("trajectory.stall_time", c.trajectory.stall_time);
+  visit("trajectory.stall_speed", c.trajectory.stall_speed);
   visit("scoring.max_pose_to_scan_dist", c.scoring.max_pose_to_scan_dist);
   visit("scoring.collision_check_spacing", c.scoring.collision_check_spacing);
   visit("scoring.Q", c.scoring.Q);

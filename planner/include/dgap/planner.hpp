@@ -37,12 +37,13 @@ enum class ScanStatus {
 
 /// What Plan produced.
 enum class PlanStatus {
-  kFollowingGap,  ///< a gap pursuit trajectory is followed
-  kGoToGoal,      ///< a straight go-to-goal trajectory is followed
-  kStandStill,    ///< standing still scored best; the trajectory holds the current position
-  kNoTrajectory,  ///< every candidate collides; trajectory empty, use a fallback command
-  kNoScan,        ///< no valid scan yet (or the last one was rejected)
-  kNoGlobalPath,  ///< the global path is empty
+  kFollowingGap,   ///< a gap pursuit trajectory is followed
+  kGoToGoal,       ///< a straight go-to-goal trajectory is followed
+  kFollowingPath,  ///< stall recovery: the visible global path is followed
+  kStandStill,     ///< standing still scored best; the trajectory holds the current position
+  kNoTrajectory,   ///< every candidate collides; trajectory empty, use a fallback command
+  kNoScan,         ///< no valid scan yet (or the last one was rejected)
+  kNoGlobalPath,   ///< the global path is empty
 };
 
 struct PlanInputs {
@@ -127,9 +128,20 @@ class Planner final {
 
  private:
   void PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible);
+  template <class Visit>
+  void MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
+                        Visit&& visit) const;
   Eigen::Vector2d LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
                                 const Transform2& X_RO) const;
   bool Visible(const Eigen::Vector2d& p_R) const;
+  /// Poses along the visible part of the global path from its closest point, at
+  /// trajectory.stall_speed, every integrate_stept, ending at the local waypoint (at most the
+  /// horizon).
+  void GeneratePathFollowing(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
+                             std::vector<TrajectoryPose>* out) const;
+  /// Tracks since when stand-still has been selected; disarms the stall recovery once a gap or
+  /// go-to-goal trajectory is selected (Plan arms it after trajectory.stall_time).
+  void UpdateStall(CandidateKind selected);
   Candidate& NextCandidate(CandidateKind kind, int gap);
   /// The lowest-cost usable candidate, or −1.
   int PickCandidate() const;
@@ -154,6 +166,8 @@ class Planner final {
   std::vector<Candidate> candidates_;  // fixed slots; num_candidates_ in use
   int num_candidates_{0};
   std::vector<GapId> feasible_ids_;
+  double still_since_{-1.0};  // scan time stand-still was first selected, −1: moving
+  bool stall_recovery_{false};
   StageTimings timings_;
   PlanResult result_;
 };

@@ -17,13 +17,18 @@
 
 namespace dgap {
 
-enum class CandidateKind { kGap, kGoToGoal, kStandStill };
+enum class CandidateKind {
+  kGap,         ///< pursuit of a gap
+  kGoToGoal,    ///< straight to the visible global goal
+  kStandStill,  ///< hold the current position
+  kGlobalPath,  ///< along the visible global path (stall recovery only)
+};
 
 /// Why the selector switched (or kKept).
 enum class SwitchReason {
   kKept,                ///< the current trajectory stays
   kNoCurrent,           ///< nothing was being followed
-  kCurrentStandStill,   ///< standing still is re-decided every cycle
+  kCurrentStandStill,   ///< standing still (or the stall recovery's path) is re-decided every cycle
   kGapVanished,         ///< its gap is gone or infeasible
   kConsumed,            ///< fewer than 2 poses remain
   kPredictedCollision,  ///< its remainder now hits the predicted scan

@@ -83,7 +83,7 @@ class DgapController final : public Controller {
   enum class CommandSource { kNone, kMpc, kMpcFallback, kRepulsion };
   CommandSource last_source() const { return last_source_; }
   /// Counts of Plan results by dgap::PlanStatus value.
-  static constexpr int kNumPlanStatus = 6;
+  static constexpr int kNumPlanStatus = 7;
 
  private:
   /// The followed gap, identified by its ends' model ids; ends in W at `time`.
