@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "dgap/angles.hpp"
 #include "require_field.hpp"
 
 namespace dgap {
@@ -31,6 +32,59 @@ void ForEachPoint(const ScanView& scan, F&& f) {
   }
 }
 
+// The headings of the relative velocity w (as bearings relative to w, [c − h, c + h]) that
+// pass the return at p closer than r_u within the horizon, if any.
+bool Blocked(const Eigen::Vector2d& p, double heading, double reach, const ProjectionConfig& config,
+             double* c, double* h) {
+  const double d = p.norm();
+  if (d < kMinDistance || d > reach) return false;
+  *c = WrapAngle(std::atan2(p.y(), p.x()) - heading);
+  *h = d <= config.r_unity ? 0.5 * kPi : std::asin(config.r_unity / d);
+  return true;
+}
+
+// The lateral escape from the agent of `nearest` (see ApplyProjectionOperator): updates *v.
+void EscapeMoving(std::span<const MovingReturn> moving, const MovingReturn& nearest,
+                  const ProjectionConfig& config, Eigen::Vector2d* v, SafetyFilterResult* out) {
+  if (!(config.escape_horizon > 0.0) || nearest.v.dot(nearest.p) >= 0.0) return;
+  const Eigen::Vector2d w = *v - nearest.v;
+  const double speed = w.norm();
+  if (speed < kMinDistance) return;
+  const double heading = std::atan2(w.y(), w.x());
+  const double reach = speed * config.escape_horizon + config.r_unity;
+  auto of_agent = [&](const MovingReturn& m) {
+    return m.p.allFinite() && (m.p - nearest.p).norm() <= config.escape_agent_width;
+  };
+  // Grow the blocked interval [lo, hi] around heading 0 until no return of the agent extends
+  // it; each pass that changes it extends it by a whole interval, so the passes are bounded.
+  double lo = 0.0;
+  double hi = 0.0;
+  bool blocked = false;
+  for (std::size_t pass = 0; pass <= moving.size(); ++pass) {
+    bool grew = false;
+    for (const MovingReturn& m : moving) {
+      double c = 0.0;
+      double h = 0.0;
+      if (!of_agent(m) || !Blocked(m.p, heading, reach, config, &c, &h)) continue;
+      if (c - h > hi || c + h < lo || (!blocked && (c - h > 0.0 || c + h < 0.0))) continue;
+      blocked = true;
+      grew = grew || c - h < lo || c + h > hi;
+      lo = std::min(lo, c - h);
+      hi = std::max(hi, c + h);
+    }
+    if (!grew) break;
+  }
+  if (!blocked) return;
+  // Rotate to the nearer edge (counter-clockwise on a tie), keeping the relative speed, at
+  // most a right angle: an agent too close to pass in front of still leaves a sideways step
+  // (its projection there would be the agent's own velocity, pinning the robot against
+  // whatever is behind it).
+  const double turn = std::clamp(hi <= -lo ? hi : lo, -0.5 * kPi, 0.5 * kPi);
+  const double h = heading + turn;
+  *v = nearest.v + speed * Eigen::Vector2d(std::cos(h), std::sin(h));
+  out->escape_active = true;
+}
+
 // The relative-velocity step against the nearest moving return: updates *v, records what it
 // did in *out.
 void ProjectMoving(std::span<const MovingReturn> moving, const ProjectionConfig& config,
@@ -46,6 +100,7 @@ void ProjectMoving(std::span<const MovingReturn> moving, const ProjectionConfig&
     }
   }
   if (nearest == nullptr) return;
+  EscapeMoving(moving, *nearest, config, v, out);
   const Eigen::Vector2d n = nearest->p / out->moving_distance;
   const double psi = ProjectionPsi(out->moving_distance, config);
   const double approach = (*v - nearest->v).dot(n);
@@ -114,6 +169,10 @@ std::vector<std::string> Validate(const ProjectionConfig& c) {
           c.repulsion_range, &errors);
   Require(std::isfinite(c.repulsion_gain) && c.repulsion_gain >= 0.0, "repulsion_gain", ">= 0",
           c.repulsion_gain, &errors);
+  Require(std::isfinite(c.escape_horizon) && c.escape_horizon >= 0.0, "escape_horizon", ">= 0",
+          c.escape_horizon, &errors);
+  Require(std::isfinite(c.escape_agent_width) && c.escape_agent_width >= 0.0, "escape_agent_width",
+          ">= 0", c.escape_agent_width, &errors);
   return errors;
 }
 
@@ -151,6 +210,7 @@ SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
   SafetyFilterResult out = Project(v, points_R, config);
   out.moving_active = moving_step.moving_active;
   out.moving_distance = moving_step.moving_distance;
+  out.escape_active = moving_step.escape_active;
   return out;
 }
 

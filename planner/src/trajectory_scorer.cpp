@@ -20,9 +20,18 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
   moving_.clear();
   keys_.clear();
   const int n = scan.size();
+  // The beam on the gap's side of an end: the left end's free region lies clockwise of it.
+  auto near_side = [&](const GapPoint& e, int toward_gap) {
+    int j = e.index + toward_gap;
+    if (j < 0 || j >= n) {
+      if (!scan.full_circle) return true;
+      j = (j + n) % n;
+    }
+    return scan.Free(j) || scan.Range(j) > e.range;
+  };
   for (const Gap& g : raw_gaps) {
-    PushBounded(&keys_, Keyed{g.left.index, g.left.p_R, g.left.v_R});
-    PushBounded(&keys_, Keyed{g.right.index, g.right.p_R, g.right.v_R});
+    PushBounded(&keys_, Keyed{g.left.index, g.left.p_R, g.left.v_R, near_side(g.left, -1)});
+    PushBounded(&keys_, Keyed{g.right.index, g.right.p_R, g.right.v_R, near_side(g.right, 1)});
   }
   // Insertion sort: few keys, and std::sort may allocate nothing but this is obviously so.
   for (std::size_t i = 1; i < keys_.size(); ++i) {
@@ -52,6 +61,8 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
       owner_[static_cast<std::size_t>(i)] = (p - ka.p).norm() <= (p - kb.p).norm() ? a : b;
     }
   }
+  for (int a = 0; a < m; ++a)
+    ExtendAgent(scan, a, max_width, moving(keys_[static_cast<std::size_t>(a)]));
   for (int i = 0; i < n; ++i) {
     if (scan.Free(i)) continue;
     const int o = owner_[static_cast<std::size_t>(i)];
@@ -59,6 +70,41 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
       static_.push_back(scan.Point(i));
     } else {
       moving_.push_back(MovingReturn{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
+    }
+  }
+}
+
+void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_width, bool moving) {
+  const Keyed& k = keys_[static_cast<std::size_t>(key)];
+  if (!moving || !k.near) return;
+  const int n = scan.size();
+  const double r_infl = InflatedRadius(config_);
+  // Beams walked from the key in each direction while the surface continues; a surface that
+  // still continues beyond max_width is larger than an agent (a wall whose edge jitters):
+  // nothing is moved then.
+  int reach[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const int dir = side == 0 ? -1 : 1;
+    Eigen::Vector2d prev = scan.Point(k.index);
+    int i = k.index;
+    for (int step = 1; step < n; ++step) {
+      i += dir;
+      if (i < 0 || i >= n) {
+        if (!scan.full_circle) break;
+        i = (i + n) % n;
+      }
+      if (scan.Free(i) || owner_[static_cast<std::size_t>(i)] >= 0) break;
+      const Eigen::Vector2d p = scan.Point(i);
+      if ((p - prev).norm() > r_infl) break;
+      if ((p - k.p).norm() > max_width) return;
+      reach[side] = step;
+      prev = p;
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    for (int step = 1; step <= reach[side]; ++step) {
+      const int i = ((k.index + (side == 0 ? -step : step)) % n + n) % n;
+      owner_[static_cast<std::size_t>(i)] = key;
     }
   }
 }

@@ -156,7 +156,8 @@ std::vector<MovingReturn> Agent(double d, double closing) {
 }
 
 TEST(ProjectionOperatorMovingTest, StandingStillBacksAwayAtTheClosingSpeedAtUnityRadius) {
-  const ProjectionConfig config;
+  ProjectionConfig config;
+  config.escape_horizon = 0.0;  // the Ψ law alone
   const auto agent = Agent(config.r_unity, 0.8);
   const std::vector<Eigen::Vector2d> points = {agent[0].p};
   const SafetyFilterResult r =
@@ -168,7 +169,8 @@ TEST(ProjectionOperatorMovingTest, StandingStillBacksAwayAtTheClosingSpeedAtUnit
 }
 
 TEST(ProjectionOperatorMovingTest, RelativeApproachIsScaledByPsiInBetween) {
-  const ProjectionConfig config;
+  ProjectionConfig config;
+  config.escape_horizon = 0.0;  // the Ψ law alone
   const double d = 0.6;
   const double psi = ProjectionPsi(d, config);
   const Eigen::Vector2d v(0.3, 0.4);  // toward the agent and sideways
@@ -191,7 +193,8 @@ TEST(ProjectionOperatorMovingTest, AStaticReturnGivesTheStaticLaw) {
 }
 
 TEST(ProjectionOperatorMovingTest, UnchangedForARecedingAgentOrBeyondZeroRadius) {
-  const ProjectionConfig config;
+  ProjectionConfig config;
+  config.escape_horizon = 0.0;  // the Ψ law alone; the escape looks beyond r_z
   const Eigen::Vector2d v(0.5, 0.0);
   // Walking away faster than the robot follows.
   const SafetyFilterResult receding = ApplyProjectionOperator(v, {}, Agent(0.5, -0.8), config);
@@ -218,6 +221,57 @@ TEST(ProjectionOperatorMovingTest, BackingAwayNeverApproachesAWallInsideUnityRad
     EXPECT_LE(r.v_safe.dot(r.toward_nearest), 1e-12) << "trial " << trial;
     EXPECT_LE(r.v_safe.cwiseAbs().maxCoeff(), config.v_max + 1e-12);
   }
+}
+
+// An agent 1.2 m ahead on +x, its visible face a 0.3 m arc, walking at the robot at 1 m/s.
+std::vector<MovingReturn> FaceOfAgent(double lateral) {
+  std::vector<MovingReturn> face;
+  const Eigen::Vector2d centre(1.5, lateral);
+  for (int k = -6; k <= 6; ++k) {
+    face.push_back(MovingReturn{centre + Polar(0.3, kPi + k * 0.2), {-1.0, 0.0}});
+  }
+  return face;
+}
+
+TEST(ProjectionOperatorMovingTest, StepsOutOfTheWayOfAnAgentWalkingAtTheRobot) {
+  const ProjectionConfig config;
+  // The robot is slightly left of the agent's line: it steps left, sideways, while the face is
+  // still beyond r_z (no Ψ step yet), and its relative path clears every return by r_u.
+  const auto face = FaceOfAgent(-0.05);
+  const SafetyFilterResult r = ApplyProjectionOperator(Eigen::Vector2d::Zero(), {}, face, config);
+  EXPECT_TRUE(r.escape_active);
+  EXPECT_FALSE(r.moving_active);
+  EXPECT_GT(r.v_safe.y(), 0.3);
+  const Eigen::Vector2d w = r.v_safe - face[0].v;
+  for (const MovingReturn& m : face) {
+    const double along = std::max(0.0, m.p.dot(w) / w.squaredNorm());
+    EXPECT_GE((m.p - along * w).norm(), config.r_unity - 1e-9);
+  }
+  // Mirrored agent, mirrored escape.
+  const SafetyFilterResult mirrored =
+      ApplyProjectionOperator(Eigen::Vector2d::Zero(), {}, FaceOfAgent(0.05), config);
+  EXPECT_NEAR(mirrored.v_safe.y(), -r.v_safe.y(), 1e-12);
+  EXPECT_NEAR(mirrored.v_safe.x(), r.v_safe.x(), 1e-12);
+}
+
+TEST(ProjectionOperatorMovingTest, NoEscapeFromAnAgentThatPassesByOrWalksAway) {
+  const ProjectionConfig config;
+  // Passing 1 m to the side: no heading toward it is blocked.
+  const SafetyFilterResult passing =
+      ApplyProjectionOperator(Eigen::Vector2d::Zero(), {}, FaceOfAgent(1.0), config);
+  EXPECT_FALSE(passing.escape_active);
+  EXPECT_EQ(passing.v_safe, Eigen::Vector2d::Zero());
+  // Walking away ahead of a robot that follows it.
+  std::vector<MovingReturn> away = FaceOfAgent(0.0);
+  for (MovingReturn& m : away) m.v = {0.5, 0.0};
+  const SafetyFilterResult following =
+      ApplyProjectionOperator(Eigen::Vector2d(0.8, 0.0), {}, away, config);
+  EXPECT_FALSE(following.escape_active);
+  // Switched off.
+  ProjectionConfig off;
+  off.escape_horizon = 0.0;
+  EXPECT_FALSE(
+      ApplyProjectionOperator(Eigen::Vector2d::Zero(), {}, FaceOfAgent(-0.05), off).escape_active);
 }
 
 TEST(ProjectionOperatorMovingTest, SwitchedOffItIsTheStaticFilter) {
@@ -251,6 +305,7 @@ TEST(ProjectionConfigTest, ValidateReportsEveryViolation) {
   EXPECT_TRUE(Validate(ProjectionConfig{}).empty());
   const ProjectionConfig bad{.r_unity = 1.0, .r_zero = 0.5, .v_max = 0.0};
   EXPECT_EQ(Validate(bad).size(), 2u);
+  EXPECT_EQ(Validate(ProjectionConfig{.escape_horizon = -1.0}).size(), 1u);
 }
 
 }  // namespace

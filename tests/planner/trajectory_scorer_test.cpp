@@ -79,6 +79,48 @@ TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
   }
 }
 
+TEST(TrajectoryScorerTest, AnAgentWithOneTrackedEndMovesAsAWhole) {
+  // The agent of MovingAgentIsScoredWhereItWillBe, but only its left end's model moves (the
+  // other is young, or hidden behind another pedestrian): its whole face still moves with it.
+  PlannerConfig c;
+  test::SyntheticScan s(512);
+  s.Disc({2.0, 2.0}, 0.3);
+  const std::vector<double> r = s.Cast();
+  const ScanData scan = test::MakeScanData(r);
+  std::vector<Gap> raw;
+  raw.reserve(16);
+  DetectGaps(c, scan, &raw);
+  ASSERT_EQ(raw.size(), 1u);
+  raw[0].left.v_R = {0.0, -1.0};
+  raw[0].right.v_R = {0.0, 0.0};
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(scan, raw);
+  EXPECT_GT(scorer.moving_returns(), 10);
+  EXPECT_LT(scorer.Clearance({1.788, -0.212}, 2.0), 0.1);
+  for (const MovingReturn& m : scorer.moving()) {
+    EXPECT_NEAR((m.p - Eigen::Vector2d(2.0, 2.0)).norm(), 0.3, 0.02);
+  }
+}
+
+TEST(TrajectoryScorerTest, AMovingEndOnALongWallMovesOnlyItself) {
+  // A wall 1 m ahead, 4 m long, ends in free space; the model of its end reports a phantom
+  // velocity. The surface continues far beyond an agent's width, so it stays put.
+  PlannerConfig c;
+  test::SyntheticScan s(512);
+  s.Segment({1.0, -2.0}, {1.0, 2.0});
+  const std::vector<double> r = s.Cast();
+  const ScanData scan = test::MakeScanData(r);
+  std::vector<Gap> raw;
+  raw.reserve(16);
+  DetectGaps(c, scan, &raw);
+  ASSERT_FALSE(raw.empty());
+  for (Gap& g : raw) g.left.v_R = g.right.v_R = {-0.5, 0.0};
+  TrajectoryScorer scorer(c);
+  scorer.SetScan(scan, raw);
+  EXPECT_LE(scorer.moving_returns(), 2);
+  EXPECT_NEAR(scorer.Clearance({0.0, 0.0}, 2.0), 1.0, 0.02);
+}
+
 TEST(TrajectoryScorerTest, GapsSharingAMovingEndDoNotMakeTheWallsMove) {
   // Two adjacent gaps share their end at beam 120 (one gap's left is the next one's right), and
   // both models of that end report the same phantom velocity. The beams between two keys on

@@ -43,6 +43,8 @@ void VisitProjectionFields(Config& c, Visitor&& visit) {
   visit("repulsion_range", c.repulsion_range);
   visit("repulsion_gain", c.repulsion_gain);
   visit("moving_returns", c.moving_returns);
+  visit("escape_horizon", c.escape_horizon);
+  visit("escape_agent_width", c.escape_agent_width);
 }
 
 template <class Config, class Visitor>
@@ -448,6 +450,7 @@ sim::VelocityCommand DgapController::Control(const Observation& obs) {
       ApplyProjectionOperator(v_F, points_F_, moving_F_, config_.projection);
   if (filtered.active) ++filter_active_;
   if (filtered.moving_active) ++filter_moving_active_;
+  if (filtered.escape_active) ++filter_escape_active_;
   if (filtered.clipped) ++filter_clipped_;
   Eigen::Vector2d v_W = filtered.v_safe;
   if (!v_W.allFinite()) {
@@ -471,6 +474,7 @@ void DgapController::Report(EpisodeResult* result) const {
   counters["safety_filter_active"] = filter_active_;
   counters["safety_filter_clipped"] = filter_clipped_;
   counters["safety_filter_moving_active"] = filter_moving_active_;
+  counters["safety_filter_escape_active"] = filter_escape_active_;
   counters["repulsion_commands"] = repulsion_commands_;
   counters["mpc_held_commands"] = held_commands_;
   counters["mpc_active_set_solves"] = active_set_solves_;

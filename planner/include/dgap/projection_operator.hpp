@@ -33,6 +33,13 @@ struct ProjectionConfig {
   /// Also filter the command relative to the nearest moving return (its tracked velocity),
   /// so that a pedestrian walking at the robot pushes it away (see ApplyProjectionOperator).
   bool moving_returns{true};
+  /// Look-ahead of the lateral escape from an approaching agent; 0 switches it off [s]. A
+  /// pedestrian closing at 1 m/s cannot be out-run by a robot limited to 1 m/s, only avoided
+  /// by stepping out of its path; see ApplyProjectionOperator.
+  double escape_horizon{2.0};
+  /// Moving returns within this distance of the nearest one are taken as the same agent and
+  /// must all be passed at r_unity or more [m].
+  double escape_agent_width{0.9};
 };
 
 /// Every violated constraint on `config` (empty if valid).
@@ -57,6 +64,8 @@ struct SafetyFilterResult {
   bool moving_active{false};
   /// Distance to the nearest moving return (infinity if none) [m].
   double moving_distance{std::numeric_limits<double>::infinity()};
+  /// The lateral escape from an approaching agent changed the command (moving returns only).
+  bool escape_active{false};
 };
 
 /// Ψ(d) = (r_u/d − r_u/r_z) / (1 − r_u/r_z): 1 at r_u, 0 at r_z, > 1 inside r_u.
@@ -72,9 +81,15 @@ SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R,
 /// Same, reading the points straight from a scan.
 SafetyFilterResult ApplyProjectionOperator(const Eigen::Vector2d& v_cmd_R, const ScanView& scan,
                                            const ProjectionConfig& config);
-/// First the law in the frame of the nearest moving return o (position p_o, velocity v_o, at
-/// distance d): with the relative command w = v − v_o, v ← v − Ψ(d)·(w·n)·n when Ψ ≥ 0 and
-/// w·n > 0 (skipped when config.moving_returns is false). Standing still, the robot then backs
+/// First, if the nearest moving return o (position p_o, velocity v_o, at distance d) belongs
+/// to an agent that walks toward the robot (v_o·n < 0), the lateral escape: in the agent's
+/// frame the robot moves with w = v − v_o, and every return of that agent (moving returns
+/// within escape_agent_width of o) blocks the headings of w that pass it closer than r_u
+/// within escape_horizon. If w is blocked, it is rotated to the nearer edge of the blocked
+/// interval (at most by a right angle), keeping |w| (as in a velocity obstacle): the robot
+/// steps sideways out of the agent's path instead of only backing off along it. Then the law in the
+/// frame of o: with the relative command w = v − v_o, v ← v − Ψ(d)·(w·n)·n when Ψ ≥ 0 and w·n > 0
+/// (both steps skipped when config.moving_returns is false). Standing still, the robot then backs
 /// away from an agent approaching at closing speed s with Ψ·s, matching it at r_u; a static
 /// return (v_o = 0) gives exactly the static law. Then the filter above on `points_R` (every
 /// return, taken as static), which keeps its guarantee.

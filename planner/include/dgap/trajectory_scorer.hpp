@@ -4,7 +4,10 @@
 // Trajectory scoring against the propagated scan (spec §5, notes §7). Rays between two raw gap
 // points that look like one moving agent (ends closer than agent_width_factor·r_infl, both
 // faster than agent_min_speed, velocities within 90°) move with the nearer point's velocity;
-// all other returns are static. A pose at time t is scored against the scan predicted for t
+// a moving end on the near side of its range discontinuity whose agent has no second tracked
+// end (its other side touches another return, or that end's model is still young) moves the
+// surface continuing from it, unless that surface is wider than such an agent (a wall); all
+// other returns are static. A pose at time t is scored against the scan predicted for t
 // (by time, not by pose index):
 //   c(d) = ∞ if d < r_infl, 0 if d > max_pose_to_scan_dist, Q·exp(−w(d − r_infl)) otherwise,
 //   J = Q_f·‖end − waypoint‖ + (1/n) Σ c(d)   over the n scored poses.
@@ -52,7 +55,10 @@ class TrajectoryScorer final {
   struct Keyed {
     int index;
     Eigen::Vector2d p, v;
+    bool near;  // the near side of its range discontinuity (not a shadow edge behind it)
   };
+  // Moves, with a moving near-side key, the unowned surface continuing from its beam.
+  void ExtendAgent(const ScanData& scan, int key, double max_width, bool moving);
   PlannerConfig config_;
   std::vector<Eigen::Vector2d> static_;
   std::vector<MovingReturn> moving_;

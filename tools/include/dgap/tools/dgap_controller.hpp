@@ -137,6 +137,7 @@ class DgapController final : public Controller {
   int filter_active_{0};
   int filter_clipped_{0};
   int filter_moving_active_{0};
+  int filter_escape_active_{0};
   int repulsion_commands_{0};
   int held_commands_{0};      // commands from the last MPC solution between solves
   int active_set_solves_{0};  // MPC solves settled by the exact active-set shortcut
