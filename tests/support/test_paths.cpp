@@ -1,7 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "support/test_paths.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
 
 namespace dgap::test {
 
@@ -17,9 +24,20 @@ std::string ArenaPath(const std::string& relative) {
 }
 
 std::string TempDir(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("dgap_test_" + name);
+  // Per process: ctest -j runs tests (and other checkouts their suites) side by side, and a
+  // shared directory let one test's remove_all delete another's files. Removed at exit.
+  static std::vector<std::filesystem::path> created;
+  if (created.empty()) {
+    std::atexit([] {
+      std::error_code ignored;
+      for (const std::filesystem::path& p : created) std::filesystem::remove_all(p, ignored);
+    });
+  }
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("dgap_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  if (std::find(created.begin(), created.end(), p) == created.end()) created.push_back(p);
   return p.string();
 }
 
