@@ -280,6 +280,7 @@ int ActiveSetQp::MostViolated() const {
 
 bool ActiveSetQp::Solve(QpPoint* solution) {
   changes_ = 0;
+  proved_infeasible_ = false;
   if (!Condense()) return false;
   for (int j = static_cast<int>(working_.size()) - 1; j >= 0; --j) {
     if (exists_[working_[j]] == 0) RemoveFromWorkingSet(j);
@@ -337,7 +338,10 @@ bool ActiveSetQp::Solve(QpPoint* solution) {
         }
       }
       const bool dependent = curvature <= kMinPivotRatio * q_.squaredNorm();
-      if (dependent && leaving < 0) return false;  // the QP is infeasible: Ipopt reports it
+      if (dependent && leaving < 0) {
+        proved_infeasible_ = true;
+        return false;
+      }
       const double t_full = dependent ? std::numeric_limits<double>::infinity()
                                       : (d_[p] - a_.row(p).dot(u_)) / curvature;
       const double t = std::min(t_partial, t_full);

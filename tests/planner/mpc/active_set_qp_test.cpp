@@ -129,7 +129,7 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   IpoptQpBackend ipopt(config, &qp);
   std::mt19937 rng(20261215);
   QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
-  int accepted = 0, active_constraints = 0, compared = 0;
+  int accepted = 0, active_constraints = 0, compared = 0, proved = 0;
   constexpr int kProblems = 200;
   for (int t = 0; t < kProblems; ++t) {
     const Problem p = RandomProblem(rng, config);
@@ -137,7 +137,13 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
     const QpSolveOutcome outcome = ipopt.Solve(start, false, &reference);
     shortcut.ClearWorkingSet();
     const bool ok = shortcut.Solve(&s);
-    if (!ok) continue;
+    if (!ok) {
+      if (shortcut.proved_infeasible()) {
+        ++proved;
+        EXPECT_NE(outcome.status, QpSolveStatus::kSolved) << "problem " << t;
+      }
+      continue;
+    }
     ++accepted;
     EXPECT_LT(KktResidual(qp, s), 1e-8) << "problem " << t;
     active_constraints += shortcut.working_set_size();
@@ -153,6 +159,7 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
     EXPECT_NEAR((s.z_upper - reference.z_upper).cwiseAbs().maxCoeff(), 0.0, 1e-4);
   }
   RecordProperty("accepted", accepted);
+  RecordProperty("proved_infeasible", proved);
   EXPECT_GE(accepted, kProblems * 85 / 100);
   EXPECT_GT(active_constraints, accepted) << "the scenes must exercise constraints";
   EXPECT_GT(compared, 0);
@@ -181,10 +188,11 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
 }
 
 // Both barriers inside r_infl on opposite sides: no feasible point, so no KKT point.
-TEST(ActiveSetQpTest, InfeasibleProblemIsLeftToIpopt) {
+TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   const MpcConfig config = TightConfig();
   MpcQp qp(config);
   ActiveSetQp shortcut(&qp, 50);
+  IpoptQpBackend ipopt(config, &qp);
   Problem p;
   p.x0 << 0.0, 0.0, 0.5, 0.0;
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(0.5 * k * config.dt, 0.0);
@@ -193,7 +201,10 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsLeftToIpopt) {
   QpPoint s = PointFor(qp);
   s.z.setConstant(42.0);
   EXPECT_FALSE(shortcut.Solve(&s));
+  EXPECT_TRUE(shortcut.proved_infeasible());
   EXPECT_EQ(s.z[0], 42.0) << "a rejected solve leaves the point untouched";
+  QpPoint start = PointFor(qp), reference = PointFor(qp);
+  EXPECT_EQ(ipopt.Solve(start, false, &reference).status, QpSolveStatus::kInfeasible);
 }
 
 TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {
@@ -206,6 +217,7 @@ TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {
   QpPoint s = PointFor(qp);
   EXPECT_FALSE(shortcut.Solve(&s));
   EXPECT_EQ(shortcut.changes(), 0);
+  EXPECT_FALSE(shortcut.proved_infeasible()) << "out of budget, not infeasible";
 }
 
 // The solver with the shortcut and the solver without it drive the same receding-horizon

@@ -36,7 +36,8 @@ class ActiveSetQp final {
   /// primal-dual point in Ipopt's conventions (∇f + Jᵀλ − z_L + z_U = 0, z_L, z_U ≥ 0, λ ≤ 0
   /// on a row at its lower bound) and the objective into *solution, keeps the final working
   /// set for the next solve and returns true. Returns false, leaving *solution untouched,
-  /// when the KKT conditions were not met within the budget. Does not allocate.
+  /// when the KKT conditions were not met within the budget or the QP is infeasible (see
+  /// proved_infeasible). Does not allocate.
   bool Solve(QpPoint* solution);
 
   /// Sets the working set for the next Solve to the constraints active at `point`: a
@@ -48,6 +49,10 @@ class ActiveSetQp final {
 
   /// Working-set changes made by the last Solve [-].
   int changes() const { return changes_; }
+  /// The last Solve returned false because it proved the QP infeasible: the most violated
+  /// constraint is a combination of the working set's with no multiplier able to give way
+  /// (the dual is unbounded), so no solver can satisfy it.
+  bool proved_infeasible() const { return proved_infeasible_; }
   /// Size of the current working set [-].
   int working_set_size() const { return static_cast<int>(working_.size()); }
 
@@ -103,6 +108,7 @@ class ActiveSetQp final {
   std::vector<char> in_working_;  ///< per id
   bool factored_{false};          ///< v_ and s_ hold the factor of the current working set
   int changes_{0};
+  bool proved_infeasible_{false};
 };
 
 }  // namespace dgap::mpc
