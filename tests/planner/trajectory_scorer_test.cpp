@@ -52,22 +52,37 @@ TEST(TrajectoryScorerTest, PoseCostFollowsTheExponentialBand) {
   EXPECT_NEAR(scorer.Score(along, {1.5, 0.65}, 1).cost, std::exp(-5.0 * 0.125), 2e-3);
 }
 
+// A disc agent of radius 0.3 m at (2, 2), alone in the scan, its one raw gap, and a scorer.
+struct DiscAgentScene {
+  PlannerConfig c;
+  std::vector<double> ranges;
+  ScanData scan;
+  std::vector<Gap> raw;
+  TrajectoryScorer scorer{c};
+
+  DiscAgentScene() {
+    test::SyntheticScan s(512);
+    s.Disc({2.0, 2.0}, 0.3);
+    ranges = s.Cast();
+    scan = test::MakeScanData(ranges);
+    raw.reserve(16);
+    DetectGaps(c, scan, &raw);
+  }
+  /// Gives the gap's ends these velocities and hands the scan to the scorer.
+  void SetEnds(const Eigen::Vector2d& v_left, const Eigen::Vector2d& v_right) {
+    raw[0].left.v_R = v_left;
+    raw[0].right.v_R = v_right;
+    scorer.SetScan(scan, raw);
+  }
+};
+
 TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
   // An agent at (2, 2) walking down at 1 m/s crosses y = 0 at t = 2 s. A pose at (2, 0) is in
   // collision at t = 2 s but not at t = 0.5 s.
-  PlannerConfig c;
-  test::SyntheticScan s(512);
-  s.Disc({2.0, 2.0}, 0.3);
-  const std::vector<double> r = s.Cast();
-  const ScanData scan = test::MakeScanData(r);
-  std::vector<Gap> raw;
-  raw.reserve(16);
-  DetectGaps(c, scan, &raw);
-  ASSERT_EQ(raw.size(), 1u);
-  raw[0].left.v_R = {0.0, -1.0};
-  raw[0].right.v_R = {0.0, -1.0};
-  TrajectoryScorer scorer(c);
-  scorer.SetScan(scan, raw);
+  DiscAgentScene scene;
+  ASSERT_EQ(scene.raw.size(), 1u);
+  scene.SetEnds({0.0, -1.0}, {0.0, -1.0});
+  const TrajectoryScorer& scorer = scene.scorer;
   EXPECT_GT(scorer.moving_returns(), 10);
   EXPECT_LT(scorer.Clearance({1.788, -0.212}, 2.0), 0.1);  // its visible face
   EXPECT_GT(scorer.Clearance({2.0, 0.0}, 0.5), 1.0);
@@ -82,19 +97,10 @@ TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
 TEST(TrajectoryScorerTest, AnAgentWithOneTrackedEndMovesAsAWhole) {
   // The agent of MovingAgentIsScoredWhereItWillBe, but only its left end's model moves (the
   // other is young, or hidden behind another pedestrian): its whole face still moves with it.
-  PlannerConfig c;
-  test::SyntheticScan s(512);
-  s.Disc({2.0, 2.0}, 0.3);
-  const std::vector<double> r = s.Cast();
-  const ScanData scan = test::MakeScanData(r);
-  std::vector<Gap> raw;
-  raw.reserve(16);
-  DetectGaps(c, scan, &raw);
-  ASSERT_EQ(raw.size(), 1u);
-  raw[0].left.v_R = {0.0, -1.0};
-  raw[0].right.v_R = {0.0, 0.0};
-  TrajectoryScorer scorer(c);
-  scorer.SetScan(scan, raw);
+  DiscAgentScene scene;
+  ASSERT_EQ(scene.raw.size(), 1u);
+  scene.SetEnds({0.0, -1.0}, {0.0, 0.0});
+  const TrajectoryScorer& scorer = scene.scorer;
   EXPECT_GT(scorer.moving_returns(), 10);
   EXPECT_LT(scorer.Clearance({1.788, -0.212}, 2.0), 0.1);
   for (const MovingReturn& m : scorer.moving()) {
