@@ -22,12 +22,8 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
   const int n = scan.size();
   // The beam on the gap's side of an end: the left end's free region lies clockwise of it.
   auto near_side = [&](const GapPoint& e, int toward_gap) {
-    int j = e.index + toward_gap;
-    if (j < 0 || j >= n) {
-      if (!scan.full_circle) return true;
-      j = (j + n) % n;
-    }
-    return scan.Free(j) || scan.Range(j) > e.range;
+    const int j = scan.Neighbour(e.index, toward_gap);
+    return j < 0 || scan.Free(j) || scan.Range(j) > e.range;
   };
   for (const Gap& g : raw_gaps) {
     PushBounded(&keys_, Keyed{g.left.index, g.left.p_R, g.left.v_R, near_side(g.left, -1)});
@@ -86,14 +82,9 @@ void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_wid
   for (int side = 0; side < 2; ++side) {
     const int dir = side == 0 ? -1 : 1;
     Eigen::Vector2d prev = scan.Point(k.index);
-    int i = k.index;
     for (int step = 1; step < n; ++step) {
-      i += dir;
-      if (i < 0 || i >= n) {
-        if (!scan.full_circle) break;
-        i = (i + n) % n;
-      }
-      if (scan.Free(i) || owner_[static_cast<std::size_t>(i)] >= 0) break;
+      const int i = scan.Neighbour(k.index, dir * step);
+      if (i < 0 || scan.Free(i) || owner_[static_cast<std::size_t>(i)] >= 0) break;
       const Eigen::Vector2d p = scan.Point(i);
       if ((p - prev).norm() > r_infl) break;
       if ((p - k.p).norm() > max_width) return;
@@ -103,8 +94,7 @@ void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_wid
   }
   for (int side = 0; side < 2; ++side) {
     for (int step = 1; step <= reach[side]; ++step) {
-      const int i = ((k.index + (side == 0 ? -step : step)) % n + n) % n;
-      owner_[static_cast<std::size_t>(i)] = key;
+      owner_[static_cast<std::size_t>(scan.Neighbour(k.index, side == 0 ? -step : step))] = key;
     }
   }
 }

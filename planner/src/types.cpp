@@ -13,6 +13,15 @@ Eigen::Vector2d ScanData::Point(int i) const {
   return Range(i) * Eigen::Vector2d(std::cos(b), std::sin(b));
 }
 
+int ScanData::Neighbour(int i, int offset) const {
+  const int n = size();
+  const int j = i + offset;
+  if (j >= 0 && j < n) return j;
+  if (!full_circle) return -1;
+  const int wrapped = j % n;
+  return wrapped < 0 ? wrapped + n : wrapped;
+}
+
 int ScanData::IndexOf(double bearing) const {
   const int n = size();
   const double k = std::round(CcwAngle(angle_min, bearing) / angle_increment);

@@ -46,6 +46,8 @@ struct ScanData {
   bool Free(int i) const { return ranges[static_cast<std::size_t>(i)] >= free_threshold; }
   double Range(int i) const { return ranges[static_cast<std::size_t>(i)]; }
   Eigen::Vector2d Point(int i) const;
+  /// Index i + offset, wrapped on full-circle scans; −1 past either end of a partial scan.
+  int Neighbour(int i, int offset) const;
   /// Nearest beam index of a bearing (wrapped on full-circle scans, clamped otherwise).
   int IndexOf(double bearing) const;
   /// Range of the beam nearest to `bearing`, or range_max outside a partial scan's field.
