@@ -10,6 +10,26 @@
 #include "dgap/trajectory_generator.hpp"
 
 namespace dgap {
+
+std::string_view ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kFollowingGap:
+      return "following_gap";
+    case PlanStatus::kGoToGoal:
+      return "go_to_goal";
+    case PlanStatus::kFollowingPath:
+      return "following_path";
+    case PlanStatus::kStandStill:
+      return "stand_still";
+    case PlanStatus::kNoTrajectory:
+      return "no_trajectory";
+    case PlanStatus::kNoScan:
+      return "no_scan";
+    case PlanStatus::kNoGlobalPath:
+      return "no_global_path";
+  }
+  return "unknown";
+}
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -77,6 +77,30 @@ TEST(BenchCheckTest, ImprovementsPassAndAreListed) {
   EXPECT_EQ(r.changes.size(), 3u);
 }
 
+TEST(BenchCheckTest, ChangedTrajectoryHashesAreCountedAndListedWithoutFailing) {
+  std::vector<json> baseline = Batch("dgap", "empty", 3, 3);
+  std::vector<json> current = baseline;
+  for (std::size_t i = 0; i < baseline.size(); ++i) {
+    baseline[i]["trajectory_hash"] = "000000000000000" + std::to_string(i);
+    current[i]["trajectory_hash"] = baseline[i]["trajectory_hash"];
+  }
+  current[1]["trajectory_hash"] = "ffffffffffffffff";
+  const CheckReport r = CompareWithBaseline(baseline, current, "dgap", 0);
+  EXPECT_TRUE(r.passed);
+  EXPECT_TRUE(r.changes.empty());
+  ASSERT_EQ(r.worlds.size(), 1u);
+  EXPECT_EQ(r.worlds[0].same_hashes, 2);
+  ASSERT_EQ(r.hash_changes.size(), 1u);
+  EXPECT_EQ(r.hash_changes[0], "empty/empty_1: 0000000000000001 → ffffffffffffffff");
+  const std::string text = FormatCheckReport(r, "dgap", 0);
+  EXPECT_NE(text.find("1 episodes changed their trajectory_hash"), std::string::npos);
+
+  const CheckReport same = CompareWithBaseline(baseline, baseline, "dgap", 0);
+  EXPECT_EQ(same.worlds[0].same_hashes, 3);
+  EXPECT_NE(FormatCheckReport(same, "dgap", 0).find("every trajectory_hash equals"),
+            std::string::npos);
+}
+
 TEST(BenchCheckTest, UpdateReplacesOnlyThatPlannersRecordsInKeyOrder) {
   const auto baseline = Join(Batch("path", "empty", 2, 0), Batch("dgap", "empty", 2, 0));
   const auto updated = UpdatedBaseline(baseline, Batch("dgap", "empty", 2, 2), "dgap");

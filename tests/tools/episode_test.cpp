@@ -140,17 +140,28 @@ TEST(EpisodeTest, EveryPlannerReplaysBitForBit) {
   }
 }
 
+/// A controller declaring rates the 5 ms physics step cannot schedule.
+class BadRatesController final : public Controller {
+ public:
+  ControllerRates rates() const override { return {30.0, 0.0, 10.0}; }
+  sim::VelocityCommand Control(const Observation&) override { return {}; }
+  std::string_view name() const override { return "bad_rates"; }
+};
+
 TEST(EpisodeTest, RejectsRatesThatAreNotWholeSteps) {
-  EpisodeConfig config;
-  config.scan_rate = 30.0;  // 1/30 s is not a multiple of 0.005 s
-  config.plan_rate = 0.0;
-  const auto errors = Validate(config, 0.005);
+  const BadRatesController controller;
+  const auto errors = Validate(controller.rates(), 0.005);  // 1/30 s is not a multiple of 5 ms
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("scan_rate"), std::string::npos);
   EXPECT_NE(errors[1].find("plan_rate"), std::string::npos);
+  EpisodeConfig config;
+  config.sample_rate = 30.0;
+  ASSERT_EQ(Validate(config, 0.005).size(), 1u);
 
   const sim::Scenario s = ShortScenario("scenarios/empty/empty_00.yaml", 1.0);
   const sim::StaticMap map = sim::LoadWorld(s.world);
+  BadRatesController bad;
+  EXPECT_THROW(RunEpisode(map, s, sim::SimConfig{}, EpisodeConfig{}, bad), sim::InputError);
   PathFollower follower;
   EXPECT_THROW(RunEpisode(map, s, sim::SimConfig{}, config, follower), sim::InputError);
 }

@@ -15,6 +15,9 @@ using nlohmann::json;
 namespace {
 
 std::string Outcome(const json& record) { return record.value("outcome", std::string("error")); }
+std::string Hash(const json& record) {
+  return record.value("trajectory_hash", std::string("none"));
+}
 
 /// "world/scenario" → record, for the records of one planner.
 std::map<std::string, const json*> ByEpisode(const std::vector<json>& records,
@@ -46,6 +49,13 @@ CheckReport CompareWithBaseline(const std::vector<json>& baseline, const std::ve
     w.baseline_successes += was == "success";
     w.current_successes += now == "success";
     if (was != now) report.changes.push_back(fmt::format("{}: {} → {}", key, was, now));
+    const std::string hash_was = Hash(*record);
+    const std::string hash_now = it == after.end() ? "missing" : Hash(*it->second);
+    if (hash_was == hash_now) {
+      ++w.same_hashes;
+    } else {
+      report.hash_changes.push_back(fmt::format("{}: {} → {}", key, hash_was, hash_now));
+    }
   }
   for (auto& [name, w] : worlds) {
     w.passed = w.current_successes >= w.baseline_successes - tolerance;
@@ -57,17 +67,24 @@ CheckReport CompareWithBaseline(const std::vector<json>& baseline, const std::ve
 
 std::string FormatCheckReport(const CheckReport& report, const std::string& planner,
                               int tolerance) {
-  std::string out =
-      fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", "world", "episodes", "baseline", "now", "");
+  std::string out = fmt::format("{:<12} {:>8} {:>9} {:>8} {:>11} {:>6}\n", "world", "episodes",
+                                "baseline", "now", "same hash", "");
   for (const WorldCheck& w : report.worlds) {
-    out += fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", w.world, w.episodes,
-                       w.baseline_successes, w.current_successes, w.passed ? "ok" : "FAIL");
+    out += fmt::format("{:<12} {:>8} {:>9} {:>8} {:>11} {:>6}\n", w.world, w.episodes,
+                       w.baseline_successes, w.current_successes, w.same_hashes,
+                       w.passed ? "ok" : "FAIL");
   }
   if (report.changes.empty()) {
     out += "no episode changed its outcome\n";
   } else {
     out += fmt::format("{} episodes changed their outcome:\n", report.changes.size());
     for (const auto& c : report.changes) out += "  " + c + "\n";
+  }
+  if (report.hash_changes.empty()) {
+    out += "every trajectory_hash equals the baseline's\n";
+  } else {
+    out += fmt::format("{} episodes changed their trajectory_hash:\n", report.hash_changes.size());
+    for (const auto& c : report.hash_changes) out += "  " + c + "\n";
   }
   out += report.passed ? fmt::format("check passed: no world lost more than {} {} successes\n",
                                      tolerance, planner)

@@ -65,18 +65,31 @@ double MeanJerk(const std::vector<TrajectorySample>& samples, double dt) {
 
 }  // namespace
 
+namespace {
+
+void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors) {
+  if (StepsPerPeriod(rate, physics_dt) == 0) {
+    errors->push_back(std::string(name) + " must be positive and its period a whole number of " +
+                      "physics steps of " + std::to_string(physics_dt) + " s (got " +
+                      std::to_string(rate) + " Hz)");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt) {
+  std::vector<std::string> errors;
+  CheckRate("scan_rate", rates.scan, physics_dt, &errors);
+  CheckRate("plan_rate", rates.plan, physics_dt, &errors);
+  CheckRate("control_rate", rates.control, physics_dt, &errors);
+  return errors;
+}
+
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt) {
   std::vector<std::string> errors;
   auto check_rate = [&](const char* name, double rate) {
-    if (StepsPerPeriod(rate, physics_dt) == 0) {
-      errors.push_back(std::string(name) + " must be positive and its period a whole number of " +
-                       "physics steps of " + std::to_string(physics_dt) + " s (got " +
-                       std::to_string(rate) + " Hz)");
-    }
+    CheckRate(name, rate, physics_dt, &errors);
   };
-  check_rate("scan_rate", config.scan_rate);
-  check_rate("plan_rate", config.plan_rate);
-  check_rate("control_rate", config.control_rate);
   check_rate("sample_rate", config.sample_rate);
   if (!(config.goal_radius > 0.0)) errors.push_back("goal_radius must be > 0");
   if (!(config.personal_space > 0.0)) errors.push_back("personal_space must be > 0");
@@ -116,18 +129,25 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
                          const sim::SimConfig& sim_config, const EpisodeConfig& config,
                          Controller& controller, const StepObserver& observer) {
   const double dt = sim_config.physics_dt;
+  const ControllerRates rates = controller.rates();
   if (const auto errors = Validate(config, dt); !errors.empty()) {
     std::string all;
     for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
     throw sim::InputError(scenario.source, 0, "episode", all);
   }
-  const int scan_every = StepsPerPeriod(config.scan_rate, dt);
-  const int plan_every = StepsPerPeriod(config.plan_rate, dt);
-  const int control_every = StepsPerPeriod(config.control_rate, dt);
+  if (const auto errors = Validate(rates, dt); !errors.empty()) {
+    std::string all;
+    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+    throw sim::InputError(scenario.source, 0, "planner", all);
+  }
+  const int scan_every = StepsPerPeriod(rates.scan, dt);
+  const int plan_every = StepsPerPeriod(rates.plan, dt);
+  const int control_every = StepsPerPeriod(rates.control, dt);
   const int sample_every = StepsPerPeriod(config.sample_rate, dt);
 
   const auto episode_start = std::chrono::steady_clock::now();
   EpisodeResult result;
+  result.rates = rates;
   StageSeconds& stage = result.stage_seconds;
   result.global_path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);

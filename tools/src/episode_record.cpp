@@ -44,20 +44,25 @@ nlohmann::json ToJson(const sim::SimConfig& c) {
   };
 }
 
-nlohmann::json ToJson(const EpisodeConfig& c) {
-  return {{"scan_rate", c.scan_rate},           {"plan_rate", c.plan_rate},
-          {"control_rate", c.control_rate},     {"goal_radius", c.goal_radius},
-          {"personal_space", c.personal_space}, {"sample_rate", c.sample_rate}};
+nlohmann::json ToJson(const EpisodeConfig& c, const ControllerRates& rates) {
+  return {{"scan_rate", rates.scan},
+          {"plan_rate", rates.plan},
+          {"control_rate", rates.control},
+          {"goal_radius", c.goal_radius},
+          {"personal_space", c.personal_space},
+          {"sample_rate", c.sample_rate}};
 }
 
 nlohmann::json DefaultRunConfig() {
-  return {{"sim", ToJson(sim::SimConfig{})}, {"episode", ToJson(EpisodeConfig{})}};
+  return {{"sim", ToJson(sim::SimConfig{})},
+          {"episode", ToJson(EpisodeConfig{}, ControllerRates{})}};
 }
 
 nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
                                  const sim::SimConfig& sim_config, const EpisodeConfig& config,
                                  const EpisodeResult& result) {
-  nlohmann::json effective = {{"sim", ToJson(sim_config)}, {"episode", ToJson(config)}};
+  nlohmann::json effective = {{"sim", ToJson(sim_config)},
+                              {"episode", ToJson(config, result.rates)}};
   if (scenario.planner && !scenario.planner.IsNull()) {
     effective["planner_overrides"] = YAML::Dump(scenario.planner);
   }

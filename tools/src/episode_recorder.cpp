@@ -143,9 +143,6 @@ EpisodeRecorder::EpisodeRecorder(const sim::StaticMap& map, const sim::Scenario&
       config_(config),
       sampler_(frame_rate, sim_config.physics_dt),
       sink_(std::move(sink)) {
-  if (!(config.scan_rate > 0.0)) throw std::invalid_argument("scan_rate must be > 0 [Hz]");
-  scan_every_ =
-      std::max(1, static_cast<int>(std::lround(1.0 / (config.scan_rate * sim_config.physics_dt))));
   episode_.map = MakeMapRecord(map);
   episode_.start_W = scenario.start;
   episode_.goal_W = scenario.goal;
@@ -165,6 +162,10 @@ EpisodeRecorder::EpisodeRecorder(const sim::StaticMap& map, const sim::Scenario&
 }
 
 StepObserver EpisodeRecorder::Observer(const Controller& controller) {
+  const double scan_rate = controller.rates().scan;
+  if (!(scan_rate > 0.0)) throw std::invalid_argument("scan_rate must be > 0 [Hz]");
+  scan_every_ =
+      std::max(1, static_cast<int>(std::lround(1.0 / (scan_rate * sim_config_.physics_dt))));
   return [this, &controller](const sim::World& world, const Observation& obs) {
     Observe(world, obs, controller);
   };

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The dynamic gap controller: the paper's whole pipeline behind the Controller interface.
-// OnScan feeds the planner's perception, Plan runs one planning cycle and keeps the followed
-// trajectory and its gap in the world frame, Control tracks it with the MPC and passes every
-// command through the projection operator. The world frame W serves as the planner's odometry
-// frame O. MPC and filter work in F: robot-centred, world-aligned axes (the robot's velocity
-// limits are per world axis). After construction, no call allocates on the heap.
-
-#include <yaml-cpp/yaml.h>
+// The dynamic gap navigator: the paper's whole closed loop in one class, for any host (the
+// simulator's episode loop, a ROS node, a script). OnScan feeds the planner's perception and
+// keeps the scan's returns in the world frame, Plan runs one planning cycle and keeps the
+// followed trajectory and its gap in the world frame, Control tracks it with the MPC (or
+// approaches a goal in sight, or repels from the scan when there is no trajectory) and passes
+// every command through the projection operator. The world frame W serves as the planner's
+// odometry frame O. MPC and filter work in F: robot-centred, world-aligned axes (the robot's
+// velocity limits are per world axis). Plain inputs, no simulator types. After construction, no
+// call allocates on the heap.
 
 #include <array>
-#include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dgap/config.hpp"
@@ -20,17 +22,21 @@
 #include "dgap/mpc/mpc_solver.hpp"
 #include "dgap/planner.hpp"
 #include "dgap/projection_operator.hpp"
-#include "dgap/tools/controller.hpp"
 
-namespace dgap::tools {
+namespace dgap {
 
-/// Everything the dynamic gap controller needs, one section per module.
-struct DgapControllerConfig {
+/// Everything the navigator needs, one section per module; the navigator's own fields are
+/// the `controller` section.
+struct NavigatorConfig {
   PlannerConfig planner;
   mpc::MpcConfig mpc;
   ProjectionConfig projection;
-  /// Control period assumed before two Control calls have been seen; afterwards the measured
-  /// period is used (the episode runner owns the rate) [s].
+  /// Laser rate the navigator expects: its host calls OnScan at this rate [Hz].
+  double scan_rate{25.0};
+  /// Planning rate: the host calls Plan at this rate (the original's controller rate) [Hz].
+  double plan_rate{5.0};
+  /// Control period: the host calls Control every control_period; it is also the period
+  /// assumed before two Control calls have been seen, afterwards the measured one is used [s].
   double control_period{0.1};
   /// The MPC is solved on every mpc_every-th control step; in between, the command follows
   /// the last solution's first stage, v_0 + a_0·t (its stage is 0.5 s long), and the safety
@@ -49,41 +55,85 @@ struct DgapControllerConfig {
   int max_timing_samples{1 << 15};
 };
 
-/// Every violated constraint of every section (empty if valid).
-std::vector<std::string> Validate(const DgapControllerConfig& config);
+/// Calls `visit(key, field)` for every field of the `controller` section (one list for YAML,
+/// JSON and messages). The rates are not keys: the host's schedule is fixed by the defaults.
+template <class Config, class Visitor>
+requires std::is_same_v<std::remove_const_t<Config>, NavigatorConfig>
+void VisitFields(Config& c, Visitor&& visit) {
+  visit("control_period", c.control_period);
+  visit("mpc_every", c.mpc_every);
+  visit("goal_approach_range", c.goal_approach_range);
+  visit("max_scan_points", c.max_scan_points);
+  visit("max_timing_samples", c.max_timing_samples);
+}
 
-/// The defaults, adapted to the simulated robot (radius, speed and acceleration limits).
-DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config);
+/// Every violated constraint of every section, each with its full key path below the
+/// planner overrides ("projection.r_zero: must be > r_unity (got -1)"); empty if valid.
+std::vector<std::string> Validate(const NavigatorConfig& config);
 
-/// Applies the scenario's `planner:` overrides, a mapping with the optional sections `dgap`
-/// (PlannerConfig, nested by section), `mpc`, `projection` and `controller`. Unknown keys and
-/// wrong types inside them are errors; other top-level sections are left to other planners. @throws
-/// sim::InputError naming file, line and key.
-void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
-                    DgapControllerConfig* config);
+/// What the navigator observes at one instant. Views only: the caller owns the data.
+struct NavigatorInput {
+  double time{0.0};                                ///< [s]
+  ScanView scan;                                   ///< latest scan, robot frame
+  Eigen::Vector2d p_W{0.0, 0.0};                   ///< robot position [m]
+  double yaw{0.0};                                 ///< robot heading in W [rad]
+  Eigen::Vector2d v_W{0.0, 0.0};                   ///< robot velocity [m/s]
+  Eigen::Vector2d a_W{0.0, 0.0};                   ///< robot acceleration [m/s²]
+  double yaw_rate{0.0};                            ///< [rad/s]
+  std::span<const Eigen::Vector2d> global_path_W;  ///< start to goal [m]
+  Eigen::Vector2d goal_W{0.0, 0.0};                ///< [m]
+};
 
-/// The effective configuration, as written into the episode record.
-nlohmann::json ToJson(const DgapControllerConfig& config);
+/// How a command was made.
+enum class CommandSource { kNone, kMpc, kMpcFallback, kRepulsion };
+inline constexpr int kNumPlanStatus = 7;
 
-class DgapController final : public Controller {
+/// The navigator's episode statistics: counts by status and per event, and timing samples.
+struct NavigatorStats {
+  std::array<int, mpc::kNumMpcStatus> mpc_status{};  ///< MPC solves by mpc::MpcStatus
+  std::array<int, kNumPlanStatus> plan_status{};     ///< Plan calls by dgap::PlanStatus
+  int filter_active{0};
+  int filter_clipped{0};
+  int filter_moving_active{0};
+  int filter_escape_active{0};
+  int repulsion_commands{0};
+  int held_commands{0};      ///< commands from the last MPC solution between solves
+  int active_set_solves{0};  ///< MPC solves settled by the exact active-set shortcut
+  int nonfinite_commands{0};
+  int scans_rejected{0};
+  int goal_approaches{0};
+  std::vector<double> mpc_times;         ///< wall time per MPC solve [s]
+  std::vector<double> perception_times;  ///< wall time per OnScan [s]
+};
+
+/// What Plan decided: the planner's status, and whether the navigator approaches the goal.
+struct NavigatorPlan {
+  PlanStatus status{PlanStatus::kNoScan};
+  bool goal_approach{false};  ///< the planner stood still; the goal in sight is approached
+};
+
+class Navigator final {
  public:
   /// @throws std::invalid_argument when `config` is invalid (see Validate).
-  explicit DgapController(const DgapControllerConfig& config);
+  explicit Navigator(const NavigatorConfig& config);
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
 
-  void OnScan(const Observation& obs) override;
-  PlanStatus Plan(const Observation& obs) override;
-  sim::VelocityCommand Control(const Observation& obs) override;
-  void Report(EpisodeResult* result) const override;
-  /// "dgap", or "pgap" for the potential gap baseline (planner.gap_model == kStatic).
-  std::string_view name() const override;
-  const dgap::PlanResult* last_plan() const override { return last_plan_; }
-  std::span<const Eigen::Vector2d> mpc_prediction_W() const override { return prediction_W_; }
+  /// Perception, at scan_rate.
+  void OnScan(const NavigatorInput& in);
+  /// One planning cycle, at plan_rate.
+  NavigatorPlan Plan(const NavigatorInput& in);
+  /// The velocity command in W [m/s], every control_period.
+  Eigen::Vector2d Control(const NavigatorInput& in);
 
-  /// How the last command was made.
-  enum class CommandSource { kNone, kMpc, kMpcFallback, kRepulsion };
+  const NavigatorConfig& config() const { return config_; }
+  const NavigatorStats& stats() const { return stats_; }
+  /// The last Plan's result (debug record); null before the first Plan. Valid until the next
+  /// OnScan or Plan.
+  const PlanResult* last_plan() const { return last_plan_; }
+  /// Positions the MPC predicted at its last solve [m]; valid until the next Control.
+  std::span<const Eigen::Vector2d> mpc_prediction_W() const { return prediction_W_; }
   CommandSource last_source() const { return last_source_; }
-  /// Counts of Plan results by dgap::PlanStatus value.
-  static constexpr int kNumPlanStatus = 7;
 
  private:
   /// The followed gap, identified by its ends' model ids; ends in W at `time`.
@@ -97,13 +147,13 @@ class DgapController final : public Controller {
 
   void TrackGap(const PlanResult& plan);
   Eigen::Vector2d TrajectoryPositionAt(double time) const;
-  bool GoalInSight(const Observation& obs) const;
-  void FillGoalApproach(const Observation& obs);
-  Eigen::Vector2d TrackTrajectory(const Observation& obs, double dt_control);
+  bool GoalInSight(const NavigatorInput& in) const;
+  void FillGoalApproach(const NavigatorInput& in);
+  Eigen::Vector2d TrackTrajectory(const NavigatorInput& in, double dt_control);
   /// The command at `time` from the last solve (its first stage), or its braking fallback.
   Eigen::Vector2d HeldCommand(double time, double dt_control) const;
 
-  DgapControllerConfig config_;
+  NavigatorConfig config_;
   Planner planner_;
   mpc::MpcSolver solver_;
 
@@ -130,22 +180,7 @@ class DgapController final : public Controller {
   int controls_since_solve_{0};
   Eigen::Vector2d solve_v0_{0.0, 0.0}, solve_a0_{0.0, 0.0}, solve_fallback_{0.0, 0.0};
   CommandSource last_source_{CommandSource::kNone};
-
-  // Episode statistics.
-  std::array<int, mpc::kNumMpcStatus> mpc_status_counts_{};
-  std::array<int, kNumPlanStatus> plan_status_counts_{};
-  int filter_active_{0};
-  int filter_clipped_{0};
-  int filter_moving_active_{0};
-  int filter_escape_active_{0};
-  int repulsion_commands_{0};
-  int held_commands_{0};      // commands from the last MPC solution between solves
-  int active_set_solves_{0};  // MPC solves settled by the exact active-set shortcut
-  int nonfinite_commands_{0};
-  int scans_rejected_{0};
-  int goal_approaches_{0};
-  std::vector<double> mpc_times_;
-  std::vector<double> perception_times_;
+  NavigatorStats stats_;
 };
 
-}  // namespace dgap::tools
+}  // namespace dgap

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "dgap/config.hpp"
@@ -45,6 +46,8 @@ enum class PlanStatus {
   kNoScan,         ///< no valid scan yet (or the last one was rejected)
   kNoGlobalPath,   ///< the global path is empty
 };
+/// "following_gap", "go_to_goal", …: the names used in result files.
+std::string_view ToString(PlanStatus status);
 
 struct PlanInputs {
   std::span<const Eigen::Vector2d> global_path_O;  ///< global path in the odometry frame [m]

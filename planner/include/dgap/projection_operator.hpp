@@ -10,6 +10,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dgap/types.hpp"
@@ -41,6 +42,20 @@ struct ProjectionConfig {
   /// must all be passed at r_unity or more [m].
   double escape_agent_width{0.9};
 };
+
+/// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
+template <class Config, class Visitor>
+requires std::is_same_v<std::remove_const_t<Config>, ProjectionConfig>
+void VisitFields(Config& c, Visitor&& visit) {
+  visit("r_unity", c.r_unity);
+  visit("r_zero", c.r_zero);
+  visit("v_max", c.v_max);
+  visit("repulsion_range", c.repulsion_range);
+  visit("repulsion_gain", c.repulsion_gain);
+  visit("moving_returns", c.moving_returns);
+  visit("escape_horizon", c.escape_horizon);
+  visit("escape_agent_width", c.escape_agent_width);
+}
 
 /// Every violated constraint on `config` (empty if valid).
 std::vector<std::string> Validate(const ProjectionConfig& config);

@@ -6,6 +6,7 @@
 // (box), matching the holonomic robot whose velocity controller clips each axis separately.
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace dgap::mpc {
@@ -60,6 +61,27 @@ struct MpcConfig {
 
 /// Every violated constraint on `config`, one human-readable message each (empty if valid),
 /// e.g. "mpc.horizon_steps must be > 0 (got 0)".
+/// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
+template <class Config, class Visitor>
+requires std::is_same_v<std::remove_const_t<Config>, MpcConfig>
+void VisitFields(Config& c, Visitor&& visit) {
+  visit("horizon_steps", c.horizon_steps);
+  visit("dt", c.dt);
+  visit("q_position", c.q_position);
+  visit("qf_position", c.qf_position);
+  visit("r_acceleration", c.r_acceleration);
+  visit("v_max", c.v_max);
+  visit("a_max", c.a_max);
+  visit("barrier_gamma", c.barrier_gamma);
+  visit("num_barrier_points", c.num_barrier_points);
+  visit("barrier_range", c.barrier_range);
+  visit("r_infl", c.r_infl);
+  visit("active_set_changes", c.active_set_changes);
+  visit("max_iter", c.max_iter);
+  visit("max_cpu_time", c.max_cpu_time);
+  visit("tol", c.tol);
+}
+
 std::vector<std::string> Validate(const MpcConfig& config);
 
 }  // namespace dgap::mpc

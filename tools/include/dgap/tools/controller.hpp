@@ -26,12 +26,22 @@ struct Observation {
   Eigen::Vector2d goal{0.0, 0.0};                ///< world frame [m]
 };
 
+/// The rates a controller is driven at: the episode loop schedules OnScan, Plan and Control
+/// from them (each period a whole number of physics steps).
+struct ControllerRates {
+  double scan{25.0};     ///< laser rate, OnScan [Hz]
+  double plan{5.0};      ///< planning rate, Plan (the original's controller rate) [Hz]
+  double control{10.0};  ///< control rate, Control (MPC + safety filter) [Hz]
+};
+
 /// Expected runtime outcomes of a planning call, counted per episode.
 enum class PlanStatus { kOk, kNoTrajectory, kFallback };
 
 class Controller {
  public:
   virtual ~Controller() = default;
+  /// The rates this controller is designed for (default: the dynamic gap paper's).
+  virtual ControllerRates rates() const { return {}; }
   /// Perception at the scan rate (default: nothing).
   virtual void OnScan(const Observation& /*obs*/) {}
   /// Planning at the planning rate (default: nothing).

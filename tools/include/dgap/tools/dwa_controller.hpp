@@ -55,6 +55,12 @@ class DwaController final : public Controller {
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
   std::string_view name() const override { return "dwa"; }
+  /// Plans at the DWA's controller_frequency (its dynamic window is sized for that period).
+  ControllerRates rates() const override {
+    ControllerRates r;
+    r.plan = config_.dwa.controller_frequency;
+    return r;
+  }
 
   /// The last planning result (chosen rollout in F at the last Plan call).
   const baselines::DwaResult* last_result() const { return last_result_; }

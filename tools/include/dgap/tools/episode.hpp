@@ -16,12 +16,10 @@
 
 namespace dgap::tools {
 
-/// Rates and thresholds of the episode loop. Every period must be a whole number of physics
-/// steps (checked by Validate).
+/// Thresholds and recording rate of the episode loop; the controller declares its own rates
+/// (Controller::rates). Every period must be a whole number of physics steps (checked by
+/// Validate).
 struct EpisodeConfig {
-  double scan_rate{25.0};      ///< laser rate [Hz]
-  double plan_rate{5.0};       ///< planner rate [Hz] (the original's controller rate)
-  double control_rate{10.0};   ///< controller (MPC + safety filter) rate [Hz]
   double goal_radius{1.0};     ///< success radius around the goal [m]
   double personal_space{1.0};  ///< "within 1 m of a pedestrian" radius [m]
   double sample_rate{10.0};    ///< rate of the recorded trajectory samples [Hz]
@@ -29,6 +27,8 @@ struct EpisodeConfig {
 
 /// Every violation of `config` against `physics_dt` (empty when valid).
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt);
+/// Every violation of a controller's rates against `physics_dt` (empty when valid).
+std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt);
 
 enum class Outcome { kSuccess, kCollision, kTimeout };
 const char* ToString(Outcome outcome);
@@ -77,6 +77,7 @@ struct StageSeconds {
 };
 
 struct EpisodeResult {
+  ControllerRates rates;  ///< the rates the controller was driven at
   Outcome outcome{Outcome::kTimeout};
   bool reached_goal{false};
   double time_to_goal{0.0};                      ///< [s], valid when reached_goal

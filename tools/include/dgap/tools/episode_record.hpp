@@ -14,7 +14,7 @@
 namespace dgap::tools {
 
 nlohmann::json ToJson(const sim::SimConfig& config);
-nlohmann::json ToJson(const EpisodeConfig& config);
+nlohmann::json ToJson(const EpisodeConfig& config, const ControllerRates& rates);
 
 /// {"sim": ..., "episode": ...} of the defaults `dgap run` uses, as MakeEpisodeRecord writes it
 /// under "config".

@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/dgap_controller.hpp"
+
+#include <algorithm>
+#include <type_traits>
+
+#include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/episode.hpp"
+
+namespace dgap::tools {
+
+namespace {
+
+/// Reads every field of a flat section with its VisitFields, then rejects unknown keys.
+template <class Section>
+void ReadSection(sim::YamlMap& parent, const std::string& key, Section* section) {
+  if (!parent.Has(key)) return;
+  sim::YamlMap map = parent.Map(key);
+  VisitFields(*section, [&](const char* name, auto& field) {
+    field = map.Get<std::remove_reference_t<decltype(field)>>(name, field);
+  });
+  map.Finish();
+}
+
+/// PlannerConfig keys are "section.name": one nested mapping per section.
+void ReadPlannerSection(sim::YamlMap& parent, PlannerConfig* planner) {
+  if (!parent.Has("dgap")) return;
+  sim::YamlMap dgap = parent.Map("dgap");
+  std::vector<std::string> sections;
+  VisitFields(*planner, [&](const char* key, auto&) {
+    const std::string k = key;
+    const std::string section = k.substr(0, k.find('.'));
+    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+      sections.push_back(section);
+    }
+  });
+  for (const std::string& section : sections) {
+    if (!dgap.Has(section)) continue;
+    sim::YamlMap map = dgap.Map(section);
+    VisitFields(*planner, [&](const char* key, auto& field) {
+      const std::string k = key;
+      if (k.substr(0, k.find('.')) != section) return;
+      field = map.Get<std::remove_reference_t<decltype(field)>>(k.substr(k.find('.') + 1), field);
+    });
+    map.Finish();
+  }
+  dgap.Finish();
+}
+
+/// The navigator's input from what the robot observes (views, no copies).
+NavigatorInput ToInput(const Observation& obs) {
+  const sim::RobotState& robot = *obs.robot;
+  const sim::LaserScan& scan = *obs.scan;
+  NavigatorInput in;
+  in.time = obs.time;
+  in.scan.angle_min = scan.angle_min;
+  in.scan.angle_increment = scan.angle_increment;
+  in.scan.range_min = scan.range_min;
+  in.scan.range_max = scan.range_max;
+  in.scan.ranges = scan.ranges;
+  in.p_W = robot.p_W;
+  in.yaw = robot.yaw;
+  in.v_W = robot.v_W;
+  in.a_W = robot.a_W;
+  in.yaw_rate = robot.yaw_rate;
+  in.global_path_W = obs.global_path;
+  in.goal_W = obs.goal;
+  return in;
+}
+
+}  // namespace
+
+DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config) {
+  DgapControllerConfig c;
+  const sim::RobotConfig& robot = sim_config.robot;
+  c.planner.robot.robot_radius = robot.radius;
+  c.planner.robot.max_vel_x = robot.max_speed;
+  c.planner.scan.max_beams = std::max(c.planner.scan.max_beams, sim_config.laser.beams);
+  c.mpc.v_max = robot.max_speed;
+  // Same inflation as the MPC's default (1.2 × the robot radius), for the simulated robot.
+  c.mpc.r_infl = 1.2 * robot.radius;
+  c.projection.v_max = robot.max_speed;
+  c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
+  return c;
+}
+
+void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
+                    DgapControllerConfig* config) {
+  if (!overrides || overrides.IsNull()) return;
+  sim::YamlMap root(overrides, file, "planner");
+  ReadPlannerSection(root, &config->planner);
+  ReadSection(root, "mpc", &config->mpc);
+  ReadSection(root, "projection", &config->projection);
+  ReadSection(root, "controller", config);
+  // Other top-level sections belong to other planners; MakeController checks them all.
+}
+
+nlohmann::json ToJson(const DgapControllerConfig& config) {
+  nlohmann::json j;
+  VisitFields(config.planner, [&](const char* key, const auto& v) { j["dgap"][key] = v; });
+  VisitFields(config.mpc, [&](const char* key, const auto& v) { j["mpc"][key] = v; });
+  VisitFields(config.projection, [&](const char* key, const auto& v) { j["projection"][key] = v; });
+  VisitFields(config, [&](const char* key, const auto& v) { j["controller"][key] = v; });
+  return j;
+}
+
+std::string_view DgapController::name() const {
+  return navigator_.config().planner.gap_model == GapModel::kStatic ? "pgap" : "dgap";
+}
+
+ControllerRates DgapController::rates() const {
+  const NavigatorConfig& c = navigator_.config();
+  return ControllerRates{c.scan_rate, c.plan_rate, 1.0 / c.control_period};
+}
+
+void DgapController::OnScan(const Observation& obs) { navigator_.OnScan(ToInput(obs)); }
+
+PlanStatus DgapController::Plan(const Observation& obs) {
+  const NavigatorPlan plan = navigator_.Plan(ToInput(obs));
+  if (plan.goal_approach) return PlanStatus::kFallback;
+  switch (plan.status) {
+    case dgap::PlanStatus::kFollowingGap:
+    case dgap::PlanStatus::kGoToGoal:
+    case dgap::PlanStatus::kFollowingPath:
+    case dgap::PlanStatus::kStandStill:
+      return PlanStatus::kOk;
+    case dgap::PlanStatus::kNoTrajectory:
+      return PlanStatus::kNoTrajectory;
+    case dgap::PlanStatus::kNoScan:
+    case dgap::PlanStatus::kNoGlobalPath:
+      return PlanStatus::kFallback;
+  }
+  return PlanStatus::kFallback;
+}
+
+sim::VelocityCommand DgapController::Control(const Observation& obs) {
+  return sim::VelocityCommand{navigator_.Control(ToInput(obs)), 0.0};
+}
+
+void DgapController::Report(EpisodeResult* result) const {
+  const NavigatorStats& stats = navigator_.stats();
+  auto& counters = result->counters;
+  for (int s = 0; s < mpc::kNumMpcStatus; ++s) {
+    counters["mpc_status." + std::string(mpc::ToString(static_cast<mpc::MpcStatus>(s)))] =
+        stats.mpc_status[static_cast<std::size_t>(s)];
+  }
+  for (int s = 0; s < kNumPlanStatus; ++s) {
+    counters["plan_status." + std::string(ToString(static_cast<dgap::PlanStatus>(s)))] =
+        stats.plan_status[static_cast<std::size_t>(s)];
+  }
+  counters["safety_filter_active"] = stats.filter_active;
+  counters["safety_filter_clipped"] = stats.filter_clipped;
+  counters["safety_filter_moving_active"] = stats.filter_moving_active;
+  counters["safety_filter_escape_active"] = stats.filter_escape_active;
+  counters["repulsion_commands"] = stats.repulsion_commands;
+  counters["mpc_held_commands"] = stats.held_commands;
+  counters["mpc_active_set_solves"] = stats.active_set_solves;
+  counters["nonfinite_commands"] = stats.nonfinite_commands;
+  counters["scans_rejected"] = stats.scans_rejected;
+  counters["goal_approaches"] = stats.goal_approaches;
+  result->controller_timings["mpc_solve"] = Summarise(stats.mpc_times);
+  result->controller_timings["perception"] = Summarise(stats.perception_times);
+  result->controller_config = ToJson(navigator_.config());
+}
+
+}  // namespace dgap::tools
