@@ -175,12 +175,50 @@ struct World::Impl {
     }
   }
 
-  bool RobotTouches() const {
+  /// Index of the pedestrian a body circle belongs to.
+  std::size_t PedestrianOf(std::size_t circle) const {
+    return config.pedestrians.body == PedestrianBody::kDisc ? circle : circle / 2;
+  }
+
+  /// Whether the robot touches anything now; when it does, `event` describes the body touched
+  /// (the nearest touching pedestrian circle, else the nearest wall).
+  bool RobotTouches(ContactEvent* event) const {
     const double r = config.robot.radius;
-    if (walls->Nearest(robot.p_W, nullptr) < r + kWallContactTolerance) return true;
-    return std::any_of(circles.begin(), circles.end(), [&](const Circle& c) {
-      return (c.centre - robot.p_W).squaredNorm() < (r + c.radius) * (r + c.radius);
-    });
+    std::size_t touched = circles.size();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const double d2 = (circles[i].centre - robot.p_W).squaredNorm();
+      const double reach = r + circles[i].radius;
+      if (d2 < reach * reach && d2 < best) {
+        best = d2;
+        touched = i;
+      }
+    }
+    Eigen::Vector2d closest = robot.p_W;
+    const double wall = walls->Nearest(robot.p_W, &closest);
+    if (touched == circles.size() && !(wall < r + kWallContactTolerance)) return false;
+    event->time = static_cast<double>(steps) * config.physics_dt;
+    event->p_W = robot.p_W;
+    event->robot_speed = robot.v_W.norm();
+    Eigen::Vector2d toward = Eigen::Vector2d::Zero();
+    if (touched < circles.size()) {
+      const std::size_t k = PedestrianOf(touched);
+      event->other = ContactBody::kPedestrian;
+      event->pedestrian = static_cast<int>(k);
+      toward = circles[touched].centre - robot.p_W;
+      const double d = toward.norm();
+      event->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
+      event->other_closing = -crowd.states()[k].v_W.dot(event->n_W);
+    } else {
+      event->other = ContactBody::kWall;
+      event->pedestrian = -1;
+      toward = closest - robot.p_W;
+      const double d = toward.norm();
+      event->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
+      event->other_closing = 0.0;
+    }
+    event->robot_closing = robot.v_W.dot(event->n_W);
+    return true;
   }
 
   StaticMap map;
@@ -194,6 +232,8 @@ struct World::Impl {
   std::int64_t steps{0};
   int collisions{0};
   bool contact{false};
+  ContactEvent event;       // the contact now, when `contact`
+  bool new_contact{false};  // `event` began in the last step
 };
 
 World::World(const StaticMap& map, const Scenario& scenario, const SimConfig& config) {
@@ -216,8 +256,9 @@ void World::Step(const VelocityCommand& command) {
   w.ReadBack();
   ++w.steps;
   w.UpdateCircles();
-  const bool touching = w.RobotTouches();
-  if (touching && !w.contact) ++w.collisions;
+  const bool touching = w.RobotTouches(&w.event);
+  w.new_contact = touching && !w.contact;
+  if (w.new_contact) ++w.collisions;
   w.contact = touching;
 }
 
@@ -232,6 +273,14 @@ std::int64_t World::step_count() const { return impl_->steps; }
 const RobotState& World::robot() const { return impl_->robot; }
 std::span<const PedestrianState> World::pedestrians() const { return impl_->crowd.states(); }
 int World::collision_count() const { return impl_->collisions; }
+std::span<const ContactEvent> World::contact_events() const {
+  return impl_->new_contact ? std::span<const ContactEvent>(&impl_->event, 1)
+                            : std::span<const ContactEvent>();
+}
+
+const char* ToString(ContactBody body) {
+  return body == ContactBody::kPedestrian ? "pedestrian" : "wall";
+}
 bool World::in_contact() const { return impl_->contact; }
 const SimConfig& World::config() const { return impl_->config; }
 const StaticMap& World::map() const { return impl_->map; }

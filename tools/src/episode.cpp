@@ -14,30 +14,6 @@ namespace dgap::tools {
 
 namespace {
 
-// Contact with a pedestrian when its centre is within the two radii plus this slack (Box2D
-// resolves overlaps within a step, so the bodies may already have separated slightly).
-constexpr double kPedestrianContactSlack = 0.05;  // [m]
-
-CollisionEvent DescribeCollision(const sim::World& world) {
-  const sim::RobotState& robot = world.robot();
-  CollisionEvent e;
-  e.time = world.time();
-  e.p_W = robot.p_W;
-  e.robot_speed = robot.v_W.norm();
-  const sim::PedestrianState* nearest = world.NearestPedestrian();
-  const double best = world.NearestPedestrianDistance();
-  const double contact = world.config().robot.radius + world.config().pedestrians.radius;
-  if (nearest != nullptr && best < contact + kPedestrianContactSlack && best > 0.0) {
-    const Eigen::Vector2d n = (nearest->p_W - robot.p_W) / best;
-    e.pedestrian = true;
-    e.robot_closing = robot.v_W.dot(n);
-    e.pedestrian_closing = -nearest->v_W.dot(n);
-  } else {
-    e.robot_closing = e.robot_speed;
-  }
-  return e;
-}
-
 /// Number of physics steps in one period of `rate`; 0 when not a whole number.
 int StepsPerPeriod(double rate, double dt) {
   if (!(rate > 0.0) || !(dt > 0.0)) return 0;
@@ -125,128 +101,195 @@ TimingStats Summarise(std::vector<double> samples) {
   return stats;
 }
 
-EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenario,
-                         const sim::SimConfig& sim_config, const EpisodeConfig& config,
-                         Controller& controller, const StepObserver& observer) {
-  const double dt = sim_config.physics_dt;
-  const ControllerRates rates = controller.rates();
-  if (const auto errors = Validate(config, dt); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw sim::InputError(scenario.source, 0, "episode", all);
-  }
-  if (const auto errors = Validate(rates, dt); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw sim::InputError(scenario.source, 0, "planner", all);
-  }
-  const int scan_every = StepsPerPeriod(rates.scan, dt);
-  const int plan_every = StepsPerPeriod(rates.plan, dt);
-  const int control_every = StepsPerPeriod(rates.control, dt);
-  const int sample_every = StepsPerPeriod(config.sample_rate, dt);
+namespace {
 
-  const auto episode_start = std::chrono::steady_clock::now();
-  EpisodeResult result;
-  result.rates = rates;
-  StageSeconds& stage = result.stage_seconds;
-  result.global_path =
+/// The config's violations as one InputError naming the scenario file and `key`.
+void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario,
+                    const char* key) {
+  if (errors.empty()) return;
+  std::string all;
+  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
+  throw sim::InputError(scenario.source, 0, key, all);
+}
+
+/// Validates before anything is built; the global path the world will be driven along.
+std::vector<Eigen::Vector2d> ValidatedGlobalPath(const sim::StaticMap& map,
+                                                 const sim::Scenario& scenario,
+                                                 const sim::SimConfig& sim_config,
+                                                 const EpisodeConfig& config,
+                                                 const ControllerRates& rates) {
+  ThrowIfInvalid(Validate(config, sim_config.physics_dt), scenario, "episode");
+  ThrowIfInvalid(Validate(rates, sim_config.physics_dt), scenario, "planner");
+  std::vector<Eigen::Vector2d> path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);
-  if (result.global_path.empty()) {
+  if (path.empty()) {
     throw sim::InputError(scenario.source, 0, "robot.goal",
                           "no collision-free global path from the start to the goal");
   }
+  return path;
+}
 
-  sim::World world(map, scenario, sim_config);
-  sim::LaserScan scan;
-  world.Scan(&scan);
-  stage.setup = SecondsSince(episode_start);
+std::int64_t MaxSteps(const sim::Scenario& scenario, double dt) {
+  return static_cast<std::int64_t>(std::floor(scenario.timeout / dt + 1e-9));
+}
 
-  Observation obs;
-  obs.robot = &world.robot();
-  obs.scan = &scan;
-  obs.global_path = result.global_path;
-  obs.goal = scenario.goal;
+CollisionEvent ToCollisionEvent(const sim::ContactEvent& c) {
+  CollisionEvent e;
+  e.time = c.time;
+  e.p_W = c.p_W;
+  e.pedestrian = c.other == sim::ContactBody::kPedestrian;
+  e.robot_speed = c.robot_speed;
+  e.robot_closing = c.robot_closing;
+  e.pedestrian_closing = c.other_closing;
+  return e;
+}
 
-  std::vector<double> plan_times;
-  std::vector<double> control_times;
-  const auto max_steps = static_cast<std::int64_t>(std::floor(scenario.timeout / dt + 1e-9));
-  plan_times.reserve(static_cast<std::size_t>(max_steps / plan_every + 1));
-  control_times.reserve(static_cast<std::size_t>(max_steps / control_every + 1));
-  result.samples.reserve(static_cast<std::size_t>(max_steps / sample_every + 2));
+}  // namespace
 
-  sim::VelocityCommand command;
-  double min_ped = std::numeric_limits<double>::infinity();
-  std::uint64_t hash = sim::Mix64(scenario.seed);
-  Eigen::Vector2d last_p = world.robot().p_W;
+EpisodeMetrics::EpisodeMetrics(const sim::World& world, const EpisodeConfig& config,
+                               std::uint64_t seed, std::int64_t max_samples, EpisodeResult* result)
+    : config_(config),
+      result_(result),
+      min_pedestrian_(std::numeric_limits<double>::infinity()),
+      hash_(sim::Mix64(seed)),
+      last_p_(world.robot().p_W) {
+  result_->samples.reserve(static_cast<std::size_t>(max_samples));
+}
 
-  for (std::int64_t step = 0; step < max_steps; ++step) {
-    obs.time = world.time();
-    if (step % scan_every == 0) {
-      const auto start = std::chrono::steady_clock::now();
-      world.Scan(&scan);
-      const auto scanned = std::chrono::steady_clock::now();
-      controller.OnScan(obs);
-      stage.scan += std::chrono::duration<double>(scanned - start).count();
-      stage.perception += SecondsSince(scanned);
-    }
-    if (step % plan_every == 0) {
-      const auto start = std::chrono::steady_clock::now();
-      const PlanStatus status = controller.Plan(obs);
-      plan_times.push_back(SecondsSince(start));
-      stage.planning += plan_times.back();
-      ++result.plan_calls;
-      if (status == PlanStatus::kNoTrajectory) ++result.plan_no_trajectory;
-      if (status == PlanStatus::kFallback) ++result.plan_fallbacks;
-    }
-    if (step % control_every == 0) {
-      const auto start = std::chrono::steady_clock::now();
-      command = controller.Control(obs);
-      control_times.push_back(SecondsSince(start));
-      stage.control += control_times.back();
-    }
-    if (step % sample_every == 0) {
-      result.samples.push_back({world.time(), world.robot().p_W, world.robot().v_W});
-      hash = sim::Mix64(hash ^ world.StateHash());
-    }
+void EpisodeMetrics::Sample(const sim::World& world) {
+  result_->samples.push_back({world.time(), world.robot().p_W, world.robot().v_W});
+  hash_ = sim::Mix64(hash_ ^ world.StateHash());
+}
 
-    const auto step_start = std::chrono::steady_clock::now();
-    world.Step(command);
-    stage.physics += SecondsSince(step_start);
-
-    const sim::RobotState& robot = world.robot();
-    result.path_length += (robot.p_W - last_p).norm();
-    last_p = robot.p_W;
-    if (world.collision_count() > static_cast<int>(result.collision_events.size())) {
-      result.collision_events.push_back(DescribeCollision(world));
-    }
-    const double ped = world.NearestPedestrianDistance();
-    min_ped = std::min(min_ped, ped);
-    if (ped < config.personal_space) result.time_near_pedestrians += dt;
-    if (observer) {
-      obs.time = world.time();
-      observer(world, obs);
-    }
-    if ((robot.p_W - scenario.goal).norm() <= config.goal_radius) {
-      result.reached_goal = true;
-      result.time_to_goal = world.time();
-      break;
-    }
+void EpisodeMetrics::AfterStep(const sim::World& world) {
+  const sim::RobotState& robot = world.robot();
+  result_->path_length += (robot.p_W - last_p_).norm();
+  last_p_ = robot.p_W;
+  for (const sim::ContactEvent& c : world.contact_events()) {
+    result_->collision_events.push_back(ToCollisionEvent(c));
   }
+  const double ped = world.NearestPedestrianDistance();
+  min_pedestrian_ = std::min(min_pedestrian_, ped);
+  if (ped < config_.personal_space) result_->time_near_pedestrians += world.config().physics_dt;
+}
 
-  result.duration = world.time();
-  result.collisions = world.collision_count();
-  result.outcome = !result.reached_goal    ? Outcome::kTimeout
-                   : result.collisions > 0 ? Outcome::kCollision
-                                           : Outcome::kSuccess;
-  result.mean_speed = result.duration > 0.0 ? result.path_length / result.duration : 0.0;
-  result.min_pedestrian_distance = min_ped;
-  result.mean_jerk = MeanJerk(result.samples, 1.0 / config.sample_rate);
-  result.planner_time = Summarise(std::move(plan_times));
-  result.control_time = Summarise(std::move(control_times));
-  result.trajectory_hash = sim::Mix64(hash ^ world.StateHash());
-  controller.Report(&result);
-  stage.total = SecondsSince(episode_start);
-  return result;
+void EpisodeMetrics::Finish(const sim::World& world) {
+  EpisodeResult& r = *result_;
+  r.duration = world.time();
+  r.collisions = world.collision_count();
+  r.outcome = !r.reached_goal    ? Outcome::kTimeout
+              : r.collisions > 0 ? Outcome::kCollision
+                                 : Outcome::kSuccess;
+  r.mean_speed = r.duration > 0.0 ? r.path_length / r.duration : 0.0;
+  r.min_pedestrian_distance = min_pedestrian_;
+  r.mean_jerk = MeanJerk(r.samples, 1.0 / config_.sample_rate);
+  r.trajectory_hash = sim::Mix64(hash_ ^ world.StateHash());
+}
+
+EpisodeScheduler::EpisodeScheduler(const sim::StaticMap& map, const sim::Scenario& scenario,
+                                   const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                                   Controller& controller)
+    : scenario_(scenario),
+      config_(config),
+      controller_(controller),
+      start_(std::chrono::steady_clock::now()),
+      result_{.rates = controller.rates(),
+              .global_path =
+                  ValidatedGlobalPath(map, scenario, sim_config, config, controller.rates())},
+      world_(map, scenario, sim_config),
+      metrics_(world_, config, scenario.seed,
+               MaxSteps(scenario, sim_config.physics_dt) /
+                       StepsPerPeriod(config.sample_rate, sim_config.physics_dt) +
+                   2,
+               &result_) {
+  const double dt = sim_config.physics_dt;
+  scan_every_ = StepsPerPeriod(result_.rates.scan, dt);
+  plan_every_ = StepsPerPeriod(result_.rates.plan, dt);
+  control_every_ = StepsPerPeriod(result_.rates.control, dt);
+  sample_every_ = StepsPerPeriod(config.sample_rate, dt);
+  max_steps_ = MaxSteps(scenario, dt);
+  world_.Scan(&scan_);
+  result_.stage_seconds.setup = SecondsSince(start_);
+  obs_.robot = &world_.robot();
+  obs_.scan = &scan_;
+  obs_.global_path = result_.global_path;
+  obs_.goal = scenario.goal;
+  plan_times_.reserve(static_cast<std::size_t>(max_steps_ / plan_every_ + 1));
+  control_times_.reserve(static_cast<std::size_t>(max_steps_ / control_every_ + 1));
+  done_ = max_steps_ <= 0;
+}
+
+bool EpisodeScheduler::Step(const StepObserver& observer) {
+  if (done_) return false;
+  StageSeconds& stage = result_.stage_seconds;
+  obs_.time = world_.time();
+  if (step_ % scan_every_ == 0) {
+    const auto start = std::chrono::steady_clock::now();
+    world_.Scan(&scan_);
+    const auto scanned = std::chrono::steady_clock::now();
+    controller_.OnScan(obs_);
+    stage.scan += std::chrono::duration<double>(scanned - start).count();
+    stage.perception += SecondsSince(scanned);
+  }
+  if (step_ % plan_every_ == 0) {
+    const auto start = std::chrono::steady_clock::now();
+    const PlanStatus status = controller_.Plan(obs_);
+    plan_times_.push_back(SecondsSince(start));
+    stage.planning += plan_times_.back();
+    ++result_.plan_calls;
+    if (status == PlanStatus::kNoTrajectory) ++result_.plan_no_trajectory;
+    if (status == PlanStatus::kFallback) ++result_.plan_fallbacks;
+  }
+  if (step_ % control_every_ == 0) {
+    const auto start = std::chrono::steady_clock::now();
+    command_ = controller_.Control(obs_);
+    control_times_.push_back(SecondsSince(start));
+    stage.control += control_times_.back();
+  }
+  if (step_ % sample_every_ == 0) metrics_.Sample(world_);
+
+  const auto step_start = std::chrono::steady_clock::now();
+  world_.Step(command_);
+  stage.physics += SecondsSince(step_start);
+  ++step_;
+
+  metrics_.AfterStep(world_);
+  if (observer) {
+    obs_.time = world_.time();
+    observer(world_, obs_);
+  }
+  if ((world_.robot().p_W - scenario_.goal).norm() <= config_.goal_radius) {
+    result_.reached_goal = true;
+    result_.time_to_goal = world_.time();
+    done_ = true;
+  }
+  if (step_ >= max_steps_) done_ = true;
+  return true;
+}
+
+bool EpisodeScheduler::StepControlPeriod(const StepObserver& observer) {
+  if (!Step(observer)) return false;
+  while (!done_ && step_ % control_every_ != 0) Step(observer);
+  return !done_;
+}
+
+EpisodeResult EpisodeScheduler::Finish() {
+  done_ = true;
+  metrics_.Finish(world_);
+  result_.planner_time = Summarise(std::move(plan_times_));
+  result_.control_time = Summarise(std::move(control_times_));
+  controller_.Report(&result_);
+  result_.stage_seconds.total = SecondsSince(start_);
+  return std::move(result_);
+}
+
+EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenario,
+                         const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                         Controller& controller, const StepObserver& observer) {
+  EpisodeScheduler scheduler(map, scenario, sim_config, config, controller);
+  while (scheduler.Step(observer)) {
+  }
+  return scheduler.Finish();
 }
 
 namespace {

@@ -90,6 +90,23 @@ struct LaserScan {
   std::vector<double> ranges;  ///< no return = range_max
 };
 
+/// What the robot touched.
+enum class ContactBody { kWall, kPedestrian };
+const char* ToString(ContactBody body);
+
+/// A robot contact that began during a step (a rising edge of "the robot touches something"),
+/// as a physics engine's begin-contact event: who was touched, where and how fast they closed.
+struct ContactEvent {
+  double time{0.0};                       ///< simulated time at the end of the step [s]
+  ContactBody other{ContactBody::kWall};  ///< a pedestrian when one touches, else the wall
+  int pedestrian{-1};                     ///< index into pedestrians(), −1 for walls
+  Eigen::Vector2d p_W{0.0, 0.0};          ///< robot centre [m]
+  Eigen::Vector2d n_W{0.0, 0.0};          ///< unit normal robot → touched body [-]
+  double robot_speed{0.0};                ///< |v_robot| [m/s]
+  double robot_closing{0.0};              ///< v_robot · n [m/s]
+  double other_closing{0.0};              ///< −v_pedestrian · n; 0 for walls [m/s]
+};
+
 /// Robot velocity command in the world frame.
 struct VelocityCommand {
   Eigen::Vector2d v_W{0.0, 0.0};  ///< [m/s]
@@ -116,7 +133,10 @@ class World final {
   const RobotState& robot() const;
   std::span<const PedestrianState> pedestrians() const;
   int collision_count() const;  ///< rising edges of robot contact so far
-  bool in_contact() const;      ///< robot overlaps a wall or pedestrian now
+  /// The contacts that began during the last Step (at most one: contacts are rising edges of
+  /// touching anything). Valid until the next Step.
+  std::span<const ContactEvent> contact_events() const;
+  bool in_contact() const;  ///< robot overlaps a wall or pedestrian now
   /// Distance from the robot centre to the nearest pedestrian centre [m] (+inf with none).
   double NearestPedestrianDistance() const;
   /// The pedestrian whose centre is nearest the robot's (null with none).

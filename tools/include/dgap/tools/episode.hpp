@@ -4,6 +4,7 @@
 // One episode: a World, a Controller and the fixed-rate loop between them, with the outcome
 // (timeout → collision → success) and the per-episode metrics of the spec.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -50,15 +51,16 @@ struct TrajectorySample {
   Eigen::Vector2d robot_velocity{0.0, 0.0};
 };
 
-/// The circumstances of one collision event (rising edge of robot contact), for telling a robot
-/// that drove into something from a pedestrian that walked into a robot.
+/// The circumstances of one collision event (rising edge of robot contact, from the world's
+/// contact events), for telling a robot that drove into something from a pedestrian that
+/// walked into a robot.
 struct CollisionEvent {
   double time{0.0};               ///< simulated time of the rising edge [s]
   Eigen::Vector2d p_W{0.0, 0.0};  ///< robot position [m]
-  bool pedestrian{false};   ///< true: the nearest body in contact is a pedestrian, else a wall
-  double robot_speed{0.0};  ///< |v_robot| [m/s]
-  /// Closing speed of the robot toward the contact (v_robot · n, n = unit robot→pedestrian
-  /// centre; for walls the direction of travel's component is reported as robot_speed) [m/s].
+  bool pedestrian{false};         ///< true: the body touched is a pedestrian, else a wall
+  double robot_speed{0.0};        ///< |v_robot| [m/s]
+  /// Closing speed of the robot toward the contact (v_robot · n, n = unit normal robot → the
+  /// touched pedestrian's body or the nearest wall point) [m/s].
   double robot_closing{0.0};
   /// Closing speed of the pedestrian toward the robot (−v_ped · n); 0 for walls [m/s].
   double pedestrian_closing{0.0};
@@ -110,7 +112,72 @@ struct EpisodeResult {
 /// Called once per physics step after the world advanced; for recorders (renderer).
 using StepObserver = std::function<void(const sim::World&, const Observation&)>;
 
-/// Runs one episode to its end. The controller is used as is (not reset).
+/// Accumulates an episode's metrics from the world, step by step: path length, collisions
+/// (from the world's contact events), pedestrian distances, trajectory samples and the
+/// trajectory hash. Knows nothing of the controller.
+class EpisodeMetrics {
+ public:
+  EpisodeMetrics(const sim::World& world, const EpisodeConfig& config, std::uint64_t seed,
+                 std::int64_t max_samples, EpisodeResult* result);
+  /// A recorded instant (at sample_rate), before the step.
+  void Sample(const sim::World& world);
+  /// After every physics step.
+  void AfterStep(const sim::World& world);
+  /// Outcome and the derived metrics, at the end of the episode.
+  void Finish(const sim::World& world);
+
+ private:
+  EpisodeConfig config_;
+  EpisodeResult* result_;
+  double min_pedestrian_{0.0};
+  std::uint64_t hash_{0};
+  Eigen::Vector2d last_p_{0.0, 0.0};
+};
+
+/// The fixed-rate loop between a World and a Controller, steppable: OnScan, Plan and Control
+/// at the controller's rates, the world at every physics step, metrics after each. A caller
+/// (RunEpisode, a binding) steps it until done() and then takes the result.
+class EpisodeScheduler {
+ public:
+  /// Plans the global path and builds the world. `map`, `scenario` and `controller` must
+  /// outlive the scheduler; the controller is used as is (not reset).
+  /// @throws InputError when the configuration is invalid or no global path exists.
+  EpisodeScheduler(const sim::StaticMap& map, const sim::Scenario& scenario,
+                   const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                   Controller& controller);
+
+  /// One physics step (with the controller calls due before it); false once the episode is
+  /// over (goal reached or timeout), when it does nothing.
+  bool Step(const StepObserver& observer = {});
+  /// Physics steps until the next control call is due or the episode is over; false once over.
+  bool StepControlPeriod(const StepObserver& observer = {});
+  bool done() const { return done_; }
+  const sim::World& world() const { return world_; }
+  const Observation& observation() const { return obs_; }
+  /// Ends the episode (if not over) and returns its result; call once.
+  EpisodeResult Finish();
+
+ private:
+  const sim::Scenario& scenario_;
+  EpisodeConfig config_;
+  Controller& controller_;
+  std::chrono::steady_clock::time_point start_;
+  EpisodeResult result_;
+  sim::World world_;
+  sim::LaserScan scan_;
+  Observation obs_;
+  EpisodeMetrics metrics_;
+  sim::VelocityCommand command_;
+  std::vector<double> plan_times_;
+  std::vector<double> control_times_;
+  int scan_every_{1}, plan_every_{1}, control_every_{1}, sample_every_{1};
+  std::int64_t step_{0};
+  std::int64_t max_steps_{0};
+  bool done_{false};
+};
+
+/// Runs one episode to its end (an EpisodeScheduler stepped until done). The controller is
+/// used as is (not reset).
 /// @throws InputError when the configuration is invalid or no global path exists.
 EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenario,
                          const sim::SimConfig& sim_config, const EpisodeConfig& config,
