@@ -1,19 +1,38 @@
-# The `dgap` command line: wires the simulator and the planner. Subcommands live in
-# dgap_cli (one file each) so tests can call them in-process.
-file(GLOB DGAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(dgap_cli ${DGAP_CLI_SOURCES})
-target_include_directories(dgap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dgap_cli
-  PUBLIC dgap_sim dgap_planner CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE dgap_warnings)
-target_compile_definitions(dgap_cli PRIVATE DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The `dgap` command line, split by role. Each folder is one library whose name says what may
+# live there and what it may include (public headers keep the dgap/tools/ prefix):
+#   harness/      dgap_harness      episode loop (scheduler, metrics), records, provenance and the
+#                                   planner adapters (frames and statistics only); sim + planner
+#   batch/        dgap_batch        bench, merge, check: worker processes and result files only
+#   experiments/  dgap_experiments  Experiment 1 and its figure; planner (+ render) only
+#   cli/          dgap_cli          command parsing and wiring only; links everything
+#   render/       dgap_render       OSMesa renderer of plain frame records (optional)
 if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
-  target_link_libraries(dgap_cli PUBLIC dgap_render)
-  target_compile_definitions(dgap_cli PUBLIC DGAP_HAVE_RENDER=1)
 endif()
 
-add_executable(dgap main.cpp)
+# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src, headers in DIR/include.
+function(dgap_tools_library name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp)
+  add_library(${name} ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
+  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE dgap_warnings)
+  target_compile_definitions(${name} PRIVATE DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+    DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+    DGAP_SANITIZED=$<BOOL:${DGAP_SANITIZE}>)
+  if(DGAP_BUILD_RENDER)
+    target_link_libraries(${name} PUBLIC dgap_render)
+    target_compile_definitions(${name} PUBLIC DGAP_HAVE_RENDER=1)
+  endif()
+endfunction()
+
+dgap_tools_library(dgap_harness harness
+  dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
+dgap_tools_library(dgap_batch batch dgap_harness nlohmann_json::nlohmann_json fmt::fmt)
+dgap_tools_library(dgap_experiments experiments dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
+dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments CLI11::CLI11)
+
+add_executable(dgap cli/main.cpp)
 target_link_libraries(dgap PRIVATE dgap_cli dgap_warnings)
 
 # Provenance: the git revision of every build, refreshed at each build.
@@ -22,8 +41,5 @@ add_custom_target(dgap_git_revision
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${DGAP_REVISION_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
   BYPRODUCTS ${DGAP_REVISION_CPP})
-target_sources(dgap_cli PRIVATE ${DGAP_REVISION_CPP})
-add_dependencies(dgap_cli dgap_git_revision)
-target_compile_definitions(dgap_cli PRIVATE DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
-  DGAP_SANITIZED=$<BOOL:${DGAP_SANITIZE}>)
+target_sources(dgap_harness PRIVATE ${DGAP_REVISION_CPP})
+add_dependencies(dgap_harness dgap_git_revision)

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/test_paths.hpp"
-#include "tools/bench_test_support.hpp"
+#include "support/bench_test_support.hpp"
 
 namespace dgap::tools {
 namespace {

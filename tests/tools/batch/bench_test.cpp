@@ -12,7 +12,7 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "support/test_paths.hpp"
-#include "tools/bench_test_support.hpp"
+#include "support/bench_test_support.hpp"
 
 namespace dgap::tools {
 namespace {
