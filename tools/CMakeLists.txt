@@ -29,7 +29,7 @@ endfunction()
 dgap_tools_library(dgap_harness harness
   dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_batch batch dgap_harness nlohmann_json::nlohmann_json fmt::fmt)
-dgap_tools_library(dgap_experiments experiments dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
+dgap_tools_library(dgap_experiments experiments dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments CLI11::CLI11)
 
 add_executable(dgap cli/main.cpp)

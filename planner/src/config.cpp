@@ -35,7 +35,7 @@ class Checker {
   template <class T>
   void Fail(const char* key, const char* rule, T value) {
     std::ostringstream s;
-    s << key << " " << rule << " (got " << value << ")";
+    s << key << ": " << rule << " (got " << value << ")";
     out_->push_back(s.str());
   }
   std::vector<std::string>* out_;
@@ -49,7 +49,7 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   // Every field is finite; the per-field rules below add the ranges.
   VisitFields(c, [&](const char* key, const auto& value) {
     if constexpr (std::is_floating_point_v<std::remove_cvref_t<decltype(value)>>) {
-      check.Require(std::isfinite(value), std::string(key) + " must be finite");
+      check.Require(std::isfinite(value), std::string(key) + ": must be finite");
     }
   });
   check.Positive("robot.robot_radius", c.robot.robot_radius);
@@ -79,11 +79,11 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("propagation.integrate_stept", c.propagation.integrate_stept);
   check.Positive("propagation.check_step", c.propagation.check_step);
   check.Require(c.propagation.check_step <= c.propagation.integrate_stept,
-                "propagation.check_step must be <= propagation.integrate_stept");
+                "propagation.check_step: must be <= propagation.integrate_stept");
   check.Require(c.propagation.integrate_stept <= c.propagation.integrate_maxt,
-                "propagation.integrate_stept must be <= propagation.integrate_maxt");
+                "propagation.integrate_stept: must be <= propagation.integrate_maxt");
   check.Require(c.propagation.integrate_maxt / c.propagation.integrate_stept <= 1000.0,
-                "propagation.integrate_maxt / integrate_stept must be <= 1000 steps");
+                "propagation.integrate_maxt: / integrate_stept must be <= 1000 steps");
   check.InRange("manipulation.rgc_angle", c.manipulation.rgc_angle, 0.0, 0.5 * std::numbers::pi);
   check.NonNegative("manipulation.rgc_max_pivot_speed", c.manipulation.rgc_max_pivot_speed);
   check.InRange("manipulation.goal_fraction", c.manipulation.goal_fraction, 0.0, 1.0);

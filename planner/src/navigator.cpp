@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "require_field.hpp"
+
 namespace dgap {
 
 namespace {
@@ -31,22 +33,20 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
   for (auto& e : dgap::Validate(config.planner)) errors.push_back("dgap." + e);
   for (auto& e : mpc::Validate(config.mpc)) errors.push_back(std::move(e));
   for (auto& e : dgap::Validate(config.projection)) errors.push_back(std::move(e));
-  if (!(config.scan_rate > 0.0)) errors.push_back("scan_rate must be > 0");
-  if (!(config.plan_rate > 0.0)) errors.push_back("plan_rate must be > 0");
-  if (!(config.control_period > 0.0)) errors.push_back("controller.control_period must be > 0");
-  if (config.mpc_every < 1) errors.push_back("controller.mpc_every must be >= 1");
-  if (config.mpc_every * config.control_period > config.mpc.dt + 1e-9) {
-    errors.push_back(
-        "controller.mpc_every × control_period must not exceed mpc.dt (the held "
-        "command follows the MPC's first stage)");
-  }
-  if (!(config.goal_approach_range >= 0.0)) {
-    errors.push_back("controller.goal_approach_range must be >= 0");
-  }
-  if (config.max_scan_points <= 0) errors.push_back("controller.max_scan_points must be > 0");
-  if (config.max_timing_samples <= 0) {
-    errors.push_back("controller.max_timing_samples must be > 0");
-  }
+  auto require = [&](bool ok, const char* name, const char* rule, auto value) {
+    detail::RequireField("controller", ok, name, rule, value, &errors);
+  };
+  require(config.scan_rate > 0.0, "scan_rate", "> 0", config.scan_rate);
+  require(config.plan_rate > 0.0, "plan_rate", "> 0", config.plan_rate);
+  require(config.control_period > 0.0, "control_period", "> 0", config.control_period);
+  require(config.mpc_every >= 1, "mpc_every", ">= 1", config.mpc_every);
+  // The held command follows the MPC's first stage.
+  require(config.mpc_every * config.control_period <= config.mpc.dt + 1e-9, "mpc_every",
+          "<= mpc.dt / control_period", config.mpc_every);
+  require(config.goal_approach_range >= 0.0, "goal_approach_range", ">= 0",
+          config.goal_approach_range);
+  require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
+  require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
   return errors;
 }
 

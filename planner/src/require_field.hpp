@@ -10,13 +10,13 @@
 
 namespace dgap::detail {
 
-/// Appends "<section>.<name> must be <rule> (got <value>)" to `errors` when `ok` is false.
+/// Appends "<section>.<name>: must be <rule> (got <value>)" to `errors` when `ok` is false.
 template <typename T>
 void RequireField(const char* section, bool ok, const char* name, const char* rule, T value,
                   std::vector<std::string>* errors) {
   if (ok) return;
   std::ostringstream message;
-  message << section << "." << name << " must be " << rule << " (got " << value << ")";
+  message << section << "." << name << ": must be " << rule << " (got " << value << ")";
   errors->push_back(message.str());
 }
 

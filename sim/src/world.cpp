@@ -180,9 +180,9 @@ struct World::Impl {
     return config.pedestrians.body == PedestrianBody::kDisc ? circle : circle / 2;
   }
 
-  /// Whether the robot touches anything now; when it does, `event` describes the body touched
-  /// (the nearest touching pedestrian circle, else the nearest wall).
-  bool RobotTouches(ContactEvent* event) const {
+  /// Whether the robot touches anything now; when it does, describes the body touched
+  /// in `out` (the nearest touching pedestrian circle, else the nearest wall).
+  bool RobotTouches(ContactEvent* out) const {
     const double r = config.robot.radius;
     std::size_t touched = circles.size();
     double best = std::numeric_limits<double>::infinity();
@@ -197,27 +197,27 @@ struct World::Impl {
     Eigen::Vector2d closest = robot.p_W;
     const double wall = walls->Nearest(robot.p_W, &closest);
     if (touched == circles.size() && !(wall < r + kWallContactTolerance)) return false;
-    event->time = static_cast<double>(steps) * config.physics_dt;
-    event->p_W = robot.p_W;
-    event->robot_speed = robot.v_W.norm();
+    out->time = static_cast<double>(steps) * config.physics_dt;
+    out->p_W = robot.p_W;
+    out->robot_speed = robot.v_W.norm();
     Eigen::Vector2d toward = Eigen::Vector2d::Zero();
     if (touched < circles.size()) {
       const std::size_t k = PedestrianOf(touched);
-      event->other = ContactBody::kPedestrian;
-      event->pedestrian = static_cast<int>(k);
+      out->other = ContactBody::kPedestrian;
+      out->pedestrian = static_cast<int>(k);
       toward = circles[touched].centre - robot.p_W;
       const double d = toward.norm();
-      event->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
-      event->other_closing = -crowd.states()[k].v_W.dot(event->n_W);
+      out->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
+      out->other_closing = -crowd.states()[k].v_W.dot(out->n_W);
     } else {
-      event->other = ContactBody::kWall;
-      event->pedestrian = -1;
+      out->other = ContactBody::kWall;
+      out->pedestrian = -1;
       toward = closest - robot.p_W;
       const double d = toward.norm();
-      event->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
-      event->other_closing = 0.0;
+      out->n_W = d > 0.0 ? Eigen::Vector2d(toward / d) : Eigen::Vector2d::Zero();
+      out->other_closing = 0.0;
     }
-    event->robot_closing = robot.v_W.dot(event->n_W);
+    out->robot_closing = robot.v_W.dot(out->n_W);
     return true;
   }
 

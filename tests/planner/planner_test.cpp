@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "planner/scan_fixtures.hpp"
+#include "support/scan_fixtures.hpp"
 
 namespace dgap {
 namespace {
@@ -120,9 +120,9 @@ TEST(PlannerTest, ConstructorListsEveryViolation) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("robot.robot_radius must be > 0 (got -1)"), std::string::npos) << what;
+    EXPECT_NE(what.find("robot.robot_radius: must be > 0 (got -1)"), std::string::npos) << what;
     EXPECT_NE(what.find("robot.max_vel_x"), std::string::npos);
-    EXPECT_NE(what.find("propagation.integrate_stept must be finite"), std::string::npos);
+    EXPECT_NE(what.find("propagation.integrate_stept: must be finite"), std::string::npos);
   }
   EXPECT_TRUE(Validate(PlannerConfig{}).empty());
 }

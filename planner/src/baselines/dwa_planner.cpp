@@ -55,7 +55,7 @@ double InflationCost(const DwaConfig& c, double d) {
 template <class T>
 std::string Violation(const char* key, const char* rule, T value) {
   std::ostringstream os;
-  os << key << " must be " << rule << " (got " << value << ")";
+  os << key << ": must be " << rule << " (got " << value << ")";
   return os.str();
 }
 

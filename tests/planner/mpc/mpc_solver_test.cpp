@@ -513,7 +513,7 @@ TEST(MpcConfigTest, ValidateReportsEveryViolation) {
   config.r_acceleration = 0.0;
   const std::vector<std::string> errors = Validate(config);
   ASSERT_EQ(errors.size(), 4u);
-  EXPECT_EQ(errors[0], "mpc.horizon_steps must be in [1, 200] (got 0)");
+  EXPECT_EQ(errors[0], "mpc.horizon_steps: must be in [1, 200] (got 0)");
   EXPECT_THROW(MpcSolver{config}, std::invalid_argument);
 }
 

@@ -29,13 +29,13 @@ void CheckPlannerSections(const sim::Scenario& scenario) {
   root.Finish();
 }
 
-/// Every violated constraint of a planner's config in one InputError at `key`.
-void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario,
-                    const char* key) {
+/// Every violated constraint of a planner's config in one InputError, each with its full key
+/// path below the scenario's `planner:` mapping ("planner.projection.r_zero: must be > …").
+void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario) {
   if (errors.empty()) return;
   std::string all;
-  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-  throw sim::InputError(scenario.source, 0, key, all);
+  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
+  throw sim::InputError(scenario.source, 0, "", all);
 }
 
 }  // namespace
@@ -53,20 +53,20 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     DgapControllerConfig config = DefaultDgapConfig(sim_config);
     if (name == "pgap") config.planner.gap_model = GapModel::kStatic;
     ApplyOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(Validate(config), scenario, "planner");
+    ThrowIfInvalid(Validate(config), scenario);
     return std::make_unique<DgapController>(config);
   }
   if (name == "dwa") return MakeDwaController(scenario, sim_config);
   if (name == "mpc") {
     baselines::MpcLocalConfig config = DefaultMpcLocalConfig(sim_config);
     ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(baselines::Validate(config), scenario, "planner.mpc_local");
+    ThrowIfInvalid(baselines::Validate(config), scenario);
     return std::make_unique<MpcLocalController>(config, sim_config.laser.beams);
   }
   if (name == "teb") {
     baselines::TebConfig config = DefaultTebConfig(sim_config);
     ApplyTebOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(baselines::Validate(config), scenario, "planner.teb");
+    ThrowIfInvalid(baselines::Validate(config), scenario);
     return std::make_unique<TebController>(config, sim_config.laser.beams);
   }
   std::string known;

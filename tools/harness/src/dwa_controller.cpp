@@ -52,8 +52,8 @@ double ExitParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 std::vector<std::string> Validate(const DwaControllerConfig& config) {
   std::vector<std::string> errors;
   for (const std::string& e : baselines::Validate(config.dwa)) errors.push_back("dwa." + e);
-  if (config.max_scan_points <= 0) errors.push_back("dwa.max_scan_points must be > 0");
-  if (config.max_path_points < 2) errors.push_back("dwa.max_path_points must be >= 2");
+  if (config.max_scan_points <= 0) errors.push_back("dwa.max_scan_points: must be > 0");
+  if (config.max_path_points < 2) errors.push_back("dwa.max_path_points: must be >= 2");
   return errors;
 }
 
@@ -202,8 +202,8 @@ std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
   ApplyDwaOverrides(scenario.planner, scenario.source, &config);
   if (const auto errors = Validate(config); !errors.empty()) {
     std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw sim::InputError(scenario.source, 0, "planner.dwa", all);
+    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
+    throw sim::InputError(scenario.source, 0, "", all);
   }
   return std::make_unique<DwaController>(config);
 }

@@ -45,7 +45,7 @@ namespace {
 
 void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors) {
   if (StepsPerPeriod(rate, physics_dt) == 0) {
-    errors->push_back(std::string(name) + " must be positive and its period a whole number of " +
+    errors->push_back(std::string(name) + ": must be positive and its period a whole number of " +
                       "physics steps of " + std::to_string(physics_dt) + " s (got " +
                       std::to_string(rate) + " Hz)");
   }
@@ -67,8 +67,8 @@ std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt
     CheckRate(name, rate, physics_dt, &errors);
   };
   check_rate("sample_rate", config.sample_rate);
-  if (!(config.goal_radius > 0.0)) errors.push_back("goal_radius must be > 0");
-  if (!(config.personal_space > 0.0)) errors.push_back("personal_space must be > 0");
+  if (!(config.goal_radius > 0.0)) errors.push_back("goal_radius: must be > 0");
+  if (!(config.personal_space > 0.0)) errors.push_back("personal_space: must be > 0");
   return errors;
 }
 
