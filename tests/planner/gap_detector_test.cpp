@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "dgap/angles.hpp"
-#include "planner/scan_fixtures.hpp"
+#include "support/scan_fixtures.hpp"
 
 namespace dgap {
 namespace {

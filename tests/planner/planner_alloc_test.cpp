@@ -10,7 +10,7 @@
 #include "dgap/baselines/dwa_planner.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/planner.hpp"
-#include "planner/scan_fixtures.hpp"
+#include "support/scan_fixtures.hpp"
 
 namespace {
 thread_local bool t_counting = false;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "dgap/types.hpp"
-#include "scan_fixtures.hpp"
+#include "support/scan_fixtures.hpp"
 
 namespace dgap {
 namespace {

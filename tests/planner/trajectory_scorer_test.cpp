@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dgap/gap_detector.hpp"
-#include "planner/scan_fixtures.hpp"
+#include "support/scan_fixtures.hpp"
 
 namespace dgap {
 namespace {

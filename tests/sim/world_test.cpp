@@ -134,6 +134,45 @@ TEST(WorldRobotTest, StopsAtWallAndCountsRisingEdges) {
   EXPECT_EQ(world.collision_count(), 2);
 }
 
+TEST(WorldContactTest, ReportsWhoWasTouchedWhereAndHowFast) {
+  World world(Room(10, 10), Robot({5, 5}), SimConfig{});
+  int events = 0;
+  ContactEvent wall;
+  for (int k = 0; k < static_cast<int>(8.0 / kDt); ++k) {
+    world.Step(Command(1.0, 0.0));
+    for (const ContactEvent& e : world.contact_events()) {
+      wall = e;
+      ++events;
+    }
+    EXPECT_LE(world.contact_events().size(), 1u);
+  }
+  ASSERT_EQ(events, 1);  // one rising edge, as collision_count
+  EXPECT_EQ(world.collision_count(), 1);
+  EXPECT_EQ(wall.other, ContactBody::kWall);
+  EXPECT_EQ(wall.pedestrian, -1);
+  EXPECT_NEAR(wall.n_W.x(), 1.0, 1e-6);  // toward the wall at x = 10
+  EXPECT_GT(wall.robot_closing, 0.5);
+  EXPECT_EQ(wall.other_closing, 0.0);
+  EXPECT_STREQ(ToString(wall.other), "wall");
+
+  SimConfig config;
+  config.pedestrians.react_to_robot = false;
+  config.pedestrians.random_factor = 0.0;
+  Scenario s = Robot({5, 5});
+  s.agents.push_back(AgentSpec{{{5, 1}, {5, 9}}});  // walks straight into the standing robot
+  World crowd(Room(10, 10), s, config);
+  ContactEvent ped;
+  for (int k = 0; k < static_cast<int>(14.0 / kDt) && ped.pedestrian < 0; ++k) {
+    crowd.Step(Command(0, 0));
+    for (const ContactEvent& e : crowd.contact_events()) ped = e;
+  }
+  EXPECT_EQ(ped.other, ContactBody::kPedestrian);
+  EXPECT_EQ(ped.pedestrian, 0);
+  EXPECT_LT(ped.n_W.y(), -0.9);  // the pedestrian comes from below
+  EXPECT_GT(ped.other_closing, 0.3);
+  EXPECT_EQ(ped.robot_closing, 0.0);
+}
+
 TEST(WorldRobotTest, CannotDriveThroughAThinWall) {
   // A single partition segment at x = 6 with room to get around it only far away.
   World world(Room(12, 10, {{{6, 0}, {6, 9}}}), Robot({3, 5}), SimConfig{});

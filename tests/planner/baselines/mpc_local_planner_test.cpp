@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "planner/baselines/baseline_scenes.hpp"
+#include "support/baseline_scenes.hpp"
 
 namespace dgap::baselines {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "planner/baselines/baseline_scenes.hpp"
+#include "support/baseline_scenes.hpp"
 
 namespace dgap::baselines {
 namespace {

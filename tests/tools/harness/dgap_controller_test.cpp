@@ -194,5 +194,24 @@ TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
   }
 }
 
+TEST(DgapControllerTest, ViolationsNameTheirFullKeyPath) {
+  sim::Scenario bad;
+  bad.source = "bad.yaml";
+  bad.planner = sim::LoadYamlString("projection: {r_zero: -1}\ndgap: {robot: {robot_radius: -1}}\n",
+                                    "bad.yaml");
+  try {
+    MakeController("dgap", bad, sim::SimConfig{});
+    FAIL() << "no InputError";
+  } catch (const sim::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.yaml: "), std::string::npos) << what;
+    EXPECT_NE(what.find("planner.projection.r_zero: must be > r_unity (got -1)"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("planner.dgap.robot.robot_radius: must be > 0 (got -1)"), std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("projection.projection"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace dgap::tools

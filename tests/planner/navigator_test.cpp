@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// The whole dynamic gap closed loop without a simulator: plain scans and ego states in, a
+// velocity command, status and typed statistics out.
+
+#include "dgap/navigator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "support/scan_fixtures.hpp"
+
+namespace dgap {
+namespace {
+
+NavigatorInput Input(double time, const ScanView& scan, const std::vector<Eigen::Vector2d>& path) {
+  NavigatorInput in;
+  in.time = time;
+  in.scan = scan;
+  in.global_path_W = path;
+  in.goal_W = path.back();
+  return in;
+}
+
+TEST(NavigatorTest, DrivesTowardAGoalInFreeSpaceAndCountsWhatItDid) {
+  NavigatorConfig config;
+  const test::SyntheticScan synthetic(360, 5.0);
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};
+  Navigator navigator(config);
+  EXPECT_EQ(navigator.last_plan(), nullptr);
+  const NavigatorInput in = Input(0.0, synthetic.View(ranges), path);
+  navigator.OnScan(in);
+  const NavigatorPlan plan = navigator.Plan(in);
+  ASSERT_NE(navigator.last_plan(), nullptr);
+  // The goal 2 m ahead in an empty scan: approached, whichever way the planner got there.
+  EXPECT_TRUE(plan.status == PlanStatus::kGoToGoal || plan.goal_approach) << ToString(plan.status);
+  const Eigen::Vector2d v = navigator.Control(in);
+  EXPECT_GT(v.x(), 0.0);
+  EXPECT_LE(v.cwiseAbs().maxCoeff(), config.projection.v_max + 1e-12);
+  EXPECT_NE(navigator.last_source(), CommandSource::kRepulsion);
+  const NavigatorStats& stats = navigator.stats();
+  EXPECT_EQ(stats.perception_times.size(), 1u);
+  EXPECT_EQ(stats.plan_status[static_cast<std::size_t>(plan.status)], 1);
+  int solves = 0;
+  for (int n : stats.mpc_status) solves += n;
+  EXPECT_EQ(solves, 1);
+  EXPECT_FALSE(navigator.mpc_prediction_W().empty());
+}
+
+TEST(NavigatorTest, RepelsWhenItHasNoTrajectory) {
+  NavigatorConfig config;
+  const test::SyntheticScan synthetic(360, 5.0);
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {2.0, 0.0}};
+  Navigator navigator(config);
+  // Control before any plan: no trajectory, so the repulsion fallback (nothing to repel from).
+  const Eigen::Vector2d v = navigator.Control(Input(0.0, synthetic.View(ranges), path));
+  EXPECT_EQ(navigator.last_source(), CommandSource::kRepulsion);
+  EXPECT_EQ(navigator.stats().repulsion_commands, 1);
+  EXPECT_EQ(v, Eigen::Vector2d::Zero());
+}
+
+TEST(NavigatorTest, ValidateNamesEveryViolationWithItsKeyPath) {
+  NavigatorConfig config;
+  config.projection.r_zero = -1.0;
+  config.mpc_every = 0;
+  config.planner.robot.robot_radius = -1.0;
+  const std::vector<std::string> errors = Validate(config);
+  auto has = [&](const std::string& text) {
+    for (const auto& e : errors) {
+      if (e.find(text) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("projection.r_zero: must be > r_unity (got -1)"));
+  EXPECT_TRUE(has("controller.mpc_every: must be >= 1 (got 0)"));
+  EXPECT_TRUE(has("dgap.robot.robot_radius: must be > 0 (got -1)"));
+  EXPECT_THROW(Navigator{config}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dgap
