@@ -51,8 +51,9 @@ GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGa
   const double heading = f.intercept.heading;
   const Eigen::Vector2d u =
       config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
-  const double t_end =
-      std::min({f.intercept.time, life.lifespan, config.propagation.integrate_maxt});
+  // Up to the intercept, not the lifespan: an overlapped gap stops being one before t* (its ends
+  // wrap behind the robot) while the ends keep moving and the robot keeps going.
+  const double t_end = std::min(f.intercept.time, config.propagation.integrate_maxt);
   const double r_infl = InflatedRadius(config);
   const std::pair<Eigen::Vector2d, Eigen::Vector2d> ends[] = {{gap.p_left_end, gap.v_left},
                                                               {gap.p_right_end, gap.v_right}};

@@ -86,5 +86,18 @@ TEST(GapFeasibilityTest, GapEndMovingAcrossThePursuitLineIsRejected) {
   EXPECT_EQ(CheckFeasibility(c, m, open, nullptr).reject, RejectReason::kNone);
 }
 
+TEST(GapFeasibilityTest, GapEndIsCheckedUpToTheInterceptEvenWhenTheGapOverlapsEarlier) {
+  // An overlapped gap's lifespan (0.5 s here) ends before the robot meets the end at t = 1 s;
+  // the end is still in the way (Experiment 1 at 0.5 m/s collided on exactly these).
+  PlannerConfig c;
+  ManipulatedGap m;
+  m.p_goal = {3.0, 0.0};
+  m.p_left_end = {3.0, 1.0};
+  m.p_right_end = {1.0, -1.0};
+  m.v_right = {0.0, 1.0};
+  const GapLifespan overlapped{0.5, GapEnd::kOverlapped};
+  EXPECT_EQ(CheckFeasibility(c, m, overlapped, nullptr).reject, RejectReason::kEndsInTheWay);
+}
+
 }  // namespace
 }  // namespace dgap

@@ -40,5 +40,18 @@ TEST(Exp1Test, TrialsAreDeterministicAndExposeTheirGeometry) {
   }
 }
 
+TEST(Exp1Test, NoCollisionAtAnySweptSpeed) {
+  // Spec §8: a parallel-navigation pass has no collision at any speed (10,000 trials each).
+  for (const double speed : {0.25, 0.5, 0.75, 1.0}) {
+    Exp1Options o;
+    o.seed = 7;
+    o.robot_speed = speed;
+    const Exp1Summary s = RunExp1(o);
+    EXPECT_EQ(std::accumulate(s.counts.begin(), s.counts.end(), 0), o.trials) << speed;
+    EXPECT_EQ(s.counts[static_cast<std::size_t>(Exp1Outcome::kCollision)], 0) << speed << " m/s";
+    EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kSuccess)], o.trials / 4) << speed;
+  }
+}
+
 }  // namespace
 }  // namespace dgap::tools

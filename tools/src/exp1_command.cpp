@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/commands.hpp"
@@ -13,20 +14,66 @@
 #include "dgap/tools/exp1_figure.hpp"
 
 namespace dgap::tools {
+namespace {
+
+/// `--sweep`: one row of counts per speed, and the rows in the JSON file.
+void RunSweep(const Exp1Options& base, const std::vector<double>& speeds, const std::string& out) {
+  fmt::print("{:>9}", "speed_mps");
+  for (int k = 0; k < kExp1OutcomeCount; ++k) {
+    fmt::print(" {:>{}}", Exp1OutcomeName(static_cast<Exp1Outcome>(k)),
+               Exp1OutcomeName(static_cast<Exp1Outcome>(k)).size());
+  }
+  fmt::print("\n");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const double speed : speeds) {
+    Exp1Options o = base;
+    o.robot_speed = speed;
+    const Exp1Summary s = RunExp1(o);
+    nlohmann::json counts;
+    fmt::print("{:>9.3g}", speed);
+    for (int k = 0; k < kExp1OutcomeCount; ++k) {
+      const std::string_view name = Exp1OutcomeName(static_cast<Exp1Outcome>(k));
+      counts[std::string(name)] = s.counts[static_cast<std::size_t>(k)];
+      fmt::print(" {:>{}}", s.counts[static_cast<std::size_t>(k)], name.size());
+    }
+    fmt::print("\n");
+    rows.push_back({{"robot_speed_mps", speed}, {"counts", counts}, {"seconds", s.seconds}});
+  }
+  fmt::print("{} trials per speed, seed {}\n", base.trials, base.seed);
+  const nlohmann::json result{
+      {"experiment", "exp1"}, {"trials", base.trials}, {"seed", base.seed}, {"sweep", rows}};
+  std::ofstream f(out);
+  if (!f) throw sim::InputError(out, 0, "", "cannot write the result file");
+  f << result.dump(2) << "\n";
+}
+
+}  // namespace
 
 void AddExp1Command(CLI::App& app) {
   auto options = std::make_shared<Exp1Options>();
   auto out = std::make_shared<std::string>("exp1.json");
   auto figure = std::make_shared<std::string>();
+  auto sweep = std::make_shared<std::vector<double>>();
   CLI::App* cmd = app.add_subcommand(
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
   cmd->add_option("--trials", options->trials, "number of random gaps")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "root seed");
-  cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(CLI::PositiveNumber);
+  CLI::Option* speed = cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")
+                           ->check(CLI::PositiveNumber);
+  cmd->add_option("--sweep", *sweep,
+                  "Run the trials at each of these robot speeds [m/s], one row of counts each")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber)
+      ->excludes(speed);
   cmd->add_option("--out", *out, "JSON result file");
   cmd->add_option("--figure", *figure,
                   "Also draw a few trials (one per outcome class) into this PNG file");
-  cmd->callback([options, out, figure] {
+  cmd->callback([options, out, figure, sweep] {
+    if (!sweep->empty()) {
+      if (!figure->empty()) throw sim::InputError("", 0, "--figure", "not with --sweep");
+      RunSweep(*options, *sweep, *out);
+      return;
+    }
     if (!figure->empty()) CheckExp1FigureSupported();  // fail before the trials run
     const Exp1Summary s = RunExp1(*options);
     nlohmann::json counts;
