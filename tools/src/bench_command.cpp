@@ -14,6 +14,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/world.hpp"
+#include "dgap/tools/arena_suite.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_summary.hpp"
@@ -33,6 +34,8 @@ struct BenchOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> maps;
   std::vector<std::string> arena_scenarios;
+  std::string suite;
+  std::string arena_dir;
   std::vector<std::string> planners = ControllerNames();
   int trials{25};
   int jobs{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
@@ -92,10 +95,20 @@ ScenarioSource WorldSource(const std::string& name) {
 }
 
 std::vector<ScenarioSource> Sources(const BenchOptions& o) {
-  const int kinds = !o.worlds.empty() + !o.scenarios.empty() + !o.arena_scenarios.empty();
+  const int kinds =
+      !o.worlds.empty() + !o.scenarios.empty() + !o.arena_scenarios.empty() + !o.suite.empty();
   if (kinds > 1) {
     throw sim::InputError("", 0, "--worlds",
-                          "give only one of --worlds, --scenarios, --arena-scenarios");
+                          "give only one of --worlds, --scenarios, --arena-scenarios, --suite");
+  }
+  if (!o.arena_dir.empty() && o.suite.empty()) {
+    throw sim::InputError("", 0, "--arena-dir", "only with --suite arena");
+  }
+  if (!o.suite.empty()) {
+    if (o.suite != "arena") {
+      throw sim::InputError("", 0, "--suite", "unknown suite '" + o.suite + "' (known: arena)");
+    }
+    return ArenaSuiteSources(ArenaDir(o.arena_dir));
   }
   if (o.maps.size() != o.arena_scenarios.size()) {
     throw sim::InputError("", 0, "--map",
@@ -200,6 +213,12 @@ void AddBenchCommand(CLI::App& app) {
   bench->add_option("--arena-scenarios", o->arena_scenarios,
                     "Folders of Arena-Rosnav scenario files (*.json), one --map each");
   bench->add_option("--map", o->maps, "ROS map_server YAML of the matching --arena-scenarios");
+  bench->add_option("--suite", o->suite,
+                    "A whole benchmark suite: 'arena' = Arena-Rosnav's 3 maps x 25 scenarios, the "
+                    "world labelled by the map");
+  bench->add_option("--arena-dir", o->arena_dir,
+                    "Arena-Rosnav data folder for --suite arena (default: $DGAP_ARENA_DIR, else "
+                    "../shared/arena beside the source tree)");
   bench->add_option("--planners", o->planners, "Planners, comma-separated")
       ->delimiter(',')
       ->capture_default_str();

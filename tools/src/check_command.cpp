@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/arena_suite.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_check.hpp"
 #include "dgap/tools/bench_launcher.hpp"
@@ -29,6 +30,9 @@ namespace {
 
 struct CheckOptions {
   std::string baseline{(fs::path(DGAP_SOURCE_DIR) / "results" / kResultsFileName).string()};
+  std::string arena_baseline{
+      (fs::path(DGAP_SOURCE_DIR) / "results" / "arena" / kResultsFileName).string()};
+  std::string arena_dir;
   std::string planner{"dgap"};
   std::string out{"check_out"};
   int tolerance{1};
@@ -67,14 +71,31 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
   return episodes;
 }
 
-std::vector<json> RunEpisodes(const CheckOptions& o, std::vector<EpisodeSpec> episodes) {
-  fs::create_directories(o.out);
-  const fs::path results = fs::path(o.out) / kResultsFileName;
+/// The Arena baseline's episodes of `planner`, on the suite in `arena_dir`.
+std::vector<EpisodeSpec> ArenaEpisodesOf(const std::vector<json>& baseline,
+                                         const std::string& planner, const std::string& arena_dir) {
+  std::vector<EpisodeSpec> episodes;
+  for (const json& r : baseline) {
+    if (r.value("planner", std::string()) != planner) continue;
+    // A record names an Arena scenario "map/N" (as the JSON loader does); the file is N.json.
+    const std::string scenario = fs::path(r.value("scenario", std::string())).filename().string();
+    episodes.push_back(ArenaEpisode(arena_dir, planner, r.value("world", std::string()), scenario));
+  }
+  std::sort(episodes.begin(), episodes.end(), [](const EpisodeSpec& a, const EpisodeSpec& b) {
+    return EpisodeKeyLess(a.Key(), b.Key());
+  });
+  return episodes;
+}
+
+std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
+                              std::vector<EpisodeSpec> episodes) {
+  fs::create_directories(out);
+  const fs::path results = fs::path(out) / kResultsFileName;
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
   spec.episodes = std::move(episodes);
   spec.jobs = o.jobs;
-  spec.out_dir = o.out;
+  spec.out_dir = out;
   spec.expected_config = DefaultRunConfig();
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
@@ -90,6 +111,54 @@ std::vector<json> RunEpisodes(const CheckOptions& o, std::vector<EpisodeSpec> ep
   return ReadResults(results.string()).records;
 }
 
+/// Replaces the planner's records of the baseline by the re-run and rewrites its summary.
+void UpdateBaseline(const std::string& baseline_path, const std::vector<json>& baseline,
+                    const std::vector<json>& current, const std::string& planner) {
+  WriteResultsAtomically(baseline_path, UpdatedBaseline(baseline, current, planner));
+  std::fprintf(stderr, "dgap check: replaced the %s episodes of %s\n", planner.c_str(),
+               baseline_path.c_str());
+  SummariseResults(fs::path(baseline_path).parent_path().string());
+}
+
+/// The Arena part of the gate: re-runs the Arena baseline's episodes of the planner when both
+/// the baseline and the data folder are there. Returns whether it passed (or was skipped).
+bool CheckArena(const CheckOptions& o) {
+  if (o.arena_baseline.empty()) return true;
+  const std::string baseline_path = ResultsPathOf(o.arena_baseline);
+  if (!fs::is_regular_file(baseline_path)) {
+    std::fprintf(stderr, "dgap check: no Arena baseline %s, Arena episodes not checked\n",
+                 baseline_path.c_str());
+    return true;
+  }
+  const std::vector<json> baseline = ReadResults(baseline_path).records;
+  const bool any = std::any_of(baseline.begin(), baseline.end(), [&](const json& r) {
+    return r.value("planner", std::string()) == o.planner;
+  });
+  if (!any) {
+    std::fprintf(stderr, "dgap check: %s holds no %s episodes, Arena episodes not checked\n",
+                 baseline_path.c_str(), o.planner.c_str());
+    return true;
+  }
+  const std::string dir = ArenaDir(o.arena_dir);
+  if (!HasArenaSuite(dir)) {
+    std::fprintf(stderr,
+                 "dgap check: skipping the Arena episodes: no Arena-Rosnav suite in %s "
+                 "(--arena-dir DIR or DGAP_ARENA_DIR)\n",
+                 dir.c_str());
+    return true;
+  }
+  const std::vector<json> current = RunEpisodes(o, (fs::path(o.out) / "arena").string(),
+                                                ArenaEpisodesOf(baseline, o.planner, dir));
+  if (o.update) {
+    UpdateBaseline(baseline_path, baseline, current, o.planner);
+    return true;
+  }
+  const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
+  std::fprintf(stdout, "Arena-Rosnav suite (%s):\n", baseline_path.c_str());
+  std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
+  return report.passed;
+}
+
 void Check(const CheckOptions& o) {
   if (o.jobs < 1) throw sim::InputError("", 0, "-j", "must be at least 1");
   if (o.tolerance < 0) throw sim::InputError("", 0, "--tolerance", "must be >= 0");
@@ -98,17 +167,21 @@ void Check(const CheckOptions& o) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
   const std::vector<json> baseline = ReadResults(baseline_path).records;
-  const std::vector<json> current = RunEpisodes(o, EpisodesOf(baseline, o.planner, baseline_path));
+  const std::vector<json> current =
+      RunEpisodes(o, o.out, EpisodesOf(baseline, o.planner, baseline_path));
+  bool passed = true;
   if (o.update) {
-    WriteResultsAtomically(baseline_path, UpdatedBaseline(baseline, current, o.planner));
-    std::fprintf(stderr, "dgap check: replaced the %s episodes of %s\n", o.planner.c_str(),
-                 baseline_path.c_str());
-    SummariseResults(fs::path(baseline_path).parent_path().string());
-    return;
+    UpdateBaseline(baseline_path, baseline, current, o.planner);
+  } else {
+    const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
+    std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
+    passed = report.passed;
   }
-  const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
-  std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
-  if (!report.passed) throw std::runtime_error("success rate dropped against " + baseline_path);
+  const bool arena_passed = CheckArena(o);
+  if (!passed) throw std::runtime_error("success rate dropped against " + baseline_path);
+  if (!arena_passed) {
+    throw std::runtime_error("success rate dropped against " + ResultsPathOf(o.arena_baseline));
+  }
 }
 
 }  // namespace
@@ -121,6 +194,14 @@ void AddCheckCommand(CLI::App& app) {
       "success count drops by more than --tolerance");
   check->add_option("--baseline", o->baseline, "Baseline results file (or its folder)")
       ->capture_default_str();
+  check
+      ->add_option("--arena-baseline", o->arena_baseline,
+                   "Baseline of the Arena-Rosnav suite, re-run too when the data folder is there "
+                   "(\"\" to skip)")
+      ->capture_default_str();
+  check->add_option("--arena-dir", o->arena_dir,
+                    "Arena-Rosnav data folder (default: $DGAP_ARENA_DIR, else ../shared/arena "
+                    "beside the source tree)");
   check->add_option("--planner", o->planner, "Planner whose episodes are re-run")
       ->capture_default_str();
   check->add_option("--tolerance", o->tolerance, "Successes a world may lose [episodes]")
