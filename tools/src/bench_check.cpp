@@ -58,9 +58,9 @@ CheckReport CompareWithBaseline(const std::vector<json>& baseline, const std::ve
 std::string FormatCheckReport(const CheckReport& report, const std::string& planner,
                               int tolerance) {
   std::string out =
-      fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", "world", "episodes", "baseline", "now", "");
+      fmt::format("{:<20} {:>8} {:>9} {:>8} {:>6}\n", "world", "episodes", "baseline", "now", "");
   for (const WorldCheck& w : report.worlds) {
-    out += fmt::format("{:<12} {:>8} {:>9} {:>8} {:>6}\n", w.world, w.episodes,
+    out += fmt::format("{:<20} {:>8} {:>9} {:>8} {:>6}\n", w.world, w.episodes,
                        w.baseline_successes, w.current_successes, w.passed ? "ok" : "FAIL");
   }
   if (report.changes.empty()) {
