@@ -67,10 +67,10 @@ CheckReport CompareWithBaseline(const std::vector<json>& baseline, const std::ve
 
 std::string FormatCheckReport(const CheckReport& report, const std::string& planner,
                               int tolerance) {
-  std::string out = fmt::format("{:<12} {:>8} {:>9} {:>8} {:>11} {:>6}\n", "world", "episodes",
+  std::string out = fmt::format("{:<20} {:>8} {:>9} {:>8} {:>11} {:>6}\n", "world", "episodes",
                                 "baseline", "now", "same hash", "");
   for (const WorldCheck& w : report.worlds) {
-    out += fmt::format("{:<12} {:>8} {:>9} {:>8} {:>11} {:>6}\n", w.world, w.episodes,
+    out += fmt::format("{:<20} {:>8} {:>9} {:>8} {:>11} {:>6}\n", w.world, w.episodes,
                        w.baseline_successes, w.current_successes, w.same_hashes,
                        w.passed ? "ok" : "FAIL");
   }
