@@ -75,6 +75,8 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("estimation.max_substep", c.estimation.max_substep);
   check.Positive("estimation.max_scan_interval", c.estimation.max_scan_interval);
   check.NonNegative("estimation.young_model_age", c.estimation.young_model_age);
+  check.NonNegative("estimation.static_radius", c.estimation.static_radius);
+  check.NonNegative("estimation.static_window", c.estimation.static_window);
   check.Positive("propagation.integrate_maxt", c.propagation.integrate_maxt);
   check.Positive("propagation.integrate_stept", c.propagation.integrate_stept);
   check.Positive("propagation.check_step", c.propagation.check_step);

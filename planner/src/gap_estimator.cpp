@@ -88,10 +88,10 @@ void GapEstimator::Update(std::span<Gap> gaps, const EgoState& ego, double time)
   const double dt = time - previous_time_;
   const bool continues = has_previous_ && dt >= 0.0 && dt <= config_.max_scan_interval;
   const std::span<int> match(match_.data(), measured_.size());
+  const Transform2 X_OC = Transform2::FromPose(ego.p_OR, ego.yaw_OR);
   if (continues) {
     // Previous robot frame → current robot frame through the odometry frame.
     const Transform2 X_OP = Transform2::FromPose(previous_ego_.p_OR, previous_ego_.yaw_OR);
-    const Transform2 X_OC = Transform2::FromPose(ego.p_OR, ego.yaw_OR);
     const Transform2 X_CO = X_OC.Inverse();
     Transform2 X_CP;
     X_CP.rotation = X_CO.rotation * X_OP.rotation;
@@ -105,20 +105,31 @@ void GapEstimator::Update(std::span<Gap> gaps, const EgoState& ego, double time)
   const Eigen::Vector2d accel = 0.5 * (previous_ego_.a_R + ego.a_R);
   for (std::size_t i = 0; i < measured_.size(); ++i) {
     PointModel m;
+    const Eigen::Vector2d z_O = X_OC * measured_[i];
     if (match[i] >= 0) {
       m = previous_[static_cast<std::size_t>(match[i])];
       m.ekf.Predict(config_, dt, omega, accel);
       m.ekf.Update(config_, measured_[i]);
+      if ((z_O - m.anchor_O).norm() > config_.static_radius) {
+        m.anchor_O = z_O;
+        m.settled = time;
+      }
     } else {
       m.id = next_id_++;
       m.born = time;
       m.ekf.Init(config_, measured_[i], ego.v_R);
+      m.anchor_O = z_O;
+      m.settled = time;
     }
     current_.push_back(m);
     GapPoint& p = (i % 2 == 0) ? gaps[i / 2].left : gaps[i / 2].right;
     p.model_id = m.id;
     const bool young = time - m.born < config_.young_model_age;
-    p.v_R = young ? Eigen::Vector2d::Zero() : Eigen::Vector2d(m.ekf.relative_velocity() + ego.v_R);
+    // A wall corner on a pixel map jumps between cells from scan to scan, which the filter
+    // reads as motion; in the odometry frame it stays put.
+    const bool still = config_.static_radius > 0.0 && time - m.settled >= config_.static_window;
+    p.v_R = young || still ? Eigen::Vector2d::Zero()
+                           : Eigen::Vector2d(m.ekf.relative_velocity() + ego.v_R);
   }
   has_previous_ = true;
   previous_time_ = time;

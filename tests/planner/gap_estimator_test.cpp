@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace dgap {
 namespace {
@@ -111,6 +113,56 @@ TEST(GapEstimatorTest, YoungModelsReportAStaticPoint) {
     }
   }
   EXPECT_GT(gaps[0].left.v_R.norm(), 0.4);
+}
+
+// A wall corner on a 0.1 m pixel map seen by a moving robot: the measured end jumps between two
+// pixel corners from scan to scan. The filter alone reads that as motion; the static-point test
+// reports a static world point once it has stayed within static_radius for static_window.
+std::vector<Gap> StaircaseCornerRun(const PlannerConfig& config, double* max_speed_late) {
+  GapEstimator est(config);
+  Motion m;
+  m.v_point_W.setZero();
+  std::vector<Gap> gaps(1);
+  *max_speed_late = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Vector2d jump_W =
+        (k % 3 == 0) ? Eigen::Vector2d(0.1, 0.0) : Eigen::Vector2d(0.0, 0.1);
+    const Eigen::Vector2d corner_R = Rot(-m.Yaw(t)) * (m.p0_point_W + jump_W - m.RobotW(t));
+    gaps[0].left.p_R = corner_R;
+    gaps[0].right.p_R = corner_R + Eigen::Vector2d(0.0, -1.5);
+    est.Update(gaps, m.Ego(t), t);
+    if (t >= 1.0) *max_speed_late = std::max(*max_speed_late, gaps[0].left.v_R.norm());
+  }
+  return gaps;
+}
+
+TEST(GapEstimatorTest, PixelStaircaseCornerIsReportedStatic) {
+  PlannerConfig config;
+  double late = 0.0;
+  StaircaseCornerRun(config, &late);
+  EXPECT_EQ(late, 0.0);
+  config.estimation.static_radius = 0.0;  // the filter alone
+  StaircaseCornerRun(config, &late);
+  EXPECT_GT(late, 0.2);
+}
+
+TEST(GapEstimatorTest, StaticPointTestKeepsAWalkingPointMoving) {
+  PlannerConfig config;
+  config.estimation.young_model_age = 0.0;
+  GapEstimator est(config);
+  Motion m;
+  m.v_point_W = {-0.5, 0.0};  // a slow pedestrian
+  std::vector<Gap> gaps(1);
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.1 * k;
+    gaps[0].left.p_R = m.PointR(t);
+    gaps[0].right.p_R = m.PointR(t) + Eigen::Vector2d(0.0, -1.5);
+    est.Update(gaps, m.Ego(t), t);
+    if (t >= 1.0) {
+      EXPECT_LT((gaps[0].left.v_R - m.PointVelocityR(t)).norm(), 0.15) << t;
+    }
+  }
 }
 
 TEST(GapEstimatorTest, NewModelAssumesAStaticWorld) {

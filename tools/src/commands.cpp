@@ -11,6 +11,7 @@ void AddAllCommands(CLI::App& app) {
   AddBenchCommand(app);
   AddMergeCommand(app);
   AddCheckCommand(app);
+  AddWorldsCommand(app);
 }
 
 }  // namespace dgap::tools

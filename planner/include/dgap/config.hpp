@@ -63,6 +63,13 @@ struct PlannerConfig {
     /// Models younger than this report a static world point (the [P24] rule, 2 s there): a
     /// freshly seen point is usually an occlusion edge whose first velocities are transients [s].
     double young_model_age{0.4};
+    /// Static-point test: a model whose measurements (in the odometry frame) have stayed within
+    /// static_radius of one point for static_window reports a static world point. A wall corner
+    /// on a pixel map jumps by a cell between scans, which the filter reads as motion, but it
+    /// never leaves a disc this size; a walking pedestrian leaves it within the window.
+    /// 0 switches the test off [m].
+    double static_radius{0.2};
+    double static_window{0.5};  ///< see static_radius [s]
   } estimation;
 
   struct Propagation {
@@ -145,6 +152,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("estimation.max_substep", c.estimation.max_substep);
   visit("estimation.max_scan_interval", c.estimation.max_scan_interval);
   visit("estimation.young_model_age", c.estimation.young_model_age);
+  visit("estimation.static_radius", c.estimation.static_radius);
+  visit("estimation.static_window", c.estimation.static_window);
   visit("propagation.integrate_maxt", c.propagation.integrate_maxt);
   visit("propagation.integrate_stept", c.propagation.integrate_stept);
   visit("propagation.check_step", c.propagation.check_step);

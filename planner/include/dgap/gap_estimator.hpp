@@ -52,6 +52,10 @@ struct PointModel {
   std::int64_t id{-1};
   double born{0.0};  ///< time of the scan that started it [s]
   GapPointEkf ekf;
+  /// Static-point test: the odometry-frame measurement the point has stayed within
+  /// estimation.static_radius of since `settled` [m], and the time it last left that disc [s].
+  Eigen::Vector2d anchor_O{0.0, 0.0};
+  double settled{0.0};
 };
 
 class GapEstimator final {

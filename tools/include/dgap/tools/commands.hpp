@@ -15,6 +15,7 @@ void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
+void AddWorldsCommand(CLI::App& app);
 
 /// Registers every subcommand above.
 void AddAllCommands(CLI::App& app);

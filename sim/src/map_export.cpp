@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/sim/map_export.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "dgap/sim/input_error.hpp"
+
+namespace dgap::sim {
+
+namespace {
+
+constexpr double kMaxExportCells = 100'000'000.0;
+
+/// True when the segment a-b meets the open box (lo, hi): Liang–Barsky clipping to the closed
+/// box, then the clipped piece's midpoint must lie strictly inside. A piece lying on the box's
+/// boundary (a wall along a pixel edge) does not count.
+bool CrossesInterior(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+                     const Eigen::Vector2d& hi) {
+  const Eigen::Vector2d d = b - a;
+  double t0 = 0.0;
+  double t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::array<double, 2> p{-d[axis], d[axis]};
+    const std::array<double, 2> q{a[axis] - lo[axis], hi[axis] - a[axis]};
+    for (int k = 0; k < 2; ++k) {
+      if (p[k] == 0.0) {
+        if (q[k] < 0.0) return false;
+        continue;
+      }
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+    }
+  }
+  if (t0 > t1) return false;
+  const Eigen::Vector2d m = a + 0.5 * (t0 + t1) * d;
+  const double eps = 1e-9 * std::max(1.0, (hi - lo).maxCoeff());
+  return (m.array() > lo.array() + eps).all() && (m.array() < hi.array() - eps).all();
+}
+
+/// Marks the pixels whose interior the segment crosses (only pixels in its bounding box).
+void MarkSegment(const Segment& s, OccupancyGrid* g) {
+  const Eigen::Vector2d lo = s.a.cwiseMin(s.b);
+  const Eigen::Vector2d hi = s.a.cwiseMax(s.b);
+  const int x0 = std::max(0, g->CellX(lo.x()) - 1);
+  const int x1 = std::min(g->width - 1, g->CellX(hi.x()) + 1);
+  const int y0 = std::max(0, g->CellY(lo.y()) - 1);
+  const int y1 = std::min(g->height - 1, g->CellY(hi.y()) + 1);
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const Eigen::Vector2d cell_lo = g->origin + g->resolution * Eigen::Vector2d(ix, iy);
+      const Eigen::Vector2d cell_hi = cell_lo + Eigen::Vector2d::Constant(g->resolution);
+      if (CrossesInterior(s.a, s.b, cell_lo, cell_hi)) {
+        g->cells[static_cast<std::size_t>(iy) * g->width + ix] = 1;
+      }
+    }
+  }
+}
+
+/// Marks the pixels at least half of whose source cells (by centre) are occupied.
+void MarkSolid(const OccupancyGrid& source, OccupancyGrid* g) {
+  if (source.width == 0 || source.height == 0) return;
+  const int w = g->width;
+  std::vector<int> occupied(g->cells.size(), 0);
+  std::vector<int> total(g->cells.size(), 0);
+  for (int sy = 0; sy < source.height; ++sy) {
+    for (int sx = 0; sx < source.width; ++sx) {
+      const Eigen::Vector2d c = source.CellCenter(sx, sy);
+      const int ix = g->CellX(c.x());
+      const int iy = g->CellY(c.y());
+      if (!g->InBounds(ix, iy)) continue;
+      const std::size_t i = static_cast<std::size_t>(iy) * w + ix;
+      ++total[i];
+      occupied[i] += source.Occupied(sx, sy) ? 1 : 0;
+    }
+  }
+  for (std::size_t i = 0; i < g->cells.size(); ++i) {
+    if (total[i] > 0 && 2 * occupied[i] >= total[i]) g->cells[i] = 1;
+  }
+}
+
+std::string FormatNumber(double value) {
+  char buffer[64];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace
+
+OccupancyGrid RasteriseMap(const StaticMap& map, double resolution) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    throw InputError("", 0, "--resolution",
+                     "must be > 0 [m/pixel], got " + FormatNumber(resolution));
+  }
+  const Eigen::Vector2d cells = (map.max - map.min) / resolution;
+  if (!(cells.x() * cells.y() <= kMaxExportCells)) {
+    throw InputError("", 0, "--resolution",
+                     FormatNumber(resolution) + " m is too fine for this world: more than " +
+                         FormatNumber(kMaxExportCells) + " pixels");
+  }
+  OccupancyGrid g;
+  g.resolution = resolution;
+  g.origin = map.min;
+  g.width = std::max(1, static_cast<int>(std::ceil(cells.x() - 1e-9)));
+  g.height = std::max(1, static_cast<int>(std::ceil(cells.y() - 1e-9)));
+  g.cells.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  MarkSolid(map.grid, &g);
+  for (const Segment& s : map.walls) MarkSegment(s, &g);
+  return g;
+}
+
+void WriteRosMap(const OccupancyGrid& grid, const std::string& yaml_path) {
+  namespace fs = std::filesystem;
+  const fs::path yaml(yaml_path);
+  const fs::path pgm = fs::path(yaml).replace_extension(".pgm");
+  {
+    std::ofstream out(pgm, std::ios::binary | std::ios::trunc);
+    out << "P5\n# dgap worlds export\n" << grid.width << " " << grid.height << "\n255\n";
+    std::string row(static_cast<std::size_t>(grid.width), '\0');
+    for (int r = 0; r < grid.height; ++r) {
+      const int iy = grid.height - 1 - r;  // image row 0 is the top
+      for (int ix = 0; ix < grid.width; ++ix) {
+        row[static_cast<std::size_t>(ix)] = static_cast<char>(grid.Occupied(ix, iy) ? 0 : 254);
+      }
+      out.write(row.data(), static_cast<std::streamsize>(row.size()));
+    }
+    out.close();
+    if (!out) throw InputError(pgm.string(), 0, "", "cannot write the map image");
+  }
+  std::ofstream out(yaml, std::ios::binary | std::ios::trunc);
+  out << "image: " << pgm.filename().string() << "\n"
+      << "resolution: " << FormatNumber(grid.resolution) << "\n"
+      << "origin: [" << FormatNumber(grid.origin.x()) << ", " << FormatNumber(grid.origin.y())
+      << ", 0.0]\n"
+      << "negate: 0\n"
+      << "occupied_thresh: 0.65\n"
+      << "free_thresh: 0.196\n";
+  out.close();
+  if (!out) throw InputError(yaml.string(), 0, "", "cannot write the map YAML");
+}
+
+}  // namespace dgap::sim
