@@ -18,11 +18,17 @@ namespace {
 
 constexpr double kMaxExportCells = 100'000'000.0;
 
-/// True when the segment a-b meets the open box (lo, hi): Liang–Barsky clipping to the closed
-/// box, then the clipped piece's midpoint must lie strictly inside. A piece lying on the box's
-/// boundary (a wall along a pixel edge) does not count.
-bool CrossesInterior(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
-                     const Eigen::Vector2d& hi) {
+enum class Contact {
+  kNone,
+  kInterior,  ///< the segment passes through the box's interior
+  kLowEdge,   ///< a piece of it lies along the box's bottom or left edge
+  kHighEdge,  ///< a piece of it lies along the box's top or right edge
+};
+
+/// How the segment a-b meets the closed box [lo, hi]: Liang–Barsky clipping, then where the
+/// clipped piece's midpoint lies. A single touching point is no contact.
+Contact Touch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+              const Eigen::Vector2d& hi) {
   const Eigen::Vector2d d = b - a;
   double t0 = 0.0;
   double t1 = 1.0;
@@ -31,7 +37,7 @@ bool CrossesInterior(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const E
     const std::array<double, 2> q{a[axis] - lo[axis], hi[axis] - a[axis]};
     for (int k = 0; k < 2; ++k) {
       if (p[k] == 0.0) {
-        if (q[k] < 0.0) return false;
+        if (q[k] < 0.0) return Contact::kNone;
         continue;
       }
       const double t = q[k] / p[k];
@@ -42,27 +48,42 @@ bool CrossesInterior(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const E
       }
     }
   }
-  if (t0 > t1) return false;
-  const Eigen::Vector2d m = a + 0.5 * (t0 + t1) * d;
   const double eps = 1e-9 * std::max(1.0, (hi - lo).maxCoeff());
-  return (m.array() > lo.array() + eps).all() && (m.array() < hi.array() - eps).all();
+  if (t0 > t1 || (t1 - t0) * d.norm() <= eps) return Contact::kNone;
+  const Eigen::Vector2d m = a + 0.5 * (t0 + t1) * d;
+  if ((m.array() > lo.array() + eps).all() && (m.array() < hi.array() - eps).all()) {
+    return Contact::kInterior;
+  }
+  return (m.array() <= lo.array() + eps).any() ? Contact::kLowEdge : Contact::kHighEdge;
 }
 
-/// Marks the pixels whose interior the segment crosses (only pixels in its bounding box).
-void MarkSegment(const Segment& s, OccupancyGrid* g) {
+/// Marks the pixels whose interior the segment crosses (only pixels in its bounding box). A
+/// segment along pixel edges marks the pixels above / right of it, unless a solid shape already
+/// fills a pixel on either side (then it is that shape's edge); on the grid's top / right
+/// border, the pixels below / left of it.
+void MarkSegment(const Segment& s, const OccupancyGrid& solid, OccupancyGrid* g) {
   const Eigen::Vector2d lo = s.a.cwiseMin(s.b);
   const Eigen::Vector2d hi = s.a.cwiseMax(s.b);
   const int x0 = std::max(0, g->CellX(lo.x()) - 1);
   const int x1 = std::min(g->width - 1, g->CellX(hi.x()) + 1);
   const int y0 = std::max(0, g->CellY(lo.y()) - 1);
   const int y1 = std::min(g->height - 1, g->CellY(hi.y()) + 1);
+  const bool horizontal = s.a.y() == s.b.y();
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) {
       const Eigen::Vector2d cell_lo = g->origin + g->resolution * Eigen::Vector2d(ix, iy);
       const Eigen::Vector2d cell_hi = cell_lo + Eigen::Vector2d::Constant(g->resolution);
-      if (CrossesInterior(s.a, s.b, cell_lo, cell_hi)) {
-        g->cells[static_cast<std::size_t>(iy) * g->width + ix] = 1;
+      const Contact contact = Touch(s.a, s.b, cell_lo, cell_hi);
+      bool mark = contact == Contact::kInterior;
+      if (contact == Contact::kLowEdge || contact == Contact::kHighEdge) {
+        const bool low = contact == Contact::kLowEdge;
+        const int nx = horizontal ? ix : ix + (low ? -1 : 1);
+        const int ny = horizontal ? iy + (low ? -1 : 1) : iy;
+        const bool border = !g->InBounds(nx, ny);
+        const bool solid_side = solid.Occupied(ix, iy) || (!border && solid.Occupied(nx, ny));
+        mark = !solid_side && (low || border);
       }
+      if (mark) g->cells[static_cast<std::size_t>(iy) * g->width + ix] = 1;
     }
   }
 }
@@ -115,7 +136,8 @@ OccupancyGrid RasteriseMap(const StaticMap& map, double resolution) {
   g.height = std::max(1, static_cast<int>(std::ceil(cells.y() - 1e-9)));
   g.cells.assign(static_cast<std::size_t>(g.width) * g.height, 0);
   MarkSolid(map.grid, &g);
-  for (const Segment& s : map.walls) MarkSegment(s, &g);
+  const OccupancyGrid solid = g;
+  for (const Segment& s : map.walls) MarkSegment(s, solid, &g);
   return g;
 }
 

@@ -80,7 +80,9 @@ void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const std::str
         Point(p) + " is outside the map extent " + Point(map.min) + " to " + Point(map.max));
   }
   const double distance = walls.Nearest(p, nullptr);
-  if (distance < clearance) {
+  // A point exactly at the clearance passes whatever rounding the wall coordinates carry
+  // (pixel-map walls sit at origin + k·resolution).
+  if (distance < clearance - 1e-9) {
     char buffer[128];
     std::snprintf(buffer, sizeof buffer, " is %.3f m from a wall; it needs at least %.3f m",
                   distance, clearance);

@@ -60,6 +60,15 @@ TEST(RasteriseMap, ThinSegmentMarksThePixelsItCrossesOnly) {
   EXPECT_TRUE(coarse.Occupied(2, 2));
 }
 
+TEST(RasteriseMap, ThinWallAlongPixelEdgesBecomesOnePixelRow) {
+  const StaticMap map = WorldFromText(
+      "edge",
+      "bounds: {min: [0, 0], max: [1, 1]}\nwalls:\n  - segment: [[0.2, 0.5], [0.7, 0.5]]\n");
+  const OccupancyGrid g = RasteriseMap(map, 0.1);
+  EXPECT_EQ(Count(g), 5);
+  for (int ix = 2; ix < 7; ++ix) EXPECT_TRUE(g.Occupied(ix, 5)) << ix;
+}
+
 TEST(RasteriseMap, RejectsANonPositiveResolutionNamingTheOption) {
   const StaticMap map = WorldFromText("bad", "bounds: {min: [0, 0], max: [1, 1]}\nwalls: []\n");
   try {
@@ -101,6 +110,15 @@ void ExpectRoundTrip(const std::string& world, double resolution) {
   }
   EXPECT_GT(free_checked, 10000);
   EXPECT_GT(solid_checked, 100);
+  // No wall is lost: every point of a vector wall has an exported wall within a pixel diagonal.
+  for (const Segment& s : vector_map.walls) {
+    const int n = std::max(1, static_cast<int>((s.b - s.a).norm() / 0.05));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d p = s.a + (s.b - s.a) * (static_cast<double>(k) / n);
+      ASSERT_LE(pixel_map.WallDistance(p), std::sqrt(2.0) * resolution + 1e-9)
+          << world << ": vector wall point (" << p.x() << ", " << p.y() << ")";
+    }
+  }
   for (const Segment& s : pixel_map.walls) {
     const int n = std::max(1, static_cast<int>((s.b - s.a).norm() / 0.05));
     for (int k = 0; k <= n; ++k) {
