@@ -103,8 +103,8 @@ void AddWorldsCommand(CLI::App& app) {
       ->add_option("world", options->world,
                    "World name in <repo>/worlds (empty, factory, hospital) or a world file")
       ->required();
-  exporter->add_option("--resolution", options->resolution, "Pixel size [m]")
-      ->check(CLI::PositiveNumber)
+  // Checked by RasteriseMap, which names the option (exit code 2).
+  exporter->add_option("--resolution", options->resolution, "Pixel size [m], > 0")
       ->capture_default_str();
   exporter->add_option("--out", options->out, "Output folder (created if missing)")->required();
   exporter->add_option(
