@@ -30,11 +30,14 @@ enum class Contact {
 Contact Touch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
               const Eigen::Vector2d& hi) {
   const Eigen::Vector2d d = b - a;
+  // Pixel edges are origin + k·resolution in floating point: a wall drawn on one may sit a few
+  // ulps off it, so the box is widened by eps for clipping.
+  const double eps = 1e-9 * std::max(1.0, (hi - lo).maxCoeff());
   double t0 = 0.0;
   double t1 = 1.0;
   for (int axis = 0; axis < 2; ++axis) {
     const std::array<double, 2> p{-d[axis], d[axis]};
-    const std::array<double, 2> q{a[axis] - lo[axis], hi[axis] - a[axis]};
+    const std::array<double, 2> q{a[axis] - (lo[axis] - eps), (hi[axis] + eps) - a[axis]};
     for (int k = 0; k < 2; ++k) {
       if (p[k] == 0.0) {
         if (q[k] < 0.0) return Contact::kNone;
@@ -48,8 +51,7 @@ Contact Touch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::V
       }
     }
   }
-  const double eps = 1e-9 * std::max(1.0, (hi - lo).maxCoeff());
-  if (t0 > t1 || (t1 - t0) * d.norm() <= eps) return Contact::kNone;
+  if (t0 > t1 || (t1 - t0) * d.norm() <= 4.0 * eps) return Contact::kNone;  // a corner
   const Eigen::Vector2d m = a + 0.5 * (t0 + t1) * d;
   if ((m.array() > lo.array() + eps).all() && (m.array() < hi.array() - eps).all()) {
     return Contact::kInterior;
@@ -88,7 +90,9 @@ void MarkSegment(const Segment& s, const OccupancyGrid& solid, OccupancyGrid* g)
   }
 }
 
-/// Marks the pixels at least half of whose source cells (by centre) are occupied.
+/// Marks the pixels more than half of whose source cells (by centre) are occupied. Not half:
+/// the source grid also marks the cells on both sides of every wall edge, so a tie is a pixel
+/// beside a wall, not inside a shape.
 void MarkSolid(const OccupancyGrid& source, OccupancyGrid* g) {
   if (source.width == 0 || source.height == 0) return;
   const int w = g->width;
@@ -106,7 +110,7 @@ void MarkSolid(const OccupancyGrid& source, OccupancyGrid* g) {
     }
   }
   for (std::size_t i = 0; i < g->cells.size(); ++i) {
-    if (total[i] > 0 && 2 * occupied[i] >= total[i]) g->cells[i] = 1;
+    if (2 * occupied[i] > total[i]) g->cells[i] = 1;
   }
 }
 

@@ -55,9 +55,9 @@ TEST(RasteriseMap, ThinSegmentMarksThePixelsItCrossesOnly) {
   EXPECT_FALSE(g.Occupied(2, 1));
   // Off the pixel grid, a wall is never lost: every pixel it passes through is marked.
   const OccupancyGrid coarse = RasteriseMap(map, 0.3);
+  EXPECT_EQ(Count(coarse), 2);  // ends at (0.6, 0.6): only touches pixel (2, 2)'s corner
   EXPECT_TRUE(coarse.Occupied(0, 0));
   EXPECT_TRUE(coarse.Occupied(1, 1));
-  EXPECT_TRUE(coarse.Occupied(2, 2));
 }
 
 TEST(RasteriseMap, ThinWallAlongPixelEdgesBecomesOnePixelRow) {
@@ -80,7 +80,7 @@ TEST(RasteriseMap, RejectsANonPositiveResolutionNamingTheOption) {
 }
 
 /// Exports `world` at `resolution`, loads it back and compares it with the vector world on a
-/// dense sample grid: free space more than a pixel diagonal from any wall stays free, solid
+/// dense sample grid: free space more than a pixel from any wall stays free, solid
 /// interiors stay solid, and every exported wall edge lies within a pixel of a vector wall.
 void ExpectRoundTrip(const std::string& world, double resolution) {
   const StaticMap vector_map = LoadWorld(test::SourcePath("worlds/" + world + ".yaml"));
@@ -91,7 +91,9 @@ void ExpectRoundTrip(const std::string& world, double resolution) {
   EXPECT_GE(pixel_map.max.x(), vector_map.max.x() - 1e-9);
   EXPECT_GE(pixel_map.max.y(), vector_map.max.y() - 1e-9);
 
-  const double margin = 1.5 * resolution;
+  // Our worlds' solid shapes lie on the 0.1 m pixel edges, so they keep their exact extent;
+  // only zero-thickness walls gain a pixel of thickness.
+  const double margin = 1.01 * resolution;
   int free_checked = 0;
   int solid_checked = 0;
   for (double y = vector_map.min.y() + 0.013; y < vector_map.max.y(); y += 0.071) {
@@ -115,6 +117,15 @@ void ExpectRoundTrip(const std::string& world, double resolution) {
     const int n = std::max(1, static_cast<int>((s.b - s.a).norm() / 0.05));
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector2d p = s.a + (s.b - s.a) * (static_cast<double>(k) / n);
+      // Edges of overlapping shapes inside a solid have no pixel edge: the pixels are solid.
+      bool buried = true;
+      for (const Eigen::Vector2d& o : {Eigen::Vector2d(1, 1), Eigen::Vector2d(1, -1),
+                                       Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1)}) {
+        const Eigen::Vector2d q = p + 0.3 * resolution * o;
+        buried = buried &&
+                 pixel_map.grid.Occupied(pixel_map.grid.CellX(q.x()), pixel_map.grid.CellY(q.y()));
+      }
+      if (buried) continue;
       ASSERT_LE(pixel_map.WallDistance(p), std::sqrt(2.0) * resolution + 1e-9)
           << world << ": vector wall point (" << p.x() << ", " << p.y() << ")";
     }

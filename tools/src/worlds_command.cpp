@@ -98,7 +98,7 @@ void AddWorldsCommand(CLI::App& app) {
   CLI::App* exporter = worlds->add_subcommand(
       "export",
       "Write WORLD as a ROS map_server map OUT/<world>_<R>m.{yaml,pgm} (a pixel is an obstacle "
-      "when a wall passes through its interior or it is at least half inside a solid shape)");
+      "when a wall passes through its interior or it is more than half inside a solid shape)");
   exporter
       ->add_option("world", options->world,
                    "World name in <repo>/worlds (empty, factory, hospital) or a world file")

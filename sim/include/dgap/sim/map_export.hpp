@@ -11,7 +11,7 @@
 namespace dgap::sim {
 
 /// Rasterises `map` at `resolution` [m/pixel] over its extent (grid origin = map.min). A pixel
-/// is an obstacle when at least half of the map's own grid cells whose centres fall in it are
+/// is an obstacle when more than half of the map's own grid cells whose centres fall in it are
 /// occupied (the inside of solid shapes) or a wall edge passes through its interior (a wall is
 /// never lost; solid shapes' edges on pixel boundaries stay where they are). A zero-thickness
 /// wall along pixel boundaries becomes the one-pixel row above / column right of it.
