@@ -13,6 +13,7 @@ option(DGAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DGAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DGAP_BUILD_RENDER "Build the OSMesa renderer" ON)
 option(DGAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DGAP_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
 if(DGAP_SANITIZE)
   # Sanitizer builds exist to run the tests: -O1 with line tables compiles ≈ 2× faster than
   # -O2 -g under ASan and still gives file:line in every report.
@@ -25,6 +26,12 @@ endif()
 add_compile_options(-ffp-contract=off)
 if(DGAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(DGAP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -47,6 +54,9 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)
+if(DGAP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(DGAP_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" that succeed; every real one is bad input (exit 2).
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::fprintf(stderr, "dgap: error: %s (see --help)\n", e.what());
+    return 2;
   } catch (const dgap::sim::InputError& e) {
     std::fprintf(stderr, "dgap: error: %s\n", e.what());
     return 2;

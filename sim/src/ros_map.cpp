@@ -27,7 +27,12 @@ namespace dgap::sim {
 
 namespace {
 
-constexpr long long kMaxPixels = 100'000'000;
+/// Map images larger than this are rejected (5000 × 5000 px, e.g. 250 × 250 m at 5 cm; the
+/// Arena maps are far below it): bounded time and memory on hostile files.
+constexpr long long kMaxPixels = 25'000'000;
+/// No image file is read beyond this: a 16-bit P5 at kMaxPixels plus its header. (An ASCII P2
+/// or a PNG of that size would be larger or much smaller; neither is a legitimate map.)
+constexpr std::uintmax_t kMaxImageBytes = 2 * kMaxPixels + 4096;
 
 /// 8-bit grey image, row 0 at the top.
 struct GreyImage {
@@ -57,7 +62,9 @@ class PgmParser {
     image.width = static_cast<int>(Number("width", 1, 1'000'000));
     image.height = static_cast<int>(Number("height", 1, 1'000'000));
     if (static_cast<long long>(image.width) * image.height > kMaxPixels) {
-      throw ImageError{"image too large"};
+      throw ImageError{"image of " + std::to_string(image.width) + " × " +
+                       std::to_string(image.height) + " pixels exceeds the limit of " +
+                       std::to_string(kMaxPixels)};
     }
     const long maxval = Number("maxval", 1, 65535);
     const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
@@ -222,10 +229,22 @@ GreyImage ParsePng(const std::vector<std::uint8_t>& bytes) {
 }
 
 GreyImage ReadImage(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw ImageError{std::filesystem::exists(file, error) ? "not a regular file"
+                                                          : "no such image file"};
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  if (error) throw ImageError{"cannot read the image's size: " + error.message()};
+  if (size > kMaxImageBytes) {
+    throw ImageError{"image file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                     std::to_string(kMaxImageBytes)};
+  }
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ImageError{"cannot open image " + file.string()};
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
+  if (!in) throw ImageError{"cannot open image"};
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
   static constexpr std::uint8_t kPngMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() >= 8 && std::equal(kPngMagic, kPngMagic + 8, bytes.begin())) {
     return ParsePng(bytes);
@@ -315,6 +334,10 @@ StaticMap LoadRosMap(const YAML::Node& root, const std::string& path) {
   m.Get<std::string>("type", "");  // Arena's label ("indoor"); not used
   m.Finish();
   if (!(res > 0.0)) m.Fail("resolution", "must be > 0 [m/pixel]");
+  if (res > 1000.0) m.Fail("resolution", "must be at most 1000 [m/pixel]");
+  if (std::abs(origin[0]) > 1e6 || std::abs(origin[1]) > 1e6) {
+    m.Fail("origin", "must be within ±1e6 m");
+  }
   if (!(occupied > 0.0 && occupied <= 1.0)) m.Fail("occupied_thresh", "must be in (0, 1]");
   if (!(free >= 0.0 && free < occupied)) m.Fail("free_thresh", "must be in [0, occupied_thresh)");
   if (mode != "trinary" && mode != "scale" && mode != "raw") {

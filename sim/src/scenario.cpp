@@ -6,6 +6,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,12 @@ void AcceptAbsent(YamlMap& map, const std::string& key) {
   if (!map.Has(key)) static_cast<void>(map.Get<bool>(key, false));
 }
 
+std::string FormatLimit(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
 /// `world` is relative to the scenario file's folder; the result is lexically normal.
 std::string ResolveWorld(YamlMap& top, const std::string& scenario_path) {
   const std::string text = top.Get<std::string>("world");
@@ -42,15 +49,29 @@ std::string ResolveWorld(YamlMap& top, const std::string& scenario_path) {
   return world.string();
 }
 
+/// A point of the scenario: finite, within kMaxCoordinate, its line remembered for geometry
+/// errors.
+Eigen::Vector2d ReadPoint(const YAML::Node& node, const std::string& file, const std::string& key,
+                          Scenario* scenario) {
+  const Eigen::Vector2d p = ReadVec2(node, file, key);
+  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+    throw InputError(file, LineOf(node), key,
+                     "coordinates must be within ±" + FormatLimit(kMaxCoordinate) + " m");
+  }
+  scenario->lines[key] = LineOf(node);
+  return p;
+}
+
 void ReadRobot(YamlMap robot, Scenario* scenario) {
-  scenario->start = robot.Get<Eigen::Vector2d>("start");
+  scenario->start = ReadPoint(robot.Node("start"), robot.file(), "robot.start", scenario);
   scenario->start_yaw = robot.Get<double>("start_yaw", 0.0);
-  scenario->goal = robot.Get<Eigen::Vector2d>("goal");
+  scenario->goal = ReadPoint(robot.Node("goal"), robot.file(), "robot.goal", scenario);
   scenario->goal_yaw = robot.Get<double>("goal_yaw", 0.0);
   robot.Finish();
 }
 
-AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::string& key) {
+AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::string& key,
+                    Scenario* scenario) {
   YamlMap agent(node, file, key);
   const YAML::Node waypoints = agent.Node("waypoints");
   const std::string waypoints_key = agent.KeyPath("waypoints");
@@ -61,10 +82,15 @@ AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::
     agent.FailAt(waypoints, waypoints_key,
                  "needs at least 2 waypoints (got " + std::to_string(waypoints.size()) + ")");
   }
+  if (waypoints.size() > kMaxWaypoints) {
+    agent.FailAt(waypoints, waypoints_key,
+                 "at most " + std::to_string(kMaxWaypoints) + " waypoints per agent (got " +
+                     std::to_string(waypoints.size()) + ")");
+  }
   AgentSpec spec;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     spec.waypoints.push_back(
-        ReadVec2(waypoints[i], file, waypoints_key + "[" + std::to_string(i) + "]"));
+        ReadPoint(waypoints[i], file, waypoints_key + "[" + std::to_string(i) + "]", scenario));
   }
   agent.Finish();
   return spec;
@@ -79,9 +105,14 @@ void ReadAgents(YamlMap& top, Scenario* scenario) {
   if (!agents.IsSequence()) {
     top.FailAt(agents, top.KeyPath("agents"), "expected a list of agents (- waypoints: [...])");
   }
+  if (agents.size() > kMaxAgents) {
+    top.FailAt(agents, top.KeyPath("agents"),
+               "at most " + std::to_string(kMaxAgents) + " agents per scenario (got " +
+                   std::to_string(agents.size()) + ")");
+  }
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    scenario->agents.push_back(
-        ReadAgent(agents[i], top.file(), top.KeyPath("agents") + "[" + std::to_string(i) + "]"));
+    scenario->agents.push_back(ReadAgent(
+        agents[i], top.file(), top.KeyPath("agents") + "[" + std::to_string(i) + "]", scenario));
   }
 }
 
@@ -94,7 +125,7 @@ void ReadPlanner(YamlMap& top, Scenario* scenario) {
   if (!planner.IsMap()) {
     top.FailAt(planner, top.KeyPath("planner"), "expected a mapping of planner overrides");
   }
-  scenario->planner = YAML::Clone(planner);
+  scenario->planner = planner;  // not cloned: a clone loses the line marks
 }
 
 /// Shortest decimal text that parses back to exactly `value`.
@@ -141,6 +172,9 @@ Scenario LoadScenario(const std::string& path) {
   scenario.seed = top.Get<std::uint64_t>("seed");
   scenario.timeout = top.Get<double>("timeout", scenario.timeout);
   if (scenario.timeout <= 0.0) top.Fail("timeout", "must be positive [s]");
+  if (scenario.timeout > kMaxTimeout) {
+    top.Fail("timeout", "must be at most " + FormatLimit(kMaxTimeout) + " [s] (one day)");
+  }
   ReadRobot(top.Map("robot"), &scenario);
   ReadAgents(top, &scenario);
   ReadPlanner(top, &scenario);
@@ -159,6 +193,20 @@ Scenario LoadScenario(const std::string& path, const std::string& arena_map_yaml
                      "their world themselves");
   }
   return LoadScenario(path);
+}
+
+std::string CostWarning(const Scenario& scenario) {
+  // The committed scenarios: 15 agents for at most 300 s. The issue measured 500 agents at
+  // 3 s of wall time per simulated second; pairwise forces make it grow with agents².
+  const double agents = static_cast<double>(scenario.agents.size());
+  const double cost = (1.0 + agents / 15.0) * (1.0 + agents / 100.0) * scenario.timeout;
+  if (cost < 20.0 * 300.0) return "";
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer,
+                "%s: %zu agents for up to %g s simulated: this episode may take minutes or more "
+                "(cost grows with agents² × time)",
+                scenario.source.c_str(), scenario.agents.size(), scenario.timeout);
+  return buffer;
 }
 
 void WriteScenario(const Scenario& scenario, const std::string& path) {

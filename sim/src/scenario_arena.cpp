@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Import of Arena-Rosnav scenario JSON (arena-benchmark-notes §2.1) into our Scenario.
-// nlohmann::json keeps no positions of values, so only syntax errors carry a line; every other
-// error names the JSON key path (e.g. obstacles.dynamic[3].waypoints[1]).
+// Errors name the line and the JSON key path (e.g. obstacles.dynamic[3].waypoints[1]); the
+// lines come from one scan of the text (json_lines.hpp), as nlohmann::json keeps none.
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/json_lines.hpp"
 #include "dgap/sim/random.hpp"
 #include "dgap/sim/scenario.hpp"
 
@@ -23,7 +24,16 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
+/// Arena scenarios are a few kilobytes; a file beyond this is not one.
+constexpr std::uintmax_t kMaxJsonBytes = 16u << 20;
+
 std::string ReadText(const std::string& path) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) throw InputError(path, 0, "", "cannot open file");
+  if (fs::file_size(path, error) > kMaxJsonBytes) {
+    throw InputError(path, 0, "",
+                     "file larger than " + std::to_string(kMaxJsonBytes >> 20) + " MiB");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open file");
   std::stringstream text;
@@ -41,21 +51,16 @@ std::uint64_t HashBytes(const std::string& bytes) {
   return hash;
 }
 
-/// 1-based line of the byte at 1-based position `byte`.
-int LineAtByte(const std::string& text, std::size_t byte) {
-  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
-}
-
 /// Strict access to one parsed JSON document; errors name the file and the key path.
 class JsonReader {
  public:
-  explicit JsonReader(std::string file) : file_(std::move(file)) {}
+  JsonReader(std::string file, const JsonLines& lines) : file_(std::move(file)), lines_(lines) {}
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw InputError(file_, 0, key, what);
+    throw InputError(file_, lines_.Line(key), key, what);
   }
+
+  int Line(const std::string& key) const { return lines_.Line(key); }
 
   const Json& Object(const Json& value, const std::string& key) const {
     if (!value.is_object()) Fail(key, "expected an object");
@@ -70,7 +75,9 @@ class JsonReader {
   /// The member `name` of object `object` (at `key`); required.
   const Json& Member(const Json& object, const std::string& key, const std::string& name) const {
     const auto it = object.find(name);
-    if (it == object.end()) Fail(Join(key, name), "missing required key");
+    if (it == object.end()) {
+      throw InputError(file_, lines_.Line(key), Join(key, name), "missing required key");
+    }
     return *it;
   }
 
@@ -83,7 +90,7 @@ class JsonReader {
   }
 
   double Number(const Json& value, const std::string& key) const {
-    if (!value.is_number()) Fail(key, "expected a number");
+    if (!value.is_number()) Fail(key, "expected a number (quoted numbers are strings)");
     const double number = value.get<double>();
     if (!std::isfinite(number)) Fail(key, "must be finite");
     return number;
@@ -114,6 +121,7 @@ class JsonReader {
 
  private:
   std::string file_;
+  const JsonLines& lines_;
 };
 
 void ImportRobot(const JsonReader& reader, const Json& root, Scenario* scenario) {
@@ -127,6 +135,8 @@ void ImportRobot(const JsonReader& reader, const Json& root, Scenario* scenario)
                                  &scenario->start_yaw);
   scenario->goal = reader.Point(reader.Member(robot, "robots[0]", "goal"), "robots[0].goal",
                                 &scenario->goal_yaw);
+  scenario->lines["robot.start"] = reader.Line("robots[0].start");
+  scenario->lines["robot.goal"] = reader.Line("robots[0].goal");
 }
 
 AgentSpec ImportAgent(const JsonReader& reader, const Json& entry, const std::string& key) {
@@ -171,8 +181,12 @@ void ImportObstacles(const JsonReader& reader, const Json& root, Scenario* scena
   const Json& dynamic =
       reader.Array(reader.Member(obstacles, "obstacles", "dynamic"), "obstacles.dynamic");
   for (std::size_t i = 0; i < dynamic.size(); ++i) {
-    scenario->agents.push_back(
-        ImportAgent(reader, dynamic[i], "obstacles.dynamic[" + std::to_string(i) + "]"));
+    const std::string key = "obstacles.dynamic[" + std::to_string(i) + "]";
+    scenario->agents.push_back(ImportAgent(reader, dynamic[i], key));
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string suffix = ".waypoints[" + std::to_string(k) + "]";
+      scenario->lines["agents[" + std::to_string(i) + "]" + suffix] = reader.Line(key + suffix);
+    }
   }
 }
 
@@ -180,14 +194,9 @@ void ImportObstacles(const JsonReader& reader, const Json& root, Scenario* scena
 
 Scenario ImportArenaScenario(const std::string& json_path, const std::string& map_yaml_path) {
   const std::string text = ReadText(json_path);
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(json_path, LineAtByte(text, e.byte), "",
-                     std::string("malformed JSON: ") + e.what());
-  }
-  const JsonReader reader(json_path);
+  JsonLines lines;
+  const Json root = ParseStrictJson(text, json_path, 1, &lines);
+  const JsonReader reader(json_path, lines);
   reader.Object(root, "");
   reader.OnlyKeys(root, "", {"robots", "obstacles"});
 

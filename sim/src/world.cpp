@@ -29,7 +29,7 @@ constexpr double kWallContactTolerance = 1e-3;
 
 std::string Point(const Eigen::Vector2d& p) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f)", p.x(), p.y());
+  std::snprintf(buffer, sizeof buffer, "(%.2f, %.2f)", p.x(), p.y());
   return buffer;
 }
 
@@ -68,45 +68,45 @@ void ValidateConfig(const SimConfig& c) {
           "is not implemented yet: pedestrians walk straight at their waypoint; set it to false");
 }
 
-/// Throws unless p is inside the map extent, at least `clearance` from every wall and (when the
-/// map has a grid) not in an occupied cell.
-void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const std::string& file,
+/// Throws unless p is inside the map extent, not inside a wall (an occupied grid cell, when the
+/// map has a grid) and at least `clearance` from every wall; the error names `key` at its line.
+void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const Scenario& scenario,
                     const std::string& key, const Eigen::Vector2d& p, double clearance) {
+  const std::string& file = scenario.source;
+  const int line = scenario.LineOf(key);
   const bool inside = p.allFinite() && p.x() >= map.min.x() && p.y() >= map.min.y() &&
                       p.x() <= map.max.x() && p.y() <= map.max.y();
   if (!inside) {
     throw InputError(
-        file, 0, key,
+        file, line, key,
         Point(p) + " is outside the map extent " + Point(map.min) + " to " + Point(map.max));
+  }
+  const OccupancyGrid& grid = map.grid;
+  if (grid.width > 0 && grid.height > 0) {
+    const auto ix = static_cast<int>(std::floor((p.x() - grid.origin.x()) / grid.resolution));
+    const auto iy = static_cast<int>(std::floor((p.y() - grid.origin.y()) / grid.resolution));
+    if (grid.Occupied(ix, iy)) throw InputError(file, line, key, "inside a wall at " + Point(p));
   }
   const double distance = walls.Nearest(p, nullptr);
   if (distance < clearance) {
     char buffer[128];
     std::snprintf(buffer, sizeof buffer, " is %.3f m from a wall; it needs at least %.3f m",
                   distance, clearance);
-    throw InputError(file, 0, key, Point(p) + buffer);
-  }
-  const OccupancyGrid& grid = map.grid;
-  if (grid.width > 0 && grid.height > 0) {
-    const auto ix = static_cast<int>(std::floor((p.x() - grid.origin.x()) / grid.resolution));
-    const auto iy = static_cast<int>(std::floor((p.y() - grid.origin.y()) / grid.resolution));
-    if (grid.Occupied(ix, iy)) {
-      throw InputError(file, 0, key, Point(p) + " lies in an occupied map cell (inside a wall)");
-    }
+    throw InputError(file, line, key, Point(p) + buffer);
   }
 }
 
 void ValidateGeometry(const StaticMap& map, const WallIndex& walls, const Scenario& scenario,
                       const SimConfig& config) {
   const std::string& file = scenario.source;
-  CheckFreePoint(map, walls, file, "robot.start", scenario.start, config.robot.radius);
-  CheckFreePoint(map, walls, file, "robot.goal", scenario.goal, config.robot.radius);
+  CheckFreePoint(map, walls, scenario, "robot.start", scenario.start, config.robot.radius);
+  CheckFreePoint(map, walls, scenario, "robot.goal", scenario.goal, config.robot.radius);
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
     const std::string agent = "agents[" + std::to_string(i) + "]";
     const auto& waypoints = scenario.agents[i].waypoints;
     if (waypoints.empty()) throw InputError(file, 0, agent + ".waypoints", "has no waypoint");
     for (std::size_t k = 0; k < waypoints.size(); ++k) {
-      CheckFreePoint(map, walls, file, agent + ".waypoints[" + std::to_string(k) + "]",
+      CheckFreePoint(map, walls, scenario, agent + ".waypoints[" + std::to_string(k) + "]",
                      waypoints[k], config.pedestrians.radius);
     }
   }

@@ -1,20 +1,124 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/sim/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 namespace dgap::sim {
 
 namespace {
 
 std::string Locate(const std::string& file, int line, const std::string& key) {
-  std::string where = file.empty() ? "<input>" : file;
-  if (line > 0) where += ":" + std::to_string(line);
-  if (!key.empty()) where += ": " + key;
-  return where;
+  // A command-line option has no file: the message starts with the option.
+  std::string where = file;
+  if (!where.empty() && line > 0) where += ":" + std::to_string(line);
+  if (!key.empty()) where += (where.empty() ? "" : ": ") + key;
+  return where.empty() ? "<input>" : where;
 }
+
+/// Our YAML files are kilobytes; a scenario at every size limit is a few MiB.
+constexpr std::uintmax_t kMaxYamlBytes = 64u << 20;
+
+/// Deeper nesting than any of our files has is hostile (yaml-cpp recurses per level).
+constexpr std::size_t kMaxDepth = 64;
+
+/// Walks the parser's events before a node is built and rejects what yaml-cpp would accept
+/// silently: duplicate keys (the first would win), aliases (an alias bomb expands
+/// exponentially; none of our formats needs them) and nesting deeper than kMaxDepth.
+class StrictEvents final : public YAML::EventHandler {
+ public:
+  explicit StrictEvents(const std::string& file) : file_(file) {}
+
+  int document_line() const { return document_line_; }
+
+  void OnDocumentStart(const YAML::Mark& mark) override { document_line_ = mark.line + 1; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override {
+    Element(mark, nullptr);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override {
+    Element(mark, nullptr);
+    throw InputError(file_, mark.line + 1, ChildPath(), "YAML aliases are not supported");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                const std::string& value) override {
+    Element(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/,
+                       YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {
+    Open(mark, false);
+  }
+  void OnSequenceEnd() override { stack_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {
+    Open(mark, true);
+  }
+  void OnMapEnd() override { stack_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map{false};
+    bool key_next{true};  ///< maps: the next element is a key
+    std::set<std::string> keys;
+    std::string path;  ///< dotted key path of this collection
+    std::string key;   ///< maps: the current key
+    int index{-1};     ///< sequences: the current element
+  };
+
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  std::string ChildPath() const {
+    if (stack_.empty()) return "";
+    const Frame& f = stack_.back();
+    return f.map ? Join(f.path, f.key) : f.path + "[" + std::to_string(f.index) + "]";
+  }
+
+  /// Any node starting inside the current collection: a key or a value in a map, an element
+  /// in a sequence.
+  void Element(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (!f.map) {
+      ++f.index;
+      return;
+    }
+    if (f.key_next) {
+      f.key = scalar != nullptr ? *scalar : "?";
+      if (scalar != nullptr && !f.keys.insert(*scalar).second) {
+        throw InputError(file_, mark.line + 1, Join(f.path, f.key), "duplicate key");
+      }
+    }
+    f.key_next = !f.key_next;
+  }
+
+  void Open(const YAML::Mark& mark, bool map) {
+    Element(mark, nullptr);
+    if (stack_.size() >= kMaxDepth) {
+      throw InputError(file_, mark.line + 1, ChildPath(),
+                       "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    Frame frame;
+    frame.map = map;
+    frame.path = ChildPath();
+    stack_.push_back(std::move(frame));
+  }
+
+  const std::string& file_;
+  std::vector<Frame> stack_;
+  int document_line_{0};
+};
+
+/// A plain (unquoted, untagged) scalar: only those are numbers or booleans, so `"300"` and
+/// `!!str 5` are strings, as YAML says.
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
 }  // namespace
 
@@ -32,6 +136,13 @@ int LineOf(const YAML::Node& node) {
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
   try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    StrictEvents events(name);
+    if (parser.HandleNextDocument(events) && parser.HandleNextDocument(events)) {
+      throw InputError(name, events.document_line(), "",
+                       "more than one YAML document (only the first would be read)");
+    }
     YAML::Node node = YAML::Load(text);
     if (!node || node.IsNull()) throw InputError(name, 0, "", "empty document");
     return node;
@@ -41,6 +152,15 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path, 0, "", "cannot open file: not a regular file");
+  }
+  if (std::filesystem::is_regular_file(path, error) &&
+      std::filesystem::file_size(path, error) > kMaxYamlBytes) {
+    throw InputError(path, 0, "",
+                     "file larger than " + std::to_string(kMaxYamlBytes >> 20) + " MiB");
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot open file");
   std::stringstream text;
@@ -48,9 +168,18 @@ YAML::Node LoadYamlFile(const std::string& path) {
   return LoadYamlString(text.str(), path);
 }
 
+bool ParseUint64(const std::string& text, std::uint64_t* value) {
+  if (text.empty() || text.size() > 20) return false;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
 double ReadDouble(const YAML::Node& node, const std::string& file, const std::string& key) {
   double value = 0.0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
+  if (!IsPlainScalar(node) || !YAML::convert<double>::decode(node, value)) {
     throw InputError(file, LineOf(node), key, "expected a number");
   }
   if (!std::isfinite(value)) throw InputError(file, LineOf(node), key, "must be finite");
@@ -127,7 +256,7 @@ template <>
 int YamlMap::Get<int>(const std::string& key) {
   const YAML::Node node = Node(key);
   int value = 0;
-  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) {
+  if (!IsPlainScalar(node) || !YAML::convert<int>::decode(node, value)) {
     Fail(key, "expected an integer");
   }
   return value;
@@ -137,9 +266,8 @@ template <>
 std::uint64_t YamlMap::Get<std::uint64_t>(const std::string& key) {
   const YAML::Node node = Node(key);
   std::uint64_t value = 0;
-  const std::string text = node.IsScalar() ? node.Scalar() : "";
-  if (text.empty() || text[0] == '-' || !YAML::convert<std::uint64_t>::decode(node, value)) {
-    Fail(key, "expected a non-negative integer");
+  if (!IsPlainScalar(node) || !ParseUint64(node.Scalar(), &value)) {
+    Fail(key, "expected a non-negative integer (decimal digits, at most 2^64 - 1)");
   }
   return value;
 }
@@ -148,7 +276,7 @@ template <>
 bool YamlMap::Get<bool>(const std::string& key) {
   const YAML::Node node = Node(key);
   bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+  if (!IsPlainScalar(node) || !YAML::convert<bool>::decode(node, value)) {
     Fail(key, "expected true or false");
   }
   return value;

@@ -16,7 +16,9 @@
 #include "dgap/sim/world.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_launcher.hpp"
+#include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
@@ -146,12 +148,17 @@ void PrintReport(const BatchReport& report, const BenchOptions& o) {
   std::_Exit(128 + sig);
 }
 
+std::vector<nlohmann::json> RecordsOfBatch(const std::string& out) {
+  return ReadResults((fs::path(out) / kResultsFileName).string()).records;
+}
+
 void Bench(const BenchOptions& o) {
   if (o.summary_only) {
     SummariseResults(o.out);
     return;
   }
   CheckNumbers(o);
+  PrepareOutputFolder(o.out, "--out");
   const Shard shard = ParseShard(o.shard);
   EpisodeList list = ListEpisodes(Sources(o), o.planners, o.trials);
   for (const auto& w : list.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
@@ -181,6 +188,15 @@ void Bench(const BenchOptions& o) {
   if (report.interrupted) StopBySignal(report, o, g_stop_signal);
   PrintReport(report, o);
   SummariseResults(o.out);
+  const std::vector<nlohmann::json> records = RecordsOfBatch(o.out);
+  const std::string budget_hits = DescribeCpuBudgetHits(records);
+  if (!budget_hits.empty()) std::fputs(("dgap: warning: " + budget_hits).c_str(), stderr);
+  const std::string errors = DescribeErrorRecords(records);
+  if (!errors.empty()) {
+    std::fputs(("dgap bench: " + errors).c_str(), stderr);
+    throw std::runtime_error("the batch has error records in " + o.out +
+                             "/results.jsonl (re-run them with --resume)");
+  }
 }
 
 }  // namespace

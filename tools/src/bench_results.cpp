@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/json_lines.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/provenance.hpp"
 
@@ -81,6 +82,34 @@ std::array<std::string, 3> SplitKey(const std::string& key) {
 
 }  // namespace
 
+namespace {
+
+/// The fields every reader of a record relies on have their type (`outcome` one of the four).
+void CheckRecordFields(const json& record, const std::string& path, int line) {
+  for (const char* key : {"planner", "world", "scenario", "outcome", "trajectory_hash"}) {
+    const auto it = record.find(key);
+    if (it != record.end() && !it->is_string()) {
+      throw sim::InputError(path, line, key, "expected a string");
+    }
+  }
+  for (const char* key : {"collisions", "seed", "duration", "path_length"}) {
+    const auto it = record.find(key);
+    if (it != record.end() && !it->is_number()) {
+      throw sim::InputError(path, line, key, "expected a number");
+    }
+  }
+  const auto outcome = record.find("outcome");
+  if (outcome != record.end()) {
+    const std::string text = outcome->get<std::string>();
+    if (text != "success" && text != "collision" && text != "timeout" && text != "error") {
+      throw sim::InputError(path, line, "outcome",
+                            "'" + text + "' is not success, collision, timeout or error");
+    }
+  }
+}
+
+}  // namespace
+
 ResultsFile ReadResults(const std::string& path) {
   ResultsFile file;
   if (!fs::exists(path)) return file;
@@ -99,13 +128,14 @@ ResultsFile ReadResults(const std::string& path) {
     const std::string_view content(text.data() + begin, end - begin);
     begin = end + 1;
     if (content.find_first_not_of(" \t\r") == std::string_view::npos) continue;
-    json record = json::parse(content, nullptr, false);
-    if (record.is_discarded() || !record.is_object() || !record.contains("episode_key") ||
+    json record = sim::ParseStrictJson(std::string(content), path, line);
+    if (!record.is_object() || !record.contains("episode_key") ||
         !record["episode_key"].is_string()) {
       throw sim::InputError(path, line, "",
                             "not an episode record of dgap bench (a JSON object with "
                             "episode_key)");
     }
+    CheckRecordFields(record, path, line);
     file.records.push_back(std::move(record));
   }
   return file;

@@ -16,6 +16,7 @@
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/provenance.hpp"
@@ -68,7 +69,7 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
 }
 
 std::vector<json> RunEpisodes(const CheckOptions& o, std::vector<EpisodeSpec> episodes) {
-  fs::create_directories(o.out);
+  PrepareOutputFolder(o.out, "--out");
   const fs::path results = fs::path(o.out) / kResultsFileName;
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
@@ -108,7 +109,12 @@ void Check(const CheckOptions& o) {
   }
   const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
   std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
+  const std::string budget_hits = DescribeCpuBudgetHits(current);
+  if (!budget_hits.empty()) std::fputs(("dgap: warning: " + budget_hits).c_str(), stderr);
+  const std::string errors = DescribeErrorRecords(current);
+  if (!errors.empty()) std::fputs(("dgap check: " + errors).c_str(), stderr);
   if (!report.passed) throw std::runtime_error("success rate dropped against " + baseline_path);
+  if (!errors.empty()) throw std::runtime_error("episodes of the re-run ended in an error");
 }
 
 }  // namespace

@@ -29,20 +29,51 @@ void CheckPlannerSections(const sim::Scenario& scenario) {
   root.Finish();
 }
 
+/// The line of `planner.<section>` (of `planner` itself when that section is absent).
+int SectionLine(const sim::Scenario& scenario, const char* section) {
+  if (!scenario.planner || !scenario.planner.IsMap()) return 0;
+  const YAML::Node node = scenario.planner[section];
+  return sim::LineOf(node.IsDefined() ? node : scenario.planner);
+}
+
 /// Every violated constraint of a planner's config in one InputError at `key`.
 void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario,
                     const char* key) {
   if (errors.empty()) return;
   std::string all;
   for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-  throw sim::InputError(scenario.source, 0, key, all);
+  const std::string section = std::string(key).substr(std::string(key).find('.') + 1);
+  throw sim::InputError(scenario.source, SectionLine(scenario, section.c_str()), key, all);
+}
+
+/// Reads and validates every planner's sections, whichever planner runs, so a scenario's
+/// overrides are checked the same way by `run --planner path` and by `scenarios check`.
+void CheckAllPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
+  CheckPlannerSections(scenario);
+  if (!scenario.planner || scenario.planner.IsNull()) return;
+  DgapControllerConfig dgap = DefaultDgapConfig(sim_config);
+  ApplyOverrides(scenario.planner, scenario.source, &dgap);
+  ThrowIfInvalid(Validate(dgap), scenario, "planner.dgap");
+  baselines::MpcLocalConfig mpc = DefaultMpcLocalConfig(sim_config);
+  ApplyMpcLocalOverrides(scenario.planner, scenario.source, &mpc);
+  ThrowIfInvalid(baselines::Validate(mpc), scenario, "planner.mpc_local");
+  baselines::TebConfig teb = DefaultTebConfig(sim_config);
+  ApplyTebOverrides(scenario.planner, scenario.source, &teb);
+  ThrowIfInvalid(baselines::Validate(teb), scenario, "planner.teb");
+  DwaControllerConfig dwa = DefaultDwaConfig(sim_config);
+  ApplyDwaOverrides(scenario.planner, scenario.source, &dwa);
+  ThrowIfInvalid(Validate(dwa), scenario, "planner.dwa");
 }
 
 }  // namespace
 
+void CheckPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
+  CheckAllPlannerOverrides(scenario, sim_config);
+}
+
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
-  CheckPlannerSections(scenario);
+  CheckAllPlannerOverrides(scenario, sim_config);
   if (name == "path") {
     PathFollowerConfig config;
     config.speed = sim_config.robot.max_speed;

@@ -129,14 +129,14 @@ EpisodeResult RunEpisode(const sim::StaticMap& map, const sim::Scenario& scenari
   const auto episode_start = std::chrono::steady_clock::now();
   EpisodeResult result;
   StageSeconds& stage = result.stage_seconds;
+  sim::World world(map, scenario, sim_config);  // first: it names a start inside a wall
   result.global_path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);
   if (result.global_path.empty()) {
-    throw sim::InputError(scenario.source, 0, "robot.goal",
+    throw sim::InputError(scenario.source, scenario.LineOf("robot.goal"), "robot.goal",
                           "no collision-free global path from the start to the goal");
   }
 
-  sim::World world(map, scenario, sim_config);
   sim::LaserScan scan;
   world.Scan(&scan);
   stage.setup = SecondsSince(episode_start);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/exp1.hpp"
 #include "dgap/tools/exp1_figure.hpp"
@@ -20,9 +21,9 @@ void AddExp1Command(CLI::App& app) {
   auto figure = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
-  cmd->add_option("--trials", options->trials, "number of random gaps")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", options->seed, "root seed");
-  cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--trials", options->trials, "number of random gaps")->check(PositiveValue());
+  cmd->add_option("--seed", options->seed, "root seed")->check(SeedText());
+  cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(PositiveValue());
   cmd->add_option("--out", *out, "JSON result file");
   cmd->add_option("--figure", *figure,
                   "Also draw a few trials (one per outcome class) into this PNG file");

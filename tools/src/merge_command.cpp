@@ -8,6 +8,7 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 
 namespace dgap::tools {
@@ -69,7 +70,7 @@ void Merge(const MergeOptions& o) {
   const std::vector<json> records = MergeRecords(sources);
   if (records.empty()) throw sim::InputError("", 0, "merge", "the inputs hold no records");
   WarnOnMixedProvenance(records);
-  fs::create_directories(o.out);
+  PrepareOutputFolder(o.out, "out_dir");
   WriteResultsAtomically(out_path, records);
   std::fprintf(stderr, "dgap merge: %zu episodes from %zu files into %s\n", records.size(),
                sources.size(), out_path.c_str());

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
@@ -161,13 +162,14 @@ void AddRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember(ControllerNames()))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Override the scenario's root seed")
+      ->check(SeedText())
       ->each([options](const std::string&) { options->seed_given = true; });
   cmd->add_option("--map", options->map, "ROS map_server YAML, for Arena-Rosnav JSON scenarios");
   cmd->add_option("--out", options->render.out_dir,
                   "Output directory: frames/frame_NNNNNN.png, summary.png, episode.mp4")
       ->required();
   cmd->add_option("--fps", options->render.fps, "Frames per simulated second [Hz]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveValue())
       ->capture_default_str();
   cmd->add_flag("--video", options->render.video, "Also encode episode.mp4 (needs ffmpeg)");
   cmd->add_flag("--legend", options->render.legend, "Draw a legend in every frame");

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
@@ -27,6 +28,9 @@ struct RunOptions {
 void Run(const RunOptions& options) {
   sim::Scenario scenario = sim::LoadScenario(options.scenario, options.map);
   if (options.seed_given) scenario.seed = options.seed;
+  if (const std::string warning = sim::CostWarning(scenario); !warning.empty()) {
+    std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
+  }
   const sim::StaticMap map = sim::LoadWorld(scenario.world);
   const sim::SimConfig sim_config;
   const EpisodeConfig config;
@@ -52,13 +56,14 @@ void AddRunCommand(CLI::App& app) {
       ->check(CLI::IsMember(ControllerNames()))
       ->capture_default_str();
   run->add_option("--seed", options->seed, "Override the scenario's root seed")
+      ->check(SeedText())
       ->each([options](const std::string&) { options->seed_given = true; });
   run->add_option("--map", options->map, "ROS map_server YAML, for Arena-Rosnav JSON scenarios");
   run->add_flag("--pretty", options->pretty, "Indent the JSON record");
   run->add_option("--render", options->render.out_dir,
                   "Also draw the episode into this directory (as `dgap render --out`)");
   run->add_option("--fps", options->render.fps, "Frames per simulated second with --render [Hz]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveValue())
       ->capture_default_str();
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
   run->callback([options] { Run(*options); });

@@ -15,7 +15,10 @@
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/scenario_generator.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/sim/world.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/controllers.hpp"
 
 namespace dgap::tools {
 
@@ -131,6 +134,7 @@ void Check(const ListOptions& options) {
   const std::vector<std::string> files = ScenarioFiles(options.paths);
   for (const std::string& file : files) {
     const sim::Scenario scenario = LoadAny(file, options.map);
+    CheckPlannerOverrides(scenario, sim::SimConfig{});
     auto it = maps.find(scenario.world);
     if (it == maps.end()) it = maps.emplace(scenario.world, sim::LoadWorld(scenario.world)).first;
     const std::vector<std::string> problems =
@@ -168,9 +172,11 @@ void AddScenariosCommand(CLI::App& app) {
                    "World name in <repo>/worlds (empty, factory, hospital) or a world file")
       ->required();
   generate->add_option("--count", generate_options->count, "Number of scenarios")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveValue())
       ->capture_default_str();
-  generate->add_option("--seed", generate_options->seed, "Root seed of the series")->required();
+  generate->add_option("--seed", generate_options->seed, "Root seed of the series")
+      ->check(SeedText())
+      ->required();
   generate->add_option("--out", generate_options->out, "Output folder (created if missing)")
       ->required();
   generate->callback([generate_options] { Generate(*generate_options); });

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,27 @@ struct Scenario {
   std::uint64_t seed{0};            ///< root seed of the episode
   double timeout{300.0};            ///< episode time limit [s]
   YAML::Node planner;               ///< planner overrides, passed through untouched (may be null)
+  /// 1-based source line of each point's key path ("robot.start", "agents[2].waypoints[1]"),
+  /// for geometry errors found once the world is loaded; absent when unknown.
+  std::map<std::string, int> lines;
+
+  /// The line of `key` in the source file, 0 when unknown.
+  int LineOf(const std::string& key) const {
+    const auto it = lines.find(key);
+    return it == lines.end() ? 0 : it->second;
+  }
 };
+
+/// Limits on a scenario's size (bounded cost on hostile files); exceeding one is an InputError.
+inline constexpr std::size_t kMaxAgents = 1000;      ///< pedestrians per scenario
+inline constexpr std::size_t kMaxWaypoints = 10000;  ///< waypoints per pedestrian
+inline constexpr double kMaxTimeout = 86400.0;       ///< episode time limit [s] (one day)
+inline constexpr double kMaxCoordinate = 1e6;        ///< |x|, |y| of any point [m]
+
+/// A one-line warning when the scenario is expensive to simulate (agents × simulated time, the
+/// pedestrian interactions growing with agents²), e.g. "500 agents for 300 s: expect about
+/// ..."; "" for ordinary scenarios.
+std::string CostWarning(const Scenario& scenario);
 
 /// Loads our YAML scenario. @throws InputError (file, line, key) on bad input, also when `path`
 /// ends in `.json` (an Arena scenario needs a map: use the two-argument overload).

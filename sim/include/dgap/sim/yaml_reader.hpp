@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
@@ -75,6 +76,8 @@ Eigen::Vector2d ReadVec2(const YAML::Node& node, const std::string& file, const 
 std::vector<double> ReadDoubles(const YAML::Node& node, const std::string& file,
                                 const std::string& key, int n = -1);
 int LineOf(const YAML::Node& node);
+/// Decimal digits only, at most 2^64 - 1 (no sign, no hex, no spaces): the seed format.
+bool ParseUint64(const std::string& text, std::uint64_t* value);
 
 template <>
 double YamlMap::Get<double>(const std::string& key);

@@ -1,0 +1,2 @@
+image: images/room.pgm
+origin: [0.0, 0.0, 0.0]

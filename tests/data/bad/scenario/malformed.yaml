@@ -1,0 +1,2 @@
+world: ../../../../worlds/empty.yaml
+seed: [1, 2

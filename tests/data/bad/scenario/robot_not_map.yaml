@@ -1,0 +1,3 @@
+world: ../../../../worlds/empty.yaml
+seed: 1
+robot: [1, 2]

@@ -1,0 +1,6 @@
+world: ../../../../worlds/empty.yaml
+seed: 1
+timeout: !!str 5
+robot:
+  start: [3.84, 6.43]
+  goal: [25.68, 15.97]

@@ -1,0 +1,5 @@
+name: w
+bounds: {min: [0.0, 0.0], max: [1e300, 1e300]}
+resolution: 0.05
+walls:
+  - rect: {min: [0.0, 0.0], max: [10.0, 0.5]}

@@ -1,0 +1,5 @@
+name: w
+bounds: {min: [0.0, 0.0], max: [40.0, 30.0]}
+resolution: 1e-6
+walls:
+  - rect: {min: [0.0, 0.0], max: [10.0, 0.5]}

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/cli_checks.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+
+namespace dgap::tools {
+
+namespace {
+
+/// The whole of `text` as a finite number, or NaN.
+double FiniteNumber(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value) ? value : NAN;
+}
+
+}  // namespace
+
+CLI::Validator SeedText() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        if (sim::ParseUint64(text, &value)) return "";
+        return "'" + text + "' is not a seed (decimal digits only, at most 2^64 - 1)";
+      },
+      "SEED");
+}
+
+CLI::Validator PositiveValue() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        return FiniteNumber(text) > 0.0 ? "" : "must be positive, got '" + text + "'";
+      },
+      "POSITIVE");
+}
+
+CLI::Validator NonNegativeValue() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        return FiniteNumber(text) >= 0.0 ? "" : "must be >= 0, got '" + text + "'";
+      },
+      "NON-NEGATIVE");
+}
+
+void PrepareOutputFolder(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(dir, error)) return;
+  if (fs::exists(dir, error)) {
+    throw sim::InputError("", 0, option, "'" + dir + "' exists and is not a folder");
+  }
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw sim::InputError("", 0, option,
+                          "cannot create the folder '" + dir +
+                              "': " + (error ? error.message() : std::string("not a folder")));
+  }
+}
+
+std::string DescribeErrorRecords(const std::vector<nlohmann::json>& records) {
+  std::string lines;
+  int count = 0;
+  for (const nlohmann::json& r : records) {
+    if (!r.is_object() || r.value("outcome", "") != "error") continue;
+    ++count;
+    const auto reason = r.find("error");
+    lines += "  " + r.value("episode_key", std::string("?")) + ": " +
+             (reason != r.end() && reason->is_string() ? reason->get<std::string>()
+                                                       : std::string("no reason recorded")) +
+             "\n";
+  }
+  if (count == 0) return "";
+  return std::to_string(count) + (count == 1 ? " episode" : " episodes") + " ended in an error:\n" +
+         lines;
+}
+
+std::string DescribeCpuBudgetHits(const std::vector<nlohmann::json>& records) {
+  std::string lines;
+  for (const nlohmann::json& r : records) {
+    if (!r.is_object() || !r.contains("counters") || !r["counters"].is_object()) continue;
+    for (const auto& [name, count] : r["counters"].items()) {
+      const std::string suffix = "_status.cpu_time";
+      const bool budget = name.size() > suffix.size() &&
+                          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+      if (budget && count.is_number() && count.get<double>() > 0.0) {
+        lines += r.value("episode_key", std::string("?")) + ": " + name + " " + count.dump() +
+                 " (a CPU-time guard bound: this result depends on the machine's load)\n";
+      }
+    }
+  }
+  return lines;
+}
+
+}  // namespace dgap::tools
