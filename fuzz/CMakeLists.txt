@@ -12,6 +12,7 @@ add_library(dgap_fuzz_results STATIC
   ${PROJECT_SOURCE_DIR}/tools/src/provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
 target_include_directories(dgap_fuzz_results PUBLIC ${PROJECT_SOURCE_DIR}/tools/include)
+
 target_link_libraries(dgap_fuzz_results PUBLIC dgap_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(dgap_fuzz_results PRIVATE DGAP_BUILD_TYPE="fuzz"
   DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" DGAP_SANITIZED=1)
@@ -22,3 +23,7 @@ foreach(target scenario_yaml world_yaml ros_map arena_json results_jsonl)
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(results_jsonl_fuzzer PRIVATE dgap_fuzz_results)
+# bench_results.cpp's EpisodeKeyLess calls NaturalLess from bench.cpp, which needs the
+# planner; the reader and CanonicalRecord never call it, so that one reference stays
+# unresolved instead of building the planner with clang and the sanitizers.
+target_link_options(results_jsonl_fuzzer PRIVATE -Wl,--unresolved-symbols=ignore-in-object-files)

@@ -95,6 +95,7 @@ JsonLines IndexJsonLines(const std::string& text) {
       level.object = c == '{';
       stack.push_back(std::move(level));
       out.max_depth = std::max(out.max_depth, static_cast<int>(stack.size()));
+      if (out.max_depth > kMaxJsonDepth) return out;  // rejected anyway; paths grow with depth
     } else if (c == '}' || c == ']') {
       if (!stack.empty()) stack.pop_back();
     } else {

@@ -30,6 +30,9 @@ namespace {
 /// Map images larger than this are rejected (5000 × 5000 px, e.g. 250 × 250 m at 5 cm; the
 /// Arena maps are far below it): bounded time and memory on hostile files.
 constexpr long long kMaxPixels = 25'000'000;
+/// Wall edges per map: the Arena maps have at most 3162; a noise image has one per pixel, and
+/// the global path's clearance field costs ~600 cell visits per edge.
+constexpr std::size_t kMaxWallEdges = 100'000;
 /// No image file is read beyond this: a 16-bit P5 at kMaxPixels plus its header. (An ASCII P2
 /// or a PNG of that size would be larger or much smaller; neither is a legitimate map.)
 constexpr std::uintmax_t kMaxImageBytes = 2 * kMaxPixels + 4096;
@@ -68,6 +71,13 @@ class PgmParser {
     }
     const long maxval = Number("maxval", 1, 65535);
     const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+    // Before allocating: the file must hold the raster its header declares (P2: at least a
+    // digit and a separator per value).
+    const std::size_t least = binary ? count * (maxval < 256 ? 1 : 2) : 2 * count - 1;
+    if (bytes_.size() - pos_ < least) {
+      throw ImageError{"truncated PGM: the header declares " + std::to_string(image.width) + " × " +
+                       std::to_string(image.height) + " pixels, the file is too short"};
+    }
     image.pixels.resize(count);
     if (binary) {
       // Exactly one whitespace byte separates maxval from the raster.
@@ -232,7 +242,7 @@ GreyImage ReadImage(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
     throw ImageError{std::filesystem::exists(file, error) ? "not a regular file"
-                                                          : "no such image file"};
+                                                          : "cannot open image: no such file"};
   }
   const std::uintmax_t size = std::filesystem::file_size(file, error);
   if (error) throw ImageError{"cannot read the image's size: " + error.message()};
@@ -385,6 +395,11 @@ StaticMap LoadRosMap(const YAML::Node& root, const std::string& path) {
                 &g.cells[static_cast<std::size_t>(h - 1 - r) * w]);
   }
   BuildPixelWalls(mask, w, h, res, map.min, map.walls);
+  if (map.walls.size() > kMaxWallEdges) {
+    m.Fail("image", image_path.string() + ": " + std::to_string(map.walls.size()) +
+                        " wall edges exceed the limit of " + std::to_string(kMaxWallEdges) +
+                        " (a noisy image? the global path costs grow with edges)");
+  }
   map.BuildIndex();
   return map;
 }

@@ -2,4 +2,4 @@ name: w
 bounds: {min: [0.0, 0.0], max: [40.0, 30.0]}
 resolution: 0.05
 walls:
-  - segment: [[1, 1], [20, 1]]
+  - segment: [[1, 1], [50, 1]]
