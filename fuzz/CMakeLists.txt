@@ -9,6 +9,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp
   "namespace dgap::tools { extern const char* const kGitRevision = \"fuzz\"; }\n")
 add_library(dgap_fuzz_results STATIC
   ${PROJECT_SOURCE_DIR}/tools/src/bench_results.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/natural_less.cpp
   ${PROJECT_SOURCE_DIR}/tools/src/provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
 target_include_directories(dgap_fuzz_results PUBLIC ${PROJECT_SOURCE_DIR}/tools/include)
@@ -23,7 +24,3 @@ foreach(target scenario_yaml world_yaml ros_map arena_json results_jsonl)
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(results_jsonl_fuzzer PRIVATE dgap_fuzz_results)
-# bench_results.cpp's EpisodeKeyLess calls NaturalLess from bench.cpp, which needs the
-# planner; the reader and CanonicalRecord never call it, so that one reference stays
-# unresolved instead of building the planner with clang and the sanitizers.
-target_link_options(results_jsonl_fuzzer PRIVATE -Wl,--unresolved-symbols=ignore-in-object-files)
