@@ -29,7 +29,7 @@ constexpr double kWallContactTolerance = 1e-3;
 
 std::string Point(const Eigen::Vector2d& p) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.2f, %.2f)", p.x(), p.y());
+  std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f)", p.x(), p.y());
   return buffer;
 }
 
@@ -85,7 +85,11 @@ void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const Scenario
   if (grid.width > 0 && grid.height > 0) {
     const auto ix = static_cast<int>(std::floor((p.x() - grid.origin.x()) / grid.resolution));
     const auto iy = static_cast<int>(std::floor((p.y() - grid.origin.y()) / grid.resolution));
-    if (grid.Occupied(ix, iy)) throw InputError(file, line, key, "inside a wall at " + Point(p));
+    if (grid.Occupied(ix, iy)) {
+      char at[96];
+      std::snprintf(at, sizeof at, "inside a wall at (%.2f, %.2f)", p.x(), p.y());
+      throw InputError(file, line, key, at);
+    }
   }
   const double distance = walls.Nearest(p, nullptr);
   if (distance < clearance) {

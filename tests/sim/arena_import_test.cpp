@@ -125,7 +125,12 @@ class ArenaBadInput : public ::testing::Test {
       ADD_FAILURE() << "no error for: " << json;
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), path);
-      EXPECT_EQ(e.line(), line) << e.what();
+      // Every error carries a line now (json_lines.hpp); `line` 0 means any line of the file.
+      if (line > 0) {
+        EXPECT_EQ(e.line(), line) << e.what();
+      } else {
+        EXPECT_GE(e.line(), 1) << e.what();
+      }
       EXPECT_EQ(e.key(), key) << e.what();
       EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
     }

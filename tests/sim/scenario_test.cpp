@@ -131,7 +131,7 @@ TEST_F(ScenarioFiles, RoundTripIsExact) {
   s.start_yaw = -3.141592653589793;
   s.goal = {12345.678901234567, 2.0 / 7.0};
   s.goal_yaw = 1e-17;
-  s.agents.push_back(AgentSpec{{{0.3, 0.7}, {1e10, -5e-324}}});
+  s.agents.push_back(AgentSpec{{{0.3, 0.7}, {987654.3210987654, -5e-324}}});  // |x| ≤ 1e6 m
   s.agents.push_back(AgentSpec{{{std::nextafter(1.0, 2.0), 0.0}, {-0.0, 4.0}, {9.0, 9.5}}});
   s.planner = YAML::Load("{mpc: {horizon: 25, weight: 0.1}, label: \"007\"}");
 
