@@ -94,8 +94,8 @@ void CheckRecordFields(const json& record, const std::string& path, int line) {
   }
   for (const char* key : {"collisions", "seed", "duration", "path_length"}) {
     const auto it = record.find(key);
-    if (it != record.end() && !it->is_number()) {
-      throw sim::InputError(path, line, key, "expected a number");
+    if (it != record.end() && !it->is_number() && !it->is_null()) {  // null in error records
+      throw sim::InputError(path, line, key, "expected a number or null");
     }
   }
   const auto outcome = record.find("outcome");
