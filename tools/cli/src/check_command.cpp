@@ -17,6 +17,7 @@
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/provenance.hpp"
@@ -89,7 +90,7 @@ std::vector<EpisodeSpec> ArenaEpisodesOf(const std::vector<json>& baseline,
 
 std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
                               std::vector<EpisodeSpec> episodes) {
-  fs::create_directories(out);
+  PrepareOutputFolder(out, "--out");
   const fs::path results = fs::path(out) / kResultsFileName;
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
@@ -108,7 +109,12 @@ std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
   for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
   std::fprintf(stderr, "dgap check: %d episodes in %.1f s, results in %s\n", report.progress.done,
                report.progress.elapsed, results.c_str());
-  return ReadResults(results.string()).records;
+  std::vector<json> records = ReadResults(results.string()).records;
+  const std::string budget_hits = DescribeCpuBudgetHits(records);
+  if (!budget_hits.empty()) std::fputs(("dgap: warning: " + budget_hits).c_str(), stderr);
+  const std::string errors = DescribeErrorRecords(records);
+  if (!errors.empty()) std::fputs(("dgap check: " + errors).c_str(), stderr);
+  return records;
 }
 
 /// Replaces the planner's records of the baseline by the re-run and rewrites its summary.
@@ -156,7 +162,7 @@ bool CheckArena(const CheckOptions& o) {
   const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
   std::fprintf(stdout, "Arena-Rosnav suite (%s):\n", baseline_path.c_str());
   std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
-  return report.passed;
+  return report.passed && DescribeErrorRecords(current).empty();
 }
 
 void Check(const CheckOptions& o) {
@@ -178,6 +184,9 @@ void Check(const CheckOptions& o) {
     passed = report.passed;
   }
   const bool arena_passed = CheckArena(o);
+  if (!DescribeErrorRecords(current).empty()) {
+    throw std::runtime_error("episodes of the re-run ended in an error");
+  }
   if (!passed) throw std::runtime_error("success rate dropped against " + baseline_path);
   if (!arena_passed) {
     throw std::runtime_error("success rate dropped against " + ResultsPathOf(o.arena_baseline));

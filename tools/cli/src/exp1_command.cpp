@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/exp1.hpp"
 #include "dgap/tools/exp1_figure.hpp"
@@ -56,14 +57,14 @@ void AddExp1Command(CLI::App& app) {
   auto sweep = std::make_shared<std::vector<double>>();
   CLI::App* cmd = app.add_subcommand(
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
-  cmd->add_option("--trials", options->trials, "number of random gaps")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", options->seed, "root seed");
+  cmd->add_option("--trials", options->trials, "number of random gaps")->check(PositiveValue());
+  cmd->add_option("--seed", options->seed, "root seed")->check(SeedText());
   CLI::Option* speed = cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")
-                           ->check(CLI::PositiveNumber);
+                           ->check(PositiveValue());
   cmd->add_option("--sweep", *sweep,
                   "Run the trials at each of these robot speeds [m/s], one row of counts each")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveValue())
       ->excludes(speed);
   cmd->add_option("--out", *out, "JSON result file");
   cmd->add_option("--figure", *figure,

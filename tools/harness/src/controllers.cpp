@@ -29,20 +29,52 @@ void CheckPlannerSections(const sim::Scenario& scenario) {
   root.Finish();
 }
 
+/// The line of `planner.<section>` (of `planner` itself when that section is absent).
+int SectionLine(const sim::Scenario& scenario, const char* section) {
+  if (!scenario.planner || !scenario.planner.IsMap()) return 0;
+  const YAML::Node node = scenario.planner[section];
+  return sim::LineOf(node.IsDefined() ? node : scenario.planner);
+}
+
 /// Every violated constraint of a planner's config in one InputError, each with its full key
-/// path below the scenario's `planner:` mapping ("planner.projection.r_zero: must be > …").
+/// path below the scenario's `planner:` mapping ("planner.projection.r_zero: must be > …"), at
+/// the line of the first violation's section.
 void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario) {
   if (errors.empty()) return;
   std::string all;
   for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
-  throw sim::InputError(scenario.source, 0, "", all);
+  const std::string section = errors.front().substr(0, errors.front().find_first_of(".:"));
+  throw sim::InputError(scenario.source, SectionLine(scenario, section.c_str()), "", all);
+}
+
+/// Reads and validates every planner's sections, whichever planner runs, so a scenario's
+/// overrides are checked the same way by `run --planner path` and by `scenarios check`.
+void CheckAllPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
+  CheckPlannerSections(scenario);
+  if (!scenario.planner || scenario.planner.IsNull()) return;
+  DgapControllerConfig dgap = DefaultDgapConfig(sim_config);
+  ApplyOverrides(scenario.planner, scenario.source, &dgap);
+  ThrowIfInvalid(Validate(dgap), scenario);
+  baselines::MpcLocalConfig mpc = DefaultMpcLocalConfig(sim_config);
+  ApplyMpcLocalOverrides(scenario.planner, scenario.source, &mpc);
+  ThrowIfInvalid(baselines::Validate(mpc), scenario);
+  baselines::TebConfig teb = DefaultTebConfig(sim_config);
+  ApplyTebOverrides(scenario.planner, scenario.source, &teb);
+  ThrowIfInvalid(baselines::Validate(teb), scenario);
+  DwaControllerConfig dwa = DefaultDwaConfig(sim_config);
+  ApplyDwaOverrides(scenario.planner, scenario.source, &dwa);
+  ThrowIfInvalid(Validate(dwa), scenario);
 }
 
 }  // namespace
 
+void CheckPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
+  CheckAllPlannerOverrides(scenario, sim_config);
+}
+
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
-  CheckPlannerSections(scenario);
+  CheckAllPlannerOverrides(scenario, sim_config);
   if (name == "path") {
     PathFollowerConfig config;
     config.speed = sim_config.robot.max_speed;

@@ -123,7 +123,7 @@ std::vector<Eigen::Vector2d> ValidatedGlobalPath(const sim::StaticMap& map,
   std::vector<Eigen::Vector2d> path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);
   if (path.empty()) {
-    throw sim::InputError(scenario.source, 0, "robot.goal",
+    throw sim::InputError(scenario.source, scenario.LineOf("robot.goal"), "robot.goal",
                           "no collision-free global path from the start to the goal");
   }
   return path;
@@ -193,10 +193,10 @@ EpisodeScheduler::EpisodeScheduler(const sim::StaticMap& map, const sim::Scenari
       config_(config),
       controller_(controller),
       start_(std::chrono::steady_clock::now()),
+      world_(map, scenario, sim_config),
       result_{.rates = controller.rates(),
               .global_path =
                   ValidatedGlobalPath(map, scenario, sim_config, config, controller.rates())},
-      world_(map, scenario, sim_config),
       metrics_(world_, config, scenario.seed,
                MaxSteps(scenario, sim_config.physics_dt) /
                        StepsPerPeriod(config.sample_rate, sim_config.physics_dt) +

@@ -162,8 +162,8 @@ class EpisodeScheduler {
   EpisodeConfig config_;
   Controller& controller_;
   std::chrono::steady_clock::time_point start_;
+  sim::World world_;  // before result_: it names a start inside a wall before A* runs
   EpisodeResult result_;
-  sim::World world_;
   sim::LaserScan scan_;
   Observation obs_;
   EpisodeMetrics metrics_;
