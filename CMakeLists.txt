@@ -47,6 +47,7 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)
+include(DgapInstall)
 
 if(DGAP_BUILD_TESTS)
   enable_testing()

@@ -27,3 +27,15 @@ dgap_add_test_suite(tools_tests tools dgap_cli)
 if(DGAP_BUILD_RENDER)
   dgap_add_test_suite(render_tests render dgap_render)
 endif()
+
+# The installed package and a moved install (issue 19); select with ctest -L install.
+foreach(mode IN ITEMS package relocation)
+  add_test(NAME install_${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${mode})
+  set_tests_properties(install_${mode} PROPERTIES LABELS install TIMEOUT 300)
+endforeach()
+
+# A one-node Slurm cluster on this machine runs a sharded batch (tools/slurm-test.sh); skipped,
+# with the reason, where munged/slurmctld/slurmd cannot start. Select with ctest -L slurm.
+add_test(NAME slurm_cluster COMMAND bash ${PROJECT_SOURCE_DIR}/tools/slurm-test.sh $<TARGET_FILE:dgap>)
+set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -6,7 +6,6 @@ target_include_directories(dgap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dgap_cli
   PUBLIC dgap_sim dgap_planner CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE dgap_warnings)
-target_compile_definitions(dgap_cli PRIVATE DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
   target_link_libraries(dgap_cli PUBLIC dgap_render)
@@ -25,5 +24,6 @@ add_custom_target(dgap_git_revision
 target_sources(dgap_cli PRIVATE ${DGAP_REVISION_CPP})
 add_dependencies(dgap_cli dgap_git_revision)
 target_compile_definitions(dgap_cli PRIVATE DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DGAP_VERSION="${PROJECT_VERSION}"
   DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   DGAP_SANITIZED=$<BOOL:${DGAP_SANITIZE}>)

@@ -7,10 +7,13 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dgap: dynamic gap crowd navigation, simulated headless"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", dgap::tools::VersionText(),
+                       "Print the version and git revision");
   dgap::tools::AddAllCommands(app);
   try {
     app.parse(argc, argv);

@@ -64,14 +64,14 @@ TEST(SummaryMarkdown, HasATablePerWorldWithEveryColumn) {
   const std::string md = SummaryMarkdown(Summarise(Records()));
   EXPECT_THAT(md, HasSubstr("## empty\n"));
   EXPECT_THAT(md, HasSubstr("## hospital\n"));
-  EXPECT_THAT(md,
-              HasSubstr("| planner | episodes | success % | collision % | timeout % | error % | "
-                        "collisions / trial | time to goal [s] | path length [m] | "
-                        "planning mean [ms] | planning p95 [ms] |"));
-  EXPECT_THAT(
-      md, HasSubstr("| path | 4 | 25.0 | 25.0 | 25.0 | 25.0 | 1.33 | 30.0 | 60.0 | 2.80 | 5.60 |"));
-  EXPECT_THAT(
-      md, HasSubstr("| path | 1 | 100.0 | 0.0 | 0.0 | 0.0 | 0.00 | 20.0 | 40.0 | 2.00 | 4.00 |"));
+  EXPECT_THAT(md, HasSubstr("| planner | episodes | success % | success 95 % CI | collision % | "
+                            "timeout % | error % | "
+                            "collisions / trial | time to goal [s] | path length [m] | "
+                            "planning mean [ms] | planning p95 [ms] |"));
+  EXPECT_THAT(md, HasSubstr("| path | 4 | 25.0 | 4.6–69.9 | 25.0 | 25.0 | 25.0 | 1.33 | 30.0 | "
+                            "60.0 | 2.80 | 5.60 |"));
+  EXPECT_THAT(md, HasSubstr("| path | 1 | 100.0 | 20.7–100.0 | 0.0 | 0.0 | 0.0 | 0.00 | 20.0 | "
+                            "40.0 | 2.00 | 4.00 |"));
 }
 
 TEST(WriteSummary, WritesMarkdownAndJson) {

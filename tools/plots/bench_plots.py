@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 """Plots of a `dgap bench` results file, in the layout of the paper's benchmark figure: one
 column per world; rows: outcome shares per planner (stacked bars), collisions per trial
-(box + points) and planning time per trial (box of the episodes' mean per-call time).
+(box + points) and planning time per trial (box of the episodes' mean per-call time, on a log
+scale: the planners' times span four orders of magnitude).
 
 usage: bench_plots.py RESULTS.jsonl OUTDIR
 writes OUTDIR/benchmark.png (all three rows) and outcomes.png, collisions.png,
@@ -73,6 +74,11 @@ def draw_outcomes(ax, records, world, planners):
     ax.set_ylabel("episodes [%]")
 
 
+# Planning times below this are drawn at it: a log axis has no zero (the path follower plans in
+# well under a microsecond).
+PLANNING_FLOOR_MS = 1e-4
+
+
 def draw_distribution(ax, values_per_planner, planners, ylabel):
     present = [(i, v) for i, v in enumerate(values_per_planner) if v]
     if present:
@@ -95,9 +101,11 @@ def draw_collisions(ax, records, world, planners):
 
 
 def draw_planning(ax, records, world, planners):
-    values = [[t for t in (planning_ms(r) for r in group(records, world, p)) if t is not None]
-              for p in planners]
+    values = [[max(t, PLANNING_FLOOR_MS) for t in (planning_ms(r) for r in group(records, world, p))
+               if t is not None] for p in planners]
     draw_distribution(ax, values, planners, "planning time per call [ms]")
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=PLANNING_FLOOR_MS / 2)
 
 
 ROWS = [("outcomes", draw_outcomes), ("collisions", draw_collisions),
@@ -105,7 +113,7 @@ ROWS = [("outcomes", draw_outcomes), ("collisions", draw_collisions),
 
 
 def figure(records, worlds, planners, rows):
-    width = max(3.2 * len(worlds), 4.0)
+    width = max(3.2 * len(worlds), 4.5)
     fig, axes = plt.subplots(len(rows), len(worlds), figsize=(width, 3.0 * len(rows)),
                              squeeze=False)
     for c, world in enumerate(worlds):
@@ -116,8 +124,11 @@ def figure(records, worlds, planners, rows):
         axes[0][c].set_title(world)
     if rows[0][0] == "outcomes":
         handles = [Patch(color=colour, label=outcome) for outcome, colour in OUTCOMES]
-        fig.legend(handles=handles, loc="upper center", ncol=len(handles), frameon=False)
-        fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / (3.0 * len(rows))))
+        # One world leaves room for two entries per legend row; more worlds for all four.
+        columns = len(handles) if len(worlds) > 1 else 2
+        legend_rows = -(-len(handles) // columns)
+        fig.legend(handles=handles, loc="upper center", ncol=columns, frameon=False)
+        fig.tight_layout(rect=(0, 0, 1, 1 - 0.3 * legend_rows / (3.0 * len(rows))))
     else:
         fig.tight_layout()
     return fig

@@ -14,13 +14,17 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/world.hpp"
+#include "dgap/tools/batch_log.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cluster.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
+#include "dgap/tools/data_dir.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/provenance.hpp"
+#include "dgap/tools/results_csv.hpp"
 
 namespace dgap::tools {
 
@@ -35,13 +39,24 @@ struct BenchOptions {
   std::vector<std::string> arena_scenarios;
   std::vector<std::string> planners = ControllerNames();
   int trials{25};
-  int jobs{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
+  int jobs{0};  ///< 0: UsableCpus()
   std::string out{"bench_out"};
   bool resume{false};
   std::string shard{"1/1"};
   double timeout_wall{600.0};
   bool summary_only{false};
+  int progress_every{10};
+  std::string plan;  ///< "": run the batch; else write DIR/manifest.json only
+  bool csv{false};   ///< also write DIR/results.csv
 };
+
+void Summarise(const BenchOptions& o) {
+  const std::vector<nlohmann::json> records = SummariseResults(o.out);
+  if (!o.csv) return;
+  const std::string path = (fs::path(o.out) / "results.csv").string();
+  WriteResultsCsv(path, records);
+  std::fprintf(stderr, "dgap: table of %zu episodes: %s\n", records.size(), path.c_str());
+}
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 
@@ -79,7 +94,7 @@ std::vector<std::string> KnownWorlds(const fs::path& root) {
 }
 
 ScenarioSource WorldSource(const std::string& name) {
-  const fs::path root = fs::path(DGAP_SOURCE_DIR) / "scenarios";
+  const fs::path root = DataPath("scenarios");
   const fs::path dir = root / name;
   if (!name.empty() && name.find('/') == std::string::npos && fs::is_directory(dir)) {
     return {dir.string(), ""};
@@ -116,7 +131,8 @@ std::vector<ScenarioSource> Sources(const BenchOptions& o) {
 }
 
 void CheckNumbers(const BenchOptions& o) {
-  if (o.jobs < 1) throw sim::InputError("", 0, "-j", "must be at least 1");
+  if (o.jobs < 0) throw sim::InputError("", 0, "-j", "must be at least 1 (0: the usable CPUs)");
+  if (o.progress_every < 1) throw sim::InputError("", 0, "--progress-every", "must be >= 1");
   if (!(o.timeout_wall > 0.0)) throw sim::InputError("", 0, "--timeout-wall", "must be > 0 s");
 }
 
@@ -148,27 +164,31 @@ void PrintReport(const BatchReport& report, const BenchOptions& o) {
 
 void Bench(const BenchOptions& o) {
   if (o.summary_only) {
-    SummariseResults(o.out);
+    Summarise(o);
     return;
   }
   CheckNumbers(o);
-  const Shard shard = ParseShard(o.shard);
   EpisodeList list = ListEpisodes(Sources(o), o.planners, o.trials);
   for (const auto& w : list.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
+  if (!o.plan.empty()) {
+    const std::string path = WriteManifest(o.plan, MakeManifest(list.episodes));
+    std::fprintf(stderr, "dgap bench: manifest of %zu episodes in %s\n", list.episodes.size(),
+                 path.c_str());
+    return;
+  }
+  const Shard shard = ResolveShard(o.shard, [](const char* name) { return std::getenv(name); });
 
   BatchSpec spec;
   spec.episodes = std::move(list.episodes);
   spec.shard = shard;
-  spec.jobs = o.jobs;
+  spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
   spec.out_dir = o.out;
   spec.resume = o.resume;
   spec.expected_config = DefaultRunConfig();
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto show = [terminal](const BatchProgress& p) {
-    if (terminal) std::fprintf(stderr, "\r%s\033[K", FormatProgress(p).c_str());
-  };
+  const ProgressCallback show = ProgressPrinter(terminal, "dgap bench", o.progress_every);
   BatchReport report;
   {
     const StopSignals stop_signals;
@@ -180,7 +200,7 @@ void Bench(const BenchOptions& o) {
   for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
   if (report.interrupted) StopBySignal(report, o, g_stop_signal);
   PrintReport(report, o);
-  SummariseResults(o.out);
+  Summarise(o);
 }
 
 }  // namespace
@@ -205,19 +225,31 @@ void AddBenchCommand(CLI::App& app) {
       ->capture_default_str();
   bench->add_option("--trials", o->trials, "The first N scenarios of each folder (by file name)")
       ->capture_default_str();
-  bench->add_option("-j,--jobs", o->jobs, "Concurrent worker processes")->capture_default_str();
+  bench->add_option("-j,--jobs", o->jobs,
+                    "Concurrent worker processes [default: the CPUs this process may use: "
+                    "SLURM_CPUS_PER_TASK, else its affinity mask]");
+  bench
+      ->add_option("--progress-every", o->progress_every,
+                   "Without a terminal: a progress line per N episodes (and per 30 s)")
+      ->capture_default_str();
   bench->add_option("--out", o->out, "Output folder (results.jsonl, summary, plots)")
       ->capture_default_str();
   bench->add_flag("--resume", o->resume,
                   "Continue the batch in --out: skip finished episodes, re-run error records");
   bench
       ->add_option("--shard", o->shard,
-                   "Run slice K of N (1-based): episodes with index % N == K-1")
+                   "Run slice K of N (1-based): episodes with index % N == K-1; auto: "
+                   "the Slurm array task's (SLURM_ARRAY_TASK_ID/_COUNT/_MIN)")
       ->capture_default_str();
   bench
       ->add_option("--timeout-wall", o->timeout_wall,
                    "Kill a worker after this wall time and record an error [s]")
       ->capture_default_str();
+  bench->add_option("--plan", o->plan,
+                    "Write DIR/manifest.json (every episode key of the batch, all shards) and "
+                    "run nothing; check the shards with dgap merge --expect");
+  bench->add_flag("--csv", o->csv,
+                  "Also write --out/results.csv: one row per episode, one column per metric");
   bench->add_flag("--summary-only", o->summary_only,
                   "Only rewrite the summary and plots of --out from its results.jsonl");
   bench->callback([o] { Bench(*o); });

@@ -15,8 +15,11 @@
 #include <map>
 #include <stdexcept>
 
+#include "dgap/sim/input_error.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/controllers.hpp"
+#include "dgap/tools/data_dir.hpp"
+#include "dgap/tools/wilson.hpp"
 
 extern char** environ;
 
@@ -84,6 +87,8 @@ json PlannerRow(const std::string& planner, const std::vector<const json*>& reco
     row[outcome] = counts[outcome];
     row[std::string(outcome) + "_percent"] = 100.0 * counts[outcome] / std::max(n, 1);
   }
+  const ShareInterval success_ci = WilsonInterval95(counts["success"], n);
+  row["success_ci95_percent"] = {100.0 * success_ci.low, 100.0 * success_ci.high};
   row["mean_collisions"] = MeanOrNull(collisions, with_collisions);
   row["mean_time_to_goal"] = MeanOrNull(time_to_goal, successes);
   row["mean_path_length"] = MeanOrNull(path_length, successes);
@@ -95,6 +100,12 @@ json PlannerRow(const std::string& planner, const std::vector<const json*>& reco
 std::string Cell(const json& value, int decimals) {
   if (!value.is_number()) return "—";
   return fmt::format("{:.{}f}", value.get<double>(), decimals);
+}
+
+/// "low–high" of a [low, high] pair in percent, one decimal; "—" when absent.
+std::string IntervalCell(const json& pair) {
+  if (!pair.is_array() || pair.size() != 2) return "—";
+  return Cell(pair[0], 1) + "–" + Cell(pair[1], 1);
 }
 
 void WriteText(const std::string& path, const std::string& text) {
@@ -160,23 +171,26 @@ json Summarise(const std::vector<json>& records) {
 std::string SummaryMarkdown(const json& summary) {
   std::string md = fmt::format(
       "# Benchmark summary\n\n{} episodes (canonical hash `{}`). Outcome shares are of all "
-      "episodes of a row; time to goal and path length are means over its successful "
+      "episodes of a row, with the 95 % Wilson interval of the success share; time to goal and "
+      "path length are means over its successful "
       "episodes; planning time is per planner call.\n",
       summary.value("episodes", 0), summary.value("canonical_hash", std::string("?")));
   for (const auto& world : summary.at("worlds")) {
     md += fmt::format(
-        "\n## {}\n\n| planner | episodes | success % | collision % | timeout % | error % | "
+        "\n## {}\n\n| planner | episodes | success % | success 95 % CI | collision % | timeout % | "
+        "error % | "
         "collisions / trial | time to goal [s] | path length [m] | planning mean [ms] | "
-        "planning p95 [ms] |\n|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n",
+        "planning p95 [ms] |\n|---|--:|--:|:-:|--:|--:|--:|--:|--:|--:|--:|--:|\n",
         world.value("world", std::string("?")));
     for (const auto& row : world.at("planners")) {
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                        row.value("planner", std::string("?")), row.value("episodes", 0),
-                        Cell(row["success_percent"], 1), Cell(row["collision_percent"], 1),
-                        Cell(row["timeout_percent"], 1), Cell(row["error_percent"], 1),
-                        Cell(row["mean_collisions"], 2), Cell(row["mean_time_to_goal"], 1),
-                        Cell(row["mean_path_length"], 1), Cell(row["planning_time_mean_ms"], 2),
-                        Cell(row["planning_time_p95_ms"], 2));
+      md +=
+          fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      row.value("planner", std::string("?")), row.value("episodes", 0),
+                      Cell(row["success_percent"], 1), IntervalCell(row["success_ci95_percent"]),
+                      Cell(row["collision_percent"], 1), Cell(row["timeout_percent"], 1),
+                      Cell(row["error_percent"], 1), Cell(row["mean_collisions"], 2),
+                      Cell(row["mean_time_to_goal"], 1), Cell(row["mean_path_length"], 1),
+                      Cell(row["planning_time_mean_ms"], 2), Cell(row["planning_time_p95_ms"], 2));
     }
   }
   return md;
@@ -189,7 +203,12 @@ void WriteSummary(const std::string& dir, const std::vector<json>& records) {
 }
 
 std::string RenderPlots(const std::string& results_path, const std::string& dir) {
-  const std::string script = std::string(DGAP_SOURCE_DIR) + "/tools/plots/bench_plots.py";
+  std::string script;
+  try {
+    script = DataPath("tools/plots/bench_plots.py").string();
+  } catch (const sim::InputError& e) {
+    return std::string("plots skipped: ") + e.what();
+  }
   if (!fs::exists(script)) return "plots skipped: " + script + " not found";
   const std::string python = PythonWithMatplotlib();
   if (python.empty()) {

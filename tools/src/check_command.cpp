@@ -11,12 +11,14 @@
 #include <thread>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/batch_log.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_check.hpp"
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/data_dir.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/provenance.hpp"
 
@@ -28,11 +30,11 @@ using nlohmann::json;
 namespace {
 
 struct CheckOptions {
-  std::string baseline{(fs::path(DGAP_SOURCE_DIR) / "results" / kResultsFileName).string()};
+  std::string baseline;  ///< "" : the data folder's results/results.jsonl
   std::string planner{"dgap"};
   std::string out{"check_out"};
   int tolerance{1};
-  int jobs{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
+  int jobs{0};  ///< 0: UsableCpus()
   double timeout_wall{600.0};
   bool update{false};
 };
@@ -47,8 +49,7 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
     e.planner = planner;
     e.world = r.value("world", std::string());
     e.scenario = r.value("scenario", std::string());
-    const fs::path file =
-        fs::path(DGAP_SOURCE_DIR) / "scenarios" / e.world / (e.scenario + ".yaml");
+    const fs::path file = DataPath("scenarios") / e.world / (e.scenario + ".yaml");
     if (!fs::is_regular_file(file)) {
       throw sim::InputError(baseline_path, 0, r.value("episode_key", std::string("episode")),
                             "no scenario file " + file.string() +
@@ -73,14 +74,12 @@ std::vector<json> RunEpisodes(const CheckOptions& o, std::vector<EpisodeSpec> ep
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
   spec.episodes = std::move(episodes);
-  spec.jobs = o.jobs;
+  spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
   spec.out_dir = o.out;
   spec.expected_config = DefaultRunConfig();
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto show = [terminal](const BatchProgress& p) {
-    if (terminal) std::fprintf(stderr, "\r%s\033[K", FormatProgress(p).c_str());
-  };
+  const ProgressCallback show = ProgressPrinter(terminal, "dgap check", 10);
   ProcessLauncher launcher(SelfRunCommand(), o.timeout_wall);
   const BatchReport report = RunBatch(spec, launcher, show);
   if (terminal) std::fprintf(stderr, "\n");
@@ -91,9 +90,10 @@ std::vector<json> RunEpisodes(const CheckOptions& o, std::vector<EpisodeSpec> ep
 }
 
 void Check(const CheckOptions& o) {
-  if (o.jobs < 1) throw sim::InputError("", 0, "-j", "must be at least 1");
+  if (o.jobs < 0) throw sim::InputError("", 0, "-j", "must be at least 1 (0: the usable CPUs)");
   if (o.tolerance < 0) throw sim::InputError("", 0, "--tolerance", "must be >= 0");
-  const std::string baseline_path = ResultsPathOf(o.baseline);
+  const std::string baseline_path = ResultsPathOf(
+      o.baseline.empty() ? (DataPath("results") / kResultsFileName).string() : o.baseline);
   if (!fs::is_regular_file(baseline_path)) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
@@ -119,15 +119,16 @@ void AddCheckCommand(CLI::App& app) {
       "check",
       "Re-run a planner's episodes of the committed benchmark; fail (exit 1) when a world's "
       "success count drops by more than --tolerance");
-  check->add_option("--baseline", o->baseline, "Baseline results file (or its folder)")
-      ->capture_default_str();
+  check->add_option("--baseline", o->baseline,
+                    "Baseline results file (or its folder) [default: DATA/results/results.jsonl]");
   check->add_option("--planner", o->planner, "Planner whose episodes are re-run")
       ->capture_default_str();
   check->add_option("--tolerance", o->tolerance, "Successes a world may lose [episodes]")
       ->capture_default_str();
   check->add_option("--out", o->out, "Folder for the re-run's results.jsonl (replaced)")
       ->capture_default_str();
-  check->add_option("-j,--jobs", o->jobs, "Concurrent worker processes")->capture_default_str();
+  check->add_option("-j,--jobs", o->jobs,
+                    "Concurrent worker processes [default: the CPUs this process may use]");
   check
       ->add_option("--timeout-wall", o->timeout_wall,
                    "Kill a worker after this wall time and record an error [s]")

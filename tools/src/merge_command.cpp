@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
+#include "dgap/tools/cluster.hpp"
 #include "dgap/tools/commands.hpp"
 
 namespace dgap::tools {
@@ -20,7 +22,31 @@ namespace {
 struct MergeOptions {
   std::string out;
   std::vector<std::string> inputs;
+  std::string expect;  ///< manifest of dgap bench --plan; "" : no check
 };
+
+constexpr std::size_t kListedUnfinished = 20;
+
+/// Throws (nothing written yet) when an episode of the manifest is missing or an error record.
+void CheckExpected(const std::string& manifest, const std::vector<json>& records) {
+  const std::vector<std::string> keys = ReadManifestKeys(manifest);
+  const std::vector<std::string> unfinished = UnfinishedEpisodes(keys, records);
+  if (unfinished.empty()) {
+    std::fprintf(stderr, "dgap merge: all %zu episodes of %s are there\n", keys.size(),
+                 manifest.c_str());
+    return;
+  }
+  std::string list;
+  for (std::size_t i = 0; i < unfinished.size() && i < kListedUnfinished; ++i) {
+    list += (i == 0 ? "" : ", ") + unfinished[i];
+  }
+  if (unfinished.size() > kListedUnfinished) {
+    list += ", and " + std::to_string(unfinished.size() - kListedUnfinished) + " more";
+  }
+  throw std::runtime_error(std::to_string(unfinished.size()) + " of " +
+                           std::to_string(keys.size()) + " episodes of " + manifest +
+                           " are not finished (rerun their shards with --resume): " + list);
+}
 
 /// Inputs that mix builds or configurations merge, but the user should know.
 void WarnOnMixedProvenance(const std::vector<json>& records) {
@@ -67,6 +93,7 @@ void Merge(const MergeOptions& o) {
   const std::string out_path = (fs::path(o.out) / kResultsFileName).string();
   const std::vector<RecordSource> sources = ReadInputs(o, out_path);
   const std::vector<json> records = MergeRecords(sources);
+  if (!o.expect.empty()) CheckExpected(o.expect, records);
   if (records.empty()) throw sim::InputError("", 0, "merge", "the inputs hold no records");
   WarnOnMixedProvenance(records);
   fs::create_directories(o.out);
@@ -84,6 +111,9 @@ void AddMergeCommand(CLI::App& app) {
       "merge", "Combine dgap bench result files (shards) into one, with its summary and plots");
   merge->add_option("out_dir", o->out, "Output folder")->required();
   merge->add_option("inputs", o->inputs, "results.jsonl files or folders holding one")->required();
+  merge->add_option("--expect", o->expect,
+                    "Manifest of dgap bench --plan (or its folder): fail, writing nothing, "
+                    "when an episode is missing or ended in an error");
   merge->callback([o] { Merge(*o); });
 }
 

@@ -4,11 +4,13 @@
 #include <iostream>
 #include <memory>
 
+#include "dgap/sim/input_error.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/render_episode.hpp"
+#include "dgap/tools/trajectory_csv.hpp"
 
 namespace dgap::tools {
 
@@ -21,7 +23,8 @@ struct RunOptions {
   std::uint64_t seed{0};
   bool seed_given{false};
   bool pretty{false};
-  RenderOptions render;  ///< drawn when render.out_dir is set (--render DIR)
+  RenderOptions render;    ///< drawn when render.out_dir is set (--render DIR)
+  std::string trajectory;  ///< per-step CSV when set (--trajectory FILE.csv)
 };
 
 void Run(const RunOptions& options) {
@@ -31,10 +34,21 @@ void Run(const RunOptions& options) {
   const sim::SimConfig sim_config;
   const EpisodeConfig config;
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
-  const EpisodeResult result = options.render.out_dir.empty()
-                                   ? RunEpisode(map, scenario, sim_config, config, *controller)
-                                   : RunRenderedEpisode(map, scenario, sim_config, config,
-                                                        *controller, options.render, std::cerr);
+  EpisodeResult result;
+  if (!options.trajectory.empty()) {
+    if (!options.render.out_dir.empty()) {
+      throw sim::InputError("", 0, "--trajectory", "give either --trajectory or --render");
+    }
+    TrajectoryCsv csv(options.trajectory);
+    CommandTap tap(*controller);
+    result = RunEpisode(map, scenario, sim_config, config, tap, csv.Observer(tap));
+    csv.Finish();
+  } else if (options.render.out_dir.empty()) {
+    result = RunEpisode(map, scenario, sim_config, config, *controller);
+  } else {
+    result = RunRenderedEpisode(map, scenario, sim_config, config, *controller, options.render,
+                                std::cerr);
+  }
   const nlohmann::json record =
       MakeEpisodeRecord(scenario, options.planner, sim_config, config, result);
   std::cout << record.dump(options.pretty ? 2 : -1) << "\n";
@@ -60,6 +74,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--fps", options->render.fps, "Frames per simulated second with --render [Hz]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  run->add_option("--trajectory", options->trajectory,
+                  "Also write the robot's state at every physics step to this CSV file");
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
   run->callback([options] { Run(*options); });
 }

@@ -16,6 +16,7 @@
 #include "dgap/sim/scenario_generator.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/data_dir.hpp"
 
 namespace dgap::tools {
 
@@ -35,7 +36,7 @@ struct ListOptions {
   std::string map;
 };
 
-fs::path WorldsDir() { return fs::path(DGAP_SOURCE_DIR) / "worlds"; }
+fs::path WorldsDir() { return DataPath("worlds"); }
 
 /// An existing file path, or the name of a world in <repo>/worlds.
 std::string ResolveWorldArgument(const std::string& argument) {

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/trajectory_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/world.hpp"
+
+namespace dgap::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string_view StatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kNoTrajectory:
+      return "no_trajectory";
+    case PlanStatus::kFallback:
+      return "fallback";
+  }
+  return "?";
+}
+
+}  // namespace
+
+PlanStatus CommandTap::Plan(const Observation& obs) {
+  const PlanStatus status = inner_.Plan(obs);
+  status_ = StatusName(status);
+  return status;
+}
+
+sim::VelocityCommand CommandTap::Control(const Observation& obs) {
+  command_ = inner_.Control(obs);
+  return command_;
+}
+
+TrajectoryCsv::TrajectoryCsv(const std::string& path)
+    : path_(path), temporary_(path + ".tmp"), out_(temporary_, std::ios::binary | std::ios::trunc) {
+  if (!out_) throw sim::InputError(path, 0, "--trajectory", "cannot create this file");
+  out_ << kTrajectoryCsvHeader << '\n';
+}
+
+TrajectoryCsv::~TrajectoryCsv() {
+  if (finished_) return;
+  out_.close();
+  std::error_code ignored;  // a failed run: the partial rows are not worth keeping
+  fs::remove(temporary_, ignored);
+}
+
+StepObserver TrajectoryCsv::Observer(const CommandTap& tap) {
+  return [this, &tap](const sim::World& world, const Observation&) {
+    const sim::RobotState& robot = world.robot();
+    const std::string nearest =
+        world.pedestrians().empty() ? "" : fmt::format("{:.4f}", world.NearestPedestrianDistance());
+    out_ << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}\n", world.time(),
+                        robot.p_W.x(), robot.p_W.y(), robot.yaw, robot.v_W.norm(),
+                        tap.last_command().v_W.norm(), nearest, tap.last_status());
+  };
+}
+
+void TrajectoryCsv::Finish() {
+  out_.close();
+  if (!out_) throw std::runtime_error("cannot write " + temporary_);
+  fs::rename(temporary_, path_);
+  finished_ = true;
+}
+
+}  // namespace dgap::tools
