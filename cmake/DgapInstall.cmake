@@ -25,6 +25,15 @@ foreach(lib IN ITEMS sim planner)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 
+# A sanitized build's archives need the sanitizer runtime in whatever links them.
+set(DGAP_PC_EXTRA_LIBS "")
+if(DGAP_SANITIZE)
+  foreach(lib IN ITEMS dgap_sim dgap_planner)
+    target_link_options(${lib} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  endforeach()
+  set(DGAP_PC_EXTRA_LIBS "-fsanitize=address,undefined")
+endif()
+
 install(TARGETS dgap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # dgap_warnings is a private, compile-only dependency; the export needs it named all the same.
 install(TARGETS dgap_sim dgap_planner dgap_warnings EXPORT dgapTargets

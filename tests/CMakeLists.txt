@@ -32,10 +32,12 @@ endif()
 foreach(mode IN ITEMS package relocation)
   add_test(NAME install_${mode}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${mode})
-  set_tests_properties(install_${mode} PROPERTIES LABELS install TIMEOUT 300)
+  set_tests_properties(install_${mode} PROPERTIES LABELS install TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
 endforeach()
 
 # A one-node Slurm cluster on this machine runs a sharded batch (tools/slurm-test.sh); skipped,
 # with the reason, where munged/slurmctld/slurmd cannot start. Select with ctest -L slurm.
 add_test(NAME slurm_cluster COMMAND bash ${PROJECT_SOURCE_DIR}/tools/slurm-test.sh $<TARGET_FILE:dgap>)
-set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
