@@ -144,11 +144,12 @@ std::string OutcomeCounts(const BatchProgress& p) {
   return counts.empty() ? "none" : counts;
 }
 
-void PrintReport(const BatchReport& report, const BenchOptions& o) {
+void PrintReport(const BatchReport& report, const Shard& shard) {
   const BatchProgress& p = report.progress;
-  std::fprintf(
-      stderr, "dgap bench: %d/%d episodes of shard %s (%d resumed, %d run in %.1f s): %s\n", p.done,
-      p.total, o.shard.c_str(), p.resumed, p.done - p.resumed, p.elapsed, OutcomeCounts(p).c_str());
+  std::fprintf(stderr,
+               "dgap bench: %d/%d episodes of shard %d/%d (%d resumed, %d run in %.1f s): %s\n",
+               p.done, p.total, shard.index, shard.count, p.resumed, p.done - p.resumed, p.elapsed,
+               OutcomeCounts(p).c_str());
 }
 
 /// After an interrupt: say how to continue, then die by the same signal, as the shell expects.
@@ -199,7 +200,7 @@ void Bench(const BenchOptions& o) {
   if (terminal) std::fprintf(stderr, "\n");
   for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
   if (report.interrupted) StopBySignal(report, o, g_stop_signal);
-  PrintReport(report, o);
+  PrintReport(report, shard);
   Summarise(o);
 }
 
