@@ -72,6 +72,8 @@ TEST(ClusterCli, BadInputToTheNewOptionsIsExit2AndWritesNothing) {
        "SLURM_CPUS_PER_TASK: 'lots'"},
       {"bench --planners path --progress-every 0 --out " + dir + "/o", "", "--progress-every"},
       {"bench --planners path -j -1 --out " + dir + "/o", "", "-j"},
+      {"bench --planners path --plan " + test::SourcePath("README.md") + " --out " + dir + "/o", "",
+       "--plan: exists and is not a folder"},
       {"merge --expect " + dir + "/nothing.json " + dir + "/o " + dir, "", "no such manifest"},
       {"run scenarios/empty/empty_00.yaml --trajectory " + dir + "/no/dir/t.csv", "",
        "--trajectory: cannot create"},

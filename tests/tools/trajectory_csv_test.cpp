@@ -35,12 +35,12 @@ std::vector<std::string> Cells(const std::string& line) {
   return cells;
 }
 
-struct Run {
+struct CsvRun {
   EpisodeResult result;
   std::vector<std::string> lines;
 };
 
-Run RunWithCsv(const std::string& planner, const std::string& path) {
+CsvRun RunWithCsv(const std::string& planner, const std::string& path) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/empty/empty_00.yaml"));
   s.timeout = 4.0;
   const sim::StaticMap map = sim::LoadWorld(s.world);
@@ -48,7 +48,7 @@ Run RunWithCsv(const std::string& planner, const std::string& path) {
   std::unique_ptr<Controller> controller = MakeController(planner, s, sim_config);
   TrajectoryCsv csv(path);
   CommandTap tap(*controller);
-  Run run{RunEpisode(map, s, sim_config, EpisodeConfig{}, tap, csv.Observer(tap)), {}};
+  CsvRun run{RunEpisode(map, s, sim_config, EpisodeConfig{}, tap, csv.Observer(tap)), {}};
   csv.Finish();
   run.lines = Lines(test::ReadText(path));
   return run;
@@ -56,7 +56,7 @@ Run RunWithCsv(const std::string& planner, const std::string& path) {
 
 TEST(TrajectoryCsv, ARowPerPhysicsStepWithEveryColumnAndTheSameEpisode) {
   const std::string dir = test::TempDir("trajectory_csv");
-  const Run run = RunWithCsv("dgap", dir + "/t.csv");
+  const CsvRun run = RunWithCsv("dgap", dir + "/t.csv");
   ASSERT_FALSE(run.lines.empty());
   EXPECT_EQ(run.lines[0], kTrajectoryCsvHeader);
   const sim::SimConfig sim_config;

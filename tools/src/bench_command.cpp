@@ -211,8 +211,10 @@ void AddBenchCommand(CLI::App& app) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Run a batch of (planner, world, scenario) episodes in worker processes");
   bench
-      ->add_option("--worlds", o->worlds,
-                   "Worlds: <repo>/scenarios/NAME/*.yaml (default: empty,factory,hospital)")
+      ->add_option(
+          "--worlds", o->worlds,
+          "Worlds: DATA/scenarios/NAME/*.yaml (DATA: share/dgap or $DGAP_DATA_DIR; default: "
+          "empty,factory,hospital)")
       ->delimiter(',');
   bench
       ->add_option("--scenarios", o->scenarios,

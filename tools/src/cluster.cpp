@@ -85,6 +85,10 @@ json MakeManifest(const std::vector<EpisodeSpec>& episodes) {
 }
 
 std::string WriteManifest(const std::string& dir, const json& manifest) {
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw sim::InputError(dir, 0, "--plan", "exists and is not a folder");
+  }
   fs::create_directories(dir);
   const fs::path path = fs::path(dir) / kManifestFileName;
   const fs::path temporary = fs::path(dir) / (std::string(kManifestFileName) + ".tmp");

@@ -28,8 +28,8 @@ struct MergeOptions {
 constexpr std::size_t kListedUnfinished = 20;
 
 /// Throws (nothing written yet) when an episode of the manifest is missing or an error record.
-void CheckExpected(const std::string& manifest, const std::vector<json>& records) {
-  const std::vector<std::string> keys = ReadManifestKeys(manifest);
+void CheckExpected(const std::string& manifest, const std::vector<std::string>& keys,
+                   const std::vector<json>& records) {
   const std::vector<std::string> unfinished = UnfinishedEpisodes(keys, records);
   if (unfinished.empty()) {
     std::fprintf(stderr, "dgap merge: all %zu episodes of %s are there\n", keys.size(),
@@ -91,9 +91,12 @@ std::vector<RecordSource> ReadInputs(const MergeOptions& o, const std::string& o
 
 void Merge(const MergeOptions& o) {
   const std::string out_path = (fs::path(o.out) / kResultsFileName).string();
+  // The manifest first: a bad --expect is reported before any input is read.
+  const std::vector<std::string> expected =
+      o.expect.empty() ? std::vector<std::string>{} : ReadManifestKeys(o.expect);
   const std::vector<RecordSource> sources = ReadInputs(o, out_path);
   const std::vector<json> records = MergeRecords(sources);
-  if (!o.expect.empty()) CheckExpected(o.expect, records);
+  if (!o.expect.empty()) CheckExpected(o.expect, expected, records);
   if (records.empty()) throw sim::InputError("", 0, "merge", "the inputs hold no records");
   WarnOnMixedProvenance(records);
   fs::create_directories(o.out);
