@@ -57,6 +57,7 @@ add_subdirectory(tools)
 if(DGAP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(DgapInstall)
 
 if(DGAP_BUILD_TESTS)
   enable_testing()

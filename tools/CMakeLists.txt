@@ -17,7 +17,7 @@ function(dgap_tools_library name dir)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE dgap_warnings)
   target_compile_definitions(${name} PRIVATE DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+    DGAP_BUILD_TYPE="${CMAKE_BUILD_TYPE}" DGAP_VERSION="${PROJECT_VERSION}"
     DGAP_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
     DGAP_SANITIZED=$<BOOL:${DGAP_SANITIZE}>)
   if(DGAP_BUILD_RENDER)

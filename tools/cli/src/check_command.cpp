@@ -12,6 +12,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/arena_suite.hpp"
+#include "dgap/tools/batch_log.hpp"
 #include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_check.hpp"
 #include "dgap/tools/bench_launcher.hpp"
@@ -19,6 +20,7 @@
 #include "dgap/tools/bench_summary.hpp"
 #include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/data_dir.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/provenance.hpp"
 
@@ -30,14 +32,15 @@ using nlohmann::json;
 namespace {
 
 struct CheckOptions {
-  std::string baseline{(fs::path(DGAP_SOURCE_DIR) / "results" / kResultsFileName).string()};
-  std::string arena_baseline{
-      (fs::path(DGAP_SOURCE_DIR) / "results" / "arena" / kResultsFileName).string()};
+  std::string baseline;        ///< "": the data folder's results/results.jsonl
+  /// "": the data folder's results/arena/results.jsonl when `baseline` is the default too (an
+  /// explicit --baseline checks that file alone); "none": skip the Arena episodes.
+  std::string arena_baseline;
   std::string arena_dir;
   std::string planner{"dgap"};
   std::string out{"check_out"};
   int tolerance{1};
-  int jobs{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
+  int jobs{0};  ///< 0: UsableCpus()
   double timeout_wall{600.0};
   bool update{false};
 };
@@ -52,8 +55,7 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
     e.planner = planner;
     e.world = r.value("world", std::string());
     e.scenario = r.value("scenario", std::string());
-    const fs::path file =
-        fs::path(DGAP_SOURCE_DIR) / "scenarios" / e.world / (e.scenario + ".yaml");
+    const fs::path file = DataPath("scenarios") / e.world / (e.scenario + ".yaml");
     if (!fs::is_regular_file(file)) {
       throw sim::InputError(baseline_path, 0, r.value("episode_key", std::string("episode")),
                             "no scenario file " + file.string() +
@@ -95,14 +97,12 @@ std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
   spec.episodes = std::move(episodes);
-  spec.jobs = o.jobs;
+  spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
   spec.out_dir = out;
   spec.expected_config = DefaultRunConfig();
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto show = [terminal](const BatchProgress& p) {
-    if (terminal) std::fprintf(stderr, "\r%s\033[K", FormatProgress(p).c_str());
-  };
+  const ProgressCallback show = ProgressPrinter(terminal, "dgap check", 10);
   ProcessLauncher launcher(SelfRunCommand(), o.timeout_wall);
   const BatchReport report = RunBatch(spec, launcher, show);
   if (terminal) std::fprintf(stderr, "\n");
@@ -126,11 +126,19 @@ void UpdateBaseline(const std::string& baseline_path, const std::vector<json>& b
   SummariseResults(fs::path(baseline_path).parent_path().string());
 }
 
+/// The Arena baseline the options name, or "" when the Arena episodes are not checked.
+std::string ArenaBaselinePath(const CheckOptions& o) {
+  if (o.arena_baseline == "none") return "";
+  if (!o.arena_baseline.empty()) return ResultsPathOf(o.arena_baseline);
+  if (!o.baseline.empty()) return "";
+  return (DataPath("results") / "arena" / kResultsFileName).string();
+}
+
 /// The Arena part of the gate: re-runs the Arena baseline's episodes of the planner when both
 /// the baseline and the data folder are there. Returns whether it passed (or was skipped).
 bool CheckArena(const CheckOptions& o) {
-  if (o.arena_baseline.empty()) return true;
-  const std::string baseline_path = ResultsPathOf(o.arena_baseline);
+  const std::string baseline_path = ArenaBaselinePath(o);
+  if (baseline_path.empty()) return true;
   if (!fs::is_regular_file(baseline_path)) {
     std::fprintf(stderr, "dgap check: no Arena baseline %s, Arena episodes not checked\n",
                  baseline_path.c_str());
@@ -166,9 +174,10 @@ bool CheckArena(const CheckOptions& o) {
 }
 
 void Check(const CheckOptions& o) {
-  if (o.jobs < 1) throw sim::InputError("", 0, "-j", "must be at least 1");
+  if (o.jobs < 0) throw sim::InputError("", 0, "-j", "must be at least 1 (0: the usable CPUs)");
   if (o.tolerance < 0) throw sim::InputError("", 0, "--tolerance", "must be >= 0");
-  const std::string baseline_path = ResultsPathOf(o.baseline);
+  const std::string baseline_path = ResultsPathOf(
+      o.baseline.empty() ? (DataPath("results") / kResultsFileName).string() : o.baseline);
   if (!fs::is_regular_file(baseline_path)) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
@@ -189,7 +198,7 @@ void Check(const CheckOptions& o) {
   }
   if (!passed) throw std::runtime_error("success rate dropped against " + baseline_path);
   if (!arena_passed) {
-    throw std::runtime_error("success rate dropped against " + ResultsPathOf(o.arena_baseline));
+    throw std::runtime_error("success rate dropped against " + ArenaBaselinePath(o));
   }
 }
 
@@ -201,13 +210,12 @@ void AddCheckCommand(CLI::App& app) {
       "check",
       "Re-run a planner's episodes of the committed benchmark; fail (exit 1) when a world's "
       "success count drops by more than --tolerance");
-  check->add_option("--baseline", o->baseline, "Baseline results file (or its folder)")
-      ->capture_default_str();
-  check
-      ->add_option("--arena-baseline", o->arena_baseline,
-                   "Baseline of the Arena-Rosnav suite, re-run too when the data folder is there "
-                   "(\"\" to skip)")
-      ->capture_default_str();
+  check->add_option("--baseline", o->baseline,
+                    "Baseline results file (or its folder) [default: DATA/results/results.jsonl]");
+  check->add_option("--arena-baseline", o->arena_baseline,
+                    "Baseline of the Arena-Rosnav suite, re-run too when the data folder is there "
+                    "[default: DATA/results/arena/results.jsonl unless --baseline is given; "
+                    "'none' skips it]");
   check->add_option("--arena-dir", o->arena_dir,
                     "Arena-Rosnav data folder (default: $DGAP_ARENA_DIR, else ../shared/arena "
                     "beside the source tree)");
@@ -217,7 +225,8 @@ void AddCheckCommand(CLI::App& app) {
       ->capture_default_str();
   check->add_option("--out", o->out, "Folder for the re-run's results.jsonl (replaced)")
       ->capture_default_str();
-  check->add_option("-j,--jobs", o->jobs, "Concurrent worker processes")->capture_default_str();
+  check->add_option("-j,--jobs", o->jobs,
+                    "Concurrent worker processes [default: the CPUs this process may use]");
   check
       ->add_option("--timeout-wall", o->timeout_wall,
                    "Kill a worker after this wall time and record an error [s]")

@@ -19,6 +19,7 @@
 #include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
+#include "dgap/tools/data_dir.hpp"
 
 namespace dgap::tools {
 
@@ -38,7 +39,7 @@ struct ListOptions {
   std::string map;
 };
 
-fs::path WorldsDir() { return fs::path(DGAP_SOURCE_DIR) / "worlds"; }
+fs::path WorldsDir() { return DataPath("worlds"); }
 
 /// An existing file path, or the name of a world in <repo>/worlds.
 std::string ResolveWorldArgument(const std::string& argument) {

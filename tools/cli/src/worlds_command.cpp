@@ -17,6 +17,7 @@
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/tools/commands.hpp"
+#include "dgap/tools/data_dir.hpp"
 
 namespace dgap::tools {
 
@@ -35,13 +36,13 @@ struct ExportOptions {
 std::string WorldFile(const std::string& argument) {
   std::error_code error;
   if (fs::is_regular_file(argument, error)) return argument;
-  const fs::path named = fs::path(DGAP_SOURCE_DIR) / "worlds" / (argument + ".yaml");
+  const fs::path named = DataPath("worlds") / (argument + ".yaml");
   if (argument.find('/') == std::string::npos && fs::is_regular_file(named, error)) {
     return named.string();
   }
   throw sim::InputError("", 0, "WORLD",
                         "'" + argument + "' is neither a file nor a world in " +
-                            (fs::path(DGAP_SOURCE_DIR) / "worlds").string());
+                            DataPath("worlds").string());
 }
 
 /// "hospital" at 0.1 → "hospital_0.1m": the exported map's file stem and so its world name.
