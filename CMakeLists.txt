@@ -13,6 +13,11 @@ option(DGAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DGAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DGAP_BUILD_RENDER "Build the OSMesa renderer" ON)
 option(DGAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DGAP_BUILD_PYTHON "Build the Python package dgap (pybind11)" ON)
+if(DGAP_BUILD_PYTHON)
+  # The libraries are linked into the Python extension, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(DGAP_SANITIZE)
   # Sanitizer builds exist to run the tests: -O1 with line tables compiles ≈ 2× faster than
   # -O2 -g under ASan and still gives file:line in every report.
@@ -47,6 +52,9 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)
+if(DGAP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DGAP_BUILD_TESTS)
   enable_testing()

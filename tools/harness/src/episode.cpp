@@ -219,8 +219,9 @@ EpisodeScheduler::EpisodeScheduler(const sim::StaticMap& map, const sim::Scenari
   done_ = max_steps_ <= 0;
 }
 
-bool EpisodeScheduler::Step(const StepObserver& observer) {
-  if (done_) return false;
+void EpisodeScheduler::Perceive() {
+  if (perceived_) return;
+  perceived_ = true;
   StageSeconds& stage = result_.stage_seconds;
   obs_.time = world_.time();
   if (step_ % scan_every_ == 0) {
@@ -240,6 +241,13 @@ bool EpisodeScheduler::Step(const StepObserver& observer) {
     if (status == PlanStatus::kNoTrajectory) ++result_.plan_no_trajectory;
     if (status == PlanStatus::kFallback) ++result_.plan_fallbacks;
   }
+}
+
+bool EpisodeScheduler::Step(const StepObserver& observer) {
+  if (done_) return false;
+  Perceive();
+  perceived_ = false;
+  StageSeconds& stage = result_.stage_seconds;
   if (step_ % control_every_ == 0) {
     const auto start = std::chrono::steady_clock::now();
     command_ = controller_.Control(obs_);
@@ -271,6 +279,13 @@ bool EpisodeScheduler::StepControlPeriod(const StepObserver& observer) {
   if (!Step(observer)) return false;
   while (!done_ && step_ % control_every_ != 0) Step(observer);
   return !done_;
+}
+
+bool EpisodeScheduler::AdvanceToControl(const StepObserver& observer) {
+  while (!done_ && step_ % control_every_ != 0) Step(observer);
+  if (done_) return false;
+  Perceive();
+  return true;
 }
 
 EpisodeResult EpisodeScheduler::Finish() {

@@ -151,6 +151,11 @@ class EpisodeScheduler {
   bool Step(const StepObserver& observer = {});
   /// Physics steps until the next control call is due or the episode is over; false once over.
   bool StepControlPeriod(const StepObserver& observer = {});
+  /// Physics steps until a control call is due, then that step's scan and plan calls, stopping
+  /// just before Control: observation() is then what Control will see (for a caller that
+  /// chooses the command, e.g. the Python environment). The next Step carries on from there;
+  /// the sequence of calls is the same as with Step alone. False once the episode is over.
+  bool AdvanceToControl(const StepObserver& observer = {});
   bool done() const { return done_; }
   const sim::World& world() const { return world_; }
   const Observation& observation() const { return obs_; }
@@ -174,6 +179,10 @@ class EpisodeScheduler {
   std::int64_t step_{0};
   std::int64_t max_steps_{0};
   bool done_{false};
+  bool perceived_{false};  ///< this step's scan and plan calls are done (AdvanceToControl)
+
+  /// The scan and plan calls due at this step, once.
+  void Perceive();
 };
 
 /// Runs one episode to its end (an EpisodeScheduler stepped until done). The controller is

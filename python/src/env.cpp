@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+#include "env.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dgap/angles.hpp"
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/controllers.hpp"
+#include "dgap/tools/episode_record.hpp"
+
+namespace dgap::python {
+
+namespace {
+
+constexpr const char* kOverridesName = "<overrides>";
+
+/// `over` merged into a copy of `base`, mapping by mapping; other values replace.
+YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base || base.IsNull() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& item : over) {
+    const std::string key = item.first.as<std::string>();
+    out[key] = Merged(out[key], item.second);
+  }
+  return out;
+}
+
+/// Rotation of a world-frame vector into the robot frame at heading `yaw`.
+Eigen::Vector2d ToRobot(const Eigen::Vector2d& v_W, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {c * v_W.x() + s * v_W.y(), -s * v_W.x() + c * v_W.y()};
+}
+
+Eigen::Vector2d ToWorld(const Eigen::Vector2d& v_R, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {c * v_R.x() - s * v_R.y(), s * v_R.x() + c * v_R.y()};
+}
+
+}  // namespace
+
+sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const std::string& map,
+                                        std::optional<std::uint64_t> seed,
+                                        std::optional<double> timeout,
+                                        const std::string& overrides_json) {
+  sim::Scenario scenario = sim::LoadScenario(scenario_path, map);
+  if (seed) scenario.seed = *seed;
+  if (timeout) {
+    if (!(std::isfinite(*timeout) && *timeout > 0.0)) {
+      throw sim::InputError(kOverridesName, 0, "timeout",
+                            "must be a positive number of seconds (got " +
+                                std::to_string(*timeout) + ")");
+    }
+    scenario.timeout = *timeout;
+  }
+  if (overrides_json.empty()) return scenario;
+  const YAML::Node overrides = sim::LoadYamlString(overrides_json, kOverridesName);
+  // Check the overrides alone, for every planner, so errors name them and not the scenario.
+  sim::Scenario alone = scenario;
+  alone.source = kOverridesName;
+  alone.planner = overrides;
+  const sim::SimConfig sim_config;
+  for (const std::string& name : tools::ControllerNames()) {
+    tools::MakeController(name, alone, sim_config);
+  }
+  scenario.planner = Merged(scenario.planner, overrides);
+  return scenario;
+}
+
+CommandController::CommandController(std::unique_ptr<tools::Controller> inner,
+                                     double control_rate)
+    : inner_(std::move(inner)), control_rate_(control_rate) {}
+
+tools::ControllerRates CommandController::rates() const {
+  if (inner_) return inner_->rates();
+  return {.scan = control_rate_, .plan = control_rate_, .control = control_rate_};
+}
+
+void CommandController::OnScan(const tools::Observation& obs) {
+  if (inner_) inner_->OnScan(obs);
+}
+
+tools::PlanStatus CommandController::Plan(const tools::Observation& obs) {
+  return inner_ ? inner_->Plan(obs) : tools::PlanStatus::kOk;
+}
+
+sim::VelocityCommand CommandController::Control(const tools::Observation& obs) {
+  const double yaw = obs.robot->yaw;
+  sim::VelocityCommand command;
+  if (inner_) {
+    command = inner_->Control(obs);
+    const Eigen::Vector2d v_R = ToRobot(command.v_W, yaw);
+    planner_R_[0] = v_R.x();
+    planner_R_[1] = v_R.y();
+    planner_R_[2] = command.yaw_rate;
+  }
+  if (has_command_ || !inner_) {
+    command.v_W = ToWorld({command_R_[0], command_R_[1]}, yaw);
+    command.yaw_rate = command_R_[2];
+    has_command_ = false;
+  }
+  const Eigen::Vector2d v_R = ToRobot(command.v_W, yaw);
+  applied_R_[0] = v_R.x();
+  applied_R_[1] = v_R.y();
+  applied_R_[2] = command.yaw_rate;
+  return command;
+}
+
+void CommandController::Report(tools::EpisodeResult* result) const {
+  if (inner_) inner_->Report(result);
+}
+
+std::string_view CommandController::name() const {
+  return inner_ ? inner_->name() : std::string_view("external");
+}
+
+const dgap::PlanResult* CommandController::last_plan() const {
+  return inner_ ? inner_->last_plan() : nullptr;
+}
+
+std::span<const Eigen::Vector2d> CommandController::mpc_prediction_W() const {
+  return inner_ ? inner_->mpc_prediction_W() : std::span<const Eigen::Vector2d>{};
+}
+
+void CommandController::SetCommand(double vx_R, double vy_R, double yaw_rate) {
+  command_R_[0] = vx_R;
+  command_R_[1] = vy_R;
+  command_R_[2] = yaw_rate;
+  has_command_ = true;
+}
+
+const char* ToString(EnvStatus status) {
+  switch (status) {
+    case EnvStatus::kRunning:
+      return "running";
+    case EnvStatus::kSuccess:
+      return "success";
+    case EnvStatus::kCollision:
+      return "collision";
+    case EnvStatus::kTimeout:
+      return "timeout";
+  }
+  return "unknown";
+}
+
+Env::Env(const EnvOptions& options)
+    : options_(options),
+      scenario_(LoadScenarioWithOverrides(options.scenario, options.map, options.seed,
+                                          options.timeout, options.overrides_json)),
+      map_(sim::LoadWorld(scenario_.world)),
+      beams_(sim_config_.laser.beams) {
+  if (options_.scan_stack < 1) {
+    throw sim::InputError(kOverridesName, 0, "scan_stack",
+                          "must be at least 1 (got " + std::to_string(options_.scan_stack) + ")");
+  }
+  if (!options_.planner.empty()) {
+    // Fails early on an unknown planner name or bad planner overrides.
+    tools::MakeController(options_.planner, scenario_, sim_config_);
+  }
+  scans_.assign(static_cast<std::size_t>(options_.scan_stack * beams_), 0.0);
+  pedestrians_.assign(scenario_.agents.size() * 4, 0.0);
+}
+
+Env::~Env() = default;
+
+void Env::Reset(std::optional<std::uint64_t> seed) {
+  if (seed) scenario_.seed = *seed;
+  scheduler_.reset();
+  std::unique_ptr<tools::Controller> inner;
+  if (!options_.planner.empty()) {
+    inner = tools::MakeController(options_.planner, scenario_, sim_config_);
+    if (std::abs(inner->rates().control - options_.control_rate) > 1e-9) {
+      throw sim::InputError(kOverridesName, 0, "control_rate",
+                            "planner '" + options_.planner + "' runs at " +
+                                std::to_string(inner->rates().control) +
+                                " Hz; pass control_rate=" + std::to_string(inner->rates().control) +
+                                " (got " + std::to_string(options_.control_rate) + ")");
+    }
+  }
+  controller_ = std::make_unique<CommandController>(std::move(inner), options_.control_rate);
+  scheduler_ = std::make_unique<tools::EpisodeScheduler>(map_, scenario_, sim_config_,
+                                                         episode_config_, *controller_);
+  status_ = EnvStatus::kRunning;
+  collisions_before_ = 0;
+  new_collisions_ = 0;
+  record_ = nullptr;
+  scheduler_->AdvanceToControl();
+  Observe(true);
+  EndIfOver();
+}
+
+void Env::Step(const double* command) {
+  if (!scheduler_) throw std::logic_error("step() before reset()");
+  if (status_ != EnvStatus::kRunning) {
+    throw std::logic_error(std::string("step() after the episode ended (") + ToString(status_) +
+                           "); call reset()");
+  }
+  if (command) {
+    controller_->SetCommand(command[0], command[1], command[2]);
+  } else if (!controller_->has_planner()) {
+    throw std::invalid_argument("step(None) needs a planner: pass planner= to Env");
+  }
+  collisions_before_ = collisions();
+  scheduler_->Step();
+  scheduler_->AdvanceToControl();
+  new_collisions_ = collisions() - collisions_before_;
+  Observe(false);
+  EndIfOver();
+}
+
+std::int64_t Env::StepZero(std::int64_t max_steps) {
+  static constexpr double kZero[3] = {0.0, 0.0, 0.0};
+  std::int64_t n = 0;
+  while (n < max_steps && status_ == EnvStatus::kRunning) {
+    Step(kZero);
+    ++n;
+  }
+  return n;
+}
+
+double Env::time() const { return scheduler_ ? scheduler_->world().time() : 0.0; }
+
+int Env::collisions() const { return scheduler_ ? scheduler_->world().collision_count() : 0; }
+
+const double* Env::scan() const { return scheduler_->observation().scan->ranges.data(); }
+
+void Env::Observe(bool first) {
+  const sim::World& world = scheduler_->world();
+  const sim::RobotState& robot = world.robot();
+  const std::vector<double>& ranges = scheduler_->observation().scan->ranges;
+  const std::size_t n = static_cast<std::size_t>(beams_);
+  const std::size_t k = static_cast<std::size_t>(options_.scan_stack);
+  if (first) {
+    for (std::size_t i = 0; i < k; ++i) std::copy(ranges.begin(), ranges.end(), &scans_[i * n]);
+  } else {
+    std::copy(scans_.begin() + static_cast<std::ptrdiff_t>(n), scans_.end(), scans_.begin());
+    std::copy(ranges.begin(), ranges.end(), &scans_[(k - 1) * n]);
+  }
+  const Eigen::Vector2d to_goal = scenario_.goal - robot.p_W;
+  goal_[0] = to_goal.norm();
+  goal_[1] = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - robot.yaw);
+  const Eigen::Vector2d v_R = ToRobot(robot.v_W, robot.yaw);
+  velocity_[0] = v_R.x();
+  velocity_[1] = v_R.y();
+  velocity_[2] = robot.yaw_rate;
+  pose_[0] = robot.p_W.x();
+  pose_[1] = robot.p_W.y();
+  pose_[2] = robot.yaw;
+  if (!options_.pedestrians) return;
+  std::size_t i = 0;
+  for (const sim::PedestrianState& p : world.pedestrians()) {
+    const Eigen::Vector2d p_R = ToRobot(p.p_W - robot.p_W, robot.yaw);
+    const Eigen::Vector2d v_ped_R = ToRobot(p.v_W, robot.yaw);
+    pedestrians_[i++] = p_R.x();
+    pedestrians_[i++] = p_R.y();
+    pedestrians_[i++] = v_ped_R.x();
+    pedestrians_[i++] = v_ped_R.y();
+  }
+}
+
+void Env::EndIfOver() {
+  // The loop's order: timeout, then collision, then success.
+  const bool over = scheduler_->done();
+  const bool collided = collisions() > 0;
+  if (!over && !(collided && options_.terminate_on_collision)) return;
+  const bool reached = (scheduler_->world().robot().p_W - scenario_.goal).norm() <=
+                       episode_config_.goal_radius;
+  if (over && !reached) {
+    status_ = EnvStatus::kTimeout;
+  } else {
+    status_ = collided ? EnvStatus::kCollision : EnvStatus::kSuccess;
+  }
+  const tools::EpisodeResult result = scheduler_->Finish();
+  const std::string planner = options_.planner.empty() ? "external" : options_.planner;
+  record_ = tools::MakeEpisodeRecord(scenario_, planner, sim_config_, episode_config_, result);
+  // An episode ended by a collision has not timed out (the loop alone would run on).
+  if (status_ == EnvStatus::kCollision) record_["outcome"] = ToString(status_);
+}
+
+const nlohmann::json& Env::record() const {
+  if (record_.is_null()) throw std::logic_error("record() before the episode ended");
+  return record_;
+}
+
+nlohmann::json RunEpisodeRecord(const std::string& scenario_path, const std::string& planner,
+                                const std::string& map, std::optional<std::uint64_t> seed,
+                                std::optional<double> timeout, const std::string& overrides_json) {
+  const sim::Scenario scenario =
+      LoadScenarioWithOverrides(scenario_path, map, seed, timeout, overrides_json);
+  const sim::StaticMap static_map = sim::LoadWorld(scenario.world);
+  const sim::SimConfig sim_config;
+  const tools::EpisodeConfig config;
+  std::unique_ptr<tools::Controller> controller =
+      tools::MakeController(planner, scenario, sim_config);
+  const tools::EpisodeResult result =
+      tools::RunEpisode(static_map, scenario, sim_config, config, *controller);
+  return tools::MakeEpisodeRecord(scenario, planner, sim_config, config, result);
+}
+
+}  // namespace dgap::python
