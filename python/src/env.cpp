@@ -48,9 +48,9 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const 
   if (seed) scenario.seed = *seed;
   if (timeout) {
     if (!(std::isfinite(*timeout) && *timeout > 0.0)) {
-      throw sim::InputError(kOverridesName, 0, "timeout",
-                            "must be a positive number of seconds (got " +
-                                std::to_string(*timeout) + ")");
+      throw sim::InputError(
+          kOverridesName, 0, "timeout",
+          "must be a positive number of seconds (got " + std::to_string(*timeout) + ")");
     }
     scenario.timeout = *timeout;
   }
@@ -68,8 +68,7 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const 
   return scenario;
 }
 
-CommandController::CommandController(std::unique_ptr<tools::Controller> inner,
-                                     double control_rate)
+CommandController::CommandController(std::unique_ptr<tools::Controller> inner, double control_rate)
     : inner_(std::move(inner)), control_rate_(control_rate) {}
 
 tools::ControllerRates CommandController::rates() const {
@@ -155,8 +154,15 @@ Env::Env(const EnvOptions& options)
                           "must be at least 1 (got " + std::to_string(options_.scan_stack) + ")");
   }
   if (!options_.planner.empty()) {
-    // Fails early on an unknown planner name or bad planner overrides.
-    tools::MakeController(options_.planner, scenario_, sim_config_);
+    // Fails early on an unknown planner name, bad planner overrides or another control rate.
+    const double rate =
+        tools::MakeController(options_.planner, scenario_, sim_config_)->rates().control;
+    if (std::abs(rate - options_.control_rate) > 1e-9) {
+      throw sim::InputError(kOverridesName, 0, "control_rate",
+                            "planner '" + options_.planner + "' runs at " + std::to_string(rate) +
+                                " Hz; pass control_rate=" + std::to_string(rate) + " (got " +
+                                std::to_string(options_.control_rate) + ")");
+    }
   }
   scans_.assign(static_cast<std::size_t>(options_.scan_stack * beams_), 0.0);
   pedestrians_.assign(scenario_.agents.size() * 4, 0.0);
@@ -170,13 +176,6 @@ void Env::Reset(std::optional<std::uint64_t> seed) {
   std::unique_ptr<tools::Controller> inner;
   if (!options_.planner.empty()) {
     inner = tools::MakeController(options_.planner, scenario_, sim_config_);
-    if (std::abs(inner->rates().control - options_.control_rate) > 1e-9) {
-      throw sim::InputError(kOverridesName, 0, "control_rate",
-                            "planner '" + options_.planner + "' runs at " +
-                                std::to_string(inner->rates().control) +
-                                " Hz; pass control_rate=" + std::to_string(inner->rates().control) +
-                                " (got " + std::to_string(options_.control_rate) + ")");
-    }
   }
   controller_ = std::make_unique<CommandController>(std::move(inner), options_.control_rate);
   scheduler_ = std::make_unique<tools::EpisodeScheduler>(map_, scenario_, sim_config_,
@@ -264,8 +263,8 @@ void Env::EndIfOver() {
   const bool over = scheduler_->done();
   const bool collided = collisions() > 0;
   if (!over && !(collided && options_.terminate_on_collision)) return;
-  const bool reached = (scheduler_->world().robot().p_W - scenario_.goal).norm() <=
-                       episode_config_.goal_radius;
+  const bool reached =
+      (scheduler_->world().robot().p_W - scenario_.goal).norm() <= episode_config_.goal_radius;
   if (over && !reached) {
     status_ = EnvStatus::kTimeout;
   } else {

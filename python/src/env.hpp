@@ -21,9 +21,9 @@ namespace dgap::python {
 
 /// What Env is built from (the keyword arguments of dgap.Env).
 struct EnvOptions {
-  std::string scenario;     ///< our YAML scenario, or an Arena JSON file with `map`
-  std::string map;          ///< ROS map YAML for an Arena scenario, else ""
-  std::string planner;      ///< a built-in planner acting on step(None); "" for none
+  std::string scenario;               ///< our YAML scenario, or an Arena JSON file with `map`
+  std::string map;                    ///< ROS map YAML for an Arena scenario, else ""
+  std::string planner;                ///< a built-in planner acting on step(None); "" for none
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's root seed
   double control_rate{10.0};          ///< env steps per simulated second [Hz]
   std::string overrides_json;         ///< planner override sections, JSON ("" for none)
@@ -108,11 +108,11 @@ class Env {
   const sim::Scenario& scenario() const { return scenario_; }
 
   // Observation buffers, valid until the next Reset or Step.
-  const double* scan() const;                     ///< beams ranges [m]
+  const double* scan() const;                            ///< beams ranges [m]
   const double* scans() const { return scans_.data(); }  ///< scan_stack × beams, newest last
-  const double* goal() const { return goal_; }    ///< distance [m], bearing in R [rad]
+  const double* goal() const { return goal_; }           ///< distance [m], bearing in R [rad]
   const double* velocity() const { return velocity_; }   ///< v_x, v_y in R [m/s], yaw rate
-  const double* pose() const { return pose_; }    ///< x, y [m], yaw [rad] in W
+  const double* pose() const { return pose_; }           ///< x, y [m], yaw [rad] in W
   const double* pedestrians() const { return pedestrians_.data(); }  ///< N × (x, y, vx, vy) in R
 
   /// The episode's record as `dgap run` writes it (planner "external" without a planner);

@@ -26,7 +26,7 @@ py::array Export(const double* data, std::vector<py::ssize_t> shape, bool copy,
   if (copy) return Array(shape, data);
   Array view(shape, data, owner);
   py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(view);
+  return view;
 }
 
 /// The robot-frame command (v_x, v_y[, yaw rate]) of an action. @throws ValueError/TypeError.
@@ -167,10 +167,8 @@ PYBIND11_MODULE(_dgap, m) {
             return self.cast<PyEnv&>().Reset(self, seed);
           },
           py::arg("seed"))
-      .def("step",
-           [](py::object self, py::handle action) {
-             return self.cast<PyEnv&>().Step(self, action);
-           })
+      .def("step", [](py::object self,
+                      py::handle action) { return self.cast<PyEnv&>().Step(self, action); })
       .def("info", &PyEnv::Info)
       .def("record_json", &PyEnv::RecordJson)
       .def("step_zero", &PyEnv::StepZero, py::arg("max_steps"),
@@ -195,8 +193,8 @@ PYBIND11_MODULE(_dgap, m) {
         py::gil_scoped_release release;
         return RunEpisodeRecord(scenario, planner, map, seed, timeout, overrides_json).dump();
       },
-      py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"),
-      py::arg("timeout"), py::arg("overrides_json"));
+      py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"), py::arg("timeout"),
+      py::arg("overrides_json"));
 
   AddPlanner(m);
 }

@@ -65,7 +65,7 @@ def test_step_advances_one_control_period_and_moves_in_the_robot_frame():
     assert info["time"] == pytest.approx(1.0)
     assert not terminated and not truncated
     # Forward in the robot frame is along the heading in the world frame.
-    assert obs["velocity"][0] == pytest.approx(0.5, abs=1e-3)
+    assert obs["velocity"][0] == pytest.approx(0.5, abs=0.01)  # first-order tracker, gain 5
     assert abs(obs["velocity"][1]) < 1e-3
     assert isinstance(reward, float)
     np.testing.assert_allclose(info["action"], [0.5, 0.0, 0.0])
@@ -245,7 +245,7 @@ def test_bad_input_messages(tmp_path):
     with pytest.raises(ValueError, match="unknown planner"):
         dgap.Env(HOSPITAL_00, planner="nope")
     with pytest.raises(ValueError, match="control_rate"):
-        dgap.Env(HOSPITAL_00, planner="dgap", control_rate=20.0).reset()
+        dgap.Env(HOSPITAL_00, planner="dgap", control_rate=20.0)
     with pytest.raises(ValueError, match="timeout"):
         dgap.Env(HOSPITAL_00, timeout=-1)
 

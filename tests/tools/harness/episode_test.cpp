@@ -140,6 +140,27 @@ TEST(EpisodeTest, EveryPlannerReplaysBitForBit) {
   }
 }
 
+// AdvanceToControl stops before a control call with that step's scan and plan done; stepping
+// on from there makes the same calls in the same order as Step alone, so the same episode.
+TEST(EpisodeTest, AdvanceToControlKeepsTheEpisode) {
+  const sim::Scenario s = ShortScenario("scenarios/hospital/hospital_00.yaml", 6.0);
+  const sim::StaticMap map = sim::LoadWorld(s.world);
+  const auto reference = MakeController("dgap", s, sim::SimConfig{});
+  const std::uint64_t expected =
+      RunEpisode(map, s, sim::SimConfig{}, EpisodeConfig{}, *reference).trajectory_hash;
+  const auto controller = MakeController("dgap", s, sim::SimConfig{});
+  EpisodeScheduler scheduler(map, s, sim::SimConfig{}, EpisodeConfig{}, *controller);
+  int controls = 0;
+  while (scheduler.AdvanceToControl()) {
+    const double scan_time = scheduler.observation().time;
+    EXPECT_DOUBLE_EQ(scan_time, scheduler.world().time());
+    ++controls;
+    scheduler.Step();
+  }
+  EXPECT_EQ(controls, 60);
+  EXPECT_EQ(scheduler.Finish().trajectory_hash, expected);
+}
+
 /// A controller declaring rates the 5 ms physics step cannot schedule.
 class BadRatesController final : public Controller {
  public:
