@@ -55,8 +55,8 @@ NavigatorConfig ConfigFrom(const std::string& json) {
     tools::ApplyOverrides(sim::LoadYamlString(json, "<config>"), "<config>", &config);
   }
   std::string all;
-  for (const std::string& e : Validate(config)) all += (all.empty() ? "" : "; ") + e;
-  if (!all.empty()) throw sim::InputError("<config>", 0, "planner", all);
+  for (const std::string& e : Validate(config)) all += (all.empty() ? "" : "; ") + ("planner." + e);
+  if (!all.empty()) throw sim::InputError("<config>", 0, "", all);
   return config;
 }
 

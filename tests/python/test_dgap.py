@@ -292,7 +292,7 @@ def test_planner_binding_on_a_simulated_scan():
     assert out["debug"]["trajectory"].shape[1] == 3
     with pytest.raises(ValueError, match=r"<config>:\d+: "):
         dgap.Planner({"dgap": {"nope": 1}})
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"<config>.*planner\.projection\.r_zero"):
         dgap.Planner({"projection": {"r_zero": -1.0}})
     with pytest.raises(ValueError):
         planner.step(1.0, obs["scan"], (0.0, math.nan, 0.0), (0.0, 0.0), goal)
