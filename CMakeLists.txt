@@ -14,6 +14,11 @@ option(DGAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DGAP_BUILD_RENDER "Build the OSMesa renderer" ON)
 option(DGAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DGAP_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang; see tools/fuzz.sh)" OFF)
+option(DGAP_BUILD_PYTHON "Build the Python package dgap (pybind11)" ON)
+if(DGAP_BUILD_PYTHON)
+  # The libraries are linked into the Python extension, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(DGAP_SANITIZE)
   # Sanitizer builds exist to run the tests: -O1 with line tables compiles ≈ 2× faster than
   # -O2 -g under ASan and still gives file:line in every report.
@@ -58,6 +63,9 @@ if(DGAP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 include(DgapInstall)
+if(DGAP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DGAP_BUILD_TESTS)
   enable_testing()

@@ -41,3 +41,7 @@ endforeach()
 add_test(NAME slurm_cluster COMMAND bash ${PROJECT_SOURCE_DIR}/tools/slurm-test.sh $<TARGET_FILE:dgap>)
 set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
+
+if(DGAP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "support/test_paths.hpp"
-#include "tools/bench_test_support.hpp"
+#include "support/bench_test_support.hpp"
 
 namespace dgap::tools {
 namespace {
