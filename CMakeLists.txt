@@ -40,6 +40,15 @@ if(DGAP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ccache when installed (tools/install-deps.sh installs it): paths relative to the source tree
+# and no working directory in the hash, so every clone of the project shares one cache.
+option(DGAP_CCACHE "Compile through ccache when it is installed" ON)
+find_program(DGAP_CCACHE_PROGRAM ccache)
+if(DGAP_CCACHE AND DGAP_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${DGAP_CCACHE_PROGRAM})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DgapWarnings)
 

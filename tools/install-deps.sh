@@ -10,6 +10,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config git ca-certificates \
   libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev coinor-libipopt-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev \
-  libpng-dev libfmt-dev python3 python3-matplotlib clang libclang-rt-14-dev slurm-wlm munge \
+  libpng-dev libfmt-dev python3 python3-matplotlib ccache clang libclang-rt-14-dev slurm-wlm munge \
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas >/dev/null
 echo "install-deps: all packages present"
