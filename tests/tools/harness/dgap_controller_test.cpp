@@ -204,7 +204,8 @@ TEST(DgapControllerTest, ViolationsNameTheirFullKeyPath) {
     FAIL() << "no InputError";
   } catch (const sim::InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("bad.yaml: "), std::string::npos) << what;
+    EXPECT_NE(what.find("bad.yaml:2: "), std::string::npos)
+        << what;  // the first violation's section
     EXPECT_NE(what.find("planner.projection.r_zero: must be > r_unity (got -1)"), std::string::npos)
         << what;
     EXPECT_NE(what.find("planner.dgap.robot.robot_radius: must be > 0 (got -1)"), std::string::npos)

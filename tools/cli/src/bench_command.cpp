@@ -197,12 +197,12 @@ void Bench(const BenchOptions& o) {
     return;
   }
   const Shard shard = ResolveShard(o.shard, [](const char* name) { return std::getenv(name); });
-  PrepareOutputFolder(o.out, "--out");
 
   BatchSpec spec;
   spec.episodes = std::move(list.episodes);
   spec.shard = shard;
   spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
+  PrepareOutputFolder(o.out, "--out");  // after every option is known good: nothing half-written
   spec.out_dir = o.out;
   spec.resume = o.resume;
   spec.expected_config = DefaultRunConfig();

@@ -32,7 +32,7 @@ using nlohmann::json;
 namespace {
 
 struct CheckOptions {
-  std::string baseline;        ///< "": the data folder's results/results.jsonl
+  std::string baseline;  ///< "": the data folder's results/results.jsonl
   /// "": the data folder's results/arena/results.jsonl when `baseline` is the default too (an
   /// explicit --baseline checks that file alone); "none": skip the Arena episodes.
   std::string arena_baseline;

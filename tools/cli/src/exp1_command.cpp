@@ -59,8 +59,8 @@ void AddExp1Command(CLI::App& app) {
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
   cmd->add_option("--trials", options->trials, "number of random gaps")->check(PositiveValue());
   cmd->add_option("--seed", options->seed, "root seed")->check(SeedText());
-  CLI::Option* speed = cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")
-                           ->check(PositiveValue());
+  CLI::Option* speed =
+      cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(PositiveValue());
   cmd->add_option("--sweep", *sweep,
                   "Run the trials at each of these robot speeds [m/s], one row of counts each")
       ->delimiter(',')

@@ -40,9 +40,9 @@ std::string WorldFile(const std::string& argument) {
   if (argument.find('/') == std::string::npos && fs::is_regular_file(named, error)) {
     return named.string();
   }
-  throw sim::InputError("", 0, "WORLD",
-                        "'" + argument + "' is neither a file nor a world in " +
-                            DataPath("worlds").string());
+  throw sim::InputError(
+      "", 0, "WORLD",
+      "'" + argument + "' is neither a file nor a world in " + DataPath("worlds").string());
 }
 
 /// "hospital" at 0.1 → "hospital_0.1m": the exported map's file stem and so its world name.
