@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "dgap/sim/input_error.hpp"
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {

@@ -4,8 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {

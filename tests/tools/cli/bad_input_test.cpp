@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {

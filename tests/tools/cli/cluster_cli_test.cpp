@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "dgap/tools/bench_results.hpp"
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {

@@ -11,8 +11,8 @@
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/tools/controllers.hpp"
-#include "support/test_paths.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace dgap::tools {
 namespace {
