@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # CI's fuzzing step: replays every seed (the committed corpus, tests/data/bad/) and runs each
-# libFuzzer target for 60 s, two at a time (about 5 minutes on 2 cores with the clang build).
+# libFuzzer target for SECONDS (default 20; the README's test command and .ci/run pass 20), two
+# at a time: the five targets take about a minute on 2 cores after the clang build.
 # Exit 1 when any target crashes, leaks, hangs over 2 s or exceeds 512 MB on an input.
+# Usage: tools/ci-fuzz.sh [SECONDS]
 set -euo pipefail
-exec "$(dirname "$0")/fuzz.sh" "${1:-60}"
+exec "$(dirname "$0")/fuzz.sh" "${1:-20}"
