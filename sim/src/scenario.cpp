@@ -49,23 +49,25 @@ std::string ResolveWorld(YamlMap& top, const std::string& scenario_path) {
   return world.string();
 }
 
-/// A point of the scenario: finite, within kMaxCoordinate, its line remembered for geometry
-/// errors.
+/// A point of the scenario: finite, within kMaxCoordinate, its line (the key's, or the list
+/// item's) remembered for geometry errors.
 Eigen::Vector2d ReadPoint(const YAML::Node& node, const std::string& file, const std::string& key,
-                          Scenario* scenario) {
+                          int line, Scenario* scenario) {
   const Eigen::Vector2d p = ReadVec2(node, file, key);
   if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-    throw InputError(file, LineOf(node), key,
+    throw InputError(file, line, key,
                      "coordinates must be within ±" + FormatLimit(kMaxCoordinate) + " m");
   }
-  scenario->lines[key] = LineOf(node);
+  scenario->lines[key] = line;
   return p;
 }
 
 void ReadRobot(YamlMap robot, Scenario* scenario) {
-  scenario->start = ReadPoint(robot.Node("start"), robot.file(), "robot.start", scenario);
+  scenario->start = ReadPoint(robot.Node("start"), robot.file(), "robot.start",
+                              robot.LineOfKey("start"), scenario);
   scenario->start_yaw = robot.Get<double>("start_yaw", 0.0);
-  scenario->goal = ReadPoint(robot.Node("goal"), robot.file(), "robot.goal", scenario);
+  scenario->goal =
+      ReadPoint(robot.Node("goal"), robot.file(), "robot.goal", robot.LineOfKey("goal"), scenario);
   scenario->goal_yaw = robot.Get<double>("goal_yaw", 0.0);
   robot.Finish();
 }
@@ -75,22 +77,21 @@ AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::
   YamlMap agent(node, file, key);
   const YAML::Node waypoints = agent.Node("waypoints");
   const std::string waypoints_key = agent.KeyPath("waypoints");
-  if (!waypoints.IsSequence()) {
-    agent.FailAt(waypoints, waypoints_key, "expected a list of [x, y] points");
-  }
+  if (!waypoints.IsSequence()) agent.Fail("waypoints", "expected a list of [x, y] points");
   if (waypoints.size() < 2) {
-    agent.FailAt(waypoints, waypoints_key,
-                 "needs at least 2 waypoints (got " + std::to_string(waypoints.size()) + ")");
+    agent.Fail("waypoints",
+               "needs at least 2 waypoints (got " + std::to_string(waypoints.size()) + ")");
   }
   if (waypoints.size() > kMaxWaypoints) {
-    agent.FailAt(waypoints, waypoints_key,
-                 "at most " + std::to_string(kMaxWaypoints) + " waypoints per agent (got " +
-                     std::to_string(waypoints.size()) + ")");
+    agent.Fail("waypoints", "at most " + std::to_string(kMaxWaypoints) +
+                                " waypoints per agent (got " + std::to_string(waypoints.size()) +
+                                ")");
   }
   AgentSpec spec;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    spec.waypoints.push_back(
-        ReadPoint(waypoints[i], file, waypoints_key + "[" + std::to_string(i) + "]", scenario));
+    spec.waypoints.push_back(ReadPoint(waypoints[i], file,
+                                       waypoints_key + "[" + std::to_string(i) + "]",
+                                       LineOf(waypoints[i]), scenario));
   }
   agent.Finish();
   return spec;
@@ -102,13 +103,10 @@ void ReadAgents(YamlMap& top, Scenario* scenario) {
     return;
   }
   const YAML::Node agents = top.Node("agents");
-  if (!agents.IsSequence()) {
-    top.FailAt(agents, top.KeyPath("agents"), "expected a list of agents (- waypoints: [...])");
-  }
+  if (!agents.IsSequence()) top.Fail("agents", "expected a list of agents (- waypoints: [...])");
   if (agents.size() > kMaxAgents) {
-    top.FailAt(agents, top.KeyPath("agents"),
-               "at most " + std::to_string(kMaxAgents) + " agents per scenario (got " +
-                   std::to_string(agents.size()) + ")");
+    top.Fail("agents", "at most " + std::to_string(kMaxAgents) + " agents per scenario (got " +
+                           std::to_string(agents.size()) + ")");
   }
   for (std::size_t i = 0; i < agents.size(); ++i) {
     scenario->agents.push_back(ReadAgent(
@@ -122,9 +120,7 @@ void ReadPlanner(YamlMap& top, Scenario* scenario) {
     return;
   }
   const YAML::Node planner = top.Node("planner");
-  if (!planner.IsMap()) {
-    top.FailAt(planner, top.KeyPath("planner"), "expected a mapping of planner overrides");
-  }
+  if (!planner.IsMap()) top.Fail("planner", "expected a mapping of planner overrides");
   scenario->planner = planner;  // not cloned: a clone loses the line marks
 }
 

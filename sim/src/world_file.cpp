@@ -43,13 +43,14 @@ class WorldReader {
 
  private:
   Eigen::Vector2d ReadPoint(const YAML::Node& node, const std::string& key) const;
-  std::vector<Eigen::Vector2d> ReadPoints(const YAML::Node& node, const std::string& key,
+  /// `line`: the key's line, for errors about the list as a whole.
+  std::vector<Eigen::Vector2d> ReadPoints(const YAML::Node& node, const std::string& key, int line,
                                           std::size_t min_count, const std::string& what) const;
   Shape ReadShape(const YAML::Node& node, const std::string& key) const;
   void CheckEdges(const std::vector<Eigen::Vector2d>& pts, bool closed, const YAML::Node& node,
                   const std::string& key) const;
   void CheckPolygon(const std::vector<Eigen::Vector2d>& pts, const YAML::Node& node,
-                    const std::string& key) const;
+                    const std::string& key, int line) const;
 
   YAML::Node root_;
   YamlMap top_;
@@ -71,13 +72,13 @@ Eigen::Vector2d WorldReader::ReadPoint(const YAML::Node& node, const std::string
 }
 
 std::vector<Eigen::Vector2d> WorldReader::ReadPoints(const YAML::Node& node, const std::string& key,
-                                                     std::size_t min_count,
+                                                     int line, std::size_t min_count,
                                                      const std::string& what) const {
   if (!node.IsSequence()) {
-    throw InputError(path_, LineOf(node), key, "expected a list of [x, y] points");
+    throw InputError(path_, line, key, "expected a list of [x, y] points");
   }
   if (node.size() < min_count) {
-    throw InputError(path_, LineOf(node), key,
+    throw InputError(path_, line, key,
                      what + " needs at least " + std::to_string(min_count) + " points, got " +
                          std::to_string(node.size()));
   }
@@ -100,12 +101,12 @@ void WorldReader::CheckEdges(const std::vector<Eigen::Vector2d>& pts, bool close
 }
 
 void WorldReader::CheckPolygon(const std::vector<Eigen::Vector2d>& pts, const YAML::Node& node,
-                               const std::string& key) const {
+                               const std::string& key, int line) const {
   const std::size_t n = pts.size();
   double twice_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) twice_area += geometry::Cross(pts[i], pts[(i + 1) % n]);
   if (std::abs(twice_area) < 1e-12) {
-    throw InputError(path_, LineOf(node), key, "polygon has zero area");
+    throw InputError(path_, line, key, "polygon has zero area");
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
@@ -134,6 +135,7 @@ Shape WorldReader::ReadShape(const YAML::Node& node, const std::string& key) con
   if (found < 0) item.Fail("", "a wall needs one of: segment, polyline, rect, polygon");
   const std::string shape_key = item.KeyPath(kinds[found]);
   const YAML::Node shape_node = item.Node(kinds[found]);
+  const int shape_line = item.LineOfKey(kinds[found]);
   Shape shape;
   shape.kind = static_cast<ShapeKind>(found);
   switch (shape.kind) {
@@ -141,12 +143,12 @@ Shape WorldReader::ReadShape(const YAML::Node& node, const std::string& key) con
       if (shape_node.IsSequence() && shape_node.size() != 2) {
         item.Fail(kinds[found], "a segment is exactly two points [[x0, y0], [x1, y1]]");
       }
-      shape.points = ReadPoints(shape_node, shape_key, 2, "a segment");
+      shape.points = ReadPoints(shape_node, shape_key, shape_line, 2, "a segment");
       CheckEdges(shape.points, false, shape_node, shape_key);
       break;
     case ShapeKind::kPolyline:
       shape.closed = item.Get<bool>("closed", false);
-      shape.points = ReadPoints(shape_node, shape_key, shape.closed ? 3 : 2,
+      shape.points = ReadPoints(shape_node, shape_key, shape_line, shape.closed ? 3 : 2,
                                 shape.closed ? "a closed polyline" : "a polyline");
       CheckEdges(shape.points, shape.closed, shape_node, shape_key);
       break;
@@ -164,9 +166,9 @@ Shape WorldReader::ReadShape(const YAML::Node& node, const std::string& key) con
       break;
     }
     case ShapeKind::kPolygon:
-      shape.points = ReadPoints(shape_node, shape_key, 3, "a polygon");
+      shape.points = ReadPoints(shape_node, shape_key, shape_line, 3, "a polygon");
       CheckEdges(shape.points, true, shape_node, shape_key);
-      CheckPolygon(shape.points, shape_node, shape_key);
+      CheckPolygon(shape.points, shape_node, shape_key, shape_line);
       shape.closed = true;
       shape.filled = true;
       break;

@@ -134,6 +134,14 @@ int LineOf(const YAML::Node& node) {
   return mark.line >= 0 ? mark.line + 1 : 0;
 }
 
+int LineOfKey(const YAML::Node& map, const std::string& key) {
+  if (!map.IsMap()) return 0;
+  for (const auto& entry : map) {
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) return LineOf(entry.first);
+  }
+  return 0;
+}
+
 YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
   try {
     std::istringstream stream(text);
@@ -219,15 +227,13 @@ bool YamlMap::Has(const std::string& key) const {
   return child.IsDefined() && !child.IsNull();
 }
 
-void YamlMap::Fail(const std::string& key, const std::string& what) const {
-  const YAML::Node child = key.empty() ? node_ : node_[key];
-  throw InputError(file_, LineOf(child.IsDefined() ? child : node_),
-                   key.empty() ? path_ : KeyPath(key), what);
+int YamlMap::LineOfKey(const std::string& key) const {
+  const int line = key.empty() ? 0 : sim::LineOfKey(node_, key);
+  return line > 0 ? line : LineOf(node_);
 }
 
-void YamlMap::FailAt(const YAML::Node& node, const std::string& key_path,
-                     const std::string& what) const {
-  throw InputError(file_, LineOf(node), key_path, what);
+void YamlMap::Fail(const std::string& key, const std::string& what) const {
+  throw InputError(file_, LineOfKey(key), key.empty() ? path_ : KeyPath(key), what);
 }
 
 YAML::Node YamlMap::Node(const std::string& key) {

@@ -19,8 +19,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" that succeed; every real one is bad input (exit 2).
+    // A validator's message already names the option and the value, worded as InputError's.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    std::fprintf(stderr, "dgap: error: %s (see --help)\n", e.what());
+    const bool validation = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr;
+    std::fprintf(stderr, "dgap: error: %s%s\n", e.what(), validation ? "" : " (see --help)");
     return 2;
   } catch (const dgap::sim::InputError& e) {
     std::fprintf(stderr, "dgap: error: %s\n", e.what());

@@ -64,7 +64,8 @@ std::string FolderLabel(const std::string& dir) {
 EpisodeList ListEpisodes(const std::vector<ScenarioSource>& sources,
                          const std::vector<std::string>& planners, int trials) {
   CheckPlanners(planners);
-  if (trials < 1) throw sim::InputError("", 0, "--trials", "must be at least 1");
+  if (trials < 1)
+    throw sim::InputError("", 0, "--trials", "must be >= 1, got " + std::to_string(trials));
   if (sources.empty()) throw sim::InputError("", 0, "--scenarios", "no scenario folder given");
   EpisodeList list;
   std::set<std::string> labels;

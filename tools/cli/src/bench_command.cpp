@@ -146,7 +146,9 @@ std::vector<ScenarioSource> Sources(const BenchOptions& o) {
 }
 
 void CheckNumbers(const BenchOptions& o) {
-  if (o.jobs < 0) throw sim::InputError("", 0, "-j", "must be at least 1 (0: the usable CPUs)");
+  if (o.jobs < 0)
+    throw sim::InputError("", 0, "-j",
+                          "must be >= 0 (0: the usable CPUs), got " + std::to_string(o.jobs));
   if (o.progress_every < 1) throw sim::InputError("", 0, "--progress-every", "must be >= 1");
   if (!(o.timeout_wall > 0.0)) throw sim::InputError("", 0, "--timeout-wall", "must be > 0 s");
 }
@@ -262,13 +264,17 @@ void AddBenchCommand(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   bench->add_option("--trials", o->trials, "The first N scenarios of each folder (by file name)")
+      ->check(IntegerValue(1))
       ->capture_default_str();
-  bench->add_option("-j,--jobs", o->jobs,
-                    "Concurrent worker processes [default: the CPUs this process may use: "
-                    "SLURM_CPUS_PER_TASK, else its affinity mask]");
+  bench
+      ->add_option("-j,--jobs", o->jobs,
+                   "Concurrent worker processes [default: the CPUs this process may use: "
+                   "SLURM_CPUS_PER_TASK, else its affinity mask]")
+      ->check(IntegerValue(0));
   bench
       ->add_option("--progress-every", o->progress_every,
                    "Without a terminal: a progress line per N episodes (and per 30 s)")
+      ->check(IntegerValue(1))
       ->capture_default_str();
   bench->add_option("--out", o->out, "Output folder (results.jsonl, summary, plots)")
       ->capture_default_str();
@@ -282,6 +288,7 @@ void AddBenchCommand(CLI::App& app) {
   bench
       ->add_option("--timeout-wall", o->timeout_wall,
                    "Kill a worker after this wall time and record an error [s]")
+      ->check(PositiveValue())
       ->capture_default_str();
   bench->add_option("--plan", o->plan,
                     "Write DIR/manifest.json (every episode key of the batch, all shards) and "

@@ -174,7 +174,9 @@ bool CheckArena(const CheckOptions& o) {
 }
 
 void Check(const CheckOptions& o) {
-  if (o.jobs < 0) throw sim::InputError("", 0, "-j", "must be at least 1 (0: the usable CPUs)");
+  if (o.jobs < 0)
+    throw sim::InputError("", 0, "-j",
+                          "must be >= 0 (0: the usable CPUs), got " + std::to_string(o.jobs));
   if (o.tolerance < 0) throw sim::InputError("", 0, "--tolerance", "must be >= 0");
   const std::string baseline_path = ResultsPathOf(
       o.baseline.empty() ? (DataPath("results") / kResultsFileName).string() : o.baseline);
@@ -222,14 +224,18 @@ void AddCheckCommand(CLI::App& app) {
   check->add_option("--planner", o->planner, "Planner whose episodes are re-run")
       ->capture_default_str();
   check->add_option("--tolerance", o->tolerance, "Successes a world may lose [episodes]")
+      ->check(IntegerValue(0))
       ->capture_default_str();
   check->add_option("--out", o->out, "Folder for the re-run's results.jsonl (replaced)")
       ->capture_default_str();
-  check->add_option("-j,--jobs", o->jobs,
-                    "Concurrent worker processes [default: the CPUs this process may use]");
+  check
+      ->add_option("-j,--jobs", o->jobs,
+                   "Concurrent worker processes [default: the CPUs this process may use]")
+      ->check(IntegerValue(0));
   check
       ->add_option("--timeout-wall", o->timeout_wall,
                    "Kill a worker after this wall time and record an error [s]")
+      ->check(PositiveValue())
       ->capture_default_str();
   check->add_flag("--update", o->update,
                   "Deliberately replace the planner's episodes in the baseline by the re-run "

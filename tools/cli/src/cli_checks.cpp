@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/cli_checks.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -22,6 +24,15 @@ double FiniteNumber(const std::string& text) {
   return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value) ? value : NAN;
 }
 
+/// The whole of `text` as a decimal integer in [lo, hi].
+bool IntegerIn(const std::string& text, long long lo, long long hi) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end == text.c_str() + text.size() && value >= lo && value <= hi;
+}
+
 }  // namespace
 
 CLI::Validator SeedText() {
@@ -37,7 +48,7 @@ CLI::Validator SeedText() {
 CLI::Validator PositiveValue() {
   return CLI::Validator(
       [](const std::string& text) -> std::string {
-        return FiniteNumber(text) > 0.0 ? "" : "must be positive, got '" + text + "'";
+        return FiniteNumber(text) > 0.0 ? "" : "must be > 0, got " + text;
       },
       "POSITIVE");
 }
@@ -45,9 +56,21 @@ CLI::Validator PositiveValue() {
 CLI::Validator NonNegativeValue() {
   return CLI::Validator(
       [](const std::string& text) -> std::string {
-        return FiniteNumber(text) >= 0.0 ? "" : "must be >= 0, got '" + text + "'";
+        return FiniteNumber(text) >= 0.0 ? "" : "must be >= 0, got " + text;
       },
       "NON-NEGATIVE");
+}
+
+CLI::Validator IntegerValue(long long lo, long long hi) {
+  const std::string wanted =
+      hi == std::numeric_limits<int>::max()
+          ? "an integer >= " + std::to_string(lo)
+          : "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, wanted](const std::string& text) -> std::string {
+        return IntegerIn(text, lo, hi) ? "" : "must be " + wanted + ", got " + text;
+      },
+      "INT");
 }
 
 void PrepareOutputFolder(const std::string& dir, const std::string& option) {

@@ -57,7 +57,7 @@ void AddExp1Command(CLI::App& app) {
   auto sweep = std::make_shared<std::vector<double>>();
   CLI::App* cmd = app.add_subcommand(
       "exp1", "Experiment 1: random single gaps in ideal conditions, outcome counts");
-  cmd->add_option("--trials", options->trials, "number of random gaps")->check(PositiveValue());
+  cmd->add_option("--trials", options->trials, "number of random gaps")->check(IntegerValue(1));
   cmd->add_option("--seed", options->seed, "root seed")->check(SeedText());
   CLI::Option* speed =
       cmd->add_option("--speed", options->robot_speed, "robot speed [m/s]")->check(PositiveValue());

@@ -175,7 +175,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_flag("--legend", options->render.legend, "Draw a legend in every frame");
   cmd->add_flag("--follow", options->follow, "Follow the robot instead of showing the whole map");
   cmd->add_option("--size", options->render.size, "Image width and height [px]")
-      ->check(CLI::Range(16, 8192))
+      ->check(IntegerValue(16, 8192))
       ->capture_default_str();
   cmd->callback([options] { Render(*options); });
 }

@@ -173,7 +173,7 @@ void AddScenariosCommand(CLI::App& app) {
                    "World name in <repo>/worlds (empty, factory, hospital) or a world file")
       ->required();
   generate->add_option("--count", generate_options->count, "Number of scenarios")
-      ->check(PositiveValue())
+      ->check(IntegerValue(1))
       ->capture_default_str();
   generate->add_option("--seed", generate_options->seed, "Root seed of the series")
       ->check(SeedText())

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/controllers.hpp"
 
+#include <string>
+
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/dgap_controller.hpp"
@@ -29,22 +31,32 @@ void CheckPlannerSections(const sim::Scenario& scenario) {
   root.Finish();
 }
 
-/// The line of `planner.<section>` (of `planner` itself when that section is absent).
-int SectionLine(const sim::Scenario& scenario, const char* section) {
-  if (!scenario.planner || !scenario.planner.IsMap()) return 0;
-  const YAML::Node node = scenario.planner[section];
-  return sim::LineOf(node.IsDefined() ? node : scenario.planner);
+/// The line of the deepest key of `key_path` ("projection.r_zero") written below the scenario's
+/// `planner:` mapping: the key itself when the scenario sets it, else its section (a violation
+/// between an override and a default); `line` when neither is written.
+int KeyPathLine(const YAML::Node& map, const std::string& key_path, int line) {
+  const std::size_t dot = key_path.find('.');
+  const std::string key = key_path.substr(0, dot);
+  const int key_line = sim::LineOfKey(map, key);
+  if (key_line == 0) return line;
+  if (dot == std::string::npos) return key_line;
+  // (Assigning YAML::Node would overwrite the referenced node: recurse on const nodes only.)
+  const YAML::Node child = map[key];
+  return KeyPathLine(child, key_path.substr(dot + 1), key_line);
 }
 
 /// Every violated constraint of a planner's config in one InputError, each with its full key
 /// path below the scenario's `planner:` mapping ("planner.projection.r_zero: must be > …"), at
-/// the line of the first violation's section.
+/// the line of the first violation's key.
 void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario) {
   if (errors.empty()) return;
   std::string all;
   for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
-  const std::string section = errors.front().substr(0, errors.front().find_first_of(".:"));
-  throw sim::InputError(scenario.source, SectionLine(scenario, section.c_str()), "", all);
+  const std::string key_path = errors.front().substr(0, errors.front().find_first_of(":[ "));
+  const int line = scenario.planner && scenario.planner.IsMap()
+                       ? KeyPathLine(scenario.planner, key_path, sim::LineOf(scenario.planner))
+                       : 0;
+  throw sim::InputError(scenario.source, line, "", all);
 }
 
 /// Reads and validates every planner's sections, whichever planner runs, so a scenario's

@@ -49,11 +49,12 @@ class YamlMap {
   /// @throws InputError naming every key that was never read.
   void Finish() const;
 
+  /// The line of the key `key` itself (not of its value, which for a block sequence or mapping
+  /// starts on a later line); the mapping's line when the key is absent.
+  int LineOfKey(const std::string& key) const;
+
   /// Error at this mapping's key `key` (or at the mapping itself when key is empty).
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
-  /// Error at an arbitrary node of this file.
-  [[noreturn]] void FailAt(const YAML::Node& node, const std::string& key_path,
-                           const std::string& what) const;
 
   const std::string& file() const { return file_; }
   std::string KeyPath(const std::string& key) const {
@@ -76,6 +77,9 @@ Eigen::Vector2d ReadVec2(const YAML::Node& node, const std::string& file, const 
 std::vector<double> ReadDoubles(const YAML::Node& node, const std::string& file,
                                 const std::string& key, int n = -1);
 int LineOf(const YAML::Node& node);
+/// The line of the key `key` in the mapping `map`; 0 when `map` is not a mapping or has no such
+/// key. Errors about a key's value are reported here, not at the value's first line.
+int LineOfKey(const YAML::Node& map, const std::string& key);
 /// Decimal digits only, at most 2^64 - 1 (no sign, no hex, no spaces): the seed format.
 bool ParseUint64(const std::string& text, std::uint64_t* value);
 

@@ -4,6 +4,7 @@
 // CLI11 validators with messages a user can act on (CLI11's own print the limits of double).
 
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ CLI::Validator SeedText();
 CLI::Validator PositiveValue();
 /// A finite number >= 0.
 CLI::Validator NonNegativeValue();
+/// A decimal integer in [lo, hi] (for an `int` option: CLI11 would report "Could not convert").
+CLI::Validator IntegerValue(long long lo, long long hi = std::numeric_limits<int>::max());
 
 /// Creates the output folder `dir` given by `option` (with parents) unless it exists.
 /// @throws InputError naming the option when it exists as something else or cannot be made.

@@ -1,0 +1,8 @@
+world: ../../../../worlds/empty.yaml
+seed: 1
+timeout: 300
+robot:
+  start: [3.84, 6.43]
+  goal: [25.68, 15.97]
+agents:
+  waypoints: [[4.66, 20.06], [1, 18.92]]
