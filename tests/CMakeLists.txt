@@ -1,7 +1,8 @@
 # One GoogleTest executable per module; test files mirror the sources they test.
 include(GoogleTest)
 
-add_library(dgap_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+add_library(dgap_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/dgap_cli.cpp)
 target_include_directories(dgap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dgap_test_support PUBLIC
   DGAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/bench_test_support.hpp"
+#include "support/dgap_cli.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -21,13 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The built dgap next to this test's build folder, or $DGAP_BINARY (to count another build).
-std::string DgapBinary() {
-  if (const char* binary = std::getenv("DGAP_BINARY")) return binary;
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  const fs::path dgap = self.parent_path().parent_path() / "tools" / "dgap";
-  return fs::exists(dgap) ? dgap.string() : "";
-}
+using test::DgapBinary;  // $DGAP_BINARY counts the cases against another build
 
 struct Case {
   std::string file;  ///< relative to tests/data/bad
@@ -77,7 +72,7 @@ std::string Arguments(const std::string& dir, const Case& c, const std::string& 
 }
 
 TEST(BadInputCorpus, EveryCaseExitsWithItsCodeAndMessage) {
-  if (DgapBinary().empty()) GTEST_SKIP() << "the dgap binary is not built";
+  REQUIRE_DGAP();
   const std::string dir = test::SourcePath("tests/data/bad");
   const std::vector<Case> cases = ReadCases(dir);
   ASSERT_GE(cases.size(), 80u);

@@ -14,6 +14,7 @@
 
 #include "dgap/tools/bench_results.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/dgap_cli.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -22,27 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string DgapBinary() {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  const fs::path dgap = self.parent_path().parent_path() / "tools" / "dgap";
-  return fs::exists(dgap) ? dgap.string() : "";
-}
-
-struct Outcome {
-  int exit_code{-1};
-  std::string err;
-};
-
-/// Runs dgap with `args` (quoted by the caller where needed), stdout discarded.
-Outcome Dgap(const std::string& args) {
-  const std::string err = test::TempDir("cli_err") + "/stderr";
-  const int status =
-      std::system((DgapBinary() + " " + args + " >/dev/null 2>" + err + " </dev/null").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::ReadText(err)};
-}
-
-#define REQUIRE_DGAP() \
-  if (DgapBinary().empty()) GTEST_SKIP() << "the dgap binary is not built"
+using test::DgapBinary;
+using Outcome = test::DgapOutcome;
 
 TEST(BenchCli, BadInputIsAClearErrorWithExitCode2) {
   REQUIRE_DGAP();
@@ -66,7 +48,7 @@ TEST(BenchCli, BadInputIsAClearErrorWithExitCode2) {
       {"--suite arena --worlds empty --out " + dir + "/o", "only one of"},
   };
   for (const auto& c : cases) {
-    const Outcome o = Dgap("bench " + c.args);
+    const Outcome o = test::RunDgap("bench " + c.args);
     EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.err;
     EXPECT_THAT(o.err, HasSubstr(c.message)) << c.args;
   }
@@ -81,7 +63,7 @@ TEST(MergeCli, ConflictingShardsAreAnError) {
   b["outcome"] = "collision";
   WriteResultsAtomically(dir + "/a.jsonl", {a});
   WriteResultsAtomically(dir + "/b.jsonl", {b});
-  const Outcome o = Dgap("merge " + dir + "/out " + dir + "/a.jsonl " + dir + "/b.jsonl");
+  const Outcome o = test::RunDgap("merge " + dir + "/out " + dir + "/a.jsonl " + dir + "/b.jsonl");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("'path/w/1' is also in"));
 }
@@ -100,11 +82,12 @@ TEST(BenchCli, RealEpisodesAreIndependentOfJobsAndShardsMergeToTheSame) {
   REQUIRE_DGAP();
   if (!HaveEmptyWorld()) GTEST_SKIP() << "no scenarios/empty yet";
   const std::string root = test::TempDir("cli_real");
-  ASSERT_EQ(Dgap(RealBatch(root + "/j1", "-j 1")).exit_code, 0);
-  ASSERT_EQ(Dgap(RealBatch(root + "/j2", "-j 2")).exit_code, 0);
-  ASSERT_EQ(Dgap(RealBatch(root + "/s1", "-j 1 --shard 1/2")).exit_code, 0);
-  ASSERT_EQ(Dgap(RealBatch(root + "/s2", "-j 1 --shard 2/2")).exit_code, 0);
-  const Outcome merged = Dgap("merge " + root + "/m " + root + "/s1 " + root + "/s2/results.jsonl");
+  ASSERT_EQ(test::RunDgap(RealBatch(root + "/j1", "-j 1")).exit_code, 0);
+  ASSERT_EQ(test::RunDgap(RealBatch(root + "/j2", "-j 2")).exit_code, 0);
+  ASSERT_EQ(test::RunDgap(RealBatch(root + "/s1", "-j 1 --shard 1/2")).exit_code, 0);
+  ASSERT_EQ(test::RunDgap(RealBatch(root + "/s2", "-j 1 --shard 2/2")).exit_code, 0);
+  const Outcome merged =
+      test::RunDgap("merge " + root + "/m " + root + "/s1 " + root + "/s2/results.jsonl");
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   const auto j1 = test::RecordsIn(root + "/j1");
   ASSERT_EQ(j1.size(), 4u);
@@ -124,7 +107,7 @@ TEST(BenchCli, ARealBatchKilledWithSigkillAndResumedEqualsAnUninterruptedOne) {
   REQUIRE_DGAP();
   if (!HaveEmptyWorld()) GTEST_SKIP() << "no scenarios/empty yet";
   const std::string root = test::TempDir("cli_kill");
-  ASSERT_EQ(Dgap(RealBatch(root + "/full", "-j 2")).exit_code, 0);
+  ASSERT_EQ(test::RunDgap(RealBatch(root + "/full", "-j 2")).exit_code, 0);
   const pid_t batch = fork();
   ASSERT_GE(batch, 0);
   if (batch == 0) {
@@ -139,7 +122,7 @@ TEST(BenchCli, ARealBatchKilledWithSigkillAndResumedEqualsAnUninterruptedOne) {
   }
   kill(batch, SIGKILL);
   waitpid(batch, nullptr, 0);
-  const Outcome resumed = Dgap(RealBatch(root + "/killed", "-j 2 --resume"));
+  const Outcome resumed = test::RunDgap(RealBatch(root + "/killed", "-j 2 --resume"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(test::RecordsIn(root + "/killed").size(), 4u);
   EXPECT_EQ(CanonicalHash(test::RecordsIn(root + "/killed")),
@@ -168,8 +151,8 @@ TEST(CheckCli, ArenaEpisodesAreSkippedInOneLineWithoutTheDataFolder) {
   const std::string dir = test::TempDir("cli_check_skip");
   WriteTinyBaselines(dir);
   const Outcome o =
-      Dgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
-           "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + dir + "/none");
+      test::RunDgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
+                    "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + dir + "/none");
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.err,
               HasSubstr("skipping the Arena episodes: no Arena-Rosnav suite in " + dir + "/none"));
@@ -184,8 +167,9 @@ TEST(CheckCli, ArenaEpisodesOfTheBaselineAreReRunWhenTheDataIsThere) {
   if (arena.empty()) GTEST_SKIP() << "../shared/arena (Arena-Rosnav data) is absent";
   const std::string dir = test::TempDir("cli_check_arena");
   WriteTinyBaselines(dir);
-  const Outcome o = Dgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " +
-                         dir + "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + arena);
+  const Outcome o =
+      test::RunDgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
+                    "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + arena);
   EXPECT_EQ(o.exit_code, 0) << o.err;
   const auto rerun = test::RecordsIn(dir + "/c/arena");
   ASSERT_EQ(rerun.size(), 1u);

@@ -4,14 +4,13 @@
 // lines without a terminal, --csv, run --trajectory; bad input is exit 2 with nothing written.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
 #include "dgap/tools/bench_results.hpp"
 #include "support/bench_test_support.hpp"
+#include "support/dgap_cli.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -20,30 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string DgapBinary() {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  const fs::path dgap = self.parent_path().parent_path() / "tools" / "dgap";
-  return fs::exists(dgap) ? dgap.string() : "";
-}
-
-struct Outcome {
-  int exit_code{-1};
-  std::string out;
-  std::string err;
-};
-
-/// Runs `env` dgap `args` (quoted by the caller where needed) with no terminal.
-Outcome Dgap(const std::string& args, const std::string& env = "") {
-  const std::string dir = test::TempDir("cluster_cli_io");
-  const std::string cmd =
-      env + " " + DgapBinary() + " " + args + " >" + dir + "/out 2>" + dir + "/err </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::ReadText(dir + "/out"),
-          test::ReadText(dir + "/err")};
-}
-
-#define REQUIRE_DGAP() \
-  if (DgapBinary().empty()) GTEST_SKIP() << "the dgap binary is not built"
+using Outcome = test::DgapOutcome;
 
 constexpr const char* kSlurmTask2Of4 =
     "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=4 SLURM_ARRAY_TASK_MIN=0 "
@@ -51,7 +27,7 @@ constexpr const char* kSlurmTask2Of4 =
 
 TEST(VersionCli, PrintsTheVersionAndGitRevision) {
   REQUIRE_DGAP();
-  const Outcome o = Dgap("--version");
+  const Outcome o = test::RunDgap("--version");
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, ::testing::StartsWith("dgap 0."));
   EXPECT_THAT(o.out, HasSubstr("(git "));
@@ -79,7 +55,7 @@ TEST(ClusterCli, BadInputToTheNewOptionsIsExit2AndWritesNothing) {
        "--trajectory: cannot create"},
   };
   for (const auto& c : cases) {
-    const Outcome o = Dgap(c.args, "cd " + test::SourcePath("") + " && " + c.env);
+    const Outcome o = test::RunDgap(c.args, "cd " + test::SourcePath("") + " && " + c.env);
     EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.err;
     EXPECT_THAT(o.err, HasSubstr(c.message)) << c.args;
     EXPECT_FALSE(fs::exists(dir + "/o")) << c.args;
@@ -90,11 +66,11 @@ TEST(ClusterCli, ShardsOfAnArrayMergeOnlyWhenTheManifestIsComplete) {
   REQUIRE_DGAP();
   const std::string root = test::TempDir("cluster_cli_plan");
   const std::string batch = "bench --worlds empty --planners path --trials 4 ";
-  ASSERT_EQ(Dgap(batch + "--plan " + root + "/plan").exit_code, 0);
+  ASSERT_EQ(test::RunDgap(batch + "--plan " + root + "/plan").exit_code, 0);
   EXPECT_FALSE(fs::exists(root + "/plan/results.jsonl")) << "--plan runs nothing";
   // Shard 2 of 4 from the Slurm variables of a 0-based array (task id 1), resumed from nothing.
-  const Outcome shard =
-      Dgap(batch + "--shard auto --resume -j 1 --out " + root + "/s1", std::string(kSlurmTask2Of4));
+  const Outcome shard = test::RunDgap(batch + "--shard auto --resume -j 1 --out " + root + "/s1",
+                                      std::string(kSlurmTask2Of4));
   ASSERT_EQ(shard.exit_code, 0) << shard.err;
   EXPECT_THAT(shard.err, HasSubstr("1/1 episodes of shard 2/4"));
   EXPECT_THAT(shard.err, HasSubstr("dgap bench: 1/1 100%")) << "a log line without a terminal";
@@ -102,7 +78,7 @@ TEST(ClusterCli, ShardsOfAnArrayMergeOnlyWhenTheManifestIsComplete) {
   EXPECT_EQ(test::RecordsIn(root + "/s1")[0]["episode_key"], "path/empty/empty_01");
 
   const Outcome partial =
-      Dgap("merge --expect " + root + "/plan " + root + "/partial " + root + "/s1");
+      test::RunDgap("merge --expect " + root + "/plan " + root + "/partial " + root + "/s1");
   EXPECT_EQ(partial.exit_code, 1);
   EXPECT_THAT(partial.err, HasSubstr("3 of 4 episodes"));
   EXPECT_THAT(partial.err, HasSubstr("path/empty/empty_00 (missing)"));
@@ -111,10 +87,11 @@ TEST(ClusterCli, ShardsOfAnArrayMergeOnlyWhenTheManifestIsComplete) {
 
   for (const char* k : {"1/4", "3/4", "4/4"}) {
     const std::string name = std::string("/k") + k[0];
-    ASSERT_EQ(Dgap(batch + "-j 1 --shard " + k + " --out " + root + name).exit_code, 0);
+    ASSERT_EQ(test::RunDgap(batch + "-j 1 --shard " + k + " --out " + root + name).exit_code, 0);
   }
-  const Outcome all = Dgap("merge --expect " + root + "/plan/manifest.json " + root + "/all " +
-                           root + "/s1 " + root + "/k1 " + root + "/k3 " + root + "/k4");
+  const Outcome all =
+      test::RunDgap("merge --expect " + root + "/plan/manifest.json " + root + "/all " + root +
+                    "/s1 " + root + "/k1 " + root + "/k3 " + root + "/k4");
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_THAT(all.err, HasSubstr("all 4 episodes"));
   EXPECT_EQ(test::RecordsIn(root + "/all").size(), 4u);
@@ -124,7 +101,8 @@ TEST(ClusterCli, CsvIsTheFlatTableOfTheBatch) {
   REQUIRE_DGAP();
   const std::string root = test::TempDir("cluster_cli_csv");
   ASSERT_EQ(
-      Dgap("bench --worlds empty --planners path --trials 2 -j 1 --csv --out " + root).exit_code,
+      test::RunDgap("bench --worlds empty --planners path --trials 2 -j 1 --csv --out " + root)
+          .exit_code,
       0);
   const std::string csv = test::ReadText(root + "/results.csv");
   EXPECT_THAT(csv, ::testing::StartsWith("episode_key,planner,world,scenario,seed,outcome,"));
@@ -136,8 +114,8 @@ TEST(ClusterCli, CsvIsTheFlatTableOfTheBatch) {
 TEST(RunCli, TrajectoryWritesTheCsvBesideTheRecord) {
   REQUIRE_DGAP();
   const std::string root = test::TempDir("cluster_cli_traj");
-  const Outcome o = Dgap("run " + test::SourcePath("scenarios/empty/empty_00.yaml") +
-                         " --trajectory " + root + "/t.csv");
+  const Outcome o = test::RunDgap("run " + test::SourcePath("scenarios/empty/empty_00.yaml") +
+                                  " --trajectory " + root + "/t.csv");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, HasSubstr("\"outcome\""));
   const std::string csv = test::ReadText(root + "/t.csv");

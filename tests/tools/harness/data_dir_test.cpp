@@ -70,5 +70,30 @@ TEST(DataDir, AnEnvironmentVariableThatIsNoFolderIsAnInputError) {
   }
 }
 
+TEST(WorldFile, AFileOrTheNameOfAWorldInTheDataFolder) {
+  const ScopedDataDir env(std::nullopt);
+  const std::string file = test::SourcePath("worlds/empty.yaml");
+  EXPECT_EQ(WorldFile(file, "--world"), file);
+  EXPECT_EQ(fs::canonical(WorldFile("empty", "--world")), fs::canonical(file));
+}
+
+TEST(WorldFile, AnythingElseIsAnInputErrorListingTheWorlds) {
+  const ScopedDataDir env(std::nullopt);
+  for (const std::string argument : {"atlantis", "worlds/empty", "/no/such/file.yaml"}) {
+    try {
+      WorldFile(argument, "--world");
+      ADD_FAILURE() << "accepted " << argument;
+    } catch (const sim::InputError& e) {
+      EXPECT_EQ(e.key(), "--world");
+      EXPECT_NE(std::string(e.what()).find("'" + argument + "' is neither a file nor a world"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("(available: empty, factory, hospital"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dgap::tools

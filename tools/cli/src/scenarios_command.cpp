@@ -39,29 +39,6 @@ struct ListOptions {
   std::string map;
 };
 
-fs::path WorldsDir() { return DataPath("worlds"); }
-
-/// An existing file path, or the name of a world in <repo>/worlds.
-std::string ResolveWorldArgument(const std::string& argument) {
-  std::error_code error;
-  if (fs::is_regular_file(argument, error)) return argument;
-  const fs::path named = WorldsDir() / (argument + ".yaml");
-  if (argument.find('/') == std::string::npos && fs::is_regular_file(named, error)) {
-    return named.string();
-  }
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(WorldsDir(), error)) {
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  std::string available;
-  for (const std::string& name : names) available += (available.empty() ? "" : ", ") + name;
-  throw sim::InputError("", 0, "--world",
-                        "'" + argument + "' is neither a file nor a world in " +
-                            WorldsDir().string() +
-                            " (available: " + (available.empty() ? "none" : available) + ")");
-}
-
 /// Scenario files named by `paths`: files as given, folders' *.yaml and *.json sorted by name.
 std::vector<std::string> ScenarioFiles(const std::vector<std::string>& paths) {
   std::vector<std::string> files;
@@ -106,12 +83,8 @@ std::string Summary(const sim::Scenario& s) {
 }
 
 void Generate(const GenerateOptions& options) {
-  const sim::StaticMap map = sim::LoadWorld(ResolveWorldArgument(options.world));
-  std::error_code error;
-  fs::create_directories(options.out, error);
-  if (error) {
-    throw sim::InputError(options.out, 0, "--out", "cannot create folder: " + error.message());
-  }
+  const sim::StaticMap map = sim::LoadWorld(WorldFile(options.world, "--world"));
+  PrepareOutputFolder(options.out, "--out");
   const sim::GeneratorConfig config;
   for (int index = 0; index < options.count; ++index) {
     const sim::Scenario scenario = sim::GenerateScenario(map, config, options.seed, index);

@@ -16,6 +16,7 @@
 #include "dgap/sim/map_export.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/data_dir.hpp"
 
@@ -32,19 +33,6 @@ struct ExportOptions {
   std::string scenarios;
 };
 
-/// An existing file, or the name of a world in <repo>/worlds.
-std::string WorldFile(const std::string& argument) {
-  std::error_code error;
-  if (fs::is_regular_file(argument, error)) return argument;
-  const fs::path named = DataPath("worlds") / (argument + ".yaml");
-  if (argument.find('/') == std::string::npos && fs::is_regular_file(named, error)) {
-    return named.string();
-  }
-  throw sim::InputError(
-      "", 0, "WORLD",
-      "'" + argument + "' is neither a file nor a world in " + DataPath("worlds").string());
-}
-
 /// "hospital" at 0.1 → "hospital_0.1m": the exported map's file stem and so its world name.
 std::string ExportStem(const std::string& name, double resolution) {
   char buffer[64];
@@ -53,11 +41,9 @@ std::string ExportStem(const std::string& name, double resolution) {
 }
 
 void Export(const ExportOptions& o) {
-  const sim::StaticMap map = sim::LoadWorld(WorldFile(o.world));
+  const sim::StaticMap map = sim::LoadWorld(WorldFile(o.world, "WORLD"));
   const sim::OccupancyGrid grid = sim::RasteriseMap(map, o.resolution);
-  std::error_code error;
-  fs::create_directories(o.out, error);
-  if (error) throw sim::InputError(o.out, 0, "--out", "cannot create folder: " + error.message());
+  PrepareOutputFolder(o.out, "--out");
   const std::string stem = ExportStem(map.name, o.resolution);
   const fs::path yaml = fs::path(o.out) / (stem + ".yaml");
   sim::WriteRosMap(grid, yaml.string());
@@ -67,6 +53,7 @@ void Export(const ExportOptions& o) {
   if (o.scenarios.empty()) return;
 
   std::vector<fs::path> files;
+  std::error_code error;
   for (const auto& entry : fs::directory_iterator(o.scenarios, error)) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
@@ -76,11 +63,7 @@ void Export(const ExportOptions& o) {
   std::sort(files.begin(), files.end());
   // The folder's name is bench's world label: the exported map's stem.
   const fs::path scenario_dir = fs::path(o.out) / stem;
-  fs::create_directories(scenario_dir, error);
-  if (error) {
-    throw sim::InputError(scenario_dir.string(), 0, "--out",
-                          "cannot create folder: " + error.message());
-  }
+  PrepareOutputFolder(scenario_dir.string(), "--out");
   for (const fs::path& file : files) {
     sim::Scenario scenario = sim::LoadScenario(file.string());
     scenario.world = yaml.string();

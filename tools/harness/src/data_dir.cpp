@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/data_dir.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <system_error>
+#include <vector>
 
 #include "dgap/sim/input_error.hpp"
 
@@ -47,5 +49,25 @@ fs::path DataDir() {
 }
 
 fs::path DataPath(const std::string& relative) { return DataDir() / relative; }
+
+std::string WorldFile(const std::string& argument, const std::string& option) {
+  std::error_code error;
+  if (fs::is_regular_file(argument, error)) return argument;
+  const fs::path worlds = DataPath("worlds");
+  const fs::path named = worlds / (argument + ".yaml");
+  if (argument.find('/') == std::string::npos && fs::is_regular_file(named, error)) {
+    return named.string();
+  }
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(worlds, error)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string available;
+  for (const std::string& name : names) available += (available.empty() ? "" : ", ") + name;
+  throw sim::InputError("", 0, option,
+                        "'" + argument + "' is neither a file nor a world in " + worlds.string() +
+                            " (available: " + (available.empty() ? "none" : available) + ")");
+}
 
 }  // namespace dgap::tools

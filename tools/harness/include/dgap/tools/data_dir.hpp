@@ -18,6 +18,10 @@ std::filesystem::path DataDir();
 /// DataDir() / relative.
 std::filesystem::path DataPath(const std::string& relative);
 
+/// `argument` when it names an existing file, else the world of that name, DataPath("worlds") /
+/// (argument + ".yaml"). @throws InputError naming `option` and listing the worlds otherwise.
+std::string WorldFile(const std::string& argument, const std::string& option);
+
 /// The folder holding the running executable (from /proc/self/exe).
 std::filesystem::path ExecutableDir();
 
