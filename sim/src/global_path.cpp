@@ -17,17 +17,36 @@ constexpr double kSnapRadius = 0.5;  // [m]; how far start/goal may move out of 
 constexpr double kSqrt2 = 1.4142135623730951;
 
 /// Per cell, the distance from its centre to the nearest wall segment, computed exactly for
-/// cells within `reach` of a wall and +inf beyond; occupied cells get 0.
+/// cells within `reach` of a wall and +inf beyond; occupied cells get 0. (A cell a little
+/// beyond `reach` may get its exact distance too: each segment visits the cells of a box
+/// around it, row by row.)
+///
+/// The cost is the cells of those boxes, ~(2 reach / res)² per edge of a pixel map, so the work
+/// per visit is kept small: the squared distance is compared (the square root, monotonic, is
+/// taken once per cell at the end: the same float as the minimum of the rounded distances), and
+/// the exact distance is computed only when the distance to the segment's bounding box, a lower
+/// bound, does not already exceed the cell's best (occupied cells, at 0, are never recomputed).
 std::vector<float> WallDistances(const StaticMap& map, double reach) {
   const OccupancyGrid& g = map.grid;
-  std::vector<float> dist(g.cells.size(), std::numeric_limits<float>::infinity());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> best2(g.cells.size(), kInf);
   for (std::size_t i = 0; i < g.cells.size(); ++i) {
-    if (g.cells[i] != 0) dist[i] = 0.0F;
+    if (g.cells[i] != 0) best2[i] = 0.0;
   }
+  // Only a clearly larger bound skips: the exact squared distance carries rounding errors of
+  // ~1e-16 relative to it and to the coordinates' magnitude squared.
+  constexpr double kBoundMargin = 1.0 - 1e-9;
+  const double scale =
+      std::max({1.0, map.min.cwiseAbs().maxCoeff(), map.max.cwiseAbs().maxCoeff()});
+  const double tolerance2 = 1e-12 * scale * scale;
   const double c = reach;
   for (const Segment& s : map.walls) {
-    const int r0 = std::max(0, g.CellY(std::min(s.a.y(), s.b.y()) - c));
-    const int r1 = std::min(g.height - 1, g.CellY(std::max(s.a.y(), s.b.y()) + c));
+    const double sx0 = std::min(s.a.x(), s.b.x());
+    const double sx1 = std::max(s.a.x(), s.b.x());
+    const double sy0 = std::min(s.a.y(), s.b.y());
+    const double sy1 = std::max(s.a.y(), s.b.y());
+    const int r0 = std::max(0, g.CellY(sy0 - c));
+    const int r1 = std::min(g.height - 1, g.CellY(sy1 + c));
     for (int iy = r0; iy <= r1; ++iy) {
       // x-range of the part of the wall within c of this row's centre line, widened by c.
       const double yc = g.CellCenter(0, iy).y();
@@ -47,13 +66,21 @@ std::vector<float> WallDistances(const StaticMap& map, double reach) {
       const double xb = s.a.x() + thi * (s.b.x() - s.a.x());
       const int c0 = std::max(0, g.CellX(std::min(xa, xb) - c));
       const int c1 = std::min(g.width - 1, g.CellX(std::max(xa, xb) + c));
+      const double gap_y = std::max({0.0, sy0 - yc, yc - sy1});
       for (int ix = c0; ix <= c1; ++ix) {
         const std::size_t i = static_cast<std::size_t>(iy) * g.width + ix;
-        const double d = geometry::PointSegmentDistance(g.CellCenter(ix, iy), s.a, s.b);
-        if (d < dist[i]) dist[i] = static_cast<float>(d);
+        if (best2[i] == 0.0) continue;
+        // CellCenter(ix, iy), the same arithmetic inline.
+        const Eigen::Vector2d p(g.origin.x() + g.resolution * (ix + 0.5), yc);
+        const double gap_x = std::max({0.0, sx0 - p.x(), p.x() - sx1});
+        if (best2[i] < (gap_x * gap_x + gap_y * gap_y) * kBoundMargin - tolerance2) continue;
+        const double d2 = (p - geometry::ClosestPointOnSegment(p, s.a, s.b)).squaredNorm();
+        if (d2 < best2[i]) best2[i] = d2;
       }
     }
   }
+  std::vector<float> dist(best2.size());
+  for (std::size_t i = 0; i < best2.size(); ++i) dist[i] = static_cast<float>(std::sqrt(best2[i]));
   return dist;
 }
 
