@@ -127,7 +127,8 @@ InputError::InputError(const std::string& file, int line, const std::string& key
     : std::runtime_error(Locate(file, line, key) + ": " + what),
       file_(file),
       line_(line),
-      key_(key) {}
+      key_(key),
+      message_(what) {}
 
 int LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();

@@ -108,17 +108,28 @@ def draw_planning(ax, records, world, planners):
     ax.set_ylim(bottom=PLANNING_FLOOR_MS / 2)
 
 
+def sweep_label(planner):
+    """'dgap[inf_ratio=1.5,v0=1]' as 'dgap' over one line per value."""
+    return planner.replace("[", "\n").replace(",", "\n").rstrip("]")
+
+
 ROWS = [("outcomes", draw_outcomes), ("collisions", draw_collisions),
         ("planning_time", draw_planning)]
 
 
 def figure(records, worlds, planners, rows):
     width = max(3.2 * len(worlds), 4.5)
+    if any("[" in p for p in planners):  # sweep cells: room for their multi-line labels
+        chars = max(len(line) for p in planners for line in sweep_label(p).split("\n"))
+        width = max(width, len(worlds) * (1.0 + 0.075 * chars * len(planners)))
     fig, axes = plt.subplots(len(rows), len(worlds), figsize=(width, 3.0 * len(rows)),
                              squeeze=False)
     for c, world in enumerate(worlds):
         for r, (_, draw) in enumerate(rows):
             draw(axes[r][c], records, world, planners)
+            if any("[" in p for p in planners):  # sweep cells: one line per swept value
+                axes[r][c].set_xticks(range(len(planners)))
+                axes[r][c].set_xticklabels([sweep_label(p) for p in planners], fontsize=7)
             if c > 0:
                 axes[r][c].set_ylabel("")
         axes[0][c].set_title(world)

@@ -15,7 +15,11 @@ namespace dgap::tools {
 
 namespace fs = std::filesystem;
 
-std::string EpisodeSpec::Key() const { return planner + "/" + world + "/" + scenario; }
+std::string EpisodeSpec::Label() const {
+  return variant.empty() ? planner : planner + "[" + variant + "]";
+}
+
+std::string EpisodeSpec::Key() const { return Label() + "/" + world + "/" + scenario; }
 
 namespace {
 

@@ -71,12 +71,17 @@ bool IsJsonObject(const std::string& text) {
 
 }  // namespace
 
-WorkerCommand SelfRunCommand() {
-  return [exe = SelfExecutable()](const EpisodeSpec& e) {
+WorkerCommand SelfRunCommand(std::vector<std::string> extra_args) {
+  return [exe = SelfExecutable(), extra = std::move(extra_args)](const EpisodeSpec& e) {
     std::vector<std::string> argv = {exe, "run", e.scenario_file, "--planner", e.planner};
     if (!e.map.empty()) {
       argv.push_back("--map");
       argv.push_back(e.map);
+    }
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    for (const std::string& set : e.sets) {  // after the batch's own: a sweep cell wins
+      argv.push_back("--set");
+      argv.push_back(set);
     }
     return argv;
   };

@@ -190,7 +190,7 @@ json CanonicalRecord(const json& record) {
 bool EpisodeKeyLess(const std::string& a, const std::string& b) {
   const auto x = SplitKey(a);
   const auto y = SplitKey(b);
-  if (x[0] != y[0]) return x[0] < y[0];
+  if (x[0] != y[0]) return NaturalLess(x[0], y[0]);  // "dgap[r=2]" < "dgap[r=10]" in sweeps
   if (x[1] != y[1]) return x[1] < y[1];
   return NaturalLess(x[2], y[2]);
 }

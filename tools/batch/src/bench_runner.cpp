@@ -32,25 +32,28 @@ struct ResumeState {
 /// The first path where a resumed record's configuration differs from this build's, or "".
 std::string ConfigDifference(const json& record, const json& expected) {
   const json actual = record.value("config", json::object());
-  for (const char* part : {"sim", "episode"}) {
+  for (const char* part : {"sim", "episode", "overrides"}) {
     const json patch = json::diff(expected.value(part, json()), actual.value(part, json()));
     if (!patch.empty()) return std::string(part) + patch[0].value("path", std::string());
   }
   return "";
 }
 
-void CheckResumedRecord(const json& record, const std::set<std::string>& wanted,
+void CheckResumedRecord(const json& record, const std::map<std::string, const EpisodeSpec*>& wanted,
                         const BatchSpec& spec, const std::string& path) {
   const std::string key = record["episode_key"].get<std::string>();
-  if (wanted.count(key) == 0) {
+  const auto episode = wanted.find(key);
+  if (episode == wanted.end()) {
     throw sim::InputError(path, 0, "--resume",
                           "episode '" + key +
                               "' is not part of this batch: the file was made with other "
                               "--planners/--worlds/--scenarios/--trials/--shard; choose another "
                               "--out or repeat the original options");
   }
-  if (spec.expected_config.is_null() || record.value("outcome", "") == "error") return;
-  const std::string difference = ConfigDifference(record, spec.expected_config);
+  const json expected =
+      spec.expected_config_of ? spec.expected_config_of(*episode->second) : spec.expected_config;
+  if (expected.is_null() || record.value("outcome", "") == "error") return;
+  const std::string difference = ConfigDifference(record, expected);
   if (!difference.empty()) {
     const std::string hash =
         record.value(json::json_pointer("/provenance/config_hash"), std::string("?"));
@@ -72,8 +75,8 @@ ResumeState PrepareResume(const BatchSpec& spec, const std::vector<EpisodeSpec>&
                           const std::string& path) {
   ResumeState state;
   const ResultsFile file = ReadResults(path);
-  std::set<std::string> wanted;
-  for (const auto& e : slice) wanted.insert(e.Key());
+  std::map<std::string, const EpisodeSpec*> wanted;
+  for (const auto& e : slice) wanted[e.Key()] = &e;
   std::vector<json> kept;
   std::set<std::string> revisions;
   for (const auto& record : file.records) {
@@ -153,6 +156,14 @@ json MakeBatchRecord(const EpisodeSpec& episode, const FinishedEpisode& finished
                     : ErrorRecord(episode, finished.error);
   record["episode_key"] = episode.Key();
   record["world"] = episode.world;
+  if (!episode.variant.empty()) {
+    record["planner"] = episode.Label();
+    json& sweep = record["sweep"] = json::object();
+    for (const std::string& set : episode.sets) {
+      const std::size_t eq = set.find('=');
+      sweep[set.substr(0, eq)] = set.substr(eq + 1);
+    }
+  }
   record["worker_wall_time"] = finished.wall_time;
   return record;
 }

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/bench.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/data_dir.hpp"
@@ -32,14 +33,15 @@ namespace {
 
 constexpr const char* kOutcomes[] = {"success", "collision", "timeout", "error"};
 
-/// Registry order first (the order users know), then other names alphabetically.
+/// Registry order first (the order users know; a sweep's "dgap[inf_ratio=1.5]" by its planner),
+/// then other names and the cells of a sweep in natural order.
 bool PlannerLess(const std::string& a, const std::string& b) {
   const std::vector<std::string> known = ControllerNames();
   const auto rank = [&known](const std::string& p) {
-    return std::find(known.begin(), known.end(), p) - known.begin();
+    return std::find(known.begin(), known.end(), p.substr(0, p.find('['))) - known.begin();
   };
   if (rank(a) != rank(b)) return rank(a) < rank(b);
-  return a < b;
+  return NaturalLess(a, b);
 }
 
 json MeanOrNull(double sum, int count) { return count > 0 ? json(sum / count) : json(nullptr); }

@@ -26,8 +26,10 @@
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/data_dir.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/override_options.hpp"
 #include "dgap/tools/provenance.hpp"
 #include "dgap/tools/results_csv.hpp"
+#include "dgap/tools/sweep.hpp"
 
 namespace dgap::tools {
 
@@ -53,6 +55,8 @@ struct BenchOptions {
   int progress_every{10};
   std::string plan;  ///< "": run the batch; else write DIR/manifest.json only
   bool csv{false};   ///< also write DIR/results.csv
+  OverrideOptions overrides;
+  std::vector<std::string> sweeps;  ///< --sweep KEY=V1,V2,... (cartesian product)
 };
 
 void Summarise(const BenchOptions& o) {
@@ -190,6 +194,19 @@ void Bench(const BenchOptions& o) {
   CheckNumbers(o);
   EpisodeList list = ListEpisodes(Sources(o), o.planners, o.trials);
   for (const auto& w : list.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
+  const Overrides overrides = ResolveOverrides(o.overrides);
+  std::vector<SweepAxis> axes;
+  for (const auto& text : o.sweeps) axes.push_back(ParseSweep(text));
+  const std::vector<SweepCell> cells = SweepGrid(axes);
+  std::map<std::string, nlohmann::json> cell_configs;  // by cell label
+  for (const SweepCell& cell : cells) {
+    Overrides cell_overrides = overrides;
+    for (const auto& set : cell.sets) cell_overrides.Set(set);
+    CheckOverrides(cell_overrides, list.episodes.front().scenario_file, list.episodes.front().map,
+                   o.planners);
+    cell_configs[cell.label] = RunConfigWith(cell_overrides);
+  }
+  if (!axes.empty()) list.episodes = ExpandSweep(list.episodes, cells);
   if (!o.plan.empty()) {
     const std::string path = WriteManifest(o.plan, MakeManifest(list.episodes));
     std::fprintf(stderr, "dgap bench: manifest of %zu episodes in %s\n", list.episodes.size(),
@@ -206,6 +223,9 @@ void Bench(const BenchOptions& o) {
   spec.out_dir = o.out;
   spec.resume = o.resume;
   spec.expected_config = DefaultRunConfig();
+  spec.expected_config_of = [&cell_configs](const EpisodeSpec& e) {
+    return cell_configs.at(e.variant);
+  };
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
@@ -214,7 +234,8 @@ void Bench(const BenchOptions& o) {
   {
     const StopSignals stop_signals;
     g_stop_signal = 0;
-    ProcessLauncher launcher(SelfRunCommand(), o.timeout_wall, [] { return g_stop_signal != 0; });
+    ProcessLauncher launcher(SelfRunCommand(WorkerOverrideArgs(o.overrides)), o.timeout_wall,
+                             [] { return g_stop_signal != 0; });
     report = RunBatch(spec, launcher, show);
   }
   if (terminal) std::fprintf(stderr, "\n");
@@ -288,6 +309,12 @@ void AddBenchCommand(CLI::App& app) {
                     "run nothing; check the shards with dgap merge --expect");
   bench->add_flag("--csv", o->csv,
                   "Also write --out/results.csv: one row per episode, one column per metric");
+  AddOverrideOptions(bench, &o->overrides);
+  bench
+      ->add_option("--sweep", o->sweeps,
+                   "Run the batch once per value: KEY=V1,V2,... (a --set key; several --sweep: "
+                   "every combination); the planner column reads dgap[inf_ratio=1.5]")
+      ->allow_extra_args(false);
   bench->add_flag("--summary-only", o->summary_only,
                   "Only rewrite the summary and plots of --out from its results.jsonl");
   bench->callback([o] { Bench(*o); });

@@ -22,6 +22,7 @@
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/data_dir.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/override_options.hpp"
 #include "dgap/tools/provenance.hpp"
 
 namespace dgap::tools {
@@ -43,6 +44,7 @@ struct CheckOptions {
   int jobs{0};  ///< 0: UsableCpus()
   double timeout_wall{600.0};
   bool update{false};
+  OverrideOptions overrides;  ///< applied to every re-run episode (to see what a change does)
 };
 
 /// The baseline's episodes of `planner`, on the scenario files of this checkout.
@@ -92,6 +94,8 @@ std::vector<EpisodeSpec> ArenaEpisodesOf(const std::vector<json>& baseline,
 
 std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
                               std::vector<EpisodeSpec> episodes) {
+  const Overrides overrides = ResolveOverrides(o.overrides);  // checked before --out is touched
+  CheckOverrides(overrides, episodes.front().scenario_file, episodes.front().map, {o.planner});
   PrepareOutputFolder(out, "--out");
   const fs::path results = fs::path(out) / kResultsFileName;
   fs::remove(results);  // a check is always a fresh run
@@ -99,11 +103,11 @@ std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
   spec.episodes = std::move(episodes);
   spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
   spec.out_dir = out;
-  spec.expected_config = DefaultRunConfig();
+  spec.expected_config = RunConfigWith(overrides);
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const ProgressCallback show = ProgressPrinter(terminal, "dgap check", 10);
-  ProcessLauncher launcher(SelfRunCommand(), o.timeout_wall);
+  ProcessLauncher launcher(SelfRunCommand(WorkerOverrideArgs(o.overrides)), o.timeout_wall);
   const BatchReport report = RunBatch(spec, launcher, show);
   if (terminal) std::fprintf(stderr, "\n");
   for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
@@ -234,6 +238,7 @@ void AddCheckCommand(CLI::App& app) {
   check->add_flag("--update", o->update,
                   "Deliberately replace the planner's episodes in the baseline by the re-run "
                   "(and rewrite its summary) instead of comparing");
+  AddOverrideOptions(check, &o->overrides);
   check->callback([o] { Check(*o); });
 }
 

@@ -13,6 +13,7 @@
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/override_options.hpp"
 #include "dgap/tools/render_episode.hpp"
 
 #if defined(DGAP_HAVE_RENDER)
@@ -132,21 +133,27 @@ struct RenderCommandOptions {
   bool seed_given{false};
   bool follow{false};
   RenderOptions render;
+  OverrideOptions overrides;
 };
 
 void Render(const RenderCommandOptions& options) {
   sim::Scenario scenario = sim::LoadScenario(options.scenario, options.map);
   if (options.seed_given) scenario.seed = options.seed;
   const sim::StaticMap map = sim::LoadWorld(scenario.world);
-  const sim::SimConfig sim_config;
-  const EpisodeConfig config;
-  std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
-  RenderOptions render = options.render;
-  render.view = options.follow ? RenderView::kFollowRobot : RenderView::kWholeMap;
-  const EpisodeResult result =
-      RunRenderedEpisode(map, scenario, sim_config, config, *controller, render, std::cerr);
-  std::cout << MakeEpisodeRecord(scenario, options.planner, sim_config, config, result).dump()
-            << "\n";
+  const Overrides overrides = ResolveOverrides(options.overrides);
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] {
+    std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
+    RenderOptions render = options.render;
+    render.view = options.follow ? RenderView::kFollowRobot : RenderView::kWholeMap;
+    const EpisodeResult result =
+        RunRenderedEpisode(map, scenario, sim_config, config, *controller, render, std::cerr);
+    std::cout << MakeEpisodeRecord(scenario, options.planner, sim_config, config, result, overrides)
+                     .dump()
+              << "\n";
+  });
 }
 
 }  // namespace
@@ -177,6 +184,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--size", options->render.size, "Image width and height [px]")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
+  AddOverrideOptions(cmd, &options->overrides);
   cmd->callback([options] { Render(*options); });
 }
 

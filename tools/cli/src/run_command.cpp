@@ -10,6 +10,7 @@
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/override_options.hpp"
 #include "dgap/tools/render_episode.hpp"
 #include "dgap/tools/trajectory_csv.hpp"
 
@@ -26,7 +27,12 @@ struct RunOptions {
   bool pretty{false};
   RenderOptions render;    ///< drawn when render.out_dir is set (--render DIR)
   std::string trajectory;  ///< per-step CSV when set (--trajectory FILE.csv)
+  OverrideOptions overrides;
 };
+
+void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim::StaticMap& map,
+             const sim::SimConfig& sim_config, const EpisodeConfig& config,
+             const Overrides& overrides);
 
 void Run(const RunOptions& options) {
   sim::Scenario scenario = sim::LoadScenario(options.scenario, options.map);
@@ -35,8 +41,16 @@ void Run(const RunOptions& options) {
     std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
   }
   const sim::StaticMap map = sim::LoadWorld(scenario.world);
-  const sim::SimConfig sim_config;
-  const EpisodeConfig config;
+  const Overrides overrides = ResolveOverrides(options.overrides);
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] { RunWith(options, scenario, map, sim_config, config, overrides); });
+}
+
+void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim::StaticMap& map,
+             const sim::SimConfig& sim_config, const EpisodeConfig& config,
+             const Overrides& overrides) {
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
   EpisodeResult result;
   if (!options.trajectory.empty()) {
@@ -54,7 +68,7 @@ void Run(const RunOptions& options) {
                                 std::cerr);
   }
   const nlohmann::json record =
-      MakeEpisodeRecord(scenario, options.planner, sim_config, config, result);
+      MakeEpisodeRecord(scenario, options.planner, sim_config, config, result, overrides);
   std::cout << record.dump(options.pretty ? 2 : -1) << "\n";
 }
 
@@ -82,6 +96,7 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--trajectory", options->trajectory,
                   "Also write the robot's state at every physics step to this CSV file");
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
+  AddOverrideOptions(run, &options->overrides);
   run->callback([options] { Run(*options); });
 }
 

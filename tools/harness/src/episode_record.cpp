@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "dgap/tools/overrides.hpp"
 #include "dgap/tools/provenance.hpp"
 
 namespace dgap::tools {
@@ -61,8 +62,15 @@ nlohmann::json DefaultRunConfig() {
 nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
                                  const sim::SimConfig& sim_config, const EpisodeConfig& config,
                                  const EpisodeResult& result) {
+  return MakeEpisodeRecord(scenario, planner, sim_config, config, result, Overrides());
+}
+
+nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
+                                 const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                                 const EpisodeResult& result, const Overrides& overrides) {
   nlohmann::json effective = {{"sim", ToJson(sim_config)},
                               {"episode", ToJson(config, result.rates)}};
+  if (!overrides.empty()) effective["overrides"] = overrides.ToJson();
   if (scenario.planner && !scenario.planner.IsNull()) {
     effective["planner_overrides"] = YAML::Dump(scenario.planner);
   }
@@ -80,6 +88,7 @@ nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::strin
         {"build", BuildProvenance()}}},
       {"config", effective},
   };
+  if (!overrides.empty()) record["provenance"]["overrides"] = overrides.Origins();
   record.update(ToJson(result));
   return record;
 }

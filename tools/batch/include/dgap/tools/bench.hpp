@@ -23,8 +23,13 @@ struct EpisodeSpec {
   std::string scenario;       ///< the scenario file's stem
   std::string scenario_file;  ///< path of the scenario file
   std::string map;            ///< ROS map YAML for an Arena-Rosnav JSON scenario, "" for ours
+  std::string variant;        ///< sweep cell label ("inf_ratio=1.5"), "" outside a sweep
+  /// The sweep cell's overrides, "key=value" each, for the worker's --set.
+  std::vector<std::string> sets;
 
-  /// "planner/world/scenario": identifies the episode in result files (resume, merge).
+  /// The planner column of its records: "dgap", or "dgap[inf_ratio=1.5]" in a sweep.
+  std::string Label() const;
+  /// "label/world/scenario": identifies the episode in result files (resume, merge).
   std::string Key() const;
 };
 
@@ -85,6 +90,8 @@ struct BatchSpec {
   /// {"sim": ..., "episode": ...} as MakeEpisodeRecord writes under "config": a resumed file
   /// made with another configuration is refused. Null: no check (tests).
   nlohmann::json expected_config;
+  /// When set, the expected config of each episode instead (sweeps over sim or episode keys).
+  std::function<nlohmann::json(const EpisodeSpec&)> expected_config_of;
   std::string git_revision;  ///< resumed records of another revision give a warning
 };
 

@@ -20,8 +20,9 @@ namespace dgap::tools {
 /// The argv of the worker for one episode.
 using WorkerCommand = std::function<std::vector<std::string>(const EpisodeSpec&)>;
 
-/// `/proc/self/exe run SCENARIO --planner P [--map MAP]`.
-WorkerCommand SelfRunCommand();
+/// `/proc/self/exe run SCENARIO --planner P [--map MAP] [EXTRA...] [--set KEY=VALUE...]`: the
+/// batch's override options (`extra_args`), then the episode's sweep cell.
+WorkerCommand SelfRunCommand(std::vector<std::string> extra_args = {});
 
 /// Why a worker produced no record, from its wait status and output; "" when `stdout_text`
 /// holds its record. `stderr_tail` is appended to the reason.

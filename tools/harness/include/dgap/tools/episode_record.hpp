@@ -25,4 +25,13 @@ nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::strin
                                  const sim::SimConfig& sim_config, const EpisodeConfig& config,
                                  const EpisodeResult& result);
 
+class Overrides;
+/// As above for an episode run with command-line overrides: the record's `config.overrides`
+/// holds their tree (so `provenance.config_hash` changes with them) and
+/// `provenance.overrides` their origins ("--set k=v", "overrides.yaml"). Without overrides
+/// the record is the one above, byte for byte.
+nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::string& planner,
+                                 const sim::SimConfig& sim_config, const EpisodeConfig& config,
+                                 const EpisodeResult& result, const Overrides& overrides);
+
 }  // namespace dgap::tools

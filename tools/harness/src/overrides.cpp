@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/tools/overrides.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <type_traits>
+
+#include "dgap/sim/static_map.hpp"
+#include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/controllers.hpp"
+#include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/ros_params.hpp"
+
+namespace dgap::tools {
+
+namespace {
+
+/// Top-level sections that are not the planner's.
+constexpr const char* kSimSection = "sim";
+constexpr const char* kEpisodeSection = "episode";
+
+bool IsPlannerSection(const std::string& key) {
+  return key != kSimSection && key != kEpisodeSection;
+}
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', begin);
+    parts.push_back(path.substr(begin, dot - begin));
+    if (dot == std::string::npos) return parts;
+    begin = dot + 1;
+  }
+}
+
+bool IsKeyChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+/// A dotted path of identifiers, "dgap.robot.inf_ratio".
+bool IsKeyPath(const std::string& path) {
+  for (const std::string& part : SplitPath(path)) {
+    if (part.empty() || !std::all_of(part.begin(), part.end(), IsKeyChar)) return false;
+  }
+  return true;
+}
+
+bool StartsWith(const std::string& text, const std::string& prefix) {
+  return text.size() >= prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Every leaf below `node` (scalars, sequences, empty mappings) as an entry of `path`.
+void Flatten(const YAML::Node& node, const std::string& path, const std::string& file, int line,
+             std::vector<OverrideEntry>* out) {
+  if (!node.IsMap() || node.size() == 0) {
+    out->push_back({path, node, file, line});
+    return;
+  }
+  for (const auto& item : node) {
+    const std::string key = item.first.Scalar();
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!item.first.IsScalar() || !IsKeyPath(key)) {
+      throw sim::InputError(file, sim::LineOf(item.first), child,
+                            "expected a key of letters, digits and '_'");
+    }
+    Flatten(item.second, child, file, sim::LineOf(item.first), out);
+  }
+}
+
+/// `base` with `patch` merged in: mappings merge key by key, anything else is replaced. Nodes
+/// of `base` outside the patched keys are shared, so they keep their source lines.
+YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch) {
+  if (!base || !base.IsMap() || !patch.IsMap()) return patch;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& item : base) {
+    const std::string key = item.first.Scalar();
+    if (patch[key].IsDefined()) continue;
+    out.force_insert(item.first, item.second);
+  }
+  for (const auto& item : patch) {
+    const std::string key = item.first.Scalar();
+    const YAML::Node original = base[key];
+    out[key] = original.IsDefined() ? Merged(original, item.second) : item.second;
+  }
+  return out;
+}
+
+/// The fields of the simulator's config, keys as in the record's "config.sim".
+template <class Visitor>
+void VisitSimFields(sim::SimConfig& c, Visitor&& visit) {
+  visit("physics_dt", c.physics_dt);
+  sim::RobotConfig& r = c.robot;
+  visit("robot.radius", r.radius);
+  visit("robot.max_speed", r.max_speed);
+  visit("robot.max_yaw_rate", r.max_yaw_rate);
+  visit("robot.velocity_gain", r.velocity_gain);
+  visit("robot.max_accel", r.max_accel);
+  visit("robot.max_yaw_accel", r.max_yaw_accel);
+  sim::LaserConfig& l = c.laser;
+  visit("laser.beams", l.beams);
+  visit("laser.range_max", l.range_max);
+  visit("laser.range_min", l.range_min);
+  visit("laser.noise_stddev", l.noise_stddev);
+  sim::PedestrianConfig& p = c.pedestrians;
+  visit("pedestrians.v0", p.v0);
+  visit("pedestrians.run_factor", p.run_factor);
+  visit("pedestrians.run_toggle_probability", p.run_toggle_probability);
+  visit("pedestrians.run_toggle_period", p.run_toggle_period);
+  visit("pedestrians.tau", p.tau);
+  visit("pedestrians.arrival_radius", p.arrival_radius);
+  visit("pedestrians.radius", p.radius);
+  visit("pedestrians.body", p.body);
+  visit("pedestrians.leg_radius", p.leg_radius);
+  visit("pedestrians.leg_offset", p.leg_offset);
+  visit("pedestrians.social_factor", p.social_factor);
+  visit("pedestrians.obstacle_factor", p.obstacle_factor);
+  visit("pedestrians.random_factor", p.random_factor);
+  visit("pedestrians.neighbour_range", p.neighbour_range);
+  visit("pedestrians.react_to_robot", p.react_to_robot);
+  visit("pedestrians.plan_around_walls", p.plan_around_walls);
+}
+
+template <class Visitor>
+void VisitEpisodeFields(EpisodeConfig& c, Visitor&& visit) {
+  visit("goal_radius", c.goal_radius);
+  visit("personal_space", c.personal_space);
+  visit("sample_rate", c.sample_rate);
+}
+
+template <class T>
+T ReadField(sim::YamlMap& map, const std::string& key, const T& fallback) {
+  if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
+    if (!map.Has(key)) {
+      map.Get<std::string>(key, std::string());  // marks it read
+      return fallback;
+    }
+    const std::string name = map.Get<std::string>(key);
+    if (name == "disc") return sim::PedestrianBody::kDisc;
+    if (name == "legs") return sim::PedestrianBody::kLegs;
+    map.Fail(key, "expected disc or legs (got '" + name + "')");
+  } else {
+    return map.Get<T>(key, fallback);
+  }
+}
+
+/// Reads a section whose visitor keys are "group.name" (one nested mapping per group) or
+/// plain names, strictly: every key must be a field, every value of the field's type.
+template <class Config, class VisitorFn>
+void ReadNestedSection(const YAML::Node& node, const std::string& path, Config* config,
+                       VisitorFn&& visit_fields) {
+  sim::YamlMap root(node, "", path);
+  std::vector<std::string> groups;
+  visit_fields(*config, [&](const char* key, auto& field) {
+    const std::string k = key;
+    const std::size_t dot = k.find('.');
+    if (dot == std::string::npos) {
+      field = ReadField(root, k, field);
+      return;
+    }
+    const std::string group = k.substr(0, dot);
+    if (std::find(groups.begin(), groups.end(), group) == groups.end()) groups.push_back(group);
+  });
+  for (const std::string& group : groups) {
+    if (!root.Has(group)) {
+      root.Get<std::string>(group, std::string());  // marks it read
+      continue;
+    }
+    sim::YamlMap map = root.Map(group);
+    visit_fields(*config, [&](const char* key, auto& field) {
+      const std::string k = key;
+      if (!StartsWith(k, group + ".")) return;
+      field = ReadField(map, k.substr(group.size() + 1), field);
+    });
+    map.Finish();
+  }
+  root.Finish();
+}
+
+/// Splits "planner.dgap.x: must be ..." (a validation message without a key) into its key
+/// path and the rest.
+bool SplitKeyedMessage(const std::string& message, std::string* key, std::string* rest) {
+  const std::size_t colon = message.find(": ");
+  if (colon == std::string::npos || !IsKeyPath(message.substr(0, colon))) return false;
+  *key = message.substr(0, colon);
+  *rest = message.substr(colon + 2);
+  return true;
+}
+
+}  // namespace
+
+void Overrides::Add(OverrideEntry entry) { entries_.push_back(std::move(entry)); }
+
+void Overrides::Set(const std::string& assignment) {
+  const std::string origin = "--set " + assignment;
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos) {
+    throw sim::InputError(origin, 0, "", "expected key=value (e.g. dgap.robot.inf_ratio=1.5)");
+  }
+  const std::string path = assignment.substr(0, eq);
+  if (!IsKeyPath(path)) {
+    throw sim::InputError(origin, 0, "",
+                          "the key must be a dotted path of letters, digits and '_' (e.g. "
+                          "dgap.robot.inf_ratio)");
+  }
+  const std::string text = assignment.substr(eq + 1);
+  if (text.find_first_not_of(" \t") == std::string::npos) {
+    throw sim::InputError(origin, 0, path, "no value after '='");
+  }
+  YAML::Node value = sim::LoadYamlString(text, origin);
+  Add({path, value, origin, 0});
+}
+
+void Overrides::AddFile(const std::string& path) {
+  const YAML::Node root = sim::LoadYamlFile(path);
+  if (!root.IsMap()) {
+    throw sim::InputError(path, sim::LineOf(root), "",
+                          "expected a mapping of overrides (e.g. dgap: {robot: {inf_ratio: 1.5}})");
+  }
+  std::vector<OverrideEntry> entries;
+  Flatten(root, "", path, 0, &entries);
+  for (auto& e : entries) Add(std::move(e));
+}
+
+void Overrides::AddRosParams(const std::string& path, std::vector<std::string>* warnings) {
+  for (auto& e : ReadRosParams(path, warnings)) Add(std::move(e));
+}
+
+YAML::Node Overrides::Tree() const {
+  YAML::Node tree(YAML::NodeType::Map);
+  for (const OverrideEntry& e : entries_) {
+    const std::vector<std::string> parts = SplitPath(e.path);
+    YAML::Node patch = e.value;
+    for (std::size_t i = parts.size(); i-- > 0;) {
+      YAML::Node parent(YAML::NodeType::Map);
+      parent[parts[i]] = patch;
+      patch.reset(parent);  // rebinds; operator= would write through to e.value
+    }
+    tree.reset(Merged(tree, patch));
+  }
+  return tree;
+}
+
+namespace {
+
+nlohmann::json YamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& item : node) j[item.first.Scalar()] = YamlToJson(item.second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& item : node) j.push_back(YamlToJson(item));
+    return j;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "?") {  // plain: YAML's own reading of numbers and booleans
+    bool b = false;
+    if (YAML::convert<bool>::decode(node, b)) return b;
+    long long i = 0;
+    if (YAML::convert<long long>::decode(node, i)) return i;
+    double d = 0.0;
+    if (YAML::convert<double>::decode(node, d) && std::isfinite(d)) return d;
+  }
+  return text;
+}
+
+}  // namespace
+
+nlohmann::json Overrides::ToJson() const { return YamlToJson(Tree()); }
+
+std::vector<std::string> Overrides::Origins() const {
+  std::vector<std::string> origins;
+  for (const OverrideEntry& e : entries_) {
+    if (std::find(origins.begin(), origins.end(), e.origin) == origins.end()) {
+      origins.push_back(e.origin);
+    }
+  }
+  return origins;
+}
+
+void Overrides::Apply(sim::Scenario* scenario, sim::SimConfig* sim_config,
+                      EpisodeConfig* config) const {
+  if (entries_.empty()) return;
+  Guard([&] {
+    const YAML::Node tree = Tree();
+    YAML::Node planner(YAML::NodeType::Map);
+    for (const auto& item : tree) {
+      const std::string key = item.first.Scalar();
+      if (IsPlannerSection(key)) planner[key] = item.second;
+    }
+    if (tree[kSimSection].IsDefined()) {
+      ReadNestedSection(tree[kSimSection], kSimSection, sim_config,
+                        [](auto& c, auto&& v) { VisitSimFields(c, v); });
+    }
+    if (tree[kEpisodeSection].IsDefined()) {
+      ReadNestedSection(tree[kEpisodeSection], kEpisodeSection, config,
+                        [](auto& c, auto&& v) { VisitEpisodeFields(c, v); });
+    }
+    if (planner.size() > 0) {
+      // reset() rebinds: operator= would write into the node the scenario file shares.
+      scenario->planner.reset((scenario->planner && !scenario->planner.IsNull())
+                                  ? Merged(scenario->planner, planner)
+                                  : planner);
+    }
+  });
+}
+
+sim::InputError Overrides::Relocate(const sim::InputError& error) const {
+  std::string key = error.key();
+  std::string message = error.message();
+  if (key.empty()) SplitKeyedMessage(error.message(), &key, &message);
+  if (StartsWith(key, "planner.")) key = key.substr(8);
+  if (key.empty()) return error;
+  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+    const std::string& path = it->path;
+    // The simulator reports its keys without "sim." (they are its own config's).
+    const bool sim_key = StartsWith(path, "sim.") && EndsWith(path, "." + key);
+    if (path == key || StartsWith(key, path + ".") || StartsWith(path, key + ".") || sim_key) {
+      return sim::InputError(it->origin, it->line, sim_key ? path : key, message);
+    }
+  }
+  return error;
+}
+
+void CheckOverrides(const Overrides& overrides, const std::string& scenario_file,
+                    const std::string& map_file, const std::vector<std::string>& planners) {
+  if (overrides.empty()) return;
+  sim::Scenario scenario = sim::LoadScenario(scenario_file, map_file);
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] {
+    for (const std::string& planner : planners) MakeController(planner, scenario, sim_config);
+    const sim::StaticMap map = sim::LoadWorld(scenario.world);
+    const sim::World world(map, scenario, sim_config);
+    std::string errors;
+    for (const auto& e : Validate(config, sim_config.physics_dt)) {
+      errors += (errors.empty() ? "" : "; ") + e;
+    }
+    if (!errors.empty()) throw sim::InputError("", 0, "episode", errors);
+  });
+}
+
+nlohmann::json RunConfigWith(const Overrides& overrides) {
+  sim::Scenario scenario;
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  overrides.Apply(&scenario, &sim_config, &config);
+  nlohmann::json run = {{"sim", ToJson(sim_config)},
+                        {"episode", ToJson(config, ControllerRates{})}};
+  if (!overrides.empty()) run["overrides"] = overrides.ToJson();
+  return run;
+}
+
+}  // namespace dgap::tools
