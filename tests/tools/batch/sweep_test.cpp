@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "dgap/sim/input_error.hpp"
 #include "dgap/tools/bench_summary.hpp"
 #include "support/bench_test_support.hpp"
 #include "support/test_paths.hpp"
@@ -109,7 +110,8 @@ TEST(SweepTest, KnownPlannersKeepTheirOrderAcrossSweepCells) {
                        {"outcome", "success"},
                        {"collisions", 0}});
   }
-  const nlohmann::json& rows = Summarise(records)["worlds"][0]["planners"];
+  const nlohmann::json summary = Summarise(records);
+  const nlohmann::json& rows = summary["worlds"][0]["planners"];
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0]["planner"], "dgap[v=2]");
   EXPECT_EQ(rows[1]["planner"], "dgap[v=10]");

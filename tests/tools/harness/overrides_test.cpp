@@ -139,7 +139,8 @@ TEST(OverridesTest, BadValuesAreRejectedByThePlannersReadersNamingTheSetOption) 
       {"sim.pedestrians.react_to_robot=3", "path",
        "--set sim.pedestrians.react_to_robot=3: sim.pedestrians.react_to_robot: expected true or "
        "false"},
-      {"sim.pedestrians.body=tripod", "path", "sim.pedestrians.body: expected disc or legs"},
+      {"sim.pedestrians.body=tripod", "path",
+       "--set sim.pedestrians.body=tripod: sim.pedestrians.body: expected disc or legs"},
       {"sim.robots.radius=1", "path", "--set sim.robots.radius=1: sim.robots: unknown key"},
       {"episode.goal=1", "path", "--set episode.goal=1: episode.goal: unknown key"},
   };

@@ -62,7 +62,7 @@ EpisodeSpec ArenaEpisode(const std::string& dir, const std::string& planner,
   }
   const fs::path file = ScenarioDir(dir, world) / (scenario + ".json");
   if (!fs::is_regular_file(file)) throw NoSuite(dir, "no " + file.string());
-  return {planner, world, scenario, file.string(), MapFile(dir, world).string()};
+  return {planner, world, scenario, file.string(), MapFile(dir, world).string(), "", {}};
 }
 
 }  // namespace dgap::tools

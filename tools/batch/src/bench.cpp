@@ -89,7 +89,8 @@ EpisodeList ListEpisodes(const std::vector<ScenarioSource>& sources,
     }
     for (const auto& planner : unique_planners) {
       for (const auto& file : files) {
-        list.episodes.push_back({planner, label, fs::path(file).stem().string(), file, source.map});
+        list.episodes.push_back(
+            {planner, label, fs::path(file).stem().string(), file, source.map, "", {}});
       }
     }
   }
