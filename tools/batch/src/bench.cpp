@@ -15,7 +15,11 @@ namespace dgap::tools {
 
 namespace fs = std::filesystem;
 
-std::string EpisodeSpec::Key() const { return planner + "/" + world + "/" + scenario; }
+std::string EpisodeSpec::Label() const {
+  return variant.empty() ? planner : planner + "[" + variant + "]";
+}
+
+std::string EpisodeSpec::Key() const { return Label() + "/" + world + "/" + scenario; }
 
 namespace {
 
@@ -86,7 +90,8 @@ EpisodeList ListEpisodes(const std::vector<ScenarioSource>& sources,
     }
     for (const auto& planner : unique_planners) {
       for (const auto& file : files) {
-        list.episodes.push_back({planner, label, fs::path(file).stem().string(), file, source.map});
+        list.episodes.push_back(
+            {planner, label, fs::path(file).stem().string(), file, source.map, "", {}});
       }
     }
   }
