@@ -97,6 +97,7 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("trajectory.stall_speed", c.trajectory.stall_speed);
   check.NonNegative("trajectory.waypoint_visibility_factor",
                     c.trajectory.waypoint_visibility_factor);
+  check.NonNegative("trajectory.sight_line_factor", c.trajectory.sight_line_factor);
   check.Positive("scoring.max_pose_to_scan_dist", c.scoring.max_pose_to_scan_dist);
   check.Positive("scoring.collision_check_spacing", c.scoring.collision_check_spacing);
   check.NonNegative("scoring.Q", c.scoring.Q);

@@ -174,16 +174,34 @@ ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double
   return repaired_ > 0 ? ScanStatus::kRepaired : ScanStatus::kOk;
 }
 
-bool Planner::Visible(const Eigen::Vector2d& p_R) const {
+bool Planner::Visible(const Eigen::Vector2d& p_R, Sight sight) const {
   const double d = p_R.norm();
   if (d < 2.0 * config_.robot.robot_radius) return true;
   const double margin = config_.trajectory.waypoint_visibility_factor * config_.robot.robot_radius;
-  return scan_.RangeAt(std::atan2(p_R.y(), p_R.x())) - margin > d;
+  const double bearing = std::atan2(p_R.y(), p_R.x());
+  if (!(scan_.RangeAt(bearing) - margin > d)) return false;
+  const double w = config_.trajectory.sight_line_factor * config_.robot.robot_radius;
+  if (sight == Sight::kRay || !(w > 0.0)) return true;
+  // Static returns within w of the sight line, between the robot and the point (pedestrians
+  // crossing it would make the waypoint flicker). Beyond the robot's radius (nearer is
+  // contact) such a return lies within asin(w / radius) of the bearing.
+  const Eigen::Vector2d u = p_R / d;
+  const double window = std::asin(std::min(1.0, w / config_.robot.robot_radius));
+  const int beams = static_cast<int>(std::ceil(window / scan_.angle_increment));
+  const int center = scan_.IndexOf(bearing);
+  for (int k = -beams; k <= beams; ++k) {
+    const int i = scan_.Neighbour(center, k);
+    if (i < 0 || scan_.Free(i) || scorer_.MovingBeam(i)) continue;
+    const Eigen::Vector2d q = scan_.Point(i);
+    const double s = q.dot(u);
+    if (s > 0.0 && s < d && std::abs(u.x() * q.y() - u.y() * q.x()) < w) return false;
+  }
+  return true;
 }
 
 template <class Visit>
 void Planner::MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
-                               Visit&& visit) const {
+                               Sight sight, Visit&& visit) const {
   // Closest point of the polyline, then march forward while the path stays visible; `visit`
   // gets every visible point and its arc length from the closest point.
   std::size_t seg = 0;
@@ -196,7 +214,7 @@ void Planner::MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Tr
     }
   }
   visit(closest, 0.0);
-  if (!Visible(closest)) return;
+  if (!Visible(closest, sight)) return;
   const double step = config_.trajectory.waypoint_step;
   Eigen::Vector2d at = closest;
   double s = 0.0;
@@ -205,12 +223,12 @@ void Planner::MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Tr
     while ((end - at).norm() > step) {
       at += step * (end - at).normalized();
       s += step;
-      if (!Visible(at)) return;
+      if (!Visible(at, sight)) return;
       visit(at, s);
     }
     s += (end - at).norm();
     at = end;
-    if (!Visible(at)) return;
+    if (!Visible(at, sight)) return;
     visit(at, s);
   }
 }
@@ -218,7 +236,8 @@ void Planner::MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Tr
 Eigen::Vector2d Planner::LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
                                        const Transform2& X_RO) const {
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  MarchVisiblePath(path_O, X_RO, [&](const Eigen::Vector2d& p, double) { best = p; });
+  MarchVisiblePath(path_O, X_RO, Sight::kSightLine,
+                   [&](const Eigen::Vector2d& p, double) { best = p; });
   return best;
 }
 
@@ -237,7 +256,7 @@ void Planner::GeneratePathFollowing(std::span<const Eigen::Vector2d> path_O, con
     const double yaw = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : out->back().yaw;
     if (!PushBounded(out, TrajectoryPose{s / v, p, yaw})) done = true;
   };
-  MarchVisiblePath(path_O, X_RO, [&](const Eigen::Vector2d& p, double s) {
+  MarchVisiblePath(path_O, X_RO, Sight::kRay, [&](const Eigen::Vector2d& p, double s) {
     if (done || s > s_max) return;
     // A pose on every dt of arc length; the closest point itself is where the robot stands.
     if (s > 0.0 && std::floor(s / (v * dt)) > std::floor(s_last / (v * dt))) push(p, s);

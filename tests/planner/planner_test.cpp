@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "support/scan_fixtures.hpp"
 
@@ -286,6 +289,57 @@ TEST(PlannerTest, StallRecoveryFollowsTheGlobalPathThroughASideDoor) {
     }
   }
   EXPECT_TRUE(through);
+}
+
+// Arena's hospital start room: the robot just below a 1.3 m door in a 0.3 m thick wall (its
+// faces at y = 0.14 and 0.44), a corridor beyond, and the global path turning east in it.
+SyntheticScan ThickWallDoor() {
+  SyntheticScan s(512);
+  for (const double y : {0.14, 0.44}) s.Segment({-6, y}, {-0.73, y}).Segment({0.57, y}, {6, y});
+  s.Segment({-0.73, 0.14}, {-0.73, 0.44}).Segment({0.57, 0.14}, {0.57, 0.44});
+  s.Segment({-6, 1.64}, {6, 1.64}).Segment({-6, -3}, {6, -3});
+  return s;
+}
+
+const std::vector<Eigen::Vector2d> kPathThroughThickDoor{{0, 0}, {0, 0.9}, {6, 0.9}};
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const double f = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (a + f * (b - a) - p).norm();
+}
+
+// The ray test alone sees the corridor east of the door past the post's corner at a grazing
+// angle, so the local waypoint jumped behind the post (the robot then dithered in the doorway
+// for minutes). With the sight line the waypoint stays where the robot could drive straight.
+TEST(PlannerTest, LocalWaypointKeepsItsSightLineClearOfADoorPost) {
+  const SyntheticScan s = ThickWallDoor();
+  const std::vector<double> r = s.Cast();
+  const Eigen::Vector2d corner{0.57, 0.44};
+  PlannerConfig ray_only;
+  ray_only.trajectory.sight_line_factor = 0.0;
+  for (const PlannerConfig& config : {PlannerConfig{}, ray_only}) {
+    Planner planner{config};
+    planner.UpdateScan(s.View(r), EgoState{}, 0.0);
+    const Eigen::Vector2d wp = planner.Plan({kPathThroughThickDoor}).local_waypoint_R;
+    const double w = config.trajectory.sight_line_factor * config.robot.robot_radius;
+    const double clearance = DistanceToSegment(corner, Eigen::Vector2d::Zero(), wp);
+    // Through the door in both cases, on the path's corridor leg.
+    EXPECT_NEAR(wp.y(), 0.9, 1e-9);
+    if (w > 0.0) {
+      EXPECT_GE(clearance, w - 0.01) << wp.transpose();
+    } else {
+      EXPECT_LT(clearance, 0.05) << wp.transpose();  // grazing the corner
+    }
+  }
+}
+
+TEST(PlannerTest, SightLineFactorIsValidated) {
+  PlannerConfig config;
+  config.trajectory.sight_line_factor = -0.5;
+  const std::vector<std::string> errors = Validate(config);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("trajectory.sight_line_factor"), std::string::npos);
 }
 
 }  // namespace

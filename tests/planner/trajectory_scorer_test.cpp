@@ -94,6 +94,22 @@ TEST(TrajectoryScorerTest, MovingAgentIsScoredWhereItWillBe) {
   }
 }
 
+TEST(TrajectoryScorerTest, MovingBeamMarksExactlyTheAgentsFace) {
+  // The planner's sight-line test skips these beams: a walking agent must not hide the path.
+  DiscAgentScene scene;
+  ASSERT_EQ(scene.raw.size(), 1u);
+  scene.SetEnds({0.0, -1.0}, {0.0, -1.0});
+  int moving = 0;
+  for (int i = 0; i < scene.scan.size(); ++i) {
+    if (!scene.scorer.MovingBeam(i)) continue;
+    ++moving;
+    EXPECT_FALSE(scene.scan.Free(i));
+  }
+  EXPECT_EQ(moving, scene.scorer.moving_returns());
+  scene.SetEnds({0.0, 0.0}, {0.0, 0.0});  // standing still: nothing moves
+  for (int i = 0; i < scene.scan.size(); ++i) EXPECT_FALSE(scene.scorer.MovingBeam(i)) << i;
+}
+
 TEST(TrajectoryScorerTest, AnAgentWithOneTrackedEndMovesAsAWhole) {
   // The agent of MovingAgentIsScoredWhereItWillBe, but only its left end's model moves (the
   // other is young, or hidden behind another pedestrian): its whole face still moves with it.

@@ -92,6 +92,11 @@ struct PlannerConfig {
     double go_to_goal_stop_radius{0.1};      ///< go-to-goal stops this close to the goal [m]
     double waypoint_step{0.1};               ///< sampling of the global path for visibility [m]
     double waypoint_visibility_factor{0.5};  ///< visible if range − factor·radius > distance [-]
+    /// A path point is visible only when no return lies within this × robot_radius of the
+    /// sight line to it (the robot's centre could drive there straight). The ray test alone
+    /// sees past a thick door post at a grazing angle, and the local waypoint then jumps
+    /// behind the post. 0: the ray test only [-].
+    double sight_line_factor{0.5};
     /// Stall recovery: after standing still this long, a candidate along the visible global
     /// path (to the local waypoint, at stall_speed) is scored with the others until a gap or
     /// go-to-goal trajectory wins again. Beside a narrow door the door's pursuit is a stub
@@ -165,6 +170,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("trajectory.go_to_goal_stop_radius", c.trajectory.go_to_goal_stop_radius);
   visit("trajectory.waypoint_step", c.trajectory.waypoint_step);
   visit("trajectory.waypoint_visibility_factor", c.trajectory.waypoint_visibility_factor);
+  visit("trajectory.sight_line_factor", c.trajectory.sight_line_factor);
   visit("trajectory.stall_time", c.trajectory.stall_time);
   visit("trajectory.stall_speed", c.trajectory.stall_speed);
   visit("scoring.max_pose_to_scan_dist", c.scoring.max_pose_to_scan_dist);

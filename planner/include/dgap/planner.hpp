@@ -131,12 +131,15 @@ class Planner final {
 
  private:
   void PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible);
+  /// What makes a point visible: the ray to it, or also a clear sight line (the local
+  /// waypoint's test, trajectory.sight_line_factor).
+  enum class Sight { kRay, kSightLine };
   template <class Visit>
   void MarchVisiblePath(std::span<const Eigen::Vector2d> path_O, const Transform2& X_RO,
-                        Visit&& visit) const;
+                        Sight sight, Visit&& visit) const;
   Eigen::Vector2d LocalWaypoint(std::span<const Eigen::Vector2d> path_O,
                                 const Transform2& X_RO) const;
-  bool Visible(const Eigen::Vector2d& p_R) const;
+  bool Visible(const Eigen::Vector2d& p_R, Sight sight = Sight::kRay) const;
   /// Poses along the visible part of the global path from its closest point, at
   /// trajectory.stall_speed, every integrate_stept, ending at the local waypoint (at most the
   /// horizon).

@@ -50,6 +50,8 @@ class TrajectoryScorer final {
   int moving_returns() const { return static_cast<int>(moving_.size()); }
   /// The returns of the last SetScan that move, with their agent's velocity.
   std::span<const MovingReturn> moving() const { return moving_; }
+  /// Whether beam i of the last SetScan's scan moves with a tracked agent.
+  bool MovingBeam(int i) const { return owner_[static_cast<std::size_t>(i)] >= 0; }
 
  private:
   struct Keyed {
