@@ -45,7 +45,10 @@ std::vector<std::pair<std::string, std::string>>& IpoptOptions() {
 // options can be applied to its solver.
 std::unique_ptr<Controller> Make(const std::string& planner, const dgap::sim::Scenario& scenario,
                                  const dgap::sim::SimConfig& sim_config) {
-  if (IpoptOptions().empty()) return dgap::tools::MakeController(planner, scenario, sim_config);
+  // TEB solves with Ceres: --ipopt options apply to the MPC planner only.
+  if (IpoptOptions().empty() || planner == "teb") {
+    return dgap::tools::MakeController(planner, scenario, sim_config);
+  }
   if (planner == "mpc") {
     auto config = dgap::tools::DefaultMpcLocalConfig(sim_config);
     dgap::tools::ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
@@ -53,11 +56,7 @@ std::unique_ptr<Controller> Make(const std::string& planner, const dgap::sim::Sc
     for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
     return c;
   }
-  auto config = dgap::tools::DefaultTebConfig(sim_config);
-  dgap::tools::ApplyTebOverrides(scenario.planner, scenario.source, &config);
-  auto c = std::make_unique<dgap::tools::TebController>(config, sim_config.laser.beams);
-  for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
-  return c;
+  return nullptr;  // not reached
 }
 
 double ThreadCpuSeconds() {

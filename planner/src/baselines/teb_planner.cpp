@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "../require_field.hpp"
 #include "dgap/baselines/local_geometry.hpp"
-#include "teb_problem.hpp"
+#include "teb_band.hpp"
+#include "teb_homotopy.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -70,12 +72,36 @@ std::vector<std::string> Validate(const TebConfig& c) {
   Require(NonNegative(c.obstacle_cutoff_dist), "obstacle_cutoff_dist", ">= 0",
           c.obstacle_cutoff_dist, &e);
   Require(Positive(c.weight_optimaltime), "weight_optimaltime", "> 0", c.weight_optimaltime, &e);
+  Require(NonNegative(c.weight_max_vel_x), "weight_max_vel_x", ">= 0", c.weight_max_vel_x, &e);
+  Require(NonNegative(c.weight_shortest_path), "weight_shortest_path", ">= 0",
+          c.weight_shortest_path, &e);
   Require(NonNegative(c.weight_acc_lim_x), "weight_acc_lim_x", ">= 0", c.weight_acc_lim_x, &e);
   Require(NonNegative(c.weight_obstacle), "weight_obstacle", ">= 0", c.weight_obstacle, &e);
-  Require(c.no_outer_iterations >= 1, "no_outer_iterations", ">= 1", c.no_outer_iterations, &e);
-  Require(c.no_inner_iterations >= 0, "no_inner_iterations", ">= 0", c.no_inner_iterations, &e);
-  Require(Positive(c.tol), "tol", "> 0", c.tol, &e);
-  Require(Positive(c.max_cpu_time), "max_cpu_time", "> 0", c.max_cpu_time, &e);
+  Require(c.no_outer_iterations >= 1 && c.no_outer_iterations <= 100, "no_outer_iterations",
+          "in [1, 100]", c.no_outer_iterations, &e);
+  Require(c.no_inner_iterations >= 1 && c.no_inner_iterations <= 1000, "no_inner_iterations",
+          "in [1, 1000]", c.no_inner_iterations, &e);
+  Require(c.max_number_classes >= 1 && c.max_number_classes <= 16, "max_number_classes",
+          "in [1, 16]", c.max_number_classes, &e);
+  Require(Positive(c.selection_cost_hysteresis), "selection_cost_hysteresis", "> 0",
+          c.selection_cost_hysteresis, &e);
+  Require(Positive(c.selection_prefer_initial_plan), "selection_prefer_initial_plan", "> 0",
+          c.selection_prefer_initial_plan, &e);
+  Require(NonNegative(c.selection_obst_cost_scale), "selection_obst_cost_scale", ">= 0",
+          c.selection_obst_cost_scale, &e);
+  Require(c.roadmap_graph_no_samples >= 0 && c.roadmap_graph_no_samples <= TebRoadmap::kMaxSamples,
+          "roadmap_graph_no_samples", "in [0, 62]", c.roadmap_graph_no_samples, &e);
+  Require(Positive(c.roadmap_graph_area_width), "roadmap_graph_area_width", "> 0",
+          c.roadmap_graph_area_width, &e);
+  Require(Positive(c.roadmap_graph_area_length_scale), "roadmap_graph_area_length_scale", "> 0",
+          c.roadmap_graph_area_length_scale, &e);
+  Require(std::isfinite(c.obstacle_heading_threshold) && c.obstacle_heading_threshold >= -1.0 &&
+              c.obstacle_heading_threshold < 1.0,
+          "obstacle_heading_threshold", "in [-1, 1)", c.obstacle_heading_threshold, &e);
+  Require(std::isfinite(c.max_ratio_detours_duration_best_duration) &&
+              c.max_ratio_detours_duration_best_duration >= 1.0,
+          "max_ratio_detours_duration_best_duration", ">= 1",
+          c.max_ratio_detours_duration_best_duration, &e);
   return e;
 }
 
@@ -90,24 +116,43 @@ Eigen::Vector2d TebResult::VelocityAt(double elapsed, double max_vel) const {
   return Eigen::Vector2d::Zero();
 }
 
+void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
+                        std::vector<Eigen::Vector2d>* scratch) {
+  const int k = config.obstacles_per_pose;
+  std::fill(obstacle_count.begin(), obstacle_count.end(), 0);
+  for (int i = 1; i + 1 < static_cast<int>(poses.size()); ++i) {
+    SelectNearestPoints(poses[i], points, k, config.obstacle_spacing, config.obstacle_cutoff_dist,
+                        scratch);
+    obstacle_count[i] = static_cast<int>(scratch->size());
+    std::copy(scratch->begin(), scratch->end(), obstacles.begin() + i * k);
+  }
+}
+
 TebPlanner::TebPlanner(const TebConfig& config)
-    : config_(Validated(config)),
-      problem_(std::make_unique<TebProblem>(config_)),
-      backend_(std::make_unique<TebIpopt>(config_, problem_.get())) {
+    : config_(Validated(config)), roadmap_(std::make_unique<TebRoadmap>(config_)) {
+  const int slots = config_.max_number_classes + 1;  // one scratch slot for a candidate
+  for (int i = 0; i < slots; ++i) {
+    bands_.push_back(std::make_unique<TebBand>(config_));
+    solvers_.push_back(std::make_unique<TebSolver>(config_, bands_.back().get()));
+  }
+  costs_.assign(static_cast<std::size_t>(slots), 0.0);
+  optimised_.assign(static_cast<std::size_t>(slots), false);
+  clusters_.reserve(static_cast<std::size_t>(kTebMaxClusters));
+  polyline_.reserve(1024);
+  scratch_.reserve(static_cast<std::size_t>(config_.obstacles_per_pose));
   const auto n = static_cast<std::size_t>(config_.max_samples);
   result_.poses.reserve(n);
   result_.time_diffs.reserve(n);
+  Reset();
 }
 
 TebPlanner::~TebPlanner() = default;
 
 void TebPlanner::Reset() noexcept {
-  have_band_ = false;
+  for (auto& b : bands_) b->active = false;
+  selected_ = -1;
   path_segment_ = 0;
-}
-
-bool TebPlanner::SetIpoptOption(std::string_view name, std::string_view value) {
-  return backend_->SetOption(name, value);
+  roadmap_->Reset();
 }
 
 bool TebPlanner::InputsAreValid(const TebInputs& in) const {
@@ -116,156 +161,317 @@ bool TebPlanner::InputsAreValid(const TebInputs& in) const {
                      [](const Eigen::Vector2d& q) { return q.allFinite(); });
 }
 
+int TebPlanner::FreeSlot() const {
+  for (int i = 0; i < static_cast<int>(bands_.size()); ++i) {
+    if (!bands_[i]->active) return i;
+  }
+  return -1;
+}
+
+void TebPlanner::Sign(int slot) {
+  TebBand& b = *bands_[slot];
+  b.signature_size = static_cast<int>(clusters_.size());
+  WindingAngles(b.poses, clusters_, b.signature);
+}
+
+bool TebPlanner::ClassTaken(int slot) const {
+  const TebBand& b = *bands_[slot];
+  for (int i = 0; i < static_cast<int>(bands_.size()); ++i) {
+    const TebBand& o = *bands_[i];
+    if (i == slot || !o.active) continue;
+    if (SameClass(b.signature, o.signature, b.signature_size)) return true;
+  }
+  return false;
+}
+
 const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
   result_.iterations = 0;
   result_.reinitialised = false;
   result_.objective = 0.0;
+  result_.classes = 0;
+  result_.switched = false;
   if (!InputsAreValid(in)) {
-    have_band_ = false;
+    Reset();
     FillFallback(in, SolveStatus::kInvalidInput);
     return result_;
   }
-  TebProblem& pr = *problem_;
   const double s_robot = ProjectOntoPath(in.path, in.p, &path_segment_);
   const double length = PathLength(in.path);
   const double s_goal = std::min(s_robot + config_.max_global_plan_lookahead_dist, length);
   const Eigen::Vector2d goal = PointAtArcLength(in.path, s_goal);
-  pr.final_goal = s_goal >= length - 1e-9;
-  pr.v_start = ClipBox(in.v, config_.max_vel_x);
+  const bool final_goal = s_goal >= length - 1e-9;
+  const Eigen::Vector2d v_start = ClipBox(in.v, config_.max_vel_x);
 
   if ((goal - in.p).norm() < kArrived) {
+    for (auto& b : bands_) b->active = false;
+    selected_ = -1;
     result_.status = SolveStatus::kSolved;
     result_.poses.assign({in.p, goal});
     result_.time_diffs.assign({config_.dt_ref});
-    have_band_ = false;
     return result_;
   }
-  if (!have_band_ || (goal - goal_).norm() > config_.force_reinit_new_goal_dist) {
-    InitBand(in, s_robot, s_goal);
+  const int slots = static_cast<int>(bands_.size());
+  const bool any =
+      std::any_of(bands_.begin(), bands_.end(), [](const auto& b) { return b->active; });
+  if (!any || (goal - goal_).norm() > config_.force_reinit_new_goal_dist) {
+    for (auto& b : bands_) b->active = false;
+    selected_ = -1;
     result_.reinitialised = true;
-  } else {
-    UpdateBand(in, goal);
   }
   goal_ = goal;
-
-  SolveStatus status = SolveStatus::kSolved;
-  for (int outer = 0; outer < config_.no_outer_iterations; ++outer) {
-    ResizeBand();
-    pr.Associate(in.obstacles);
-    const TebSolveOutcome outcome = backend_->Solve();
-    result_.iterations += outcome.iterations;
-    result_.objective = outcome.objective;
-    // Like g2o's fixed iteration count in the original, a used-up inner budget still
-    // leaves a usable band: Ipopt's iterates keep the linear velocity rows satisfied.
-    if (outcome.status != SolveStatus::kSolved) status = outcome.status;
-    if (!TebBandUsable(status)) break;
+  std::fill(optimised_.begin(), optimised_.end(), false);
+  for (int i = 0; i < slots; ++i) {
+    if (!bands_[i]->active) continue;
+    UpdateBand(i, in, goal);
+    bands_[i]->final_goal = final_goal;
+    bands_[i]->v_start = v_start;
   }
-  if (!TebBandUsable(status)) {
-    have_band_ = false;  // rebuild from the global path next time
-    FillFallback(in, status);
+  auto prepare = [&](int slot) {
+    TebBand& b = *bands_[slot];
+    b.active = true;
+    b.initial_plan = false;
+    b.final_goal = final_goal;
+    b.v_start = v_start;
+  };
+
+  if (config_.enable_homotopy_class_planning) {
+    ClusterObstacles(in.obstacles, 2.0 * config_.robot_radius, in.p, goal,
+                     config_.roadmap_graph_area_width, kTebMaxClusters, &clusters_);
+    // Re-sign the kept bands; of two in one class keep the one followed, else the first.
+    for (int i = 0; i < slots; ++i) {
+      if (bands_[i]->active) Sign(i);
+    }
+    for (int i = 0; i < slots; ++i) {
+      if (bands_[i]->active && i != selected_ && ClassTaken(i)) bands_[i]->active = false;
+    }
+    int count = static_cast<int>(
+        std::count_if(bands_.begin(), bands_.end(), [](const auto& b) { return b->active; }));
+    // The band along the global path, if its class is new.
+    if (count < config_.max_number_classes) {
+      const int slot = FreeSlot();
+      InitBandAlongPath(slot, in, s_robot, s_goal);
+      prepare(slot);
+      bands_[slot]->initial_plan = true;
+      // Its class once optimised: the global path may run through an obstacle the scan sees
+      // and the band leaves it on either side.
+      Optimise(slot, in);
+      Sign(slot);
+      if (ClassTaken(slot)) {
+        bands_[slot]->active = false;
+      } else {
+        ++count;
+      }
+    }
+    // Candidates from the roadmap, one per new class.
+    if (count < config_.max_number_classes) {
+      roadmap_->Build(in.p, goal, in.obstacles);
+      roadmap_->Search([&](std::span<const Eigen::Vector2d> path) {
+        const int slot = FreeSlot();
+        polyline_.assign(path.begin(), path.end());
+        InitBandAlongPolyline(slot);
+        prepare(slot);
+        Sign(slot);
+        if (ClassTaken(slot)) {
+          bands_[slot]->active = false;
+        } else {
+          ++count;
+          optimised_[slot] = false;
+        }
+        return count < config_.max_number_classes;
+      });
+    }
+  } else if (!bands_[0]->active) {
+    InitBandAlongPath(0, in, s_robot, s_goal);
+    prepare(0);
+    bands_[0]->initial_plan = true;
+  }
+
+  // Optimise every band not yet optimised in this call.
+  for (int i = 0; i < slots; ++i) {
+    if (bands_[i]->active && !optimised_[i]) Optimise(i, in);
+  }
+  // Optimisation may carry a band into another's class: keep one per class, the one followed
+  // or else the cheaper.
+  if (config_.enable_homotopy_class_planning) {
+    for (int i = 0; i < slots; ++i) {
+      if (bands_[i]->active) Sign(i);
+    }
+    for (int i = 0; i < slots; ++i) {
+      for (int j = i + 1; j < slots && bands_[i]->active; ++j) {
+        TebBand& a = *bands_[i];
+        TebBand& c = *bands_[j];
+        if (!c.active || !SameClass(a.signature, c.signature, a.signature_size)) continue;
+        const bool keep_a = i == selected_ || (j != selected_ && a.cost <= c.cost);
+        (keep_a ? c : a).active = false;
+      }
+    }
+  }
+
+  // Drop detours, then select the cheapest with hysteresis.
+  double best_duration = std::numeric_limits<double>::infinity();
+  for (const auto& b : bands_) {
+    if (b->active) best_duration = std::min(best_duration, b->Duration());
+  }
+  int best = -1;
+  for (int i = 0; i < slots; ++i) {
+    TebBand& b = *bands_[i];
+    if (!b.active) continue;
+    if (b.Duration() > config_.max_ratio_detours_duration_best_duration * best_duration) {
+      b.active = false;
+      continue;
+    }
+    ++result_.classes;
+    // The solver's cost, obstacle terms × selection_obst_cost_scale.
+    double cost = b.cost + (config_.selection_obst_cost_scale - 1.0) * b.obstacle_cost;
+    if (config_.selection_alternative_time_cost) {
+      double time = 0.0, path = 0.0, length = 0.0;
+      for (int k = 0; k < b.segments(); ++k) {
+        time += b.time_diffs[k] * b.time_diffs[k];
+        path += (b.poses[k + 1] - b.poses[k]).squaredNorm();
+        length += (b.poses[k + 1] - b.poses[k]).norm();
+      }
+      cost += config_.weight_optimaltime * (b.Duration() - time) +
+              config_.weight_shortest_path * (length - path);
+    }
+    if (i == selected_) cost *= config_.selection_cost_hysteresis;
+    if (b.initial_plan) cost *= config_.selection_prefer_initial_plan;
+    costs_[i] = cost;
+    if (best < 0 || cost < costs_[best]) best = i;
+  }
+  if (best < 0) {
+    selected_ = -1;
+    FillFallback(in, SolveStatus::kFailed);
     return result_;
   }
-  have_band_ = true;
-  result_.status = status;
-  result_.poses.assign(pr.poses.begin(), pr.poses.end());
-  result_.time_diffs.assign(pr.time_diffs.begin(), pr.time_diffs.end());
+  result_.switched = selected_ >= 0 && best != selected_;
+  selected_ = best;
+  const TebBand& b = *bands_[best];
+  result_.status = b.status;
+  result_.objective = b.cost;
+  result_.poses.assign(b.poses.begin(), b.poses.end());
+  result_.time_diffs.assign(b.time_diffs.begin(), b.time_diffs.end());
   return result_;
 }
 
-void TebPlanner::InitBand(const TebInputs& in, double s_robot, double s_goal) {
-  TebProblem& pr = *problem_;
-  // Straight pieces robot → path vertices ahead → local goal, then subdivided so that each
-  // piece takes about dt_ref at full speed (at most max_samples poses).
-  const double step_ref = config_.max_vel_x * config_.dt_ref;
-  const Eigen::Vector2d goal = PointAtArcLength(in.path, s_goal);
-  pr.poses.clear();
-  pr.time_diffs.clear();
-  pr.poses.push_back(in.p);
-  // Corner points strictly between the robot's projection and the goal.
+void TebPlanner::Optimise(int slot, const TebInputs& in) {
+  TebBand& b = *bands_[slot];
+  b.status = SolveStatus::kSolved;
+  b.iterations = 0;
+  for (int outer = 0; outer < config_.no_outer_iterations; ++outer) {
+    ResizeBand(slot);
+    b.Associate(in.obstacles, config_, &scratch_);
+    const TebSolveOutcome outcome = solvers_[slot]->Solve();
+    b.iterations += outcome.iterations;
+    // Like g2o's fixed iteration count in the original, a used-up inner budget still leaves
+    // a usable band.
+    if (outcome.status != SolveStatus::kSolved) b.status = outcome.status;
+    if (!TebBandUsable(b.status)) break;
+  }
+  result_.iterations += b.iterations;
+  optimised_[slot] = true;
+  if (!TebBandUsable(b.status)) b.active = false;  // dropped; rebuilt if still wanted
+}
+
+void TebPlanner::InitBandAlongPath(int slot, const TebInputs& in, double s_robot, double s_goal) {
+  // The robot, the path's corner points strictly between its projection and the goal, the goal.
+  polyline_.clear();
+  polyline_.push_back(in.p);
   double s = 0.0;
-  int corners = 0;
   for (std::size_t i = 0; i + 1 < in.path.size(); ++i) {
     s += (in.path[i + 1] - in.path[i]).norm();
-    if (s > s_robot + 1e-6 && s < s_goal - 1e-6) ++corners;
+    if (s > s_robot + 1e-6 && s < s_goal - 1e-6) polyline_.push_back(in.path[i + 1]);
   }
-  const double total = (goal - in.p).norm() + (s_goal - s_robot);  // a generous estimate
+  polyline_.push_back(PointAtArcLength(in.path, s_goal));
+  InitBandAlongPolyline(slot);
+}
+
+void TebPlanner::InitBandAlongPolyline(int slot) {
+  TebBand& b = *bands_[slot];
+  // Straight pieces subdivided so that each takes about dt_ref at full speed (at most
+  // max_samples poses).
+  const double step_ref = config_.max_vel_x * config_.dt_ref;
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < polyline_.size(); ++i) {
+    total += (polyline_[i + 1] - polyline_[i]).norm();
+  }
+  const int corners = static_cast<int>(polyline_.size()) - 2;
   const double step = std::max(step_ref, total / std::max(1, config_.max_samples - 2 - corners));
-  auto append_to = [&](const Eigen::Vector2d& target) {
-    const Eigen::Vector2d from = pr.poses.back();
+  b.poses.clear();
+  b.time_diffs.clear();
+  b.poses.push_back(polyline_.front());
+  for (std::size_t i = 1; i < polyline_.size(); ++i) {
+    const Eigen::Vector2d from = b.poses.back();
+    const Eigen::Vector2d target = polyline_[i];
     const double d = (target - from).norm();
     const int pieces = std::max(1, static_cast<int>(std::ceil(d / step)));
+    const bool last = i + 1 == polyline_.size();
     for (int k = 1; k <= pieces; ++k) {
-      if (static_cast<int>(pr.poses.size()) >= config_.max_samples - 1 && k < pieces) continue;
-      pr.poses.push_back(from + (static_cast<double>(k) / pieces) * (target - from));
+      const bool end = last && k == pieces;
+      if (!end && static_cast<int>(b.poses.size()) >= config_.max_samples - 1) continue;
+      b.poses.push_back(from + (static_cast<double>(k) / pieces) * (target - from));
     }
-  };
-  s = 0.0;
-  for (std::size_t i = 0; i + 1 < in.path.size(); ++i) {
-    s += (in.path[i + 1] - in.path[i]).norm();
-    if (s > s_robot + 1e-6 && s < s_goal - 1e-6) append_to(in.path[i + 1]);
   }
-  append_to(goal);
-  while (static_cast<int>(pr.poses.size()) < config_.min_samples) {
-    pr.poses.insert(pr.poses.end() - 1, 0.5 * (pr.poses[pr.poses.size() - 2] + pr.poses.back()));
+  while (static_cast<int>(b.poses.size()) < config_.min_samples) {
+    b.poses.insert(b.poses.end() - 1, 0.5 * (b.poses[b.poses.size() - 2] + b.poses.back()));
   }
-  for (std::size_t i = 0; i + 1 < pr.poses.size(); ++i) {
-    const double d = (pr.poses[i + 1] - pr.poses[i]).cwiseAbs().maxCoeff();
-    pr.time_diffs.push_back(std::max(d / config_.max_vel_x, TebProblem::kMinTimeDiff * 2.0));
+  for (std::size_t i = 0; i + 1 < b.poses.size(); ++i) {
+    const double d = (b.poses[i + 1] - b.poses[i]).cwiseAbs().maxCoeff();
+    b.time_diffs.push_back(std::max(d / config_.max_vel_x, TebBand::kMinTimeDiff * 2.0));
   }
 }
 
-void TebPlanner::UpdateBand(const TebInputs& in, const Eigen::Vector2d& goal) {
-  TebProblem& pr = *problem_;
+void TebPlanner::UpdateBand(int slot, const TebInputs& in, const Eigen::Vector2d& goal) {
+  TebBand& b = *bands_[slot];
   // Drop the poses the robot has passed: those before the pose nearest to it.
   int nearest = 0;
-  double best = (pr.poses[0] - in.p).norm();
-  const int look = std::min(kPruneLookahead, static_cast<int>(pr.poses.size()) - 2);
+  double best = (b.poses[0] - in.p).norm();
+  const int look = std::min(kPruneLookahead, static_cast<int>(b.poses.size()) - 2);
   for (int i = 1; i <= look; ++i) {
-    const double d = (pr.poses[i] - in.p).norm();
+    const double d = (b.poses[i] - in.p).norm();
     if (d < best) {
       best = d;
       nearest = i;
     }
   }
-  const int removable = static_cast<int>(pr.poses.size()) - config_.min_samples;
+  const int removable = static_cast<int>(b.poses.size()) - config_.min_samples;
   nearest = std::min(nearest, std::max(removable, 0));
   if (nearest > 0) {
-    pr.poses.erase(pr.poses.begin(), pr.poses.begin() + nearest);
-    pr.time_diffs.erase(pr.time_diffs.begin(), pr.time_diffs.begin() + nearest);
+    b.poses.erase(b.poses.begin(), b.poses.begin() + nearest);
+    b.time_diffs.erase(b.time_diffs.begin(), b.time_diffs.begin() + nearest);
   }
-  pr.poses.front() = in.p;
-  pr.poses.back() = goal;
+  b.poses.front() = in.p;
+  b.poses.back() = goal;
   // The new first and last pieces may violate the speed limit: stretch their intervals.
-  for (const int i : {0, pr.segments() - 1}) {
-    const double d = (pr.poses[i + 1] - pr.poses[i]).cwiseAbs().maxCoeff();
-    pr.time_diffs[i] = std::max(pr.time_diffs[i], d / config_.max_vel_x);
+  for (const int i : {0, b.segments() - 1}) {
+    const double d = (b.poses[i + 1] - b.poses[i]).cwiseAbs().maxCoeff();
+    b.time_diffs[i] = std::max(b.time_diffs[i], d / config_.max_vel_x);
   }
 }
 
-void TebPlanner::ResizeBand() {
-  TebProblem& pr = *problem_;
+void TebPlanner::ResizeBand(int slot) {
+  TebBand& b = *bands_[slot];
   const double upper = config_.dt_ref + config_.dt_hysteresis;
   const double lower = config_.dt_ref - config_.dt_hysteresis;
   for (int pass = 0; pass < kResizePasses; ++pass) {
     bool modified = false;
-    for (int i = 0; i < pr.segments(); ++i) {
-      const int poses = static_cast<int>(pr.poses.size());
-      if (pr.time_diffs[i] > upper && poses < config_.max_samples) {
-        const double half = 0.5 * pr.time_diffs[i];
-        pr.poses.insert(pr.poses.begin() + i + 1, 0.5 * (pr.poses[i] + pr.poses[i + 1]));
-        pr.time_diffs[i] = half;
-        pr.time_diffs.insert(pr.time_diffs.begin() + i + 1, half);
+    for (int i = 0; i < b.segments(); ++i) {
+      const int poses = static_cast<int>(b.poses.size());
+      if (b.time_diffs[i] > upper && poses < config_.max_samples) {
+        const double half = 0.5 * b.time_diffs[i];
+        b.poses.insert(b.poses.begin() + i + 1, 0.5 * (b.poses[i] + b.poses[i + 1]));
+        b.time_diffs[i] = half;
+        b.time_diffs.insert(b.time_diffs.begin() + i + 1, half);
         ++i;  // the second half is not split again in this pass
         modified = true;
-      } else if (pr.time_diffs[i] < lower && poses > config_.min_samples) {
-        if (i + 1 < pr.segments()) {  // merge with the next interval: drop pose i + 1
-          pr.time_diffs[i] += pr.time_diffs[i + 1];
-          pr.time_diffs.erase(pr.time_diffs.begin() + i + 1);
-          pr.poses.erase(pr.poses.begin() + i + 1);
+      } else if (b.time_diffs[i] < lower && poses > config_.min_samples) {
+        if (i + 1 < b.segments()) {  // merge with the next interval: drop pose i + 1
+          b.time_diffs[i] += b.time_diffs[i + 1];
+          b.time_diffs.erase(b.time_diffs.begin() + i + 1);
+          b.poses.erase(b.poses.begin() + i + 1);
         } else if (i > 0) {  // the last interval: drop pose i, keep the goal
-          pr.time_diffs[i - 1] += pr.time_diffs[i];
-          pr.time_diffs.erase(pr.time_diffs.begin() + i);
-          pr.poses.erase(pr.poses.begin() + i);
+          b.time_diffs[i - 1] += b.time_diffs[i];
+          b.time_diffs.erase(b.time_diffs.begin() + i);
+          b.poses.erase(b.poses.begin() + i);
         }
         modified = true;
       }

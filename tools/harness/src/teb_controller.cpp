@@ -48,6 +48,8 @@ PlanStatus TebController::Plan(const Observation& obs) {
   status_counts_.Add(result_->status);
   total_iterations_ += result_->iterations;
   if (result_->reinitialised) ++reinitialisations_;
+  total_classes_ += result_->classes;
+  if (result_->switched) ++switches_;
   return baselines::TebBandUsable(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
 }
 
@@ -66,6 +68,8 @@ void TebController::Report(EpisodeResult* result) const {
   status_counts_.WriteTo("teb_status", &result->counters);
   result->counters["teb_iterations"] = static_cast<int>(total_iterations_);
   result->counters["teb_reinitialisations"] = reinitialisations_;
+  result->counters["teb_classes"] = static_cast<int>(total_classes_);
+  result->counters["teb_switches"] = switches_;
   result->counters["nonfinite_commands"] = nonfinite_commands_;
   result->controller_timings["teb_plan"] = Summarise(solve_times_);
   result->controller_config = nlohmann::json{{"teb", FieldsToJson(planner_.config())}};

@@ -2,26 +2,28 @@
 #pragma once
 
 // Classical baseline: a timed-elastic-band (TEB) local planner after Rösmann et al.
-// (rst-tu-dortmund/teb_local_planner), for the holonomic robot, one homotopy class.
-// The band is a sequence of positions p_0..p_n (p_0 = robot, p_n = the global path's point
-// at `max_global_plan_lookahead_dist` ahead) with time intervals ΔT_0..ΔT_{n−1}. Holonomic
-// and yaw-free, so poses carry no orientation and there are no kinematic edges.
-// Optimisation with Ipopt, mixing hard and soft terms:
-//   * hard (linear) per-axis velocity limits |p_{i+1} − p_i| ≤ max_vel_x·ΔT_i;
-//   * soft, like the original's g2o edges (weight·error², Gauss-Newton Hessian):
-//     time optimality ΔT_i², acceleration beyond acc_lim_x − penalty_epsilon (from the
-//     measured velocity at the start, to rest at the final goal), and obstacle distance
-//     below robot_radius + min_obstacle_dist + penalty_epsilon to the scan points associated
-//     with each pose (the nearest few).
-// Each call: update the band (new start, prune passed poses, move the goal), then
-// no_outer_iterations × {resize to keep ΔT within dt_ref ± dt_hysteresis, associate
-// obstacles, Ipopt solve}. All positions in one caller-chosen frame. Not thread-safe (MUMPS).
+// (rst-tu-dortmund/teb_local_planner), for the holonomic robot, with homotopy classes.
+// A band is a sequence of positions p_0..p_n (p_0 = robot, p_n = the global path's point at
+// `max_global_plan_lookahead_dist` ahead) with time intervals ΔT_0..ΔT_{n−1}. Holonomic and
+// yaw-free, so poses carry no orientation and there are no kinematic edges.
+// Each band is a sparse nonlinear least-squares problem on Ceres (as the original's g2o
+// graph): positions and intervals are parameter blocks (p_0, p_n fixed), every term a residual
+// block of weight·penalty² like the original's edges: time optimality ΔT_i, per-axis velocity
+// beyond max_vel_x − penalty_epsilon, acceleration beyond acc_lim_x − penalty_epsilon (from the
+// measured velocity at the start, to rest at the final goal), and obstacle distance below
+// robot_radius + min_obstacle_dist + penalty_epsilon to the scan points associated with each
+// pose. Levenberg-Marquardt, no_inner_iterations steps per solve.
+// Each call: update the kept bands (new start, prune passed poses, move the goal); sort the
+// scan into obstacle clusters; give every band its homotopy class (winding angles about the
+// clusters); add the global-path band and, from a sampled roadmap, one band per new class up to
+// max_number_classes; optimise each (no_outer_iterations × {resize to keep ΔT within
+// dt_ref ± dt_hysteresis, associate obstacles, solve}); select the cheapest with hysteresis.
+// All positions in one caller-chosen frame. Deterministic: fixed iteration counts, one thread.
 
 #include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
-#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -46,10 +48,10 @@ struct TebConfig {
   /// The band is re-initialised along the global path when the local goal jumps farther
   /// than this between calls (original force_reinit_new_goal_dist 1.0) [m].
   double force_reinit_new_goal_dist{1.0};
-  /// Per-axis speed limit, a hard constraint [m/s].
+  /// Per-axis speed limit, a soft penalty as in the original (Arena's rto: 1.0) [m/s].
   double max_vel_x{1.0};
-  /// Per-axis acceleration limit, a soft penalty (original 0.5 for its robot) [m/s²].
-  double acc_lim_x{2.0};
+  /// Per-axis acceleration limit, a soft penalty (Arena's rto: 5.0, §5.1) [m/s²].
+  double acc_lim_x{5.0};
   /// Robot disc radius [m].
   double robot_radius{0.225};
   /// Clearance beyond the robot radius to every obstacle point (original 0.5) [m].
@@ -65,23 +67,47 @@ struct TebConfig {
   double obstacle_cutoff_dist{2.0};
   /// Weight of Σ ΔT_i² (original 1) [1/s²].
   double weight_optimaltime{1.0};
+  /// Weight of the squared per-axis speed excess (original 2) [s²/m²].
+  double weight_max_vel_x{2.0};
+  /// Weight of Σ |p_{i+1} − p_i|² (original 0). Not 0 here: with per-axis speed limits, time
+  /// optimality leaves sideways motion free, and the band would zig-zag [1/m²].
+  double weight_shortest_path{0.2};
   /// Weight of the squared acceleration excess per axis (original 1) [s⁴/m²].
   double weight_acc_lim_x{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
-  /// Outer iterations per call: resize, re-associate, solve (original 4; 2 here to stay
-  /// within ~10 ms per call, see bench/classic_bench.cpp) [-].
-  int no_outer_iterations{2};
-  /// Ipopt iterations per outer iteration (original: 5 g2o iterations; 4 here, ~1 ms of
-  /// Ipopt each). As in the original the band after this many iterations is used even if
-  /// not converged (status kMaxIter); Ipopt's iterates stay feasible for the linear
-  /// velocity rows [-].
-  int no_inner_iterations{4};
-  /// Ipopt convergence tolerance `tol` [-].
-  double tol{1e-3};
-  /// Ipopt CPU-time guard per solve [s]. A last resort: if it binds, results depend on
-  /// machine load and episodes no longer replay bit for bit.
-  double max_cpu_time{0.5};
+  /// Outer iterations per call: resize, re-associate, solve (original 4) [-].
+  int no_outer_iterations{4};
+  /// Levenberg-Marquardt iterations per outer iteration (original 5). As in the original the
+  /// band after this many iterations is used even if not converged (status kMaxIter). With
+  /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
+  int no_inner_iterations{5};
+  /// Explore homotopy classes: several bands, the best one followed (original true).
+  bool enable_homotopy_class_planning{true};
+  /// Most bands (classes) per call, the global-path band included (original 5) [-].
+  int max_number_classes{4};
+  /// A band's cost is multiplied by this while it is the one followed: others must be
+  /// cheaper by that margin to take over (original 1.0, i.e. off) [-].
+  double selection_cost_hysteresis{0.8};
+  /// Factor on the cost of the band seeded from the global path (original 0.95) [-].
+  double selection_prefer_initial_plan{0.95};
+  /// Factor on the obstacle terms in the selection cost (original 100) [-].
+  double selection_obst_cost_scale{100.0};
+  /// Selection compares weight_optimaltime × the band's duration instead of Σ ΔT², and
+  /// weight_shortest_path × its length instead of Σ |Δp|²: both sums shrink as a band gets
+  /// more poses (original false) [-].
+  bool selection_alternative_time_cost{true};
+  /// Samples of the exploration roadmap (original 15) [-].
+  int roadmap_graph_no_samples{15};
+  /// Width of the start → goal rectangle the roadmap samples (original 5) [m].
+  double roadmap_graph_area_width{5.0};
+  /// Length of that rectangle over the start → goal distance (original 1) [-].
+  double roadmap_graph_area_length_scale{1.0};
+  /// Roadmap edges must point forward: cosine to the start → goal direction above this
+  /// (original 0.45) [-].
+  double obstacle_heading_threshold{0.45};
+  /// Bands taking more than this times the best band's duration are dropped (original 3) [-].
+  double max_ratio_detours_duration_best_duration{3.0};
 };
 
 /// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
@@ -103,12 +129,23 @@ void VisitFields(Config& c,
   visit("obstacle_spacing", c.obstacle_spacing);
   visit("obstacle_cutoff_dist", c.obstacle_cutoff_dist);
   visit("weight_optimaltime", c.weight_optimaltime);
+  visit("weight_max_vel_x", c.weight_max_vel_x);
+  visit("weight_shortest_path", c.weight_shortest_path);
   visit("weight_acc_lim_x", c.weight_acc_lim_x);
   visit("weight_obstacle", c.weight_obstacle);
   visit("no_outer_iterations", c.no_outer_iterations);
   visit("no_inner_iterations", c.no_inner_iterations);
-  visit("tol", c.tol);
-  visit("max_cpu_time", c.max_cpu_time);
+  visit("enable_homotopy_class_planning", c.enable_homotopy_class_planning);
+  visit("max_number_classes", c.max_number_classes);
+  visit("selection_cost_hysteresis", c.selection_cost_hysteresis);
+  visit("selection_prefer_initial_plan", c.selection_prefer_initial_plan);
+  visit("selection_obst_cost_scale", c.selection_obst_cost_scale);
+  visit("selection_alternative_time_cost", c.selection_alternative_time_cost);
+  visit("roadmap_graph_no_samples", c.roadmap_graph_no_samples);
+  visit("roadmap_graph_area_width", c.roadmap_graph_area_width);
+  visit("roadmap_graph_area_length_scale", c.roadmap_graph_area_length_scale);
+  visit("obstacle_heading_threshold", c.obstacle_heading_threshold);
+  visit("max_ratio_detours_duration_best_duration", c.max_ratio_detours_duration_best_duration);
 }
 
 /// Every violated constraint, one message each (empty if valid).
@@ -126,16 +163,19 @@ struct TebInputs {
 
 /// One call's outputs. All numbers finite, whatever the status.
 struct TebResult {
-  /// kSolved when every outer solve converged, kMaxIter when an inner budget was used up
-  /// (band still followed, see TebBandUsable), otherwise the failure that caused braking.
+  /// Of the selected band: kSolved when every outer solve converged, kMaxIter when an inner
+  /// budget was used up (band still followed, see TebBandUsable), otherwise the failure that
+  /// caused braking (no band usable).
   SolveStatus status{SolveStatus::kFailed};
   /// Band positions p_0..p_n (a braking profile on failure) [m].
   std::vector<Eigen::Vector2d> poses;
   /// Band time intervals ΔT_0..ΔT_{n−1} [s].
   std::vector<double> time_diffs;
-  int iterations{0};          ///< Ipopt iterations over all outer iterations [-]
-  bool reinitialised{false};  ///< the band was rebuilt along the global path in this call
-  double objective{0.0};      ///< of the last outer solve [-]
+  int iterations{0};          ///< solver iterations over all bands and outer iterations [-]
+  bool reinitialised{false};  ///< the bands were dropped and rebuilt in this call
+  double objective{0.0};      ///< Σ weight·penalty² of the selected band [-]
+  int classes{0};             ///< bands (distinct homotopy classes) optimised in this call [-]
+  bool switched{false};       ///< the selected band is not the one selected last call
 
   /// Velocity of the band segment `elapsed` [s] after the call (the first segment at 0),
   /// clipped per axis to `max_vel` [m/s]; zero past the band's end.
@@ -148,8 +188,9 @@ inline bool TebBandUsable(SolveStatus status) {
   return HasSolution(status) || status == SolveStatus::kMaxIter;
 }
 
-class TebIpopt;
-struct TebProblem;
+struct TebBand;
+class TebSolver;
+class TebRoadmap;
 
 /// The TEB planner. One per controller; Plan every planning cycle.
 class TebPlanner final {
@@ -167,20 +208,37 @@ class TebPlanner final {
   /// Drops the band and the path progress (call at episode start).
   void Reset() noexcept;
 
-  bool SetIpoptOption(std::string_view name, std::string_view value);
   const TebConfig& config() const { return config_; }
 
  private:
   bool InputsAreValid(const TebInputs& in) const;
-  void InitBand(const TebInputs& in, double s_robot, double s_goal);
-  void UpdateBand(const TebInputs& in, const Eigen::Vector2d& goal);
-  void ResizeBand();
+  /// Band `slot` along the global path from the robot to the local goal.
+  void InitBandAlongPath(int slot, const TebInputs& in, double s_robot, double s_goal);
+  /// Band `slot` along the polyline `polyline_` (robot first, local goal last).
+  void InitBandAlongPolyline(int slot);
+  void UpdateBand(int slot, const TebInputs& in, const Eigen::Vector2d& goal);
+  void ResizeBand(int slot);
+  /// no_outer_iterations × {resize, associate, solve}; drops the band if unusable.
+  void Optimise(int slot, const TebInputs& in);
+  /// Winding angles of band `slot` about the obstacle clusters into its signature.
+  void Sign(int slot);
+  /// Whether band `slot`'s class equals that of one of the active bands other than it.
+  bool ClassTaken(int slot) const;
+  int FreeSlot() const;
   void FillFallback(const TebInputs& in, SolveStatus status);
 
   TebConfig config_;
-  std::unique_ptr<TebProblem> problem_;
-  std::unique_ptr<TebIpopt> backend_;
-  bool have_band_{false};
+  /// max_number_classes + 1 band slots (one scratch slot for a candidate), each with its own
+  /// solver (Ceres problem reused while the band's size stays).
+  std::vector<std::unique_ptr<TebBand>> bands_;
+  std::vector<std::unique_ptr<TebSolver>> solvers_;
+  std::unique_ptr<TebRoadmap> roadmap_;
+  std::vector<Eigen::Vector2d> clusters_;  ///< representative point of each obstacle cluster
+  std::vector<Eigen::Vector2d> polyline_;  ///< a candidate start path
+  std::vector<double> costs_;              ///< selection cost per slot
+  std::vector<bool> optimised_;            ///< per slot: optimised in this call
+  std::vector<Eigen::Vector2d> scratch_;   ///< SelectNearestPoints output
+  int selected_{-1};                       ///< slot followed since the last call, or −1
   int path_segment_{0};
   Eigen::Vector2d goal_{Eigen::Vector2d::Zero()};
   TebResult result_;

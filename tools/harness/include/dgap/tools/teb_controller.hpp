@@ -58,6 +58,8 @@ class TebController final : public Controller {
   int nonfinite_commands_{0};
   int reinitialisations_{0};
   long total_iterations_{0};
+  long total_classes_{0};  ///< bands optimised, summed over calls
+  int switches_{0};        ///< calls that changed the followed homotopy class
   std::vector<double> solve_times_;
 };
 

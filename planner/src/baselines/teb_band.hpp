@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Private to the TEB planner: one band (positions, intervals, associated obstacles, homotopy
+// signature) and its Ceres least-squares solver. teb_ceres.cpp is the only file that includes
+// Ceres.
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "dgap/baselines/teb_planner.hpp"
+
+namespace dgap::baselines {
+
+/// Most obstacle clusters taken into the homotopy signature (the nearest to the band's
+/// start → goal segment are kept).
+inline constexpr int kTebMaxClusters = 48;
+
+struct TebBand {
+  /// Lower bound of every ΔT [s].
+  static constexpr double kMinTimeDiff = 0.01;
+
+  explicit TebBand(const TebConfig& config);
+
+  /// Positions p_0..p_n and intervals ΔT_0..ΔT_{n−1}, capacity max_samples: never
+  /// reallocated, so the solver's parameter blocks can point into them.
+  std::vector<Eigen::Vector2d> poses;
+  std::vector<double> time_diffs;
+  Eigen::Vector2d v_start{Eigen::Vector2d::Zero()};  ///< measured velocity at p_0
+  bool final_goal{false};  ///< p_n is the global goal: the band ends at rest
+
+  /// Obstacle points associated with pose i: obstacles[i·K + j], j < obstacle_count[i].
+  std::vector<Eigen::Vector2d> obstacles;
+  std::vector<int> obstacle_count;
+
+  bool active{false};        ///< the slot holds a band
+  bool initial_plan{false};  ///< seeded from the global path (selection_prefer_initial_plan)
+  int signature_size{0};     ///< entries of `signature` in use (the cluster count)
+  double signature[kTebMaxClusters]{};  ///< winding angle about each cluster [rad]
+
+  SolveStatus status{SolveStatus::kFailed};  ///< of the last optimisation
+  int iterations{0};                         ///< solver iterations in this call
+  double cost{0.0};                          ///< Σ weight·penalty² after the last solve
+  double obstacle_cost{0.0};                 ///< its obstacle terms
+
+  int segments() const { return static_cast<int>(time_diffs.size()); }
+  double Duration() const;
+
+  /// Associates the nearest scan points with every free pose.
+  void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
+                 std::vector<Eigen::Vector2d>* scratch);
+};
+
+struct TebSolveOutcome {
+  SolveStatus status{SolveStatus::kFailed};
+  int iterations{0};
+};
+
+/// Ceres behind a pImpl: residual blocks created once for every index (max_samples), the
+/// Problem rebuilt only when the band's pose count or final-goal flag changes.
+class TebSolver final {
+ public:
+  TebSolver(const TebConfig& config, TebBand* band);
+  ~TebSolver();
+  TebSolver(const TebSolver&) = delete;
+  TebSolver& operator=(const TebSolver&) = delete;
+
+  /// Optimises the band in place from its current state (a warm start) and sets its cost
+  /// and obstacle_cost. Never throws; on failure the band is left as it was.
+  TebSolveOutcome Solve() noexcept;
+  /// Sets the band's cost and obstacle_cost at its current state without optimising.
+  void Evaluate() noexcept;
+  /// Problems built so far (to show reuse).
+  int problems_built() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dgap::baselines
