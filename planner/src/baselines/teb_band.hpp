@@ -70,10 +70,6 @@ class TebSolver final {
   /// Optimises the band in place from its current state (a warm start) and sets its cost
   /// and obstacle_cost. Never throws; on failure the band is left as it was.
   TebSolveOutcome Solve() noexcept;
-  /// Sets the band's cost and obstacle_cost at its current state without optimising.
-  void Evaluate() noexcept;
-  /// Problems built so far (to show reuse).
-  int problems_built() const;
 
  private:
   class Impl;

@@ -21,33 +21,22 @@ T Outside(const T& a, double limit) {
   return T(0.0);
 }
 
-/// sqrt(w)·ΔT_i.
-struct TimeTerm {
-  double sqrt_weight;
-  template <typename T>
-  bool operator()(const T* dt, T* r) const {
-    r[0] = sqrt_weight * dt[0];
-    return true;
-  }
-};
-
-/// sqrt(w)·Δp: the original's shortest-path edge (error |Δp|, the same cost), smooth at 0.
-struct ShortestPathTerm {
-  double sqrt_weight;
-  template <typename T>
-  bool operator()(const T* p1, const T* p2, T* r) const {
-    for (int a = 0; a < 2; ++a) r[a] = sqrt_weight * (p2[a] - p1[a]);
-    return true;
-  }
-};
-
-/// Per axis sqrt(w)·max(0, |Δp/ΔT| − (max_vel_x − ε)).
-struct VelocityTerm {
-  double sqrt_weight;
+/// One block per segment (fewer blocks: Ceres' cost is mostly per block): time optimality
+/// sqrt(w_t)·ΔT_i, per-axis velocity sqrt(w_v)·max(0, |Δp/ΔT| − (max_vel_x − ε)), and
+/// shortest path sqrt(w_s)·Δp (the original's edge has error |Δp|: the same cost, smooth at 0).
+struct SegmentTerm {
+  double sqrt_time;
+  double sqrt_velocity;
   double limit;
+  double sqrt_path;
   template <typename T>
   bool operator()(const T* p1, const T* p2, const T* dt, T* r) const {
-    for (int a = 0; a < 2; ++a) r[a] = sqrt_weight * Outside((p2[a] - p1[a]) / dt[0], limit);
+    r[0] = sqrt_time * dt[0];
+    for (int a = 0; a < 2; ++a) {
+      const T d = p2[a] - p1[a];
+      r[1 + a] = sqrt_velocity * Outside(d / dt[0], limit);
+      r[3 + a] = sqrt_path * d;
+    }
     return true;
   }
 };
@@ -162,13 +151,8 @@ class TebSolver::Impl {
     const double v_limit = std::max(config.max_vel_x - eps, 0.0);
     const double a_limit = config.acc_lim_x - eps;
     for (int i = 0; i < n; ++i) {
-      time_.emplace_back(new ceres::AutoDiffCostFunction<TimeTerm, 1, 1>(new TimeTerm{w_time}));
-      if (config.weight_shortest_path > 0.0) {
-        shortest_.emplace_back(new ceres::AutoDiffCostFunction<ShortestPathTerm, 2, 2, 2>(
-            new ShortestPathTerm{std::sqrt(config.weight_shortest_path)}));
-      }
-      velocity_.emplace_back(new ceres::AutoDiffCostFunction<VelocityTerm, 2, 2, 2, 1>(
-          new VelocityTerm{w_vel, v_limit}));
+      segment_.emplace_back(new ceres::AutoDiffCostFunction<SegmentTerm, 5, 2, 2, 1>(
+          new SegmentTerm{w_time, w_vel, v_limit, std::sqrt(config.weight_shortest_path)}));
       acceleration_.emplace_back(
           new ceres::AutoDiffCostFunction<AccelerationTerm, 2, 2, 2, 2, 1, 1>(
               new AccelerationTerm{w_acc, a_limit}));
@@ -190,7 +174,11 @@ class TebSolver::Impl {
 
     options_.minimizer_type = ceres::TRUST_REGION;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options_.linear_solver_type = ceres::DENSE_QR;
+    // Measured on the classic_bench cases (README): sparse normal Cholesky on Eigen's
+    // simplicial LDLT beats CHOLMOD, DENSE_QR, DENSE_NORMAL_CHOLESKY and SPARSE_SCHUR at
+    // these sizes (10–60 poses).
+    options_.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    options_.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
     options_.max_num_iterations = config.no_inner_iterations;
     options_.num_threads = 1;
     options_.logging_type = ceres::SILENT;
@@ -225,20 +213,6 @@ class TebSolver::Impl {
     return outcome;
   }
 
-  void Evaluate() noexcept {
-    if (band_->segments() < 1) return;
-    try {
-      Build();
-      double total = 0.0;
-      problem_->Evaluate(ceres::Problem::EvaluateOptions{}, &total, nullptr, nullptr, nullptr);
-      Costs(2.0 * total);
-    } catch (...) {
-      band_->cost = band_->obstacle_cost = 0.0;
-    }
-  }
-
-  int problems_built() const { return problems_built_; }
-
  private:
   /// (Re)builds the Problem when the band's shape changed; otherwise keeps it: the blocks
   /// point into the band's arrays, whose addresses never change.
@@ -261,11 +235,7 @@ class TebSolver::Impl {
     problem_->SetParameterBlockConstant(pose(0));
     problem_->SetParameterBlockConstant(pose(n));
     for (int i = 0; i < n; ++i) {
-      problem_->AddResidualBlock(time_[i].get(), nullptr, dt(i));
-      problem_->AddResidualBlock(velocity_[i].get(), nullptr, pose(i), pose(i + 1), dt(i));
-      if (!shortest_.empty()) {
-        problem_->AddResidualBlock(shortest_[i].get(), nullptr, pose(i), pose(i + 1));
-      }
+      problem_->AddResidualBlock(segment_[i].get(), nullptr, pose(i), pose(i + 1), dt(i));
     }
     problem_->AddResidualBlock(start_.get(), nullptr, pose(0), pose(1), dt(0));
     for (int i = 1; i < n; ++i) {
@@ -281,7 +251,6 @@ class TebSolver::Impl {
     }
     built_segments_ = n;
     built_final_goal_ = b.final_goal;
-    ++problems_built_;
   }
 
   void Costs(double total) {
@@ -297,8 +266,7 @@ class TebSolver::Impl {
 
   TebConfig config_;
   TebBand* band_;
-  std::vector<std::unique_ptr<ceres::CostFunction>> time_, velocity_, acceleration_, obstacle_,
-      shortest_;
+  std::vector<std::unique_ptr<ceres::CostFunction>> segment_, acceleration_, obstacle_;
   std::unique_ptr<ceres::CostFunction> start_, goal_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<ceres::ResidualBlockId> obstacle_ids_;
@@ -307,14 +275,11 @@ class TebSolver::Impl {
   ceres::Solver::Options options_;
   int built_segments_{-1};
   bool built_final_goal_{false};
-  int problems_built_{0};
 };
 
 TebSolver::TebSolver(const TebConfig& config, TebBand* band)
     : impl_(std::make_unique<Impl>(config, band)) {}
 TebSolver::~TebSolver() = default;
 TebSolveOutcome TebSolver::Solve() noexcept { return impl_->Solve(); }
-void TebSolver::Evaluate() noexcept { impl_->Evaluate(); }
-int TebSolver::problems_built() const { return impl_->problems_built(); }
 
 }  // namespace dgap::baselines

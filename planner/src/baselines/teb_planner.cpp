@@ -43,6 +43,9 @@ const TebConfig& Validated(const TebConfig& config) {
 constexpr int kPruneLookahead = 10;
 /// Below this distance to the local goal the robot is there: no band, zero command [m].
 constexpr double kArrived = 1e-3;
+/// Scan points within obstacle_cutoff_dist of a pose considered for its association (a
+/// 512-beam scan has at most 512).
+constexpr std::size_t kMaxAssociationCandidates = 2048;
 /// Resize passes per outer iteration (each pass splits or merges each interval at most once).
 constexpr int kResizePasses = 3;
 
@@ -118,13 +121,47 @@ Eigen::Vector2d TebResult::VelocityAt(double elapsed, double max_vel) const {
 
 void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
                         std::vector<Eigen::Vector2d>* scratch) {
+  // Per pose: one pass collecting the points within the cutoff (squared distances), then the
+  // nearest `k` of those at least obstacle_spacing apart, as SelectNearestPoints chooses them.
   const int k = config.obstacles_per_pose;
+  const double cutoff2 = config.obstacle_cutoff_dist * config.obstacle_cutoff_dist;
+  const double spacing2 = config.obstacle_spacing * config.obstacle_spacing;
   std::fill(obstacle_count.begin(), obstacle_count.end(), 0);
+  if (k == 0) return;
   for (int i = 1; i + 1 < static_cast<int>(poses.size()); ++i) {
-    SelectNearestPoints(poses[i], points, k, config.obstacle_spacing, config.obstacle_cutoff_dist,
-                        scratch);
-    obstacle_count[i] = static_cast<int>(scratch->size());
-    std::copy(scratch->begin(), scratch->end(), obstacles.begin() + i * k);
+    const Eigen::Vector2d p = poses[i];
+    scratch->clear();
+    for (const Eigen::Vector2d& q : points) {
+      if (!((q - p).squaredNorm() <= cutoff2)) continue;  // also skips non-finite points
+      if (scratch->size() == scratch->capacity()) break;  // never grows
+      scratch->push_back(q);
+    }
+    Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
+    int count = 0;
+    double previous = -1.0;
+    while (count < k) {
+      double best = std::numeric_limits<double>::infinity();
+      int pick = -1;
+      for (int c = 0; c < static_cast<int>(scratch->size()); ++c) {
+        const Eigen::Vector2d& q = (*scratch)[c];
+        const double d2 = (q - p).squaredNorm();
+        if (d2 < previous || d2 >= best) continue;
+        bool crowded = false;
+        for (int j = 0; j < count; ++j) {
+          if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
+            crowded = true;
+            break;
+          }
+        }
+        if (crowded) continue;
+        best = d2;
+        pick = c;
+      }
+      if (pick < 0) break;
+      chosen[count++] = (*scratch)[pick];
+      previous = best;
+    }
+    obstacle_count[i] = count;
   }
 }
 
@@ -139,7 +176,7 @@ TebPlanner::TebPlanner(const TebConfig& config)
   optimised_.assign(static_cast<std::size_t>(slots), false);
   clusters_.reserve(static_cast<std::size_t>(kTebMaxClusters));
   polyline_.reserve(1024);
-  scratch_.reserve(static_cast<std::size_t>(config_.obstacles_per_pose));
+  scratch_.reserve(kMaxAssociationCandidates);
   const auto n = static_cast<std::size_t>(config_.max_samples);
   result_.poses.reserve(n);
   result_.time_diffs.reserve(n);
@@ -266,17 +303,17 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     if (count < config_.max_number_classes) {
       roadmap_->Build(in.p, goal, in.obstacles);
       roadmap_->Search([&](std::span<const Eigen::Vector2d> path) {
+        // The class of the straight-line path is that of the band subdivided from it.
         const int slot = FreeSlot();
+        TebBand& b = *bands_[slot];
+        b.signature_size = static_cast<int>(clusters_.size());
+        WindingAngles(path, clusters_, b.signature);
+        if (ClassTaken(slot)) return true;
         polyline_.assign(path.begin(), path.end());
         InitBandAlongPolyline(slot);
         prepare(slot);
-        Sign(slot);
-        if (ClassTaken(slot)) {
-          bands_[slot]->active = false;
-        } else {
-          ++count;
-          optimised_[slot] = false;
-        }
+        optimised_[slot] = false;
+        ++count;
         return count < config_.max_number_classes;
       });
     }

@@ -76,8 +76,9 @@ struct TebConfig {
   double weight_acc_lim_x{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
-  /// Outer iterations per call: resize, re-associate, solve (original 4) [-].
-  int no_outer_iterations{4};
+  /// Outer iterations per call and band: resize, re-associate, solve (original 4; 2 here for
+  /// the time per call with several bands, see README) [-].
+  int no_outer_iterations{2};
   /// Levenberg-Marquardt iterations per outer iteration (original 5). As in the original the
   /// band after this many iterations is used even if not converged (status kMaxIter). With
   /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
