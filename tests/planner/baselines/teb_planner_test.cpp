@@ -100,6 +100,7 @@ TEST(TebPlannerTest, TheIterationBudgetIsDeterministicAndLeavesAUsableBand) {
   // one outer iteration the band is still followed (kMaxIter), and two planners given the
   // same inputs return the same band bit for bit.
   TebConfig config;
+  config.enable_homotopy_class_planning = true;
   config.no_inner_iterations = 1;
   config.no_outer_iterations = 1;
   TebPlanner a(config), b(config);
@@ -252,6 +253,7 @@ double SideAt(const TebResult& r, double x) {
 
 TEST(TebPlannerTest, FindsTwoHomotopyClassesAroundASingleObstacle) {
   TebConfig config;
+  config.enable_homotopy_class_planning = true;
   TebPlanner planner(config);
   const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {6.0, 0.0}};
   const std::vector<Eigen::Vector2d> points = Disc({3.0, 0.0}, 0.3);
@@ -271,6 +273,7 @@ TEST(TebPlannerTest, FindsTwoHomotopyClassesAroundASingleObstacle) {
 
 TEST(TebPlannerTest, SelectionHysteresisHoldsTheClassUnlessTheOtherIsCheaperByTheMargin) {
   TebConfig config;
+  config.enable_homotopy_class_planning = true;
   config.selection_prefer_initial_plan = 1.0;
   config.selection_cost_hysteresis = 0.8;
   const std::vector<Eigen::Vector2d> path{{0.0, 0.0}, {6.0, 0.0}};

@@ -76,15 +76,15 @@ struct TebConfig {
   double weight_acc_lim_x{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
-  /// Outer iterations per call and band: resize, re-associate, solve (original 4; 2 here for
-  /// the time per call with several bands, see README) [-].
-  int no_outer_iterations{2};
+  /// Outer iterations per call and band: resize, re-associate, solve (original 4) [-].
+  int no_outer_iterations{4};
   /// Levenberg-Marquardt iterations per outer iteration (original 5). As in the original the
   /// band after this many iterations is used even if not converged (status kMaxIter). With
   /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
   int no_inner_iterations{5};
-  /// Explore homotopy classes: several bands, the best one followed (original true).
-  bool enable_homotopy_class_planning{true};
+  /// Explore homotopy classes: several bands, the best one followed (original true; off
+  /// here: measured worse in our worlds, hospital 14/6/5 against 20/4/1, see README) [-].
+  bool enable_homotopy_class_planning{false};
   /// Most bands (classes) per call, the global-path band included (original 5) [-].
   int max_number_classes{4};
   /// A band's cost is multiplied by this while it is the one followed: others must be
