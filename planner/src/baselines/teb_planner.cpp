@@ -361,14 +361,14 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     // The solver's cost, obstacle terms × selection_obst_cost_scale.
     double cost = b.cost + (config_.selection_obst_cost_scale - 1.0) * b.obstacle_cost;
     if (config_.selection_alternative_time_cost) {
-      double time = 0.0, path = 0.0, length = 0.0;
+      double time2 = 0.0, path2 = 0.0, band_length = 0.0;
       for (int k = 0; k < b.segments(); ++k) {
-        time += b.time_diffs[k] * b.time_diffs[k];
-        path += (b.poses[k + 1] - b.poses[k]).squaredNorm();
-        length += (b.poses[k + 1] - b.poses[k]).norm();
+        time2 += b.time_diffs[k] * b.time_diffs[k];
+        path2 += (b.poses[k + 1] - b.poses[k]).squaredNorm();
+        band_length += (b.poses[k + 1] - b.poses[k]).norm();
       }
-      cost += config_.weight_optimaltime * (b.Duration() - time) +
-              config_.weight_shortest_path * (length - path);
+      cost += config_.weight_optimaltime * (b.Duration() - time2) +
+              config_.weight_shortest_path * (band_length - path2);
     }
     if (i == selected_) cost *= config_.selection_cost_hysteresis;
     if (b.initial_plan) cost *= config_.selection_prefer_initial_plan;
