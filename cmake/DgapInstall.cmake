@@ -7,9 +7,9 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(DGAP_DATA_ITEMS worlds scenarios results tools/plots)
+set(DGAP_DATA_ITEMS worlds scenarios results tools/plots planner/weights)
 set(DGAP_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/share/dgap)
-file(MAKE_DIRECTORY ${DGAP_BUILD_DATA_DIR}/tools)
+file(MAKE_DIRECTORY ${DGAP_BUILD_DATA_DIR}/tools ${DGAP_BUILD_DATA_DIR}/planner)
 foreach(item IN LISTS DGAP_DATA_ITEMS)
   if(NOT EXISTS ${DGAP_BUILD_DATA_DIR}/${item})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${item} ${DGAP_BUILD_DATA_DIR}/${item} SYMBOLIC)
@@ -57,5 +57,6 @@ set(DGAP_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/dgap)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds ${PROJECT_SOURCE_DIR}/scenarios
   ${PROJECT_SOURCE_DIR}/results DESTINATION ${DGAP_INSTALL_DATA_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plots DESTINATION ${DGAP_INSTALL_DATA_DIR}/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/planner/weights DESTINATION ${DGAP_INSTALL_DATA_DIR}/planner)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CITATION.cff
   DESTINATION ${CMAKE_INSTALL_DOCDIR})

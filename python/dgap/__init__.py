@@ -16,6 +16,23 @@ import os
 
 from . import _dgap
 
+
+def _find_data_dir():
+    """The dgap data folder (share/dgap) beside the package: build/share/dgap for the build
+    tree's build/python/dgap, PREFIX/share/dgap for an installed one."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for up in range(2, 6):
+        candidate = os.path.normpath(os.path.join(here, *[".."] * up, "share", "dgap"))
+        if os.path.isdir(os.path.join(candidate, "worlds")):
+            return candidate
+    return None
+
+
+# The C++ side finds data (the learned baselines' weights) beside the executable, which for
+# Python is the interpreter: point it at the package's own data folder unless the user did.
+if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
+    os.environ["DGAP_DATA_DIR"] = _find_data_dir()
+
 __all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "PLANNER_SECTIONS"]
 
 #: The planner override sections a keyword override may name (as a scenario's ``planner:``).

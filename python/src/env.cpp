@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dgap/angles.hpp"
+#include "dgap/baselines/learned_features.hpp"
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
@@ -246,6 +247,13 @@ void Env::Observe(bool first) {
   pose_[0] = robot.p_W.x();
   pose_[1] = robot.p_W.y();
   pose_[2] = robot.yaw;
+  const Eigen::Vector2d subgoal_R =
+      ToRobot(baselines::PathLookahead(scheduler_->observation().global_path, robot.p_W,
+                                       baselines::TrailLayout::kLookahead) -
+                  robot.p_W,
+              robot.yaw);
+  subgoal_[0] = subgoal_R.x();
+  subgoal_[1] = subgoal_R.y();
   if (!options_.pedestrians) return;
   std::size_t i = 0;
   for (const sim::PedestrianState& p : world.pedestrians()) {

@@ -113,6 +113,8 @@ class Env {
   const double* goal() const { return goal_; }           ///< distance [m], bearing in R [rad]
   const double* velocity() const { return velocity_; }   ///< v_x, v_y in R [m/s], yaw rate
   const double* pose() const { return pose_; }           ///< x, y [m], yaw [rad] in W
+  /// The point 2 m along the global path (trail's sub-goal), x, y in R [m].
+  const double* subgoal() const { return subgoal_; }
   const double* pedestrians() const { return pedestrians_.data(); }  ///< N × (x, y, vx, vy) in R
 
   /// The episode's record as `dgap run` writes it (planner "external" without a planner);
@@ -139,6 +141,7 @@ class Env {
   double goal_[2]{0.0, 0.0};
   double velocity_[3]{0.0, 0.0, 0.0};
   double pose_[3]{0.0, 0.0, 0.0};
+  double subgoal_[2]{0.0, 0.0};
   nlohmann::json record_;
 };
 

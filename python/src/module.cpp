@@ -10,6 +10,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "env.hpp"
+#include "learned_binding.hpp"
 #include "planner_binding.hpp"
 
 namespace py = pybind11;
@@ -61,6 +62,7 @@ py::dict Observation(const Env& env, bool copy, const py::object& owner) {
   obs["goal"] = Array({2}, env.goal());
   obs["velocity"] = Array({3}, env.velocity());
   obs["pose"] = Array({3}, env.pose());
+  obs["subgoal"] = Array({2}, env.subgoal());
   return obs;
 }
 
@@ -197,4 +199,5 @@ PYBIND11_MODULE(_dgap, m) {
       py::arg("overrides_json"));
 
   AddPlanner(m);
+  AddLearned(m);
 }

@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "baselines/learned_test_weights.hpp"
 #include "dgap/baselines/dwa_planner.hpp"
+#include "dgap/baselines/learned_policies.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/planner.hpp"
 #include "support/scan_fixtures.hpp"
@@ -130,6 +132,18 @@ TEST(PlannerAllocTest, ActiveSetShortcutDoesNotAllocate) {
   EXPECT_EQ(total, 0);
   EXPECT_GT(solved, 20);
   EXPECT_GT(with_constraints, 20);
+}
+
+TEST(PlannerAllocTest, LearnedPolicyCallsDoNotAllocate) {
+  baselines::RlcaPolicy rlca(test::RlcaTestTensors());
+  baselines::TrailPolicy trail(test::TrailTestTensors());
+  std::vector<float> x(baselines::RlcaLayout::kSize, 0.1f), y(baselines::TrailLayout::kSize, 0.1f);
+  AllocationScope scope;
+  for (int k = 0; k < 3; ++k) {
+    rlca.Act(x);
+    trail.Act(y);
+  }
+  EXPECT_EQ(scope.count(), 0);
 }
 
 }  // namespace

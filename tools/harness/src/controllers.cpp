@@ -5,13 +5,16 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/dwa_controller.hpp"
+#include "dgap/tools/learned_controller.hpp"
 #include "dgap/tools/mpc_local_controller.hpp"
 #include "dgap/tools/path_follower.hpp"
 #include "dgap/tools/teb_controller.hpp"
 
 namespace dgap::tools {
 
-std::vector<std::string> ControllerNames() { return {"dgap", "pgap", "dwa", "teb", "mpc", "path"}; }
+std::vector<std::string> ControllerNames() {
+  return {"dgap", "pgap", "dwa", "teb", "mpc", "path", "rlca", "trail"};
+}
 
 namespace {
 
@@ -101,6 +104,8 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     ThrowIfInvalid(baselines::Validate(config), scenario);
     return std::make_unique<TebController>(config, sim_config.laser.beams);
   }
+  if (name == "rlca") return MakeLearnedController(LearnedPolicy::kRlca, scenario, sim_config);
+  if (name == "trail") return MakeLearnedController(LearnedPolicy::kTrail, scenario, sim_config);
   std::string known;
   for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
   throw sim::InputError(scenario.source, 0, "--planner",

@@ -214,6 +214,7 @@ EpisodeScheduler::EpisodeScheduler(const sim::StaticMap& map, const sim::Scenari
   obs_.scan = &scan_;
   obs_.global_path = result_.global_path;
   obs_.goal = scenario.goal;
+  obs_.pedestrians = world_.pedestrians();
   plan_times_.reserve(static_cast<std::size_t>(max_steps_ / plan_every_ + 1));
   control_times_.reserve(static_cast<std::size_t>(max_steps_ / control_every_ + 1));
   done_ = max_steps_ <= 0;

@@ -24,6 +24,9 @@ struct Observation {
   const sim::LaserScan* scan{nullptr};           ///< latest scan (robot frame)
   std::span<const Eigen::Vector2d> global_path;  ///< world frame, start to goal
   Eigen::Vector2d goal{0.0, 0.0};                ///< world frame [m]
+  /// Ground-truth pedestrian states, world frame: read only by the trail baseline, whose
+  /// DRL-VO original gets them from a tracker; every other controller ignores them.
+  std::span<const sim::PedestrianState> pedestrians;
 };
 
 /// The rates a controller is driven at: the episode loop schedules OnScan, Plan and Control

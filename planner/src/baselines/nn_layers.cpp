@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include "dgap/baselines/nn_layers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dgap::baselines::nn {
+
+namespace {
+
+std::string ShapeString(const std::vector<int>& shape) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+std::vector<float> Take(const TensorSet& set, const std::string& name,
+                        const std::vector<int>& shape) {
+  for (const Tensor& t : set) {
+    if (t.name != name) continue;
+    if (t.shape != shape) {
+      throw WeightsError(
+          name, "has shape " + ShapeString(t.shape) + ", the network needs " + ShapeString(shape));
+    }
+    return t.data;
+  }
+  throw WeightsError(name, "missing (the network needs shape " + ShapeString(shape) + ")");
+}
+
+void RequireAllUsed(const TensorSet& set, const std::vector<std::string>& used) {
+  for (const Tensor& t : set) {
+    if (std::find(used.begin(), used.end(), t.name) == used.end()) {
+      throw WeightsError(t.name, "is not a tensor of this network");
+    }
+  }
+}
+
+Linear::Linear(const TensorSet& set, const std::string& prefix, int in, int out)
+    : in_(in),
+      out_(out),
+      w_(Take(set, prefix + ".weight", {out, in})),
+      b_(Take(set, prefix + ".bias", {out})) {}
+
+void Linear::Apply(const float* x, float* y) const {
+  for (int o = 0; o < out_; ++o) {
+    const float* w = &w_[static_cast<std::size_t>(o) * static_cast<std::size_t>(in_)];
+    float sum = 0.0f;
+    for (int i = 0; i < in_; ++i) sum += w[i] * x[i];
+    y[o] = sum + b_[static_cast<std::size_t>(o)];
+  }
+}
+
+Conv1dCircular::Conv1dCircular(const TensorSet& set, const std::string& prefix, int cin, int cout,
+                               int k, int stride, int pad, int length)
+    : cin_(cin),
+      cout_(cout),
+      k_(k),
+      stride_(stride),
+      pad_(pad),
+      length_(length),
+      w_(Take(set, prefix + ".weight", {cout, cin, k})),
+      b_(Take(set, prefix + ".bias", {cout})) {}
+
+void Conv1dCircular::Apply(const float* x, float* y) const {
+  const int n = out_length();
+  for (int o = 0; o < cout_; ++o) {
+    float* out = y + static_cast<std::ptrdiff_t>(o) * n;
+    std::fill(out, out + n, b_[static_cast<std::size_t>(o)]);
+    for (int c = 0; c < cin_; ++c) {
+      const float* in = x + static_cast<std::ptrdiff_t>(c) * length_;
+      const float* w = &w_[static_cast<std::size_t>((o * cin_ + c) * k_)];
+      for (int j = 0; j < k_; ++j) {
+        const float wj = w[j];
+        for (int t = 0; t < n; ++t) {
+          int s = t * stride_ + j - pad_;
+          s = s < 0 ? s + length_ : (s >= length_ ? s - length_ : s);
+          out[t] += wj * in[s];
+        }
+      }
+    }
+  }
+}
+
+Conv2d::Conv2d(const TensorSet& set, const std::string& prefix, int cin, int cout, int k,
+               int stride, int pad, int size)
+    : cin_(cin),
+      cout_(cout),
+      k_(k),
+      stride_(stride),
+      pad_(pad),
+      size_(size),
+      w_(Take(set, prefix + ".weight", {cout, cin, k, k})),
+      b_(Take(set, prefix + ".bias", {cout})) {}
+
+void Conv2d::Apply(const float* x, float* y) const {
+  const int m = out_side();
+  const std::ptrdiff_t plane_in = static_cast<std::ptrdiff_t>(size_) * size_;
+  const std::ptrdiff_t plane_out = static_cast<std::ptrdiff_t>(m) * m;
+  for (int o = 0; o < cout_; ++o) {
+    float* out = y + o * plane_out;
+    std::fill(out, out + plane_out, b_[static_cast<std::size_t>(o)]);
+    for (int c = 0; c < cin_; ++c) {
+      const float* in = x + c * plane_in;
+      for (int ky = 0; ky < k_; ++ky) {
+        for (int kx = 0; kx < k_; ++kx) {
+          const float w = w_[static_cast<std::size_t>(((o * cin_ + c) * k_ + ky) * k_ + kx)];
+          // Output columns whose input column lies inside the map (the rest read zero padding).
+          const int x_lo = std::max(0, (pad_ - kx + stride_ - 1) / stride_);
+          const int x_hi = std::min(m, (size_ - 1 + pad_ - kx) / stride_ + 1);
+          for (int r = 0; r < m; ++r) {
+            const int row = r * stride_ + ky - pad_;
+            if (row < 0 || row >= size_) continue;
+            const float* in_row = in + static_cast<std::ptrdiff_t>(row) * size_ + kx - pad_;
+            float* out_row = out + static_cast<std::ptrdiff_t>(r) * m;
+            if (stride_ == 1) {
+              for (int q = x_lo; q < x_hi; ++q) out_row[q] += w * in_row[q];
+            } else {
+              for (int q = x_lo; q < x_hi; ++q) out_row[q] += w * in_row[q * stride_];
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+void Relu(std::span<float> x) {
+  for (float& v : x) v = v > 0.0f ? v : 0.0f;
+}
+
+void Tanh(std::span<float> x) {
+  for (float& v : x) v = std::tanh(v);
+}
+
+void Add(std::span<float> x, std::span<const float> y) {
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += y[i];
+}
+
+}  // namespace dgap::baselines::nn
