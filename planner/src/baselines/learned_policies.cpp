@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/baselines/learned_policies.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <string>
 
 namespace dgap::baselines {
