@@ -75,6 +75,7 @@ def main():
     p.add_argument("name", choices=sorted(ACTOR_PREFIXES))
     p.add_argument("out", help="the training folder (--out of the trainer)")
     p.add_argument("--checkpoint", choices=("best", "last"), default="best")
+    p.add_argument("--note", default="", help="free text stored as provenance.note")
     args = p.parse_args()
     torch.set_num_threads(1)
     dgap = ppo.import_dgap()
@@ -110,6 +111,7 @@ def main():
         "tensors": tensors,
         "provenance": {
             "trainer": f"tools/train/{args.name}.py",
+            "note": args.note,
             "checkpoint": args.checkpoint,
             "seed": state["args"]["seed"],
             "steps": state["steps"],
@@ -123,7 +125,7 @@ def main():
             "log_std": model.log_std.detach().numpy().tolist(),
             "hyperparameters": {k: state["args"][k] for k in (
                 "envs", "horizon", "epochs", "minibatch", "lr", "gamma", "lam", "clip", "vf",
-                "ent", "scenarios", "scenario_seed", "stages")},
+                "ent", "scenarios", "scenario_seed", "stages", "worlds") if k in state["args"]},
         },
     }
     with open(os.path.join(weights_dir, args.name + ".json"), "w") as f:

@@ -228,6 +228,8 @@ def train(args, task, model, title):
     stages = sorted(args.stages)
     files = make_scenarios(os.path.join(args.out, "scenarios"), args.scenario_seed,
                            args.scenarios, stages)
+    files = {k: [f for f in v if os.path.basename(os.path.dirname(f)) in args.worlds]
+             for k, v in files.items()}
     vec = VecEnv(dgap, task, args.envs, files, rng)
     opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     ckpt = os.path.join(args.out, "checkpoint.pt")
@@ -365,6 +367,8 @@ def parser(description):
     p.add_argument("--scenarios", type=int, default=30, help="generated scenarios per world")
     p.add_argument("--scenario-seed", type=int, default=180_001,
                    help="root seed of the generated training scenarios (+0/1/2 per world)")
+    p.add_argument("--worlds", nargs="+", default=list(WORLDS), choices=WORLDS,
+                   help="worlds to train in (a resumed run may narrow them)")
     p.add_argument("--stages", type=int, nargs="+", default=[0, 5, 15],
                    help="curriculum: pedestrians per stage")
     return p
