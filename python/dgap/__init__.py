@@ -94,7 +94,8 @@ class Env:
     Observations (dict of float64 arrays): ``scan`` (512,) ranges [m], beam i at bearing
     −π + i·2π/512 in the robot frame; ``goal`` (distance [m], bearing [rad]) in the robot
     frame; ``velocity`` (v_x, v_y [m/s], yaw rate [rad/s]) in the robot frame; ``pose``
-    (x, y [m], yaw [rad]) in the world frame.
+    (x, y [m], yaw [rad]) in the world frame; ``subgoal`` (x, y [m]) in the robot frame, the
+    point 2 m along the global path.
 
     Action: a robot-frame velocity command (v_x, v_y[, yaw_rate]) [m/s, rad/s], held for one
     control period; the simulated robot limits it to its speed and acceleration limits.

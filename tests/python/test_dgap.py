@@ -41,7 +41,7 @@ def run_to_end(env, action=None):
 def test_reset_observation_shapes_and_frames():
     env = dgap.Env(HOSPITAL_00)
     obs, info = env.reset()
-    assert set(obs) == {"scan", "goal", "velocity", "pose"}
+    assert set(obs) == {"scan", "goal", "velocity", "pose", "subgoal"}
     assert obs["scan"].shape == (512,) and obs["scan"].dtype == np.float64
     assert np.all(obs["scan"] > 0) and np.all(obs["scan"] <= 5.0)
     assert obs["goal"].shape == (2,) and obs["velocity"].shape == (3,)
