@@ -16,6 +16,23 @@ import os
 
 from . import _dgap
 
+
+def _find_data_dir():
+    """The dgap data folder (share/dgap) beside the package: build/share/dgap for the build
+    tree's build/python/dgap, PREFIX/share/dgap for an installed one."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for up in range(2, 6):
+        candidate = os.path.normpath(os.path.join(here, *[".."] * up, "share", "dgap"))
+        if os.path.isdir(os.path.join(candidate, "worlds")):
+            return candidate
+    return None
+
+
+# The C++ side finds data (the learned baselines' weights) beside the executable, which for
+# Python is the interpreter: point it at the package's own data folder unless the user did.
+if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
+    os.environ["DGAP_DATA_DIR"] = _find_data_dir()
+
 __all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "PLANNER_SECTIONS"]
 
 #: The planner override sections a keyword override may name (as a scenario's ``planner:``).
@@ -77,7 +94,8 @@ class Env:
     Observations (dict of float64 arrays): ``scan`` (512,) ranges [m], beam i at bearing
     −π + i·2π/512 in the robot frame; ``goal`` (distance [m], bearing [rad]) in the robot
     frame; ``velocity`` (v_x, v_y [m/s], yaw rate [rad/s]) in the robot frame; ``pose``
-    (x, y [m], yaw [rad]) in the world frame.
+    (x, y [m], yaw [rad]) in the world frame; ``subgoal`` (x, y [m]) in the robot frame, the
+    point 2 m along the global path.
 
     Action: a robot-frame velocity command (v_x, v_y[, yaw_rate]) [m/s, rad/s], held for one
     control period; the simulated robot limits it to its speed and acceleration limits.
