@@ -57,6 +57,22 @@ void MpcLocalQp::Constraints(const double* z, double* g) const {
   }
 }
 
+mpc::CondensableQp MpcLocalQp::Condensable() const {
+  return {.num_inputs = num_variables / 2,
+          .num_states = num_variables / 2,
+          .num_constraints = num_constraints,
+          .hess_diag = hess_diag,
+          .linear = linear,
+          .constant = &constant,
+          .jac_rows = jac_rows,
+          .jac_cols = jac_cols,
+          .jac_values = jac_values,
+          .z_lower = z_lower,
+          .z_upper = z_upper,
+          .g_lower = g_lower,
+          .g_upper = g_upper};
+}
+
 class MpcLocalIpopt::Impl {
  public:
   Impl(const MpcLocalConfig& config, const MpcLocalQp* qp)

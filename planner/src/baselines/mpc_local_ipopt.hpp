@@ -11,11 +11,13 @@
 #include <vector>
 
 #include "dgap/baselines/mpc_local_planner.hpp"
+#include "dgap/mpc/condensable_qp.hpp"
+#include "dgap/mpc/mpc_qp.hpp"
 
 namespace dgap::baselines {
 
 /// Value Ipopt treats as an infinite bound (its default nlp_upper_bound_inf is 1e19).
-inline constexpr double kIpoptInfinity = 2e19;
+inline constexpr double kIpoptInfinity = mpc::kQpInfinity;
 
 struct MpcLocalQp {
   int num_variables{0};
@@ -31,19 +33,13 @@ struct MpcLocalQp {
   double Objective(const double* z) const;
   void Gradient(const double* z, double* grad) const;
   void Constraints(const double* z, double* g) const;
+  /// Views for ActiveSetQp: inputs v_0..v_{N−1}, states p_1..p_N, dynamics rows first.
+  mpc::CondensableQp Condensable() const;
 };
 
-/// A primal-dual point: variables, bound multipliers, constraint multipliers.
-struct QpIterate {
-  Eigen::VectorXd z, z_lower, z_upper, lambda;
-  double objective{0.0};
-  void Resize(int num_variables, int num_constraints) {
-    z.setZero(num_variables);
-    z_lower.setZero(num_variables);
-    z_upper.setZero(num_variables);
-    lambda.setZero(num_constraints);
-  }
-};
+/// A primal-dual point: variables, bound multipliers, constraint multipliers (the tracking
+/// MPC's type, so that ActiveSetQp writes it directly).
+using QpIterate = mpc::QpPoint;
 
 struct BackendOutcome {
   SolveStatus status{SolveStatus::kFailed};

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "../require_field.hpp"
 #include "dgap/baselines/local_geometry.hpp"
+#include "dgap/mpc/active_set_qp.hpp"
 #include "mpc_local_ipopt.hpp"
 
 namespace dgap::baselines {
@@ -55,6 +57,8 @@ std::vector<std::string> Validate(const MpcLocalConfig& c) {
   Require(Positive(c.tol), "tol", "> 0", c.tol, &e);
   Require(c.max_iter >= 0, "max_iter", ">= 0", c.max_iter, &e);
   Require(Positive(c.max_cpu_time), "max_cpu_time", "> 0", c.max_cpu_time, &e);
+  Require(c.active_set_changes >= 0 && c.active_set_changes <= 10000, "active_set_changes",
+          "in [0, 10000]", c.active_set_changes, &e);
   return e;
 }
 
@@ -73,6 +77,8 @@ struct MpcLocalPlanner::Problem {
   MpcLocalQp qp;
   QpIterate start, solution;
   std::vector<int> obstacle_nz;  ///< first Jacobian entry of each obstacle row
+  /// The exact solver on this QP's arrays (constructed once they have their final size).
+  std::optional<mpc::ActiveSetQp> active_set;
 
   int V(int stage) const { return 2 * stage; }
   int P(int stage) const { return 2 * n + 2 * (stage - 1); }
@@ -137,6 +143,7 @@ struct MpcLocalPlanner::Problem {
     }
     start.Resize(qp.num_variables, qp.num_constraints);
     solution.Resize(qp.num_variables, qp.num_constraints);
+    active_set.emplace(qp.Condensable(), c.active_set_changes);
   }
 };
 
@@ -185,6 +192,7 @@ MpcLocalPlanner::~MpcLocalPlanner() = default;
 void MpcLocalPlanner::Reset() noexcept {
   have_previous_ = false;
   path_segment_ = 0;
+  problem_->active_set->ClearWorkingSet();
 }
 
 bool MpcLocalPlanner::SetIpoptOption(std::string_view name, std::string_view value) {
@@ -203,21 +211,24 @@ const MpcLocalResult& MpcLocalPlanner::Solve(const MpcLocalInputs& in) noexcept 
   result_.obstacle_constraints = 0;
   result_.warm_started = false;
   result_.objective = 0.0;
+  result_.active_set_changes = 0;
+  result_.ipopt_solves = 0;
+  Problem& pr = *problem_;
   if (!InputsAreValid(in)) {
     have_previous_ = false;
+    pr.active_set->ClearWorkingSet();
     FillFallback(in, SolveStatus::kInvalidInput);
     return result_;
   }
-  Problem& pr = *problem_;
   const bool warm = have_previous_ && in.time >= previous_time_;
   BuildReference(in);
   BuildStart(in, warm);
-  BuildObstacleRows(in);
   result_.warm_started = warm;
 
-  const BackendOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
-  result_.iterations = outcome.iterations;
-  SolveStatus status = outcome.status;
+  // One QP per call, its obstacle half-planes linearised at the shifted previous plan (more
+  // QPs re-linearised at the new plan, without a trust region, did not converge: see README).
+  BuildObstacleRows(in);
+  SolveStatus status = SolveQp(warm);
   if (HasSolution(status) && !ExtractSolution(in)) status = SolveStatus::kFailed;
   have_previous_ = HasSolution(status);
   previous_time_ = in.time;
@@ -225,9 +236,27 @@ const MpcLocalResult& MpcLocalPlanner::Solve(const MpcLocalInputs& in) noexcept 
     result_.status = status;
     result_.objective = pr.solution.objective;
   } else {
+    pr.active_set->ClearWorkingSet();
     FillFallback(in, status);
   }
   return result_;
+}
+
+SolveStatus MpcLocalPlanner::SolveQp(bool warm) {
+  Problem& pr = *problem_;
+  if (config_.active_set_changes > 0) {
+    const bool solved = pr.active_set->Solve(&pr.solution);
+    result_.active_set_changes += pr.active_set->changes();
+    if (solved) return SolveStatus::kSolved;
+    // Proved infeasible: Ipopt would only confirm it after its restoration phase.
+    if (pr.active_set->proved_infeasible()) return SolveStatus::kInfeasible;
+  }
+  const BackendOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
+  result_.iterations += outcome.iterations;
+  ++result_.ipopt_solves;
+  // The next exact solve starts from Ipopt's active set.
+  if (HasSolution(outcome.status)) pr.active_set->SeedFrom(pr.solution);
+  return outcome.status;
 }
 
 void MpcLocalPlanner::BuildReference(const MpcLocalInputs& in) {

@@ -26,19 +26,23 @@ bool Finite(double bound) { return bound > -0.5 * kQpInfinity && bound < 0.5 * k
 }  // namespace
 
 ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
+    : ActiveSetQp(qp->Condensable(), max_changes) {
+  assert(qp->StateIndex(1) == nu_ && first_row_ == qp->DynamicsRow(qp->horizon()));
+}
+
+ActiveSetQp::ActiveSetQp(const CondensableQp& qp, int max_changes)
     : qp_(qp),
       max_changes_(max_changes),
-      nv_(qp->num_variables()),
-      nu_(2 * qp->horizon()),
-      nx_(4 * qp->horizon()),
-      first_row_(qp->DynamicsRow(qp->horizon())) {
-  assert(qp->StateIndex(1) == nu_ && nv_ == nu_ + nx_ && first_row_ == nx_);
+      nv_(qp.num_variables()),
+      nu_(qp.num_inputs),
+      nx_(qp.num_states),
+      first_row_(qp.num_states) {
   // Dynamics rows M_u u + M x = b with M the (invertible, block-bidiagonal) state block.
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nx_, nx_);
   m_u_ = Eigen::MatrixXd::Zero(nx_, nu_);
-  const auto rows = qp->jac_rows();
-  const auto cols = qp->jac_cols();
-  const auto values = qp->jac_values();
+  const auto rows = qp.jac_rows;
+  const auto cols = qp.jac_cols;
+  const auto values = qp.jac_values;
   for (std::size_t e = 0; e < values.size(); ++e) {
     if (rows[e] >= first_row_) continue;
     if (cols[e] < nu_) {
@@ -51,10 +55,7 @@ ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
   m_inv_ = lu.inverse();
   t_ = -m_inv_ * m_u_;
 
-  h_diag_ = Eigen::VectorXd::Zero(nv_);
-  const auto hess_indices = qp->hess_indices();
-  const auto hess_values = qp->hess_values();
-  for (std::size_t i = 0; i < hess_indices.size(); ++i) h_diag_[hess_indices[i]] = hess_values[i];
+  h_diag_ = Eigen::Map<const Eigen::VectorXd>(qp.hess_diag.data(), nv_);
   // Condensed Hessian H = diag(h_u) + Tᵀ diag(h_x) T, positive definite for R > 0.
   Eigen::MatrixXd h = t_.transpose() * h_diag_.tail(nx_).asDiagonal() * t_;
   h.diagonal() += h_diag_.head(nu_);
@@ -64,8 +65,7 @@ ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
   }
   h_factor_ = llt.matrixL();
 
-  const int num_ids = 2 * nv_ + 2 * (qp->num_constraints() - first_row_);
-  zero_ = Eigen::VectorXd::Zero(nv_);
+  const int num_ids = 2 * nv_ + 2 * (qp.num_constraints - first_row_);
   c_ = Eigen::VectorXd::Zero(nv_);
   z_ = Eigen::VectorXd::Zero(nv_);
   b_ = Eigen::VectorXd::Zero(nx_);
@@ -83,7 +83,7 @@ ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
   exists_.assign(num_ids, 0);
   v_ = Eigen::MatrixXd::Zero(nu_, nu_);
   s_ = Eigen::MatrixXd::Zero(nu_, nu_);
-  g_rows_ = Eigen::VectorXd::Zero(qp->num_constraints());
+  g_rows_ = Eigen::VectorXd::Zero(qp.num_constraints);
   working_.reserve(nu_);
   in_working_.assign(num_ids, 0);
 }
@@ -110,8 +110,8 @@ void ActiveSetQp::RemoveFromWorkingSet(int position) {
 
 void ActiveSetQp::SeedFrom(const QpPoint& point) {
   ClearWorkingSet();
-  const auto z_lower = qp_->z_lower();
-  const auto z_upper = qp_->z_upper();
+  const auto z_lower = qp_.z_lower;
+  const auto z_upper = qp_.z_upper;
   for (int i = 0; i < nv_; ++i) {
     if (Finite(z_lower[i]) && point.z_lower[i] >= kSeedMultiplier &&
         point.z[i] - z_lower[i] <= kSeedSlack) {
@@ -121,10 +121,10 @@ void ActiveSetQp::SeedFrom(const QpPoint& point) {
       AddToWorkingSet(2 * i + 1);
     }
   }
-  qp_->Constraints(point.z.data(), g_rows_.data());
-  const auto g_lower = qp_->g_lower();
-  const auto g_upper = qp_->g_upper();
-  for (int r = first_row_; r < qp_->num_constraints(); ++r) {
+  qp_.Constraints(point.z.data(), g_rows_.data());
+  const auto g_lower = qp_.g_lower;
+  const auto g_upper = qp_.g_upper;
+  for (int r = first_row_; r < qp_.num_constraints; ++r) {
     const int id = 2 * nv_ + 2 * (r - first_row_);
     if (Finite(g_lower[r]) && -point.lambda[r] >= kSeedMultiplier &&
         g_rows_[r] - g_lower[r] <= kSeedSlack) {
@@ -138,9 +138,9 @@ void ActiveSetQp::SeedFrom(const QpPoint& point) {
 
 bool ActiveSetQp::Condense() {
   // Free response x_free = M⁻¹ b and the condensed gradient g = c_u + Tᵀ(h_x ∘ x_free + c_x).
-  qp_->Gradient(zero_.data(), c_.data());
-  const auto g_lower = qp_->g_lower();
-  const auto g_upper = qp_->g_upper();
+  c_ = Eigen::Map<const Eigen::VectorXd>(qp_.linear.data(), nv_);
+  const auto g_lower = qp_.g_lower;
+  const auto g_upper = qp_.g_upper;
   for (int r = 0; r < first_row_; ++r) b_[r] = g_lower[r];
   x_free_.noalias() = m_inv_ * b_;
   r_x_ = h_diag_.tail(nx_).cwiseProduct(x_free_) + c_.tail(nx_);
@@ -152,8 +152,8 @@ bool ActiveSetQp::Condense() {
 
   // Variable bounds: u_i directly, x_i = x_free_i + T_i u.
   std::fill(exists_.begin(), exists_.end(), 0);
-  const auto z_lower = qp_->z_lower();
-  const auto z_upper = qp_->z_upper();
+  const auto z_lower = qp_.z_lower;
+  const auto z_upper = qp_.z_upper;
   for (int i = 0; i < nv_; ++i) {
     const bool lower = Finite(z_lower[i]);
     const bool upper = Finite(z_upper[i]);
@@ -180,15 +180,15 @@ bool ActiveSetQp::Condense() {
 
   // Inequality rows J_r z: accumulate the condensed row in the lower-side slot, its constant
   // part (from x_free) in d of the upper-side slot for the moment.
-  const int nc = qp_->num_constraints();
+  const int nc = qp_.num_constraints;
   for (int r = first_row_; r < nc; ++r) {
     const int id = 2 * nv_ + 2 * (r - first_row_);
     a_.row(id).setZero();
     d_[id + 1] = 0.0;
   }
-  const auto rows = qp_->jac_rows();
-  const auto cols = qp_->jac_cols();
-  const auto values = qp_->jac_values();
+  const auto rows = qp_.jac_rows;
+  const auto cols = qp_.jac_cols;
+  const auto values = qp_.jac_values;
   for (std::size_t e = 0; e < values.size(); ++e) {
     if (rows[e] < first_row_ || values[e] == 0.0) continue;
     const int id = 2 * nv_ + 2 * (rows[e] - first_row_);
@@ -384,16 +384,16 @@ void ActiveSetQp::WriteSolution(QpPoint* solution) {
   // ∇_x f + Mᵀ λ_dyn + J_ineq,xᵀ λ_ineq − z_L,x + z_U,x = 0.
   r_x_ = h_diag_.tail(nx_).cwiseProduct(z_.tail(nx_)) + c_.tail(nx_);
   r_x_ += solution->z_upper.tail(nx_) - solution->z_lower.tail(nx_);
-  const auto rows = qp_->jac_rows();
-  const auto cols = qp_->jac_cols();
-  const auto values = qp_->jac_values();
+  const auto rows = qp_.jac_rows;
+  const auto cols = qp_.jac_cols;
+  const auto values = qp_.jac_values;
   for (std::size_t e = 0; e < values.size(); ++e) {
     if (rows[e] >= first_row_ && cols[e] >= nu_) {
       r_x_[cols[e] - nu_] += values[e] * solution->lambda[rows[e]];
     }
   }
   solution->lambda.head(first_row_).noalias() = -m_inv_.transpose() * r_x_;
-  solution->objective = qp_->Objective(z_.data());
+  solution->objective = qp_.Objective(z_.data());
 }
 
 }  // namespace dgap::mpc

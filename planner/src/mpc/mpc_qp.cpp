@@ -282,6 +282,22 @@ double MpcQp::Objective(const double* z) const {
   return f;
 }
 
+CondensableQp MpcQp::Condensable() const {
+  return {.num_inputs = 2 * n_,
+          .num_states = 4 * n_,
+          .num_constraints = num_constraints(),
+          .hess_diag = hess_diag_,
+          .linear = linear_cost_,
+          .constant = &constant_cost_,
+          .jac_rows = jac_rows_,
+          .jac_cols = jac_cols_,
+          .jac_values = jac_values_,
+          .z_lower = z_lower_,
+          .z_upper = z_upper_,
+          .g_lower = g_lower_,
+          .g_upper = g_upper_};
+}
+
 void MpcQp::Gradient(const double* z, double* grad) const {
   for (int i = 0; i < num_variables(); ++i) grad[i] = hess_diag_[i] * z[i] + linear_cost_[i];
 }

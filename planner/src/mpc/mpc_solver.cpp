@@ -43,26 +43,6 @@ const MpcConfig& Validated(const MpcConfig& config) {
 
 }  // namespace
 
-std::string_view ToString(MpcStatus status) {
-  switch (status) {
-    case MpcStatus::kSolved:
-      return "solved";
-    case MpcStatus::kAcceptable:
-      return "acceptable";
-    case MpcStatus::kMaxIter:
-      return "max_iter";
-    case MpcStatus::kCpuTime:
-      return "cpu_time";
-    case MpcStatus::kInfeasible:
-      return "infeasible";
-    case MpcStatus::kFailed:
-      return "failed";
-    case MpcStatus::kInvalidInput:
-      return "invalid_input";
-  }
-  return "unknown";
-}
-
 MpcSolver::MpcSolver(const MpcConfig& config)
     : config_(Validated(config)),
       qp_(config_),

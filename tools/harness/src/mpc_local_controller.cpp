@@ -49,6 +49,8 @@ PlanStatus MpcLocalController::Plan(const Observation& obs) {
   solve_time_ = obs.time;
   status_counts_.Add(result_->status);
   total_iterations_ += result_->iterations;
+  total_ipopt_solves_ += result_->ipopt_solves;
+  total_active_set_changes_ += result_->active_set_changes;
   prediction_W_.assign(result_->positions.begin(), result_->positions.end());
   return baselines::HasSolution(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
 }
@@ -67,6 +69,8 @@ sim::VelocityCommand MpcLocalController::Control(const Observation& obs) {
 void MpcLocalController::Report(EpisodeResult* result) const {
   status_counts_.WriteTo("mpc_local_status", &result->counters);
   result->counters["mpc_local_iterations"] = static_cast<int>(total_iterations_);
+  result->counters["mpc_local_ipopt_solves"] = static_cast<int>(total_ipopt_solves_);
+  result->counters["mpc_local_active_set_changes"] = static_cast<int>(total_active_set_changes_);
   result->counters["nonfinite_commands"] = nonfinite_commands_;
   result->controller_timings["mpc_local_solve"] = Summarise(solve_times_);
   result->controller_config = nlohmann::json{{"mpc_local", FieldsToJson(planner_.config())}};

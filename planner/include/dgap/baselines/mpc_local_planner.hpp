@@ -7,12 +7,15 @@
 // takes velocity commands), per-axis speed bounds, per-axis acceleration bounds on successive
 // controls (the first one against the measured velocity), and a minimum distance
 // robot_radius + min_obstacle_dist to the scan points near each predicted position as
-// linearised half-planes. Quadratic cost tracking reference positions that advance along the
-// global path at `reference_speed`. A convex QP, solved with Ipopt (constant Hessian and
-// Jacobians), warm-started from the previous solution shifted by the time since it was
-// computed. Every position (state, path, scan points) is in one caller-chosen frame; the
-// velocity limits are per axis of that frame. Not thread-safe: no two Ipopt solvers may run
-// concurrently in one process (MUMPS in Debian's Ipopt 3.11 has global state).
+// linearised half-planes (linearised at the previous plan shifted by the time since it was
+// computed). Quadratic cost tracking reference positions that advance along the global path
+// at `reference_speed`. A strictly convex QP, solved exactly by the project's dual
+// active-set method on the condensed QP (mpc::ActiveSetQp, 40 inputs for N = 20) started from
+// the previous working set; when that gives up (budget, degenerate working set) Ipopt solves
+// the same sparse QP, warm-started from the shifted previous primal-dual point. Every
+// position (state, path, scan points) is in one caller-chosen frame; the velocity limits are
+// per axis of that frame. Not thread-safe: no two Ipopt solvers may run concurrently in one
+// process (MUMPS in Debian's Ipopt 3.11 has global state).
 
 #include <Eigen/Core>
 #include <memory>
@@ -34,9 +37,9 @@ struct MpcLocalConfig {
   double dt_ref{0.3};
   /// Per-axis speed limit |v_x|, |v_y| ≤ max_vel_x [m/s].
   double max_vel_x{1.0};
-  /// Per-axis acceleration limit |v_k − v_{k−1}| ≤ acc_lim_x·dt_ref [m/s²]. Below the robot's
-  /// 5 m/s², whose first-order velocity tracker (gain 5/s) lags the command by ~0.2 s.
-  double acc_lim_x{2.0};
+  /// Per-axis acceleration limit |v_k − v_{k−1}| ≤ acc_lim_x·dt_ref (mpc_local_planner
+  /// `acc_lim_x`/`dec_lim_x`, 5.0 as Arena ran it, = the robot's limit) [m/s²].
+  double acc_lim_x{5.0};
   /// Robot disc radius [m].
   double robot_radius{0.225};
   /// Required clearance beyond the robot radius: centre distance to every selected scan
@@ -70,6 +73,9 @@ struct MpcLocalConfig {
   /// Ipopt CPU-time guard per solve [s]. A last resort: if it binds, results depend on
   /// machine load and episodes no longer replay bit for bit.
   double max_cpu_time{0.5};
+  /// Working-set changes the exact active-set solver (mpc::ActiveSetQp on the condensed QP)
+  /// may make per QP before Ipopt takes that QP over; 0 = Ipopt only [-].
+  int active_set_changes{400};
 };
 
 /// Calls `visit(key, field)` for every field (one list for YAML, JSON and messages).
@@ -93,6 +99,7 @@ void VisitFields(Config& c, Visitor&& visit) requires
   visit("tol", c.tol);
   visit("max_iter", c.max_iter);
   visit("max_cpu_time", c.max_cpu_time);
+  visit("active_set_changes", c.active_set_changes);
 }
 
 /// Every violated constraint, one message each (empty if valid), e.g.
@@ -119,6 +126,8 @@ struct MpcLocalResult {
   /// Predicted positions p_0..p_N (N + 1 entries) [m].
   std::vector<Eigen::Vector2d> positions;
   int iterations{0};            ///< Ipopt iterations of this solve [-]
+  int ipopt_solves{0};          ///< QPs handed to Ipopt (the active-set solver gave up) [-]
+  int active_set_changes{0};    ///< working-set changes of the active-set solver [-]
   int obstacle_constraints{0};  ///< half-plane rows in use [-]
   bool warm_started{false};     ///< started from the shifted previous solution
   double objective{0.0};        ///< when solved [-]
@@ -157,6 +166,8 @@ class MpcLocalPlanner final {
   void BuildStart(const MpcLocalInputs& in, bool warm);
   void BuildObstacleRows(const MpcLocalInputs& in);
   bool ExtractSolution(const MpcLocalInputs& in);
+  /// One QP: exact active set first, Ipopt (warm from problem_->start when `warm`) after.
+  SolveStatus SolveQp(bool warm);
   void FillFallback(const MpcLocalInputs& in, SolveStatus status);
 
   MpcLocalConfig config_;

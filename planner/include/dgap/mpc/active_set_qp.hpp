@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "dgap/mpc/condensable_qp.hpp"
 #include "dgap/mpc/mpc_qp.hpp"
 
 namespace dgap::mpc {
@@ -31,6 +32,8 @@ class ActiveSetQp final {
   /// parts of `qp` (Hessian diagonal, dynamics coefficients). `qp` must outlive this object.
   /// `max_changes` bounds the working-set changes per solve.
   ActiveSetQp(const MpcQp* qp, int max_changes);
+  /// The same for any QP of that shape (see CondensableQp), e.g. the MPC local planner's.
+  ActiveSetQp(const CondensableQp& qp, int max_changes);
 
   /// Solves the QP in its current state (after MpcQp::Update). On success writes the exact
   /// primal-dual point in Ipopt's conventions (∇f + Jᵀλ − z_L + z_U = 0, z_L, z_U ≥ 0, λ ≤ 0
@@ -77,11 +80,11 @@ class ActiveSetQp final {
   void RemoveFromWorkingSet(int position);
   void WriteSolution(QpPoint* solution);
 
-  const MpcQp* qp_;
+  CondensableQp qp_;
   int max_changes_;
-  int nv_;         ///< variables of the sparse QP, 6N
-  int nu_;         ///< inputs, 2N
-  int nx_;         ///< states, 4N
+  int nv_;         ///< variables of the sparse QP (MpcQp: 6N)
+  int nu_;         ///< inputs (MpcQp: 2N)
+  int nx_;         ///< states (MpcQp: 4N)
   int first_row_;  ///< first inequality row (the dynamics rows come first)
 
   // Constant data.
@@ -92,7 +95,7 @@ class ActiveSetQp final {
   Eigen::VectorXd h_diag_;    ///< Hessian diagonal of the sparse QP (nv)
 
   // Per-solve data (sized once).
-  Eigen::VectorXd zero_, c_;       ///< zero vector; linear cost of the sparse QP (nv)
+  Eigen::VectorXd c_;              ///< linear cost of the sparse QP (nv)
   Eigen::VectorXd b_, x_free_;     ///< dynamics right-hand side; free response (nx)
   Eigen::VectorXd g_, u_unc_, u_;  ///< condensed gradient; unconstrained / current minimiser
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a_;  ///< rows a

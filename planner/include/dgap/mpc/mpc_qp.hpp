@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "dgap/mpc/condensable_qp.hpp"
 #include "dgap/mpc/double_integrator.hpp"
 #include "dgap/mpc/mpc_config.hpp"
 
@@ -78,6 +79,9 @@ class MpcQp final {
   int BarrierRow(int j, int k) const { return 6 * n_ + j * n_ + k; }
 
   double Objective(const double* z) const;
+  /// Views of this QP for ActiveSetQp: inputs u_0..u_{N−1}, states x_1..x_N, dynamics rows
+  /// first. Valid for the life of this object.
+  CondensableQp Condensable() const;
   void Gradient(const double* z, double* grad) const;
   /// g = J z.
   void Constraints(const double* z, double* g) const;

@@ -18,31 +18,20 @@
 #include "dgap/mpc/double_integrator.hpp"
 #include "dgap/mpc/mpc_config.hpp"
 #include "dgap/mpc/mpc_qp.hpp"
+#include "dgap/solve_status.hpp"
 
 namespace dgap::mpc {
 
-/// Outcome of one solve. Only kSolved and kAcceptable carry a solution; every other value
-/// means the command is the braking fallback.
-enum class MpcStatus {
-  kSolved,        ///< Ipopt converged to `tol`.
-  kAcceptable,    ///< Ipopt stopped at its "acceptable" tolerance; solution used.
-  kMaxIter,       ///< iteration budget `max_iter` exhausted.
-  kCpuTime,       ///< CPU-time budget `max_cpu_time` exhausted.
-  kInfeasible,    ///< no feasible point found (local infeasibility or restoration failure).
-  kFailed,        ///< any other solver failure, or a non-finite solution.
-  kInvalidInput,  ///< non-finite or malformed inputs; the solver was not called.
-};
+/// Outcome of one solve: the planners' one status enum (dgap/solve_status.hpp). Only
+/// kSolved and kAcceptable carry a solution; every other value means the command is the
+/// braking fallback.
+using MpcStatus = SolveStatus;
 
 /// Number of MpcStatus values, for per-status counters.
-inline constexpr int kNumMpcStatus = 7;
+inline constexpr int kNumMpcStatus = kNumSolveStatus;
 
-/// Short stable name of `status` ("solved", "max_iter", ...), for metrics files.
-std::string_view ToString(MpcStatus status);
-
-/// True when the result carries a usable solution.
-inline bool HasSolution(MpcStatus status) {
-  return status == MpcStatus::kSolved || status == MpcStatus::kAcceptable;
-}
+using dgap::HasSolution;
+using dgap::ToString;
 
 /// One solve's inputs. Spans must stay valid during Solve only.
 struct MpcInputs {

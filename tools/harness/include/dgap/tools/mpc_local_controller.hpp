@@ -55,6 +55,8 @@ class MpcLocalController final : public Controller {
   SolveStatusCounts status_counts_;
   int nonfinite_commands_{0};
   long total_iterations_{0};
+  long total_ipopt_solves_{0};        ///< QPs the active-set solver handed to Ipopt
+  long total_active_set_changes_{0};  ///< working-set changes over all QPs
   std::vector<double> solve_times_;
 };
 
