@@ -121,14 +121,14 @@ TEST_P(ClassicControllerTest, ReportsStatusCountsTimingsAndConfig) {
 }
 
 // A solver that cannot succeed: the controller reports the status and brakes; the episode
-// runs to its end without an exception or a non-finite command. Only the MPC planner has an
-// iteration budget that can fail; TEB's only failing budget is CPU time, which would make the
-// test depend on the machine's speed (it failed once under load), so TEB's braking fallback
-// is tested at the planner level.
+// runs to its end without an exception or a non-finite command. Only the MPC planner (on Ipopt
+// alone, `active_set_changes: 0`) has an iteration budget that can fail; TEB's only failing
+// budget is CPU time, which would make the test depend on the machine's speed (it failed once
+// under load), so TEB's braking fallback is tested at the planner level.
 TEST(ClassicControllerFailureTest, SolverFailureIsCountedAndBrakes) {
   sim::Scenario s = EmptyRoomScenario();
   s.timeout = 3.0;
-  s.planner = sim::LoadYamlString("mpc_local: {max_iter: 0}\n", "overrides");
+  s.planner = sim::LoadYamlString("mpc_local: {max_iter: 0, active_set_changes: 0}\n", "overrides");
   const EpisodeRun run = RunController("mpc", sim::LoadWorld(s.world), s);
   const std::string counter = "mpc_local_status.max_iter";
   EXPECT_EQ(run.result.counters.at(counter), run.result.plan_calls);
