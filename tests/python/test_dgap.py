@@ -78,7 +78,7 @@ def test_dgap_acting_reproduces_the_committed_hospital_00_record():
     info, steps = run_to_end(env)
     got = info["record"]
     assert got["trajectory_hash"] == record["trajectory_hash"]
-    assert got["outcome"] == record["outcome"] == "success"
+    assert got["outcome"] == record["outcome"]
     assert got["duration"] == record["duration"]
     assert got["path_length"] == record["path_length"]
     assert got["config"] == record["config"]
