@@ -44,8 +44,12 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
       dt_(dt),
       walls_(walls),
       random_period_steps_(PeriodSteps(SF::kRandomPeriod, dt)),
-      toggle_period_steps_(PeriodSteps(config.run_toggle_period, dt)) {
+      toggle_period_steps_(PeriodSteps(config.run_toggle_period, dt)),
+      stuck_period_steps_(PeriodSteps(config.stuck_period, dt)),
+      stuck_backoff_steps_(std::llround(config.stuck_backoff / dt)),
+      stuck_window_(static_cast<std::size_t>(std::max(0, config.stuck_window))) {
   assert(dt > 0.0);
+  assert(config.stuck_window >= 0 && config.stuck_backoff >= 0.0);
   agents_.reserve(agents.size());
   states_.reserve(agents.size());
   for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -53,6 +57,7 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     Agent agent{agents[i].waypoints, Rng(SplitSeed(root_seed, Stream::kPedestrians, i)),
                 Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
     agent.random_to = DrawRandomForce(&agent.rng);
+    agent.next_stuck_check = stuck_period_steps_;
     PedestrianState state;
     state.p_W = agent.waypoints.front();
     state.target = agent.waypoints.size() > 1 ? 1 : 0;
@@ -63,6 +68,7 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     states_.push_back(state);
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
+  stuck_ring_.assign(agents.size() * stuck_window_, 0.0);
 }
 
 Eigen::Vector2d Crowd::DrawRandomForce(Rng* rng) {
@@ -90,6 +96,29 @@ void Crowd::UpdateDiscreteState(std::size_t i) {
     agent.random_from = agent.random_to;
     agent.random_to = DrawRandomForce(&agent.rng);
   }
+  if (stuck_window_ > 0) ApplyStuckRule(i);
+}
+
+void Crowd::ApplyStuckRule(std::size_t i) {
+  Agent& agent = agents_[i];
+  PedestrianState& state = states_[i];
+  const auto window = static_cast<std::int64_t>(stuck_window_);
+  double* ring = stuck_ring_.data() + i * stuck_window_;
+  if (step_ > 0 && step_ % stuck_period_steps_ == 0) {
+    ring[agent.stuck_samples % window] = state.v_W.squaredNorm();
+    ++agent.stuck_samples;
+  }
+  if (step_ < agent.next_stuck_check) return;
+  agent.next_stuck_check = step_ + stuck_period_steps_;
+  if (agent.stuck_samples < window) return;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < stuck_window_; ++k) sum += ring[k];
+  if (sum / static_cast<double>(window) >= config_.stuck_mean_speed_sq) return;
+  state.target =
+      static_cast<int>((static_cast<std::size_t>(state.target) + 1) % agent.waypoints.size());
+  state.running = false;
+  agent.next_stuck_check += stuck_backoff_steps_;
+  ++agent.stuck_switches;
 }
 
 Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,

@@ -13,7 +13,11 @@
 //   * social distance is centre to centre (Arena's effective SFM radius is 0, notes §3.2); the
 //     wall force uses the body radius: magnitude min(1/(dist − r), 10), 10 when dist ≤ r;
 //   * waypoints are visited in a loop i → i+1 mod N (ping-pong with two), first target index 1;
-//   * pedsim's "stuck" rule (switch waypoint after 45 s of low RMS speed) is not modelled;
+//   * pedsim's "stuck" rule (notes §3.4) on two timers of stuck_period each: one samples |v|²
+//     (the body's velocity after physics) into the agent's ring, the other checks the full
+//     ring's mean and, when it is below stuck_mean_speed_sq, moves the target on one waypoint,
+//     sets the agent walking and delays its next check by stuck_backoff. The ring is kept, so an
+//     agent that stays slow switches again after period + backoff;
 //   * the one-cycle force latency of pedsim_agents is not modelled.
 // Randomness: one Rng per agent, seeded SplitSeed(root, kPedestrians, index), so results do
 // not depend on update order.
@@ -64,6 +68,8 @@ class Crowd {
 
   std::span<const PedestrianState> states() const { return states_; }
   std::size_t size() const { return states_.size(); }
+  /// Waypoint switches agent i made because the stuck rule fired.
+  int StuckSwitches(std::size_t i) const { return agents_[i].stuck_switches; }
   /// Speed limit of agent i now [m/s]: v0, or run_factor·v0 while running.
   double MaxSpeed(std::size_t i) const;
 
@@ -73,9 +79,14 @@ class Crowd {
     Rng rng;
     Eigen::Vector2d random_from{0.0, 0.0};  ///< random force at the last key frame
     Eigen::Vector2d random_to{0.0, 0.0};    ///< random force at the next key frame
+    std::int64_t stuck_samples{0};          ///< |v|² samples recorded so far
+    std::int64_t next_stuck_check{0};       ///< step of the next stuck check
+    int stuck_switches{0};                  ///< waypoint switches by the stuck rule
   };
 
   void UpdateDiscreteState(std::size_t i);
+  /// pedsim's stuck rule for agent i at this step (both of its timers).
+  void ApplyStuckRule(std::size_t i);
   Eigen::Vector2d Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
                                const Eigen::Vector2d& robot_v) const;
   static Eigen::Vector2d DrawRandomForce(Rng* rng);
@@ -85,10 +96,14 @@ class Crowd {
   const WallIndex* walls_;
   std::int64_t random_period_steps_;
   std::int64_t toggle_period_steps_;
+  std::int64_t stuck_period_steps_;
+  std::int64_t stuck_backoff_steps_;
+  std::size_t stuck_window_;  ///< ring length; 0 = rule off
   std::int64_t step_{0};
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;
   std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
+  std::vector<double> stuck_ring_;      ///< agent i's |v|² ring at [i·window, (i+1)·window)
 };
 
 }  // namespace dgap::sim

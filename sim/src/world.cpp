@@ -64,6 +64,14 @@ void ValidateConfig(const SimConfig& c) {
   Require(positive(p.leg_radius), "pedestrians.leg_radius", "must be positive [m]");
   Require(non_negative(p.leg_offset), "pedestrians.leg_offset", "must be >= 0 [m]");
   Require(positive(p.neighbour_range), "pedestrians.neighbour_range", "must be positive [m]");
+  Require(positive(p.stuck_period), "pedestrians.stuck_period", "must be positive [s]");
+  Require(p.stuck_window >= 0 && p.stuck_window <= PedestrianConfig::kMaxStuckWindow,
+          "pedestrians.stuck_window",
+          "must be an integer in [0, " + std::to_string(PedestrianConfig::kMaxStuckWindow) +
+              "] (0 = off)");
+  Require(non_negative(p.stuck_mean_speed_sq), "pedestrians.stuck_mean_speed_sq",
+          "must be >= 0 [m^2/s^2]");
+  Require(non_negative(p.stuck_backoff), "pedestrians.stuck_backoff", "must be >= 0 [s]");
   Require(!p.plan_around_walls, "pedestrians.plan_around_walls",
           "is not implemented yet: pedestrians walk straight at their waypoint; set it to false");
 }

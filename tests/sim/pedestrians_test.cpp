@@ -193,6 +193,128 @@ TEST(CrowdTest, WallForcePushesAwayFromNearestWall) {
   EXPECT_EQ(free_walker.states()[0].v_W.x(), 0.0);
 }
 
+/// Steps one agent for `seconds`; returns the times [s] of the steps that changed its target
+/// (the time at the start of the step). With `pin`, the agent is held there at rest after every
+/// step, as a physics engine holds a body against a wall.
+std::vector<double> TargetChanges(Crowd* crowd, double seconds,
+                                  const Eigen::Vector2d* pin = nullptr) {
+  std::vector<double> changes;
+  int target = crowd->states()[0].target;
+  const int steps = static_cast<int>(std::lround(seconds / kDt));
+  for (int k = 0; k < steps; ++k) {
+    StepCrowd(crowd, 1);
+    if (pin != nullptr) crowd->SetBodyState(0, *pin, Eigen::Vector2d::Zero());
+    if (crowd->states()[0].target != target) {
+      target = crowd->states()[0].target;
+      changes.push_back(k * kDt);
+    }
+  }
+  return changes;
+}
+
+TEST(CrowdStuckTest, AgentPressedIntoAWallTurnsBackOnceTheWindowIsFull) {
+  // Waypoint 1 lies behind the wall x = 0: the agent walks into the wall and stays there, held
+  // by the wall force. 30 samples 1.5 s apart fill the ring at 45 s; the first check on a full
+  // ring sends it back to waypoint 0.
+  const auto walls = Box(10, 10);
+  const WallIndex index(walls, {0, 0}, {10, 10}, 0.5);
+  PedestrianConfig config;
+  const std::vector<AgentSpec> agents{Agent({4, 5}, {-2, 5})};
+  Crowd crowd(config, agents, 7, kDt, &index);
+  const std::vector<double> before = TargetChanges(&crowd, 45.0);  // steps at 0 … 45 − dt
+  EXPECT_TRUE(before.empty()) << "turned at " << before.front() << " s";
+  const double x_pinned = crowd.states()[0].p_W.x();
+  EXPECT_LT(x_pinned, 1.6) << "it did reach the wall";
+  EXPECT_EQ(crowd.StuckSwitches(0), 0);
+  StepCrowd(&crowd, 1);  // the step at t = 45 s
+  EXPECT_EQ(crowd.states()[0].target, 0);
+  EXPECT_FALSE(crowd.states()[0].running) << "a switch sets the agent walking";
+  EXPECT_EQ(crowd.StuckSwitches(0), 1);
+  // It walks back towards waypoint 0: the wall no longer holds it.
+  StepCrowd(&crowd, static_cast<int>(3.0 / kDt));
+  EXPECT_GT(crowd.states()[0].p_W.x(), x_pinned + 0.8);
+}
+
+TEST(CrowdStuckTest, RuleOffKeepsThePinnedAgentAtTheWall) {
+  const auto walls = Box(10, 10);
+  const WallIndex index(walls, {0, 0}, {10, 10}, 0.5);
+  PedestrianConfig config;
+  config.stuck_window = 0;
+  const std::vector<AgentSpec> agents{Agent({4, 5}, {-2, 5})};
+  Crowd crowd(config, agents, 7, kDt, &index);
+  EXPECT_TRUE(TargetChanges(&crowd, 120.0).empty());
+  EXPECT_EQ(crowd.StuckSwitches(0), 0);
+  EXPECT_LT(crowd.states()[0].p_W.x(), 1.6);
+}
+
+TEST(CrowdStuckTest, FreeWalkerNeverTurns) {
+  // A 300 m leg in the open, walking and running as pedsim's agents do (RMS speed ≈ 0.8 m/s),
+  // and a steady walker just above the threshold (0.6² = 0.36 > 0.3).
+  PedestrianConfig runner;
+  PedestrianConfig walker;
+  walker.v0 = 0.6;
+  walker.run_toggle_probability = 0.0;
+  for (const PedestrianConfig& config : {runner, walker}) {
+    const std::vector<AgentSpec> agents{Agent({0, 0}, {300, 0})};
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+      Crowd crowd(config, agents, seed, kDt, nullptr);
+      const std::vector<double> changes = TargetChanges(&crowd, 240.0);
+      EXPECT_TRUE(changes.empty())
+          << "v0 " << config.v0 << " seed " << seed << " turned at " << changes.front() << " s";
+      EXPECT_EQ(crowd.StuckSwitches(0), 0);
+    }
+  }
+}
+
+TEST(CrowdStuckTest, SteadyWalkAtHalfAMetrePerSecondCountsAsStuck) {
+  // pedsim's threshold is on the mean of |v|² (0.3 m²/s²): an agent that never runs at
+  // v0 = 0.5 m/s (|v|² = 0.25) turns back after the first full window, as in Arena.
+  PedestrianConfig config;
+  config.run_toggle_probability = 0.0;
+  const std::vector<AgentSpec> agents{Agent({0, 0}, {300, 0})};
+  Crowd crowd(config, agents, 1, kDt, nullptr);
+  const std::vector<double> changes = TargetChanges(&crowd, 50.0);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_NEAR(changes[0], 45.0, 1e-9);
+}
+
+TEST(CrowdStuckTest, CheckAfterASwitchWaitsPeriodPlusBackoff) {
+  // An agent held at rest stays stuck: it switches at 45 s, then every period + backoff,
+  // cycling through its three waypoints (none within the arrival radius of where it is held).
+  PedestrianConfig config;
+  const std::vector<AgentSpec> agents{AgentSpec{{{1, 1}, {5, 1}, {5, 5}}}};
+  const Eigen::Vector2d held(3, 3);
+  for (const double backoff : {10.0, 0.0, 3.25}) {
+    config.stuck_backoff = backoff;
+    Crowd crowd(config, agents, 1, kDt, nullptr);
+    const std::vector<double> changes =
+        TargetChanges(&crowd, 45.0 + 3 * (1.5 + backoff) + 0.1, &held);
+    ASSERT_EQ(changes.size(), 4u) << "backoff " << backoff;
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+      EXPECT_NEAR(changes[k], 45.0 + static_cast<double>(k) * (1.5 + backoff), 1e-9)
+          << "backoff " << backoff << " switch " << k;
+    }
+    EXPECT_EQ(crowd.states()[0].target, 2);  // 1 → 2 → 0 → 1 → 2
+    EXPECT_EQ(crowd.StuckSwitches(0), 4);
+  }
+}
+
+TEST(CrowdStuckTest, WindowAndThresholdAreTheConfiguredOnes) {
+  // A 10-sample window of 0.5 s samples is full at 5 s; a threshold of 0 never fires.
+  PedestrianConfig config;
+  config.stuck_period = 0.5;
+  config.stuck_window = 10;
+  const std::vector<AgentSpec> agents{Agent({1, 1}, {5, 1})};
+  const Eigen::Vector2d held(3, 3);
+  Crowd crowd(config, agents, 1, kDt, nullptr);
+  const std::vector<double> changes = TargetChanges(&crowd, 5.2, &held);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_NEAR(changes[0], 5.0, 1e-9);
+  config.stuck_mean_speed_sq = 0.0;
+  Crowd never(config, agents, 1, kDt, nullptr);
+  EXPECT_TRUE(TargetChanges(&never, 60.0, &held).empty());
+}
+
 TEST(CrowdTest, SeedsSelectIndependentStreams) {
   const std::vector<AgentSpec> agents{Agent({1, 1}, {9, 9}), Agent({9, 1}, {1, 9})};
   PedestrianConfig config;

@@ -9,6 +9,8 @@
 #include <limits>
 #include <new>
 #include <numbers>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dgap/sim/input_error.hpp"
@@ -203,6 +205,38 @@ TEST(WorldPedestrianTest, PedestrianPressedAgainstWallDoesNotPassThrough) {
   }
 }
 
+TEST(WorldPedestrianTest, PedestrianPinnedByAPartitionTurnsBackAfterTheStuckWindow) {
+  // Its next waypoint is behind a partition with no way round, and no wall force holds it off:
+  // the physics stops the body at the partition, its speed samples are near zero, and the stuck
+  // rule (45 s window) sends it back to waypoint 0. With the rule off it stays pinned.
+  for (const int window : {30, 0}) {
+    SimConfig config;
+    config.pedestrians.obstacle_factor = 0.0;
+    config.pedestrians.stuck_window = window;
+    Scenario s = Robot({1, 1});
+    s.agents.push_back(AgentSpec{{{4, 5}, {9, 5}}});
+    World world(Room(12, 10, {{{6, 0}, {6, 10}}}), s, config);
+    double switched_at = -1.0;
+    for (int k = 0; k < static_cast<int>(60.0 / kDt) && switched_at < 0.0; ++k) {
+      world.Step(Command(0, 0));
+      if (world.pedestrians()[0].target == 0) switched_at = world.time();
+    }
+    if (window == 0) {
+      EXPECT_LT(switched_at, 0.0);
+      EXPECT_GT(world.pedestrians()[0].p_W.x(), 5.5) << "pinned at the partition";
+      continue;
+    }
+    EXPECT_GE(switched_at, 45.0);
+    EXPECT_LE(switched_at, 45.0 + 1.5);
+    double min_x = world.pedestrians()[0].p_W.x();
+    for (int k = 0; k < static_cast<int>(5.0 / kDt); ++k) {
+      world.Step(Command(0, 0));
+      min_x = std::min(min_x, world.pedestrians()[0].p_W.x());
+    }
+    EXPECT_LT(min_x, 4.0 + config.pedestrians.arrival_radius) << "it walked back to waypoint 0";
+  }
+}
+
 TEST(WorldPedestrianTest, RobotOverlapCountsButDoesNotPush) {
   for (const bool react : {false, true}) {
     SimConfig config;
@@ -361,6 +395,43 @@ TEST(WorldValidationTest, RejectsImpossibleGeometryNamingTheKey) {
   SimConfig planned;
   planned.pedestrians.plan_around_walls = true;
   expect_error(Robot({2, 3}), planned, "pedestrians.plan_around_walls", "not implemented", false);
+
+  for (const auto& [field, key] :
+       std::vector<std::pair<int, std::string>>{{0, "pedestrians.stuck_period"},
+                                                {1, "pedestrians.stuck_window"},
+                                                {2, "pedestrians.stuck_window"},
+                                                {3, "pedestrians.stuck_mean_speed_sq"},
+                                                {4, "pedestrians.stuck_backoff"},
+                                                {5, "pedestrians.stuck_backoff"}}) {
+    SimConfig bad;
+    PedestrianConfig& p = bad.pedestrians;
+    switch (field) {
+      case 0:
+        p.stuck_period = 0.0;
+        break;
+      case 1:
+        p.stuck_window = -1;
+        break;
+      case 2:
+        p.stuck_window = PedestrianConfig::kMaxStuckWindow + 1;
+        break;
+      case 3:
+        p.stuck_mean_speed_sq = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case 4:
+        p.stuck_backoff = -1.0;
+        break;
+      default:
+        p.stuck_backoff = std::numeric_limits<double>::infinity();
+        break;
+    }
+    expect_error(Robot({2, 3}), bad, key, "must be", false);
+  }
+  SimConfig off;
+  off.pedestrians.stuck_window = 0;
+  off.pedestrians.stuck_backoff = 0.0;
+  off.pedestrians.stuck_mean_speed_sq = 0.0;
+  EXPECT_NO_THROW(World(map, Robot({2, 3}), off));
 
   // A start in an occupied grid cell (a filled obstacle whose outline is far away) is rejected.
   StaticMap with_grid = map;

@@ -41,7 +41,11 @@ nlohmann::json ToJson(const sim::SimConfig& c) {
         {"random_factor", p.random_factor},
         {"neighbour_range", p.neighbour_range},
         {"react_to_robot", p.react_to_robot},
-        {"plan_around_walls", p.plan_around_walls}}},
+        {"plan_around_walls", p.plan_around_walls},
+        {"stuck_period", p.stuck_period},
+        {"stuck_window", p.stuck_window},
+        {"stuck_mean_speed_sq", p.stuck_mean_speed_sq},
+        {"stuck_backoff", p.stuck_backoff}}},
   };
 }
 

@@ -125,6 +125,10 @@ void VisitSimFields(sim::SimConfig& c, Visitor&& visit) {
   visit("pedestrians.neighbour_range", p.neighbour_range);
   visit("pedestrians.react_to_robot", p.react_to_robot);
   visit("pedestrians.plan_around_walls", p.plan_around_walls);
+  visit("pedestrians.stuck_period", p.stuck_period);
+  visit("pedestrians.stuck_window", p.stuck_window);
+  visit("pedestrians.stuck_mean_speed_sq", p.stuck_mean_speed_sq);
+  visit("pedestrians.stuck_backoff", p.stuck_backoff);
 }
 
 template <class Visitor>

@@ -38,6 +38,8 @@ enum class PedestrianBody { kDisc, kLegs };
 
 /// Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3).
 struct PedestrianConfig {
+  static constexpr int kMaxStuckWindow = 1000;  ///< largest stuck_window accepted
+
   double v0{0.5};                      ///< walking desired speed [m/s]
   double run_factor{2.0};              ///< running speed = run_factor·v0
   double run_toggle_probability{0.1};  ///< chance to toggle walk/run per toggle period
@@ -55,6 +57,14 @@ struct PedestrianConfig {
   double neighbour_range{10.0};   ///< social interaction range [m]
   bool react_to_robot{false};     ///< treat the robot as one more pedestrian in social forces
   bool plan_around_walls{false};  ///< follow an A* path to the next waypoint instead of a line
+  // pedsim's "stuck" rule (arena-benchmark-notes §3.4): every stuck_period the agent's |v|² goes
+  // into a ring of stuck_window samples; at every later sample, once the ring is full, a mean
+  // below stuck_mean_speed_sq sends the agent on to its next waypoint (back to walking) and the
+  // next check waits stuck_backoff longer. The ring is kept across a switch.
+  double stuck_period{1.5};         ///< time between samples and between checks [s]
+  int stuck_window{30};             ///< samples in the ring; 0 turns the rule off
+  double stuck_mean_speed_sq{0.3};  ///< stuck below this mean of |v|² [m²/s²]
+  double stuck_backoff{10.0};       ///< extra wait before the check after a switch [s]
 };
 
 struct SimConfig {
