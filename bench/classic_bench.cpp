@@ -3,8 +3,9 @@
 // in closed loop on committed scenarios: each benchmark iteration runs one whole episode
 // (real scans, pedestrians), and only the controller's Plan calls are timed, with the
 // thread's CPU clock, so simulator stepping and other processes' load do not count.
-// Counters: median / p95 / max CPU ms per call, mean Ipopt iterations per call, the share of
-// calls without a solution, and the episode outcome.
+// Counters: median / p95 / max CPU ms per call, mean Ipopt iterations and active-set
+// working-set changes per call, the share of calls without a solution, and the episode
+// outcome.
 //
 //   build/bench/classic_bench [--planner-yaml='teb: {no_outer_iterations: 1}']
 //                             [--ipopt=name=value ...] [gbench flags]
@@ -107,14 +108,17 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
   const dgap::sim::SimConfig sim_config;
   std::vector<double> times;
   times.reserve(100000);
-  long iterations = 0, calls = 0, unconverged = 0, fallbacks = 0, successes = 0, collisions = 0,
-       episodes = 0;
+  long iterations = 0, changes = 0, calls = 0, unconverged = 0, fallbacks = 0, successes = 0,
+       collisions = 0, episodes = 0;
   const std::string prefix = planner == "mpc" ? "mpc_local" : planner;
   for (auto _ : state) {
     CpuTimedController controller(Make(planner, scenario, sim_config), &times);
     const dgap::tools::EpisodeResult r = dgap::tools::RunEpisode(
         map, scenario, sim_config, dgap::tools::EpisodeConfig{}, controller);
     iterations += r.counters.at(prefix + "_iterations");
+    if (const auto it = r.counters.find(prefix + "_active_set_changes"); it != r.counters.end()) {
+      changes += it->second;
+    }
     for (const auto& [name, count] : r.counters) {
       if (!name.starts_with(prefix + "_status.")) continue;
       calls += count;
@@ -130,6 +134,8 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
   state.counters["cpu_max_ms"] = 1e3 * Percentile(times, 1.0);
   state.counters["calls"] = static_cast<double>(calls);
   state.counters["mean_iter"] = calls > 0 ? static_cast<double>(iterations) / calls : 0.0;
+  // Working-set changes of the MPC planner's active-set QP per call.
+  state.counters["mean_changes"] = calls > 0 ? static_cast<double>(changes) / calls : 0.0;
   // Not converged to tol (TEB still follows a band after its inner budget), and braked.
   state.counters["unconverged_frac"] = calls > 0 ? static_cast<double>(unconverged) / calls : 0.0;
   state.counters["fallback_frac"] = calls > 0 ? static_cast<double>(fallbacks) / calls : 0.0;

@@ -2,7 +2,9 @@
 #include "dgap/baselines/mpc_local_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -31,6 +33,48 @@ Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
 
 // Inactive obstacle rows: zero coefficients and the trivially true 0 ≥ −1.
 constexpr double kInactiveLower = -1.0;
+
+const Eigen::Vector2d kNoPoint(std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::quiet_NaN());
+
+// Slot of each selected point (−1: none), so that a slot keeps last call's point or its
+// nearest successor: repeatedly the closest (slot, point) pair within `radius`, then the
+// remaining points into the remaining slots in distance order. With `radius` half the
+// spacing of the selected points, a previous point has at most one candidate.
+void AssignSlots(std::span<const Eigen::Vector2d> previous,
+                 std::span<const Eigen::Vector2d> selected, double radius,
+                 std::array<int, 32>* point_of_slot) {
+  const int k = static_cast<int>(previous.size());
+  const int m = static_cast<int>(selected.size());
+  std::array<bool, 32> taken{};
+  point_of_slot->fill(-1);
+  const double radius2 = radius * radius;
+  while (true) {
+    double best = radius2;
+    int best_slot = -1, best_point = -1;
+    for (int j = 0; j < k; ++j) {
+      if ((*point_of_slot)[j] >= 0 || !previous[j].allFinite()) continue;
+      for (int i = 0; i < m; ++i) {
+        if (taken[i]) continue;
+        const double d2 = (selected[i] - previous[j]).squaredNorm();
+        if (d2 <= best) {
+          best = d2;
+          best_slot = j;
+          best_point = i;
+        }
+      }
+    }
+    if (best_slot < 0) break;
+    (*point_of_slot)[best_slot] = best_point;
+    taken[best_point] = true;
+  }
+  int slot = 0;
+  for (int i = 0; i < m; ++i) {
+    if (taken[i]) continue;
+    while ((*point_of_slot)[slot] >= 0) ++slot;
+    (*point_of_slot)[slot] = i;
+  }
+}
 
 }  // namespace
 
@@ -143,7 +187,8 @@ struct MpcLocalPlanner::Problem {
     }
     start.Resize(qp.num_variables, qp.num_constraints);
     solution.Resize(qp.num_variables, qp.num_constraints);
-    active_set.emplace(qp.Condensable(), c.active_set_changes);
+    active_set.emplace(qp.Condensable(), c.active_set_changes,
+                       mpc::WorkingSetFactor::kGivensUpdate);
   }
 };
 
@@ -183,6 +228,7 @@ MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
   reference_.assign(n, Eigen::Vector2d::Zero());
   anchor_.assign(n, Eigen::Vector2d::Zero());
   selected_.reserve(static_cast<std::size_t>(config_.obstacles_per_stage));
+  slot_points_.assign(n * static_cast<std::size_t>(config_.obstacles_per_stage), kNoPoint);
   result_.velocities.assign(n, Eigen::Vector2d::Zero());
   result_.positions.assign(n + 1, Eigen::Vector2d::Zero());
 }
@@ -190,6 +236,7 @@ MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
 MpcLocalPlanner::~MpcLocalPlanner() = default;
 
 void MpcLocalPlanner::Reset() noexcept {
+  std::fill(slot_points_.begin(), slot_points_.end(), kNoPoint);
   have_previous_ = false;
   path_segment_ = 0;
   problem_->active_set->ClearWorkingSet();
@@ -322,13 +369,19 @@ void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
     const Eigen::Vector2d& anchor = anchor_[static_cast<std::size_t>(s - 1)];
     SelectNearestPoints(anchor, in.obstacles, pr.k, config_.obstacle_spacing,
                         config_.obstacle_cutoff_dist, &selected_);
+    const std::span<Eigen::Vector2d> slots(&slot_points_[static_cast<std::size_t>((s - 1) * pr.k)],
+                                           static_cast<std::size_t>(pr.k));
+    std::array<int, 32> point_of_slot{};
+    AssignSlots(slots, selected_, 0.5 * config_.obstacle_spacing, &point_of_slot);
     for (int j = 0; j < pr.k; ++j) {
       const int row = pr.ObstacleRow(s, j);
       const int nz = pr.obstacle_nz[static_cast<std::size_t>((s - 1) * pr.k + j)];
       Eigen::Vector2d normal = Eigen::Vector2d::Zero();
       double lower = kInactiveLower;
-      if (j < static_cast<int>(selected_.size())) {
-        const Eigen::Vector2d& o = selected_[static_cast<std::size_t>(j)];
+      slots[j] = kNoPoint;
+      if (point_of_slot[j] >= 0) {
+        const Eigen::Vector2d& o = selected_[static_cast<std::size_t>(point_of_slot[j])];
+        slots[j] = o;
         // The outward normal at the linearisation point; when that point is itself too
         // close (a newly seen obstacle lies across the previous plan, so the anchor may be
         // inside it), the side facing the robot is the side known to be free.

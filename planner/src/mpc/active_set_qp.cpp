@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cassert>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -30,9 +31,10 @@ ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
   assert(qp->StateIndex(1) == nu_ && first_row_ == qp->DynamicsRow(qp->horizon()));
 }
 
-ActiveSetQp::ActiveSetQp(const CondensableQp& qp, int max_changes)
+ActiveSetQp::ActiveSetQp(const CondensableQp& qp, int max_changes, WorkingSetFactor factor)
     : qp_(qp),
       max_changes_(max_changes),
+      factor_(factor),
       nv_(qp.num_variables()),
       nu_(qp.num_inputs),
       nx_(qp.num_states),
@@ -86,6 +88,17 @@ ActiveSetQp::ActiveSetQp(const CondensableQp& qp, int max_changes)
   g_rows_ = Eigen::VectorXd::Zero(qp.num_constraints);
   working_.reserve(nu_);
   in_working_.assign(num_ids, 0);
+  if (factor_ == WorkingSetFactor::kGivensUpdate) {
+    j_inv_lt_ = Eigen::MatrixXd::Identity(nu_, nu_);
+    h_factor_.triangularView<Eigen::Lower>().solveInPlace(j_inv_lt_);
+    j_inv_lt_.transposeInPlace();
+    j_ = j_inv_lt_;
+    r_tri_ = Eigen::MatrixXd::Zero(nu_, nu_);
+    dq_ = Eigen::VectorXd::Zero(nu_);
+    col_begin_.assign(num_ids, 0);
+    col_end_.assign(num_ids, 0);
+    guess_.reserve(nu_);
+  }
 }
 
 void ActiveSetQp::ClearWorkingSet() {
@@ -222,6 +235,17 @@ bool ActiveSetQp::Condense() {
       d_[id + 1] = offset - g_upper[r];
     }
   }
+  if (factor_ == WorkingSetFactor::kGivensUpdate) {
+    for (int id = 0; id < NumIds(); ++id) {
+      if (exists_[id] == 0) continue;
+      int begin = 0;
+      int end = nu_;
+      while (begin < end && a_(id, begin) == 0.0) ++begin;
+      while (end > begin && a_(id, end - 1) == 0.0) --end;
+      col_begin_[id] = begin;
+      col_end_[id] = end;
+    }
+  }
   return true;
 }
 
@@ -279,6 +303,11 @@ int ActiveSetQp::MostViolated() const {
 }
 
 bool ActiveSetQp::Solve(QpPoint* solution) {
+  return factor_ == WorkingSetFactor::kGivensUpdate ? SolveGivens(solution)
+                                                    : SolveRefactoring(solution);
+}
+
+bool ActiveSetQp::SolveRefactoring(QpPoint* solution) {
   changes_ = 0;
   proved_infeasible_ = false;
   if (!Condense()) return false;
@@ -356,6 +385,196 @@ bool ActiveSetQp::Solve(QpPoint* solution) {
       // Drop the leaving constraint, keeping μ aligned with the working set.
       for (int j = leaving; j + 1 < w; ++j) mu_[j] = mu_[j + 1];
       RemoveFromWorkingSet(leaving);
+    }
+  }
+  if (!u_.allFinite()) return false;
+  WriteSolution(solution);
+  return true;
+}
+
+double ActiveSetQp::RowDot(int id, const Eigen::VectorXd& x) const {
+  const int begin = col_begin_[id];
+  const int length = col_end_[id] - begin;
+  return a_.row(id).segment(begin, length).dot(x.segment(begin, length).transpose());
+}
+
+int ActiveSetQp::MostViolatedInSpan() const {
+  int violated = -1;
+  double largest = kPrimalTol;
+  for (int id = 0; id < NumIds(); ++id) {
+    if (exists_[id] == 0 || in_working_[id] != 0) continue;
+    const double violation = d_[id] - RowDot(id, u_);
+    if (violation > largest) {
+      largest = violation;
+      violated = id;
+    }
+  }
+  return violated;
+}
+
+void ActiveSetQp::ProjectRow(int id) {
+  const int begin = col_begin_[id];
+  const int length = col_end_[id] - begin;
+  dq_.noalias() =
+      j_.middleRows(begin, length).transpose() * a_.row(id).segment(begin, length).transpose();
+}
+
+bool ActiveSetQp::AppendToFactor(int id) {
+  const int w = working_set_size();
+  if (w >= nu_ || in_working_[id] != 0) return false;
+  const double curvature = dq_.tail(nu_ - w).squaredNorm();
+  if (curvature <= kMinPivotRatio * dq_.squaredNorm()) return false;
+  // Rotate dq_[w..nu) into dq_[w], bottom up; J's columns turn with it, so dq_ = Jᵀa_id
+  // keeps holding and the columns of J past w + 1 stay orthogonal (in H) to the new row.
+  for (int i = nu_ - 1; i > w; --i) {
+    const double a = dq_[i - 1];
+    const double b = dq_[i];
+    if (b == 0.0) continue;
+    const double rho = std::hypot(a, b);
+    const double c = a / rho;
+    const double s = b / rho;
+    dq_[i - 1] = rho;
+    dq_[i] = 0.0;
+    auto ja = j_.col(i - 1);
+    auto jb = j_.col(i);
+    for (int row = 0; row < nu_; ++row) {
+      const double x = ja[row];
+      const double y = jb[row];
+      ja[row] = c * x + s * y;
+      jb[row] = c * y - s * x;
+    }
+  }
+  r_tri_.col(w).head(w + 1) = dq_.head(w + 1);
+  return AddToWorkingSet(id);
+}
+
+void ActiveSetQp::DropFromFactor(int position) {
+  const int w = working_set_size();
+  // Shift R's later columns left: an upper Hessenberg block from `position` on, whose
+  // subdiagonal Givens rotations (on R's rows and J's columns) make triangular again.
+  for (int c = position; c + 1 < w; ++c) {
+    r_tri_.col(c).head(c + 2) = r_tri_.col(c + 1).head(c + 2);
+    mu_[c] = mu_[c + 1];
+  }
+  for (int c = position; c + 1 < w; ++c) {
+    const double a = r_tri_(c, c);
+    const double b = r_tri_(c + 1, c);
+    if (b == 0.0) continue;
+    const double rho = std::hypot(a, b);
+    const double cs = a / rho;
+    const double sn = b / rho;
+    r_tri_(c, c) = rho;
+    r_tri_(c + 1, c) = 0.0;
+    for (int col = c + 1; col + 1 < w; ++col) {
+      const double x = r_tri_(c, col);
+      const double y = r_tri_(c + 1, col);
+      r_tri_(c, col) = cs * x + sn * y;
+      r_tri_(c + 1, col) = cs * y - sn * x;
+    }
+    auto ja = j_.col(c);
+    auto jb = j_.col(c + 1);
+    for (int row = 0; row < nu_; ++row) {
+      const double x = ja[row];
+      const double y = jb[row];
+      ja[row] = cs * x + sn * y;
+      jb[row] = cs * y - sn * x;
+    }
+  }
+  RemoveFromWorkingSet(position);
+}
+
+void ActiveSetQp::SolveGuessedWorkingSet() {
+  // With A_W J = [Rᵀ 0]: Rᵀ y = d_W − A_W u_unc, u = u_unc + J_1 y, R μ = y.
+  const int w = working_set_size();
+  u_ = u_unc_;
+  if (w == 0) return;
+  auto y = mu_.head(w);
+  for (int j = 0; j < w; ++j) y[j] = d_[working_[j]] - RowDot(working_[j], u_unc_);
+  const auto r = r_tri_.topLeftCorner(w, w).triangularView<Eigen::Upper>();
+  r.transpose().solveInPlace(y);
+  u_.noalias() += j_.leftCols(w) * y;
+  r.solveInPlace(y);
+}
+
+bool ActiveSetQp::SolveGivens(QpPoint* solution) {
+  changes_ = 0;
+  proved_infeasible_ = false;
+  if (!Condense()) return false;
+  // The factor of the guessed working set (the previous solve's, minus constraints that no
+  // longer exist or now depend on the others), built one constraint at a time.
+  guess_.clear();
+  for (int id : working_) {
+    if (exists_[id] != 0) guess_.push_back(id);
+  }
+  ClearWorkingSet();
+  j_ = j_inv_lt_;
+  for (int id : guess_) {
+    ProjectRow(id);
+    AppendToFactor(id);
+  }
+  // Dual-feasible start as in SolveRefactoring: release the most negative multiplier until
+  // none is left.
+  while (true) {
+    SolveGuessedWorkingSet();
+    if (!u_.allFinite() || !mu_.head(working_set_size()).allFinite()) {
+      ClearWorkingSet();
+      j_ = j_inv_lt_;
+      u_ = u_unc_;
+      break;
+    }
+    int worst = -1;
+    double most_negative = -kDualTol;
+    for (int j = 0; j < working_set_size(); ++j) {
+      if (mu_[j] < most_negative) {
+        most_negative = mu_[j];
+        worst = j;
+      }
+    }
+    if (worst < 0) break;
+    if (changes_ == max_changes_) return false;
+    ++changes_;
+    DropFromFactor(worst);
+  }
+  // Goldfarb–Idnani iteration as in SolveRefactoring, with dq = Jᵀa_p: the primal direction
+  // z = J_2 dq_2, the dual direction r = R⁻¹ dq_1, the curvature a_p·z = ‖dq_2‖².
+  for (int p = MostViolatedInSpan(); p >= 0; p = MostViolatedInSpan()) {
+    double mu_p = 0.0;
+    while (true) {
+      if (changes_ == max_changes_) return false;
+      ++changes_;
+      const int w = working_set_size();
+      ProjectRow(p);
+      const auto dq_free = dq_.tail(nu_ - w);
+      tmp_.noalias() = j_.rightCols(nu_ - w) * dq_free;
+      const double curvature = dq_free.squaredNorm();
+      auto r = r_.head(w);
+      r = dq_.head(w);
+      r_tri_.topLeftCorner(w, w).triangularView<Eigen::Upper>().solveInPlace(r);
+      int leaving = -1;
+      double t_partial = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < w; ++j) {
+        if (r[j] > 0.0 && mu_[j] / r[j] < t_partial) {
+          t_partial = mu_[j] / r[j];
+          leaving = j;
+        }
+      }
+      const bool dependent = curvature <= kMinPivotRatio * dq_.squaredNorm();
+      if (dependent && leaving < 0) {
+        proved_infeasible_ = true;
+        return false;
+      }
+      const double t_full =
+          dependent ? std::numeric_limits<double>::infinity() : (d_[p] - RowDot(p, u_)) / curvature;
+      const double t = std::min(t_partial, t_full);
+      if (!dependent) u_ += t * tmp_;
+      mu_.head(w) -= t * r;
+      mu_p += t;
+      if (t_full <= t_partial) {
+        if (!AppendToFactor(p)) return false;
+        mu_[w] = mu_p;
+        break;
+      }
+      DropFromFactor(leaving);
     }
   }
   if (!u_.allFinite()) return false;

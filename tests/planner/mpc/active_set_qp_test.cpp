@@ -187,6 +187,75 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   EXPECT_GT(seeded, 10);
 }
 
+// The Givens-updated factor ends at the refactoring solver's minimiser on the same random
+// problems, cold and warm from the previous problem's working set (a receding horizon's
+// situation: the guessed set is wrong in places and must be repaired).
+TEST(ActiveSetQpTest, GivensUpdatesReachTheRefactoringSolversMinimiser) {
+  const MpcConfig config = TightConfig();
+  MpcQp qp(config);
+  ActiveSetQp refactoring(qp.Condensable(), 200, WorkingSetFactor::kRefactor);
+  ActiveSetQp givens_cold(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
+  ActiveSetQp givens_warm(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
+  std::mt19937 rng(20261217);
+  QpPoint a = PointFor(qp), b = PointFor(qp), c = PointFor(qp);
+  int compared = 0, warm_changes = 0, cold_changes = 0, infeasible = 0;
+  for (int t = 0; t < 200; ++t) {
+    const Problem p = RandomProblem(rng, config);
+    Update(&qp, p);
+    refactoring.ClearWorkingSet();
+    givens_cold.ClearWorkingSet();
+    const bool ok = refactoring.Solve(&a);
+    const bool cold = givens_cold.Solve(&b);
+    const bool warm = givens_warm.Solve(&c);
+    if (!ok) {
+      if (refactoring.proved_infeasible()) {
+        ++infeasible;
+        EXPECT_FALSE(cold) << "problem " << t;
+        EXPECT_TRUE(givens_cold.proved_infeasible()) << "problem " << t;
+      }
+      givens_warm.ClearWorkingSet();
+      continue;
+    }
+    ASSERT_TRUE(cold) << "problem " << t;
+    ASSERT_TRUE(warm) << "problem " << t;
+    ++compared;
+    cold_changes += givens_cold.changes();
+    warm_changes += givens_warm.changes();
+    EXPECT_LT(KktResidual(qp, b), 1e-8) << "problem " << t;
+    EXPECT_LT(KktResidual(qp, c), 1e-8) << "problem " << t;
+    EXPECT_NEAR((a.z - b.z).cwiseAbs().maxCoeff(), 0.0, 1e-9) << "problem " << t;
+    EXPECT_NEAR((a.z - c.z).cwiseAbs().maxCoeff(), 0.0, 1e-9) << "problem " << t;
+    EXPECT_NEAR((a.lambda - c.lambda).cwiseAbs().maxCoeff(), 0.0, 1e-7) << "problem " << t;
+    EXPECT_NEAR((a.z_lower - c.z_lower).cwiseAbs().maxCoeff(), 0.0, 1e-7) << "problem " << t;
+    EXPECT_EQ(givens_cold.working_set_size(), refactoring.working_set_size()) << "problem " << t;
+  }
+  EXPECT_GT(compared, 150);
+  EXPECT_GT(cold_changes, compared) << "the scenes must exercise constraints";
+  EXPECT_GT(warm_changes, 0) << "the warm guesses must need repairs";
+  RecordProperty("infeasible", infeasible);
+}
+
+// Re-solving the same problem from its own final working set needs no change, and the
+// factor rebuilt from that guess gives the same point.
+TEST(ActiveSetQpTest, GivensWarmStartOnTheSameProblemNeedsNoChange) {
+  const MpcConfig config = TightConfig();
+  MpcQp qp(config);
+  ActiveSetQp givens(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
+  std::mt19937 rng(5);
+  QpPoint first = PointFor(qp), second = PointFor(qp);
+  int repeated = 0;
+  for (int t = 0; t < 40; ++t) {
+    Update(&qp, RandomProblem(rng, config));
+    givens.ClearWorkingSet();
+    if (!givens.Solve(&first) || givens.working_set_size() == 0) continue;
+    ++repeated;
+    ASSERT_TRUE(givens.Solve(&second)) << "problem " << t;
+    EXPECT_EQ(givens.changes(), 0) << "problem " << t;
+    EXPECT_NEAR((first.z - second.z).cwiseAbs().maxCoeff(), 0.0, 1e-10) << "problem " << t;
+  }
+  EXPECT_GT(repeated, 10);
+}
+
 // Both barriers inside r_infl on opposite sides: no feasible point, so no KKT point.
 TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   const MpcConfig config = TightConfig();

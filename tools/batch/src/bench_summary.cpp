@@ -29,12 +29,6 @@ namespace dgap::tools {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-constexpr const char* kOutcomes[] = {"success", "collision", "timeout", "error"};
-
-/// Registry order first (the order users know; a sweep's "dgap[inf_ratio=1.5]" by its planner),
-/// then other names and the cells of a sweep in natural order.
 bool PlannerLess(const std::string& a, const std::string& b) {
   const std::vector<std::string> known = ControllerNames();
   const auto rank = [&known](const std::string& p) {
@@ -43,6 +37,10 @@ bool PlannerLess(const std::string& a, const std::string& b) {
   if (rank(a) != rank(b)) return rank(a) < rank(b);
   return NaturalLess(a, b);
 }
+
+namespace {
+
+constexpr const char* kOutcomes[] = {"success", "collision", "timeout", "error"};
 
 json MeanOrNull(double sum, int count) { return count > 0 ? json(sum / count) : json(nullptr); }
 

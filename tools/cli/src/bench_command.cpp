@@ -17,6 +17,7 @@
 #include "dgap/tools/arena_suite.hpp"
 #include "dgap/tools/batch_log.hpp"
 #include "dgap/tools/bench.hpp"
+#include "dgap/tools/bench_cost.hpp"
 #include "dgap/tools/bench_launcher.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/bench_summary.hpp"
@@ -188,9 +189,19 @@ std::vector<nlohmann::json> RecordsOfBatch(const std::string& out) {
   return ReadResults((fs::path(out) / kResultsFileName).string()).records;
 }
 
+/// Worker seconds per planner of every record in the folder; with the wall time of the
+/// episodes this run ran when `wall_seconds` > 0.
+void PrintCost(const std::vector<nlohmann::json>& records, double wall_seconds, int jobs) {
+  std::fputs(
+      ("dgap bench: cost per planner\n" + CostTable(CostByPlanner(records), wall_seconds, jobs))
+          .c_str(),
+      stderr);
+}
+
 void Bench(const BenchOptions& o) {
   if (o.summary_only) {
     Summarise(o);
+    PrintCost(RecordsOfBatch(o.out), 0.0, 0);
     return;
   }
   CheckNumbers(o);
@@ -246,6 +257,7 @@ void Bench(const BenchOptions& o) {
   PrintReport(report, shard);
   Summarise(o);
   const std::vector<nlohmann::json> records = RecordsOfBatch(o.out);
+  PrintCost(records, report.progress.elapsed, spec.jobs);
   const std::string budget_hits = DescribeCpuBudgetHits(records);
   if (!budget_hits.empty()) std::fputs(("dgap: warning: " + budget_hits).c_str(), stderr);
   const std::string errors = DescribeErrorRecords(records);

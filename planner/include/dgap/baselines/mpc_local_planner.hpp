@@ -179,6 +179,9 @@ class MpcLocalPlanner final {
   std::vector<Eigen::Vector2d> reference_;  ///< p_1^ref..p_N^ref
   std::vector<Eigen::Vector2d> anchor_;     ///< linearisation points p̄_1..p̄_N
   std::vector<Eigen::Vector2d> selected_;   ///< scratch for SelectNearestPoints
+  /// Scan point behind each obstacle row (stage-major, K per stage) at the last call, NaN
+  /// for an unused row: a row keeps the point it had, so the warm working set stays valid.
+  std::vector<Eigen::Vector2d> slot_points_;
   MpcLocalResult result_;
 };
 

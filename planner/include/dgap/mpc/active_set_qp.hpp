@@ -26,6 +26,18 @@
 
 namespace dgap::mpc {
 
+/// How the factor of the working set follows a change of the working set. Both end at the
+/// same minimiser; they differ in rounding, so a planner's trajectories depend on the choice.
+enum class WorkingSetFactor {
+  /// V = L⁻¹A_Wᵀ and the Cholesky factor of S = VᵀV rebuilt after every change: O(n²w + w³)
+  /// each. The tracking MPC's path (its committed trajectories were made with it).
+  kRefactor,
+  /// Goldfarb–Idnani's J = L⁻ᵀQ and R with Qᵀ L⁻¹A_Wᵀ = [R; 0], updated by Givens rotations
+  /// when a constraint enters or leaves: O(n²) each. Built once per solve from the guessed
+  /// working set (a guessed constraint dependent on the others is left out of it).
+  kGivensUpdate,
+};
+
 class ActiveSetQp final {
  public:
   /// Precomputes the condensed Hessian factor and the state sensitivities from the constant
@@ -33,7 +45,8 @@ class ActiveSetQp final {
   /// `max_changes` bounds the working-set changes per solve.
   ActiveSetQp(const MpcQp* qp, int max_changes);
   /// The same for any QP of that shape (see CondensableQp), e.g. the MPC local planner's.
-  ActiveSetQp(const CondensableQp& qp, int max_changes);
+  ActiveSetQp(const CondensableQp& qp, int max_changes,
+              WorkingSetFactor factor = WorkingSetFactor::kRefactor);
 
   /// Solves the QP in its current state (after MpcQp::Update). On success writes the exact
   /// primal-dual point in Ipopt's conventions (∇f + Jᵀλ − z_L + z_U = 0, z_L, z_U ≥ 0, λ ≤ 0
@@ -79,9 +92,28 @@ class ActiveSetQp final {
   bool AddToWorkingSet(int id);
   void RemoveFromWorkingSet(int position);
   void WriteSolution(QpPoint* solution);
+  /// The refactoring iteration (kRefactor); Solve's body.
+  bool SolveRefactoring(QpPoint* solution);
+
+  // kGivensUpdate. Rows a are dotted over their nonzero column span only.
+  bool SolveGivens(QpPoint* solution);
+  /// a·x over the nonzero columns of row `id`.
+  double RowDot(int id, const Eigen::VectorXd& x) const;
+  int MostViolatedInSpan() const;
+  /// dq_ ← Jᵀ a_id.
+  void ProjectRow(int id);
+  /// Appends `id` with dq_ = Jᵀ a_id to the working set, rotating dq_'s tail into its first
+  /// entry (J's trailing columns rotated with it); false, W unchanged, if a_id depends on
+  /// A_W (or W is full).
+  bool AppendToFactor(int id);
+  /// Removes working-set entry `position` from W, R and μ, restoring R's triangle.
+  void DropFromFactor(int position);
+  /// The minimiser with W held as equalities, from the factor: μ and u.
+  void SolveGuessedWorkingSet();
 
   CondensableQp qp_;
   int max_changes_;
+  WorkingSetFactor factor_;
   int nv_;         ///< variables of the sparse QP (MpcQp: 6N)
   int nu_;         ///< inputs (MpcQp: 2N)
   int nx_;         ///< states (MpcQp: 4N)
@@ -106,6 +138,12 @@ class ActiveSetQp final {
   Eigen::VectorXd q_, r_;     ///< L⁻¹ a_p; dual step direction (nu)
   Eigen::VectorXd r_x_, z_;   ///< state stationarity residual (nx); full-space point (nv)
   Eigen::VectorXd g_rows_;    ///< constraint values J z (SeedFrom)
+  // kGivensUpdate only.
+  Eigen::MatrixXd j_inv_lt_;   ///< L⁻ᵀ, J at an empty working set (nu × nu)
+  Eigen::MatrixXd j_, r_tri_;  ///< J = L⁻ᵀQ; R, upper triangular in its top-left w × w
+  Eigen::VectorXd dq_;         ///< Jᵀ a_p (nu)
+  std::vector<int> col_begin_, col_end_;  ///< nonzero column span [begin, end) of each row
+  std::vector<int> guess_;                ///< the working set carried into a solve
 
   std::vector<int> working_;      ///< ids held as equalities, at most nu
   std::vector<char> in_working_;  ///< per id

@@ -11,6 +11,10 @@
 
 namespace dgap::tools {
 
+/// Registry order first (the order users know; a sweep's "dgap[inf_ratio=1.5]" by its planner),
+/// then other names and the cells of a sweep in natural order.
+bool PlannerLess(const std::string& a, const std::string& b);
+
 /// Per world (alphabetical) and planner (registry order, then unknown names alphabetically):
 /// episodes, outcome counts and rates, mean collisions per trial, mean time to goal and path
 /// length of the successful episodes, call-weighted mean and p95 planning time [ms]; plus the
