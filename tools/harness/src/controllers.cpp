@@ -103,7 +103,12 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     ThrowIfInvalid(Validate(config), scenario);
     return std::make_unique<DgapController>(config);
   }
-  if (name == "dwa") return MakeDwaController(scenario, sim_config);
+  if (name == "dwa") {
+    DwaControllerConfig config = DefaultDwaConfig(sim_config);
+    ApplyDwaOverrides(scenario.planner, scenario.source, &config);
+    ThrowIfInvalid(Validate(config), scenario);
+    return std::make_unique<DwaController>(config);
+  }
   if (name == "mpc") {
     baselines::MpcLocalConfig config = DefaultMpcLocalConfig(sim_config);
     ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);

@@ -2,27 +2,17 @@
 #include "dgap/tools/dgap_controller.hpp"
 
 #include <algorithm>
-#include <type_traits>
 
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
 
 namespace dgap::tools {
 
 namespace {
 
-/// Reads every field of a flat section with its VisitFields, then rejects unknown keys.
-template <class Section>
-void ReadSection(sim::YamlMap& parent, const std::string& key, Section* section) {
-  if (!parent.Has(key)) return;
-  sim::YamlMap map = parent.Map(key);
-  VisitFields(*section, [&](const char* name, auto& field) {
-    field = map.Get<std::remove_reference_t<decltype(field)>>(name, field);
-  });
-  map.Finish();
-}
-
-/// PlannerConfig keys are "section.name": one nested mapping per section.
+/// PlannerConfig keys are "section.name": one nested mapping per section, each read by the one
+/// section reader.
 void ReadPlannerSection(sim::YamlMap& parent, PlannerConfig* planner) {
   if (!parent.Has("dgap")) return;
   sim::YamlMap dgap = parent.Map("dgap");
@@ -35,14 +25,12 @@ void ReadPlannerSection(sim::YamlMap& parent, PlannerConfig* planner) {
     }
   });
   for (const std::string& section : sections) {
-    if (!dgap.Has(section)) continue;
-    sim::YamlMap map = dgap.Map(section);
-    VisitFields(*planner, [&](const char* key, auto& field) {
-      const std::string k = key;
-      if (k.substr(0, k.find('.')) != section) return;
-      field = map.Get<std::remove_reference_t<decltype(field)>>(k.substr(k.find('.') + 1), field);
+    ReadSectionFields(dgap, section, [&](auto&& visit) {
+      VisitFields(*planner, [&](const char* key, auto& field) {
+        const std::string k = key;
+        if (k.substr(0, k.find('.')) == section) visit(k.substr(k.find('.') + 1), field);
+      });
     });
-    map.Finish();
   }
   dgap.Finish();
 }

@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
-#include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
 
 namespace dgap::tools {
@@ -74,12 +73,8 @@ void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
                        DwaControllerConfig* config) {
   if (!overrides || overrides.IsNull()) return;
   sim::YamlMap root(overrides, file, "planner");
-  if (!root.Has("dwa")) return;
-  sim::YamlMap map = root.Map("dwa");
-  VisitDwaSection(*config, [&](const char* key, auto& field) {
-    field = map.Get<std::remove_reference_t<decltype(field)>>(key, field);
-  });
-  map.Finish();  // other top-level sections belong to other planners: no root.Finish()
+  // Other top-level sections belong to other planners: no root.Finish().
+  ReadSectionFields(root, "dwa", [config](auto&& visit) { VisitDwaSection(*config, visit); });
 }
 
 nlohmann::json ToJson(const DwaControllerConfig& config) {
@@ -194,18 +189,6 @@ void DwaController::Report(EpisodeResult* result) const {
   counters["dwa_rejected.collision"] = rejected_.collision;
   counters["dwa_rejected.unreachable"] = rejected_.unreachable;
   result->controller_config = ToJson(config_);
-}
-
-std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
-                                              const sim::SimConfig& sim_config) {
-  DwaControllerConfig config = DefaultDwaConfig(sim_config);
-  ApplyDwaOverrides(scenario.planner, scenario.source, &config);
-  if (const auto errors = Validate(config); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
-    throw sim::InputError(scenario.source, 0, "", all);
-  }
-  return std::make_unique<DwaController>(config);
 }
 
 }  // namespace dgap::tools

@@ -2,7 +2,8 @@
 #pragma once
 
 // Shared plumbing of the classical baseline controllers (MPC local planner, TEB): strict
-// reading of one flat `planner:` section, scan → world points, per-status counters.
+// reading of one flat `planner:` section (config_section.hpp), scan → world points, per-status
+// counters.
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,31 +11,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
 #include "dgap/sim/world.hpp"
-#include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/config_section.hpp"
 
 namespace dgap::tools {
-
-/// Reads the top-level section `section` of the scenario's `planner:` mapping into `config`
-/// with VisitFields; unknown keys inside the section are errors (file, line, key). Other
-/// top-level sections are left alone (they belong to other planners).
-/// @throws sim::InputError.
-template <class Config>
-void ReadPlannerSection(const YAML::Node& planner, const std::string& file,
-                        const std::string& section, Config* config) {
-  if (!planner || planner.IsNull()) return;
-  sim::YamlMap root(planner, file, "planner");
-  if (!root.Has(section)) return;
-  sim::YamlMap map = root.Map(section);
-  VisitFields(*config, [&](const char* key, auto& field) {
-    field = map.Get<std::remove_reference_t<decltype(field)>>(key, field);
-  });
-  map.Finish();
-}
 
 /// The fields of `config` as a JSON object.
 template <class Config>

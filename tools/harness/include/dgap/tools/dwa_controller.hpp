@@ -82,9 +82,4 @@ class DwaController final : public Controller {
   baselines::DwaRejections rejected_;
 };
 
-/// The registry's entry: defaults for `sim_config`, the scenario's overrides, validation.
-/// @throws sim::InputError on bad overrides.
-std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
-                                              const sim::SimConfig& sim_config);
-
 }  // namespace dgap::tools
