@@ -170,11 +170,7 @@ class BadRatesController final : public Controller {
 };
 
 TEST(EpisodeTest, RejectsRatesThatAreNotWholeSteps) {
-  const BadRatesController controller;
-  const auto errors = Validate(controller.rates(), 0.005);  // 1/30 s is not a multiple of 5 ms
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_NE(errors[0].find("scan_rate"), std::string::npos);
-  EXPECT_NE(errors[1].find("plan_rate"), std::string::npos);
+  // (Validate(ControllerRates) itself: controller_test.cpp.)
   EpisodeConfig config;
   config.sample_rate = 30.0;
   ASSERT_EQ(Validate(config, 0.005).size(), 1u);

@@ -14,15 +14,6 @@ namespace dgap::tools {
 
 namespace {
 
-/// Number of physics steps in one period of `rate`; 0 when not a whole number.
-int StepsPerPeriod(double rate, double dt) {
-  if (!(rate > 0.0) || !(dt > 0.0)) return 0;
-  const double steps = 1.0 / (rate * dt);
-  const double rounded = std::round(steps);
-  return (rounded >= 1.0 && std::abs(steps - rounded) < 1e-6 * rounded) ? static_cast<int>(rounded)
-                                                                        : 0;
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -40,26 +31,6 @@ double MeanJerk(const std::vector<TrajectorySample>& samples, double dt) {
 }
 
 }  // namespace
-
-namespace {
-
-void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors) {
-  if (StepsPerPeriod(rate, physics_dt) == 0) {
-    errors->push_back(std::string(name) + ": must be positive and its period a whole number of " +
-                      "physics steps of " + std::to_string(physics_dt) + " s (got " +
-                      std::to_string(rate) + " Hz)");
-  }
-}
-
-}  // namespace
-
-std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt) {
-  std::vector<std::string> errors;
-  CheckRate("scan_rate", rates.scan, physics_dt, &errors);
-  CheckRate("plan_rate", rates.plan, physics_dt, &errors);
-  CheckRate("control_rate", rates.control, physics_dt, &errors);
-  return errors;
-}
 
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt) {
   std::vector<std::string> errors;

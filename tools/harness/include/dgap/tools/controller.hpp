@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "dgap/planner.hpp"
 #include "dgap/sim/world.hpp"
@@ -36,6 +38,17 @@ struct ControllerRates {
   double plan{5.0};      ///< planning rate, Plan (the original's controller rate) [Hz]
   double control{10.0};  ///< control rate, Control (MPC + safety filter) [Hz]
 };
+
+/// Every violation of `rates` against the physics step `physics_dt` [s] (empty when valid).
+std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt);
+
+/// Physics steps of `dt` [s] in one period of `rate` [Hz]; 0 when that is not a positive whole
+/// number.
+int StepsPerPeriod(double rate, double dt);
+
+/// Appends "`name`: must be positive and its period a whole number of physics steps …" to
+/// `errors` when StepsPerPeriod(rate, physics_dt) is 0.
+void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors);
 
 /// Expected runtime outcomes of a planning call, counted per episode.
 enum class PlanStatus { kOk, kNoTrajectory, kFallback };

@@ -28,8 +28,6 @@ struct EpisodeConfig {
 
 /// Every violation of `config` against `physics_dt` (empty when valid).
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt);
-/// Every violation of a controller's rates against `physics_dt` (empty when valid).
-std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt);
 
 enum class Outcome { kSuccess, kCollision, kTimeout };
 const char* ToString(Outcome outcome);
