@@ -96,35 +96,32 @@ YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch) {
 template <class Visitor>
 void VisitSimFields(sim::SimConfig& c, Visitor&& visit) {
   visit("physics_dt", c.physics_dt);
-  sim::RobotConfig& r = c.robot;
-  visit("robot.radius", r.radius);
-  visit("robot.max_speed", r.max_speed);
-  visit("robot.max_yaw_rate", r.max_yaw_rate);
-  visit("robot.velocity_gain", r.velocity_gain);
-  visit("robot.max_accel", r.max_accel);
-  visit("robot.max_yaw_accel", r.max_yaw_accel);
-  sim::LaserConfig& l = c.laser;
-  visit("laser.beams", l.beams);
-  visit("laser.range_max", l.range_max);
-  visit("laser.range_min", l.range_min);
-  visit("laser.noise_stddev", l.noise_stddev);
-  sim::PedestrianConfig& p = c.pedestrians;
-  visit("pedestrians.v0", p.v0);
-  visit("pedestrians.run_factor", p.run_factor);
-  visit("pedestrians.run_toggle_probability", p.run_toggle_probability);
-  visit("pedestrians.run_toggle_period", p.run_toggle_period);
-  visit("pedestrians.tau", p.tau);
-  visit("pedestrians.arrival_radius", p.arrival_radius);
-  visit("pedestrians.radius", p.radius);
-  visit("pedestrians.body", p.body);
-  visit("pedestrians.leg_radius", p.leg_radius);
-  visit("pedestrians.leg_offset", p.leg_offset);
-  visit("pedestrians.social_factor", p.social_factor);
-  visit("pedestrians.obstacle_factor", p.obstacle_factor);
-  visit("pedestrians.random_factor", p.random_factor);
-  visit("pedestrians.neighbour_range", p.neighbour_range);
-  visit("pedestrians.react_to_robot", p.react_to_robot);
-  visit("pedestrians.plan_around_walls", p.plan_around_walls);
+  visit("robot.radius", c.robot.radius);
+  visit("robot.max_speed", c.robot.max_speed);
+  visit("robot.max_yaw_rate", c.robot.max_yaw_rate);
+  visit("robot.velocity_gain", c.robot.velocity_gain);
+  visit("robot.max_accel", c.robot.max_accel);
+  visit("robot.max_yaw_accel", c.robot.max_yaw_accel);
+  visit("laser.beams", c.laser.beams);
+  visit("laser.range_max", c.laser.range_max);
+  visit("laser.range_min", c.laser.range_min);
+  visit("laser.noise_stddev", c.laser.noise_stddev);
+  visit("pedestrians.v0", c.pedestrians.v0);
+  visit("pedestrians.run_factor", c.pedestrians.run_factor);
+  visit("pedestrians.run_toggle_probability", c.pedestrians.run_toggle_probability);
+  visit("pedestrians.run_toggle_period", c.pedestrians.run_toggle_period);
+  visit("pedestrians.tau", c.pedestrians.tau);
+  visit("pedestrians.arrival_radius", c.pedestrians.arrival_radius);
+  visit("pedestrians.radius", c.pedestrians.radius);
+  visit("pedestrians.body", c.pedestrians.body);
+  visit("pedestrians.leg_radius", c.pedestrians.leg_radius);
+  visit("pedestrians.leg_offset", c.pedestrians.leg_offset);
+  visit("pedestrians.social_factor", c.pedestrians.social_factor);
+  visit("pedestrians.obstacle_factor", c.pedestrians.obstacle_factor);
+  visit("pedestrians.random_factor", c.pedestrians.random_factor);
+  visit("pedestrians.neighbour_range", c.pedestrians.neighbour_range);
+  visit("pedestrians.react_to_robot", c.pedestrians.react_to_robot);
+  visit("pedestrians.plan_around_walls", c.pedestrians.plan_around_walls);
 }
 
 template <class Visitor>
