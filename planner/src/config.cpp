@@ -56,7 +56,6 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("robot.inf_ratio", c.robot.inf_ratio);
   check.Positive("robot.max_vel_x", c.robot.max_vel_x);
   check.Positive("scan.max_beams", c.scan.max_beams);
-  check.Positive("scan.free_tolerance", c.scan.free_tolerance);
   check.Positive("scan.full_circle_tolerance", c.scan.full_circle_tolerance);
   check.Positive("detection.max_gaps", c.detection.max_gaps);
   check.Positive("detection.radial_jump_factor", c.detection.radial_jump_factor);

@@ -89,10 +89,9 @@ void Navigator::OnScan(const NavigatorInput& in) {
   scan_p_W_ = in.p_W;
   scan_yaw_ = in.yaw;
   points_W_.clear();
-  const double free_threshold = scan.range_max - config_.planner.scan.free_tolerance;
   for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r >= free_threshold) continue;
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     points_W_.push_back(in.p_W +
                         R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));

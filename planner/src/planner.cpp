@@ -136,7 +136,6 @@ ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double
   scan_.angle_min = view.angle_min;
   scan_.angle_increment = view.angle_increment;
   scan_.range_max = view.range_max;
-  scan_.free_threshold = view.range_max - config_.scan.free_tolerance;
   scan_.full_circle =
       std::abs(view.angle_increment * n - kTwoPi) < config_.scan.full_circle_tolerance;
   scan_.ranges = ranges_;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dgap/angles.hpp"
+#include "dgap/types.hpp"
 #include "require_field.hpp"
 
 namespace dgap {
@@ -26,7 +27,7 @@ template <typename F>
 void ForEachPoint(const ScanView& scan, F&& f) {
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r >= scan.range_max) continue;
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
     const double bearing = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     f(Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
   }

@@ -90,7 +90,6 @@ inline ScanData MakeScanData(const std::vector<double>& ranges, double range_max
   s.angle_min = -std::numbers::pi;
   s.angle_increment = 2.0 * std::numbers::pi / static_cast<double>(ranges.size());
   s.range_max = range_max;
-  s.free_threshold = range_max - 1e-3;
   s.full_circle = true;
   s.ranges = ranges;
   return s;

@@ -30,8 +30,7 @@ struct PlannerConfig {
   } robot;
 
   struct Scan {
-    int max_beams{2048};          ///< capacity of the scan buffers [beams]
-    double free_tolerance{1e-3};  ///< a ray is free when r ≥ range_max − free_tolerance [m]
+    int max_beams{2048};                 ///< capacity of the scan buffers [beams]
     double full_circle_tolerance{1e-3};  ///< |N·increment − 2π| below this: scan wraps [rad]
   } scan;
 
@@ -140,7 +139,6 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("robot.inf_ratio", c.robot.inf_ratio);
   visit("robot.max_vel_x", c.robot.max_vel_x);
   visit("scan.max_beams", c.scan.max_beams);
-  visit("scan.free_tolerance", c.scan.free_tolerance);
   visit("scan.full_circle_tolerance", c.scan.full_circle_tolerance);
   visit("detection.max_gaps", c.detection.max_gaps);
   visit("detection.radial_jump_factor", c.detection.radial_jump_factor);

@@ -6,18 +6,31 @@
 // angle_min + i·angle_increment, counter-clockwise; no beam count is assumed.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace dgap {
 
+/// Tolerance of the "no return" rule [m]. A beam without a return reports range_max exactly; a
+/// range this close below range_max counts as no return too, so an obstacle at the edge of the
+/// laser's reach does not flicker in and out between scans.
+inline constexpr double kNoReturnTolerance = 1e-3;
+
+/// The one "no return" rule of the planners, their adapters and the recorder: range `r` of a
+/// scan reaching `range_max` is a return when it is finite and below range_max −
+/// kNoReturnTolerance (NaN and ±Inf are not returns).
+inline bool IsReturn(double r, double range_max) {
+  return std::isfinite(r) && r < range_max - kNoReturnTolerance;
+}
+
 /// A laser scan as handed in by the caller (not copied until UpdateScan cleans it).
 struct ScanView {
   double angle_min{0.0};           ///< bearing of ranges[0] in the robot frame [rad]
   double angle_increment{0.0};     ///< bearing step, > 0, counter-clockwise [rad]
   double range_min{0.0};           ///< [m]
-  double range_max{0.0};           ///< a ray at range_max (or NaN/Inf/negative) has no return [m]
+  double range_max{0.0};           ///< see IsReturn; NaN/Inf/negative are repaired [m]
   std::span<const double> ranges;  ///< [m]
 };
 
@@ -37,13 +50,13 @@ struct ScanData {
   double angle_min{0.0};
   double angle_increment{0.0};
   double range_max{0.0};
-  double free_threshold{0.0};  ///< r ≥ free_threshold means "no return"
-  bool full_circle{false};     ///< beams cover 2π, so index N−1 neighbours index 0
+  bool full_circle{false};  ///< beams cover 2π, so index N−1 neighbours index 0
   std::span<const double> ranges;
 
   int size() const { return static_cast<int>(ranges.size()); }
   double Bearing(int i) const { return angle_min + angle_increment * i; }
-  bool Free(int i) const { return ranges[static_cast<std::size_t>(i)] >= free_threshold; }
+  /// No return on beam i (IsReturn).
+  bool Free(int i) const { return !IsReturn(ranges[static_cast<std::size_t>(i)], range_max); }
   double Range(int i) const { return ranges[static_cast<std::size_t>(i)]; }
   Eigen::Vector2d Point(int i) const;
   /// Index i + offset, wrapped on full-circle scans; −1 past either end of a partial scan.

@@ -5,17 +5,17 @@
 #include <cmath>
 #include <map>
 
+#include "dgap/types.hpp"
+
 namespace dgap::tools {
 
 void ScanToWorldPoints(const sim::LaserScan& scan, const sim::RobotState& robot,
                        std::vector<Eigen::Vector2d>* points_W) {
   points_W->clear();
   const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  // A small tolerance: "no return" is reported as exactly range_max.
-  const double no_return = scan.range_max - 1e-6;
   for (std::size_t i = 0; i < scan.ranges.size() && points_W->size() < points_W->capacity(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r >= no_return) continue;
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     points_W->push_back(robot.p_W +
                         R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));

@@ -9,13 +9,11 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
+#include "dgap/types.hpp"
 
 namespace dgap::tools {
 
 namespace {
-
-/// A ray is free (no return) when its range is this close to range_max [m].
-constexpr double kFreeTolerance = 1e-3;
 
 /// Calls `visit(key, field)` for every field of the `dwa` section: planner and adapter.
 template <class Config, class Visitor>
@@ -99,11 +97,10 @@ void DwaController::OnScan(const Observation& obs) {
   const sim::RobotState& robot = *obs.robot;
   const sim::LaserScan& scan = *obs.scan;
   const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  const double free_threshold = scan.range_max - kFreeTolerance;
   points_W_.clear();
   for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r >= free_threshold) continue;
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     const Eigen::Vector2d p_R(r * std::cos(bearing), r * std::sin(bearing));
     points_W_.push_back(robot.p_W + R_WR * p_R);

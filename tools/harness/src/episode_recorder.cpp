@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "dgap/sim/global_path.hpp"
+#include "dgap/types.hpp"
 
 namespace dgap::tools {
 
@@ -228,8 +229,9 @@ void EpisodeRecorder::RecordFrame(const sim::World& world, const sim::LaserScan&
       const double r = scan.ranges[i];
       const double bearing = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
       const Eigen::Vector2d p_S = r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-      frame_.laser.push_back({X_WS->ToWorld(p_S), r < scan.range_max ? render::LaserHit::kHit
-                                                                     : render::LaserHit::kNoHit});
+      frame_.laser.push_back({X_WS->ToWorld(p_S), IsReturn(r, scan.range_max)
+                                                      ? render::LaserHit::kHit
+                                                      : render::LaserHit::kNoHit});
     }
   }
 
