@@ -1,4 +1,5 @@
-# One GoogleTest executable per module; test files mirror the sources they test.
+# One GoogleTest executable per module; test files mirror the sources they test, file for file
+# (tests/integration/ holds the cross-cutting ones).
 include(GoogleTest)
 
 add_library(dgap_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
@@ -25,6 +26,9 @@ endfunction()
 dgap_add_test_suite(sim_tests sim dgap_sim)
 dgap_add_test_suite(planner_tests planner dgap_planner)
 dgap_add_test_suite(tools_tests tools dgap_cli)
+# Cross-cutting tests that mirror no single source: allocation-free hot loops across planners,
+# batch workflows and the bad-input corpus through the built dgap binary.
+dgap_add_test_suite(integration_tests integration dgap_cli)
 if(DGAP_BUILD_RENDER)
   dgap_add_test_suite(render_tests render dgap_render)
 endif()

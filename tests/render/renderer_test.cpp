@@ -216,19 +216,6 @@ TEST_F(RendererTest, SummaryMarksCollisionsStartAndPath) {
   EXPECT_GE(faded, 1);
 }
 
-TEST(RendererConfigTest, RejectsBadConfigNamingEveryField) {
-  RenderConfig config;
-  config.width = 0;
-  config.text_scale = 0;
-  try {
-    Validate(config);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("render.width"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("render.text_scale"), std::string::npos) << e.what();
-  }
-}
-
 TEST(RendererConfigTest, RejectsEmptyMapExtent) {
   MapRecord map;
   map.max_W = map.min_W;

@@ -504,23 +504,10 @@ TEST(MpcSolverTest, ShortDesiredPathHoldsItsLastPoint) {
   EXPECT_NEAR((a.v_cmd - b.v_cmd).norm(), 0.0, 1e-9);
 }
 
-TEST(MpcConfigTest, ValidateReportsEveryViolation) {
+TEST(MpcSolverTest, RejectsAnInvalidConfig) {
   MpcConfig config;
-  EXPECT_TRUE(Validate(config).empty());
   config.horizon_steps = 0;
-  config.dt = -0.5;
-  config.barrier_gamma = 1.5;
-  config.r_acceleration = 0.0;
-  const std::vector<std::string> errors = Validate(config);
-  ASSERT_EQ(errors.size(), 4u);
-  EXPECT_EQ(errors[0], "mpc.horizon_steps: must be in [1, 200] (got 0)");
   EXPECT_THROW(MpcSolver{config}, std::invalid_argument);
-}
-
-TEST(MpcStatusTest, NamesAreDistinct) {
-  EXPECT_EQ(ToString(MpcStatus::kSolved), "solved");
-  EXPECT_EQ(ToString(MpcStatus::kCpuTime), "cpu_time");
-  EXPECT_EQ(ToString(MpcStatus::kInvalidInput), "invalid_input");
 }
 
 }  // namespace

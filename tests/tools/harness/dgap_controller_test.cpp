@@ -12,6 +12,7 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
+#include "support/classic_controller_scenes.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -36,24 +37,8 @@ DgapRun RunDgap(const sim::StaticMap& map, const sim::Scenario& scenario) {
   return run;
 }
 
-enum class CorridorEnd { kOpen, kClosed };
-
-/// A 20 m × 3 m corridor with a 1.5 m block against its south wall half-way along.
-sim::StaticMap CorridorWithBlock(CorridorEnd end) {
-  const std::string path = test::TempDir("dgap_controller_test") + "/corridor.yaml";
-  const std::string east_wall =
-      end == CorridorEnd::kClosed ? "  - rect: {min: [19.5, 0.5], max: [20.0, 3.5]}\n" : "";
-  std::ofstream(path) << "name: corridor\n"
-                         "bounds: {min: [0.0, 0.0], max: [20.0, 4.0]}\n"
-                         "resolution: 0.05\n"
-                         "walls:\n"
-                         "  - rect: {min: [0.0, 0.0], max: [20.0, 0.5]}\n"
-                         "  - rect: {min: [0.0, 3.5], max: [20.0, 4.0]}\n"
-                         "  - rect: {min: [0.0, 0.5], max: [0.5, 3.5]}\n"
-                         "  - rect: {min: [9.0, 0.5], max: [10.0, 2.0]}\n"
-                      << east_wall << "free_hints: [[2.0, 2.0]]\n";
-  return sim::LoadWorld(path);
-}
+using test::CorridorEnd;
+using test::CorridorWithBlock;
 
 TEST(DgapControllerTest, ReachesTheGoalInAnEmptyRoom) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/empty/empty_00.yaml"));
@@ -86,14 +71,7 @@ TEST(DgapControllerTest, OncomingPedestriansDoNotHitTheRobot) {
   EXPECT_EQ(run.nonfinite, 0);
 }
 
-sim::Scenario CorridorScenario() {
-  sim::Scenario s;
-  s.name = "corridor_block";
-  s.start = {2.0, 1.2};
-  s.goal = {18.0, 1.2};
-  s.timeout = 60.0;
-  return s;
-}
+using test::CorridorScenario;
 
 TEST(DgapControllerTest, GoesAroundABlockInACorridor) {
   const DgapRun run = RunDgap(CorridorWithBlock(CorridorEnd::kOpen), CorridorScenario());

@@ -12,6 +12,7 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
+#include "support/classic_controller_scenes.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -24,20 +25,7 @@ EpisodeResult RunDwa(const sim::StaticMap& map, const sim::Scenario& scenario) {
   return RunEpisode(map, scenario, sim_config, EpisodeConfig{}, *controller);
 }
 
-/// A 20 m × 3 m corridor with a 1.5 m block against its south wall half-way along.
-sim::StaticMap CorridorWithBlock() {
-  const std::string path = test::TempDir("dwa_controller_test") + "/corridor.yaml";
-  std::ofstream(path) << "name: corridor\n"
-                         "bounds: {min: [0.0, 0.0], max: [20.0, 4.0]}\n"
-                         "resolution: 0.05\n"
-                         "walls:\n"
-                         "  - rect: {min: [0.0, 0.0], max: [20.0, 0.5]}\n"
-                         "  - rect: {min: [0.0, 3.5], max: [20.0, 4.0]}\n"
-                         "  - rect: {min: [0.0, 0.5], max: [0.5, 3.5]}\n"
-                         "  - rect: {min: [9.0, 0.5], max: [10.0, 2.0]}\n"
-                         "free_hints: [[2.0, 2.0]]\n";
-  return sim::LoadWorld(path);
-}
+using test::CorridorWithBlock;
 
 TEST(DwaControllerTest, ReachesTheGoalInAnEmptyRoom) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/empty/empty_00.yaml"));

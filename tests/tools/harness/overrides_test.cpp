@@ -13,6 +13,7 @@
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "support/input_error_of.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {
@@ -28,22 +29,13 @@ sim::Scenario ScenarioWith(const std::string& planner_yaml) {
   return scenario;
 }
 
-/// The message of the InputError `f` throws ("" when it throws none).
-template <class F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const sim::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::InputErrorOf;
 
 /// Applies `overrides` to a fresh scenario with `planner_yaml` and builds `planner`, as
 /// `dgap run` does.
 std::string RunError(const Overrides& overrides, const std::string& planner = "dgap",
                      const std::string& planner_yaml = "") {
-  return ErrorOf([&] {
+  return InputErrorOf([&] {
     sim::Scenario scenario = ScenarioWith(planner_yaml);
     sim::SimConfig sim_config;
     EpisodeConfig config;
@@ -155,7 +147,7 @@ TEST(OverridesTest, MalformedSetOptionsNameTheOption) {
   for (const std::string bad : {"dgap.robot.inf_ratio", "dgap..x=1", "=1", "dgap.x=", "a b=1",
                                 "dgap.x=[1, 2", "dgap.x=*a"}) {
     Overrides o;
-    EXPECT_THAT(ErrorOf([&] { o.Set(bad); }), StartsWith("--set " + bad)) << bad;
+    EXPECT_THAT(InputErrorOf([&] { o.Set(bad); }), StartsWith("--set " + bad)) << bad;
   }
 }
 
@@ -173,9 +165,10 @@ TEST(OverridesTest, ConfigFileErrorsNameTheFileAndLine) {
 
   const std::string list = WriteFile("list.yaml", "- 1\n- 2\n");
   Overrides l;
-  EXPECT_THAT(ErrorOf([&] { l.AddFile(list); }), StartsWith(list + ":1: expected a mapping"));
+  EXPECT_THAT(InputErrorOf([&] { l.AddFile(list); }), StartsWith(list + ":1: expected a mapping"));
   Overrides missing;
-  EXPECT_THAT(ErrorOf([&] { missing.AddFile(path + ".nope"); }), HasSubstr("cannot open file"));
+  EXPECT_THAT(InputErrorOf([&] { missing.AddFile(path + ".nope"); }),
+              HasSubstr("cannot open file"));
 }
 
 TEST(OverridesTest, ErrorsAboutTheScenariosOwnKeysStayOnTheScenario) {
@@ -189,11 +182,11 @@ TEST(OverridesTest, SimulatorValidationIsLocatedAtTheOverride) {
   Overrides o;
   o.Set("sim.laser.beams=0");
   const std::string scenario = test::SourcePath("scenarios/empty/empty_00.yaml");
-  EXPECT_THAT(ErrorOf([&] { CheckOverrides(o, scenario, "", {"path"}); }),
+  EXPECT_THAT(InputErrorOf([&] { CheckOverrides(o, scenario, "", {"path"}); }),
               StartsWith("--set sim.laser.beams=0: sim.laser.beams: must be at least 1"));
   Overrides e;
   e.Set("episode.goal_radius=0");
-  EXPECT_THAT(ErrorOf([&] { CheckOverrides(e, scenario, "", {"path"}); }),
+  EXPECT_THAT(InputErrorOf([&] { CheckOverrides(e, scenario, "", {"path"}); }),
               StartsWith("--set episode.goal_radius=0: episode: goal_radius: must be > 0"));
   Overrides good;
   good.Set("dgap.robot.inf_ratio=1.5");

@@ -7,11 +7,11 @@
 #include <cstdlib>
 #include <new>
 
-#include "baselines/learned_test_weights.hpp"
 #include "dgap/baselines/dwa_planner.hpp"
 #include "dgap/baselines/learned_policies.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/planner.hpp"
+#include "planner/baselines/learned_test_weights.hpp"
 #include "support/scan_fixtures.hpp"
 
 namespace {

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// `dgap check` through the built dgap binary (../tools/dgap): the Arena part of the gate.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "dgap/tools/bench_results.hpp"
+#include "support/bench_test_support.hpp"
+#include "support/dgap_cli.hpp"
+#include "support/test_paths.hpp"
+
+namespace dgap::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+bool HaveEmptyWorld() {
+  const fs::path dir = test::SourcePath("scenarios/empty");
+  return fs::is_directory(dir) && !fs::is_empty(dir);
+}
+
+/// A one-episode baseline of the path follower in each of `dir`/ours.jsonl (empty_00) and
+/// `dir`/arena.jsonl (map_empty/0), both recorded as collisions so no re-run can lose one.
+void WriteTinyBaselines(const std::string& dir) {
+  const auto record = [](const std::string& world, const std::string& scenario) {
+    const std::string stem = fs::path(scenario).filename().string();
+    return nlohmann::json{{"episode_key", "path/" + world + "/" + stem},
+                          {"planner", "path"},
+                          {"world", world},
+                          {"scenario", scenario},
+                          {"outcome", "collision"}};
+  };
+  WriteResultsAtomically(dir + "/ours.jsonl", {record("empty", "empty_00")});
+  // Arena records name the scenario "map/N", as the JSON loader does.
+  WriteResultsAtomically(dir + "/arena.jsonl", {record("map_empty", "map_empty/0")});
+}
+
+TEST(CheckCli, ArenaEpisodesAreSkippedInOneLineWithoutTheDataFolder) {
+  REQUIRE_DGAP();
+  if (!HaveEmptyWorld()) GTEST_SKIP() << "no scenarios/empty yet";
+  const std::string dir = test::TempDir("cli_check_skip");
+  WriteTinyBaselines(dir);
+  const test::DgapOutcome o =
+      test::RunDgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
+                    "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + dir + "/none");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err,
+              HasSubstr("skipping the Arena episodes: no Arena-Rosnav suite in " + dir + "/none"));
+  EXPECT_EQ(test::RecordsIn(dir + "/c").size(), 1u);
+  EXPECT_FALSE(fs::exists(dir + "/c/arena"));
+}
+
+TEST(CheckCli, ArenaEpisodesOfTheBaselineAreReRunWhenTheDataIsThere) {
+  REQUIRE_DGAP();
+  if (!HaveEmptyWorld()) GTEST_SKIP() << "no scenarios/empty yet";
+  const std::string arena = test::ArenaPath("");
+  if (arena.empty()) GTEST_SKIP() << "../shared/arena (Arena-Rosnav data) is absent";
+  const std::string dir = test::TempDir("cli_check_arena");
+  WriteTinyBaselines(dir);
+  const test::DgapOutcome o =
+      test::RunDgap("check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
+                    "/c --arena-baseline " + dir + "/arena.jsonl --arena-dir " + arena);
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  const auto rerun = test::RecordsIn(dir + "/c/arena");
+  ASSERT_EQ(rerun.size(), 1u);
+  EXPECT_EQ(rerun[0]["episode_key"], "path/map_empty/0");
+  EXPECT_NE(rerun[0]["outcome"], "error");
+}
+
+}  // namespace
+}  // namespace dgap::tools
