@@ -5,18 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
-#include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
+#include "dgap/types.hpp"
 
 namespace dgap::tools {
 
 namespace {
-
-/// A ray is free (no return) when its range is this close to range_max [m].
-constexpr double kFreeTolerance = 1e-3;
 
 /// Calls `visit(key, field)` for every field of the `dwa` section: planner and adapter.
 template <class Config, class Visitor>
@@ -74,12 +71,8 @@ void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
                        DwaControllerConfig* config) {
   if (!overrides || overrides.IsNull()) return;
   sim::YamlMap root(overrides, file, "planner");
-  if (!root.Has("dwa")) return;
-  sim::YamlMap map = root.Map("dwa");
-  VisitDwaSection(*config, [&](const char* key, auto& field) {
-    field = map.Get<std::remove_reference_t<decltype(field)>>(key, field);
-  });
-  map.Finish();  // other top-level sections belong to other planners: no root.Finish()
+  // Other top-level sections belong to other planners: no root.Finish().
+  ReadSectionFields(root, "dwa", [config](auto&& visit) { VisitDwaSection(*config, visit); });
 }
 
 nlohmann::json ToJson(const DwaControllerConfig& config) {
@@ -104,11 +97,10 @@ void DwaController::OnScan(const Observation& obs) {
   const sim::RobotState& robot = *obs.robot;
   const sim::LaserScan& scan = *obs.scan;
   const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  const double free_threshold = scan.range_max - kFreeTolerance;
   points_W_.clear();
   for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r >= free_threshold) continue;
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
     const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     const Eigen::Vector2d p_R(r * std::cos(bearing), r * std::sin(bearing));
     points_W_.push_back(robot.p_W + R_WR * p_R);
@@ -194,18 +186,6 @@ void DwaController::Report(EpisodeResult* result) const {
   counters["dwa_rejected.collision"] = rejected_.collision;
   counters["dwa_rejected.unreachable"] = rejected_.unreachable;
   result->controller_config = ToJson(config_);
-}
-
-std::unique_ptr<Controller> MakeDwaController(const sim::Scenario& scenario,
-                                              const sim::SimConfig& sim_config) {
-  DwaControllerConfig config = DefaultDwaConfig(sim_config);
-  ApplyDwaOverrides(scenario.planner, scenario.source, &config);
-  if (const auto errors = Validate(config); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
-    throw sim::InputError(scenario.source, 0, "", all);
-  }
-  return std::make_unique<DwaController>(config);
 }
 
 }  // namespace dgap::tools
