@@ -1,112 +1,106 @@
 // SPDX-License-Identifier: MIT
 // The TEB band as a sparse nonlinear least-squares problem on Ceres: positions and intervals
 // as parameter blocks, every soft term of teb_local_planner's graph (time optimality, velocity,
-// acceleration, obstacle distance) as a residual block sqrt(weight)·penalty, derivatives by
-// automatic differentiation. Levenberg-Marquardt like the original's g2o setup.
+// acceleration, obstacle distance) as a residual block sqrt(weight)·penalty, hand-written
+// derivatives (teb_terms.hpp). Levenberg-Marquardt like the original's g2o setup.
 #include <ceres/ceres.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "teb_band.hpp"
+#include "teb_terms.hpp"
 
 namespace dgap::baselines {
 namespace {
 
-/// max(0, |a| − limit): the original's interval penalty around [−limit, limit].
-template <typename T>
-T Outside(const T& a, double limit) {
-  if (a > T(limit)) return a - limit;
-  if (a < T(-limit)) return -a - limit;
-  return T(0.0);
-}
-
-/// One block per segment (fewer blocks: Ceres' cost is mostly per block): time optimality
-/// sqrt(w_t)·ΔT_i, per-axis velocity sqrt(w_v)·max(0, |Δp/ΔT| − (max_vel_x − ε)), and
-/// shortest path sqrt(w_s)·Δp (the original's edge has error |Δp|: the same cost, smooth at 0).
-struct SegmentTerm {
-  double sqrt_time;
-  double sqrt_velocity;
-  double limit;
-  double sqrt_path;
-  template <typename T>
-  bool operator()(const T* p1, const T* p2, const T* dt, T* r) const {
-    r[0] = sqrt_time * dt[0];
-    for (int a = 0; a < 2; ++a) {
-      const T d = p2[a] - p1[a];
-      r[1 + a] = sqrt_velocity * Outside(d / dt[0], limit);
-      r[3 + a] = sqrt_path * d;
-    }
+/// The terms of teb_terms.hpp as Ceres cost functions with hand-written Jacobians (autodiff
+/// cost most of a solve's evaluation time).
+class SegmentCost final : public ceres::SizedCostFunction<5, 2, 2, 1> {
+ public:
+  explicit SegmentCost(const teb_terms::SegmentWeights& w) : w_(w) {}
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    teb_terms::Segment(w_, x[0], x[1], x[2][0], r, j ? j[0] : nullptr, j ? j[1] : nullptr,
+                       j ? j[2] : nullptr);
     return true;
   }
+
+ private:
+  teb_terms::SegmentWeights w_;
 };
 
-/// Per axis sqrt(w)·max(0, |a| − (acc_lim_x − ε)), a = 2(v_i − v_{i−1})/(ΔT_{i−1} + ΔT_i).
-struct AccelerationTerm {
-  double sqrt_weight;
-  double limit;
-  template <typename T>
-  bool operator()(const T* p0, const T* p1, const T* p2, const T* dt1, const T* dt2, T* r) const {
-    for (int a = 0; a < 2; ++a) {
-      const T v1 = (p1[a] - p0[a]) / dt1[0];
-      const T v2 = (p2[a] - p1[a]) / dt2[0];
-      r[a] = sqrt_weight * Outside(2.0 * (v2 - v1) / (dt1[0] + dt2[0]), limit);
-    }
+class AccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 2, 1, 1> {
+ public:
+  AccelerationCost(double sqrt_weight, double limit) : sqrt_weight_(sqrt_weight), limit_(limit) {}
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    auto jac = [&](int i) { return j ? j[i] : nullptr; };
+    teb_terms::Acceleration(sqrt_weight_, limit_, x[0], x[1], x[2], x[3][0], x[4][0], r, jac(0),
+                            jac(1), jac(2), jac(3), jac(4));
     return true;
   }
+
+ private:
+  double sqrt_weight_, limit_;
 };
 
-/// The start acceleration from the measured velocity, (Δp_0/ΔT_0 − v_start)/ΔT_0.
-struct StartAccelerationTerm {
-  double sqrt_weight;
-  double limit;
-  const Eigen::Vector2d* v_start;
-  template <typename T>
-  bool operator()(const T* p0, const T* p1, const T* dt, T* r) const {
-    for (int a = 0; a < 2; ++a) {
-      const T v = (p1[a] - p0[a]) / dt[0];
-      r[a] = sqrt_weight * Outside((v - (*v_start)[a]) / dt[0], limit);
-    }
+class StartAccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 1> {
+ public:
+  StartAccelerationCost(double sqrt_weight, double limit, const Eigen::Vector2d* v_start)
+      : sqrt_weight_(sqrt_weight), limit_(limit), v_start_(v_start) {}
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    auto jac = [&](int i) { return j ? j[i] : nullptr; };
+    teb_terms::StartAcceleration(sqrt_weight_, limit_, v_start_->data(), x[0], x[1], x[2][0], r,
+                                 jac(0), jac(1), jac(2));
     return true;
   }
+
+ private:
+  double sqrt_weight_, limit_;
+  const Eigen::Vector2d* v_start_;
 };
 
-/// At the global goal the band ends at rest: −(Δp_{n−1}/ΔT_{n−1})/ΔT_{n−1}.
-struct GoalAccelerationTerm {
-  double sqrt_weight;
-  double limit;
-  template <typename T>
-  bool operator()(const T* p1, const T* p2, const T* dt, T* r) const {
-    for (int a = 0; a < 2; ++a) {
-      r[a] = sqrt_weight * Outside((p2[a] - p1[a]) / (dt[0] * dt[0]), limit);
-    }
+class GoalAccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 1> {
+ public:
+  GoalAccelerationCost(double sqrt_weight, double limit)
+      : sqrt_weight_(sqrt_weight), limit_(limit) {}
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    auto jac = [&](int i) { return j ? j[i] : nullptr; };
+    teb_terms::GoalAcceleration(sqrt_weight_, limit_, x[0], x[1], x[2][0], r, jac(0), jac(1),
+                                jac(2));
     return true;
   }
+
+ private:
+  double sqrt_weight_, limit_;
 };
 
-/// For each obstacle point associated with pose i: sqrt(w)·max(0, clearance − ‖p_i − o‖);
-/// K residuals, the unused ones zero (the block's shape does not depend on the association).
-struct ObstacleTerm {
-  double sqrt_weight;
-  double clearance;
-  int capacity;
-  const Eigen::Vector2d* points;  ///< capacity entries
-  const int* count;
-  template <typename T>
-  bool operator()(const T* p, T* r) const {
-    for (int j = 0; j < capacity; ++j) {
-      r[j] = T(0.0);
-      if (j >= *count) continue;
-      const T dx = p[0] - points[j].x();
-      const T dy = p[1] - points[j].y();
-      const T d2 = dx * dx + dy * dy;
-      if (d2 < T(1e-18)) continue;
-      const T d = sqrt(d2);
-      if (d < T(clearance)) r[j] = sqrt_weight * (clearance - d);
-    }
+/// The obstacle points associated with one pose: K residuals, the unused ones zero.
+class ObstacleCost final : public ceres::CostFunction {
+ public:
+  ObstacleCost(double sqrt_weight, double clearance, int capacity, const Eigen::Vector2d* points,
+               const int* count)
+      : sqrt_weight_(sqrt_weight),
+        clearance_(clearance),
+        capacity_(capacity),
+        points_(points),
+        count_(count) {
+    set_num_residuals(capacity);
+    mutable_parameter_block_sizes()->push_back(2);
+  }
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    // Eigen::Vector2d is two packed doubles, so the points are x0, y0, x1, y1, ...
+    teb_terms::Obstacles(sqrt_weight_, clearance_, capacity_, *count_, points_->data(), x[0], r,
+                         j ? j[0] : nullptr);
     return true;
   }
+
+ private:
+  double sqrt_weight_, clearance_;
+  int capacity_;
+  const Eigen::Vector2d* points_;  ///< capacity entries
+  const int* count_;
 };
+static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double));
 
 SolveStatus ToStatus(const ceres::Solver::Summary& summary) {
   switch (summary.termination_type) {
@@ -150,24 +144,19 @@ class TebSolver::Impl {
     const double w_obst = std::sqrt(config.weight_obstacle);
     const double v_limit = std::max(config.max_vel_x - eps, 0.0);
     const double a_limit = config.acc_lim_x - eps;
+    const teb_terms::SegmentWeights segment{w_time, w_vel, v_limit,
+                                            std::sqrt(config.weight_shortest_path)};
     for (int i = 0; i < n; ++i) {
-      segment_.emplace_back(new ceres::AutoDiffCostFunction<SegmentTerm, 5, 2, 2, 1>(
-          new SegmentTerm{w_time, w_vel, v_limit, std::sqrt(config.weight_shortest_path)}));
-      acceleration_.emplace_back(
-          new ceres::AutoDiffCostFunction<AccelerationTerm, 2, 2, 2, 2, 1, 1>(
-              new AccelerationTerm{w_acc, a_limit}));
+      segment_.emplace_back(new SegmentCost(segment));
+      acceleration_.emplace_back(new AccelerationCost(w_acc, a_limit));
       if (k > 0) {
-        obstacle_.emplace_back(new ceres::AutoDiffCostFunction<ObstacleTerm, ceres::DYNAMIC, 2>(
-            new ObstacleTerm{w_obst, clearance, k,
-                             band->obstacles.data() + static_cast<std::size_t>(i) * k,
-                             band->obstacle_count.data() + i},
-            k));
+        obstacle_.emplace_back(new ObstacleCost(
+            w_obst, clearance, k, band->obstacles.data() + static_cast<std::size_t>(i) * k,
+            band->obstacle_count.data() + i));
       }
     }
-    start_.reset(new ceres::AutoDiffCostFunction<StartAccelerationTerm, 2, 2, 2, 1>(
-        new StartAccelerationTerm{w_acc, a_limit, &band->v_start}));
-    goal_.reset(new ceres::AutoDiffCostFunction<GoalAccelerationTerm, 2, 2, 2, 1>(
-        new GoalAccelerationTerm{w_acc, a_limit}));
+    start_.reset(new StartAccelerationCost(w_acc, a_limit, &band->v_start));
+    goal_.reset(new GoalAccelerationCost(w_acc, a_limit));
     obstacle_ids_.reserve(static_cast<std::size_t>(n));
     backup_poses_.reserve(static_cast<std::size_t>(n));
     backup_times_.reserve(static_cast<std::size_t>(n));
