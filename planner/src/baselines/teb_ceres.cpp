@@ -14,93 +14,140 @@
 namespace dgap::baselines {
 namespace {
 
-/// The terms of teb_terms.hpp as Ceres cost functions with hand-written Jacobians (autodiff
-/// cost most of a solve's evaluation time).
-class SegmentCost final : public ceres::SizedCostFunction<5, 2, 2, 1> {
- public:
-  explicit SegmentCost(const teb_terms::SegmentWeights& w) : w_(w) {}
-  bool Evaluate(const double* const* x, double* r, double** j) const override {
-    teb_terms::Segment(w_, x[0], x[1], x[2][0], r, j ? j[0] : nullptr, j ? j[1] : nullptr,
-                       j ? j[2] : nullptr);
-    return true;
-  }
+/// Each parameter block is one pose with the interval after it, (x_i, y_i, ΔT_i), for
+/// i = 0..n (x_0, y_0 held by a subset manifold, the last block constant, its ΔT unused): few
+/// blocks, as Ceres' cost is mostly per block.
+constexpr int kBlock = 3;
 
- private:
-  teb_terms::SegmentWeights w_;
+/// Copies a term's Jacobian of one position (2 columns) into columns `col`, `col + 1` of a
+/// block Jacobian with kBlock columns, rows from `row`.
+void ScatterPosition(const double* j, int rows, int row, int col, double* block) {
+  if (block == nullptr) return;
+  for (int r = 0; r < rows; ++r) {
+    block[(row + r) * kBlock + col] = j[2 * r];
+    block[(row + r) * kBlock + col + 1] = j[2 * r + 1];
+  }
+}
+
+/// Copies a term's Jacobian of one interval (1 column) into column 2 of a block Jacobian.
+void ScatterInterval(const double* j, int rows, int row, double* block) {
+  if (block == nullptr) return;
+  for (int r = 0; r < rows; ++r) block[(row + r) * kBlock + 2] += j[r];
+}
+
+/// Weights and limits of every term.
+struct TermConstants {
+  teb_terms::SegmentWeights segment;
+  double sqrt_acceleration;
+  double acceleration_limit;
+  double sqrt_obstacle;
+  double clearance;
+  int capacity;  ///< obstacles_per_pose
 };
 
-class AccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 2, 1, 1> {
+/// The terms of pose i (0 < i < n) on blocks i−1, i, i+1 (teb_terms.hpp, hand-written
+/// Jacobians): the segment i−1 → i (5 residuals), the acceleration at i (2), the obstacle
+/// points associated with i (capacity, the unused ones zero) and, for i = 1, the start
+/// acceleration from the measured velocity (2).
+class PoseCost final : public ceres::CostFunction {
  public:
-  AccelerationCost(double sqrt_weight, double limit) : sqrt_weight_(sqrt_weight), limit_(limit) {}
+  PoseCost(const TermConstants& c, const Eigen::Vector2d* points, const int* count,
+           const Eigen::Vector2d* v_start)
+      : c_(c), points_(points), count_(count), v_start_(v_start) {
+    set_num_residuals(7 + c.capacity + (v_start ? 2 : 0));
+    for (int b = 0; b < 3; ++b) mutable_parameter_block_sizes()->push_back(kBlock);
+  }
   bool Evaluate(const double* const* x, double* r, double** j) const override {
-    auto jac = [&](int i) { return j ? j[i] : nullptr; };
-    teb_terms::Acceleration(sqrt_weight_, limit_, x[0], x[1], x[2], x[3][0], x[4][0], r, jac(0),
-                            jac(1), jac(2), jac(3), jac(4));
+    const double* a = x[0];
+    const double* b = x[1];
+    const double* c = x[2];
+    double* ja = j ? j[0] : nullptr;
+    double* jb = j ? j[1] : nullptr;
+    double* jc = j ? j[2] : nullptr;
+    const int rows = num_residuals();
+    for (double* block : {ja, jb, jc}) {
+      if (block) std::fill(block, block + rows * kBlock, 0.0);
+    }
+    const bool jac = j != nullptr;
+    double j1[10], j2[10], j3[4], jt1[5], jt2[2];
+    teb_terms::Segment(c_.segment, a, b, a[2], r, jac ? j1 : nullptr, jac ? j2 : nullptr,
+                       jac ? jt1 : nullptr);
+    ScatterPosition(j1, 5, 0, 0, ja);
+    ScatterInterval(jt1, 5, 0, ja);
+    ScatterPosition(j2, 5, 0, 0, jb);
+    teb_terms::Acceleration(c_.sqrt_acceleration, c_.acceleration_limit, a, b, c, a[2], b[2], r + 5,
+                            jac ? j1 : nullptr, jac ? j2 : nullptr, jac ? j3 : nullptr,
+                            jac ? jt1 : nullptr, jac ? jt2 : nullptr);
+    ScatterPosition(j1, 2, 5, 0, ja);
+    ScatterInterval(jt1, 2, 5, ja);
+    ScatterPosition(j2, 2, 5, 0, jb);
+    ScatterInterval(jt2, 2, 5, jb);
+    ScatterPosition(j3, 2, 5, 0, jc);
+    const int k = c_.capacity;
+    if (k > 0) {
+      // Eigen::Vector2d is two packed doubles, so the points are x0, y0, x1, y1, ...
+      double jo[64];
+      teb_terms::Obstacles(c_.sqrt_obstacle, c_.clearance, k, *count_, points_->data(), b, r + 7,
+                           jac ? jo : nullptr);
+      ScatterPosition(jo, k, 7, 0, jb);
+    }
+    if (v_start_) {
+      teb_terms::StartAcceleration(c_.sqrt_acceleration, c_.acceleration_limit, v_start_->data(), a,
+                                   b, a[2], r + 7 + k, jac ? j1 : nullptr, jac ? j2 : nullptr,
+                                   jac ? jt1 : nullptr);
+      ScatterPosition(j1, 2, 7 + k, 0, ja);
+      ScatterInterval(jt1, 2, 7 + k, ja);
+      ScatterPosition(j2, 2, 7 + k, 0, jb);
+    }
     return true;
   }
 
  private:
-  double sqrt_weight_, limit_;
-};
-
-class StartAccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 1> {
- public:
-  StartAccelerationCost(double sqrt_weight, double limit, const Eigen::Vector2d* v_start)
-      : sqrt_weight_(sqrt_weight), limit_(limit), v_start_(v_start) {}
-  bool Evaluate(const double* const* x, double* r, double** j) const override {
-    auto jac = [&](int i) { return j ? j[i] : nullptr; };
-    teb_terms::StartAcceleration(sqrt_weight_, limit_, v_start_->data(), x[0], x[1], x[2][0], r,
-                                 jac(0), jac(1), jac(2));
-    return true;
-  }
-
- private:
-  double sqrt_weight_, limit_;
-  const Eigen::Vector2d* v_start_;
-};
-
-class GoalAccelerationCost final : public ceres::SizedCostFunction<2, 2, 2, 1> {
- public:
-  GoalAccelerationCost(double sqrt_weight, double limit)
-      : sqrt_weight_(sqrt_weight), limit_(limit) {}
-  bool Evaluate(const double* const* x, double* r, double** j) const override {
-    auto jac = [&](int i) { return j ? j[i] : nullptr; };
-    teb_terms::GoalAcceleration(sqrt_weight_, limit_, x[0], x[1], x[2][0], r, jac(0), jac(1),
-                                jac(2));
-    return true;
-  }
-
- private:
-  double sqrt_weight_, limit_;
-};
-
-/// The obstacle points associated with one pose: K residuals, the unused ones zero.
-class ObstacleCost final : public ceres::CostFunction {
- public:
-  ObstacleCost(double sqrt_weight, double clearance, int capacity, const Eigen::Vector2d* points,
-               const int* count)
-      : sqrt_weight_(sqrt_weight),
-        clearance_(clearance),
-        capacity_(capacity),
-        points_(points),
-        count_(count) {
-    set_num_residuals(capacity);
-    mutable_parameter_block_sizes()->push_back(2);
-  }
-  bool Evaluate(const double* const* x, double* r, double** j) const override {
-    // Eigen::Vector2d is two packed doubles, so the points are x0, y0, x1, y1, ...
-    teb_terms::Obstacles(sqrt_weight_, clearance_, capacity_, *count_, points_->data(), x[0], r,
-                         j ? j[0] : nullptr);
-    return true;
-  }
-
- private:
-  double sqrt_weight_, clearance_;
-  int capacity_;
+  TermConstants c_;
   const Eigen::Vector2d* points_;  ///< capacity entries
   const int* count_;
+  const Eigen::Vector2d* v_start_;  ///< only for pose 1
 };
 static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double));
+
+/// The last segment n−1 → n on blocks n−1, n (5 residuals) and, at the global goal, the stop
+/// there (2).
+class EndCost final : public ceres::CostFunction {
+ public:
+  EndCost(const TermConstants& c, bool final_goal) : c_(c), final_goal_(final_goal) {
+    set_num_residuals(final_goal ? 7 : 5);
+    for (int b = 0; b < 2; ++b) mutable_parameter_block_sizes()->push_back(kBlock);
+  }
+  bool Evaluate(const double* const* x, double* r, double** j) const override {
+    const double* a = x[0];
+    const double* b = x[1];
+    double* ja = j ? j[0] : nullptr;
+    double* jb = j ? j[1] : nullptr;
+    const int rows = num_residuals();
+    for (double* block : {ja, jb}) {
+      if (block) std::fill(block, block + rows * kBlock, 0.0);
+    }
+    const bool jac = j != nullptr;
+    double j1[10], j2[10], jt[5];
+    teb_terms::Segment(c_.segment, a, b, a[2], r, jac ? j1 : nullptr, jac ? j2 : nullptr,
+                       jac ? jt : nullptr);
+    ScatterPosition(j1, 5, 0, 0, ja);
+    ScatterInterval(jt, 5, 0, ja);
+    ScatterPosition(j2, 5, 0, 0, jb);
+    if (final_goal_) {
+      teb_terms::GoalAcceleration(c_.sqrt_acceleration, c_.acceleration_limit, a, b, a[2], r + 5,
+                                  jac ? j1 : nullptr, jac ? j2 : nullptr, jac ? jt : nullptr);
+      ScatterPosition(j1, 2, 5, 0, ja);
+      ScatterInterval(jt, 2, 5, ja);
+      ScatterPosition(j2, 2, 5, 0, jb);
+    }
+    return true;
+  }
+
+ private:
+  TermConstants c_;
+  bool final_goal_;
+};
 
 SolveStatus ToStatus(const ceres::Solver::Summary& summary) {
   switch (summary.termination_type) {
@@ -137,29 +184,25 @@ class TebSolver::Impl {
     const int n = config.max_samples;
     const int k = config.obstacles_per_pose;
     const double eps = config.penalty_epsilon;
-    const double clearance = config.robot_radius + config.min_obstacle_dist + eps;
-    const double w_time = std::sqrt(config.weight_optimaltime);
-    const double w_vel = std::sqrt(config.weight_max_vel_x);
-    const double w_acc = std::sqrt(config.weight_acc_lim_x);
-    const double w_obst = std::sqrt(config.weight_obstacle);
-    const double v_limit = std::max(config.max_vel_x - eps, 0.0);
-    const double a_limit = config.acc_lim_x - eps;
-    const teb_terms::SegmentWeights segment{w_time, w_vel, v_limit,
-                                            std::sqrt(config.weight_shortest_path)};
+    const TermConstants c{
+        .segment = {std::sqrt(config.weight_optimaltime), std::sqrt(config.weight_max_vel_x),
+                    std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)},
+        .sqrt_acceleration = std::sqrt(config.weight_acc_lim_x),
+        .acceleration_limit = config.acc_lim_x - eps,
+        .sqrt_obstacle = std::sqrt(config.weight_obstacle),
+        .clearance = config.robot_radius + config.min_obstacle_dist + eps,
+        .capacity = k};
     for (int i = 0; i < n; ++i) {
-      segment_.emplace_back(new SegmentCost(segment));
-      acceleration_.emplace_back(new AccelerationCost(w_acc, a_limit));
-      if (k > 0) {
-        obstacle_.emplace_back(new ObstacleCost(
-            w_obst, clearance, k, band->obstacles.data() + static_cast<std::size_t>(i) * k,
-            band->obstacle_count.data() + i));
-      }
+      pose_.emplace_back(new PoseCost(c, band->obstacles.data() + static_cast<std::size_t>(i) * k,
+                                      band->obstacle_count.data() + i,
+                                      i == 1 ? &band->v_start : nullptr));
     }
-    start_.reset(new StartAccelerationCost(w_acc, a_limit, &band->v_start));
-    goal_.reset(new GoalAccelerationCost(w_acc, a_limit));
-    obstacle_ids_.reserve(static_cast<std::size_t>(n));
-    backup_poses_.reserve(static_cast<std::size_t>(n));
-    backup_times_.reserve(static_cast<std::size_t>(n));
+    end_[0].reset(new EndCost(c, false));
+    end_[1].reset(new EndCost(c, true));
+    start_manifold_ = std::make_unique<ceres::SubsetManifold>(kBlock, std::vector<int>{0, 1});
+    state_.assign(static_cast<std::size_t>(n) * kBlock, 0.0);
+    sqrt_obstacle_ = c.sqrt_obstacle;
+    clearance_ = c.clearance;
 
     options_.minimizer_type = ceres::TRUST_REGION;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -180,20 +223,16 @@ class TebSolver::Impl {
     if (b.segments() < 1) return outcome;
     try {
       Build();
-      backup_poses_.assign(b.poses.begin(), b.poses.end());
-      backup_times_.assign(b.time_diffs.begin(), b.time_diffs.end());
+      Pack();
       ceres::Solver::Summary summary;
       ceres::Solve(options_, problem_.get(), &summary);
       outcome.status = ToStatus(summary);
-      outcome.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-      const bool finite = std::all_of(b.poses.begin(), b.poses.end(),
-                                      [](const Eigen::Vector2d& p) { return p.allFinite(); }) &&
-                          std::all_of(b.time_diffs.begin(), b.time_diffs.end(),
-                                      [](double t) { return std::isfinite(t); });
-      if (!finite || !summary.IsSolutionUsable()) {
-        outcome.status = SolveStatus::kFailed;
-        std::copy(backup_poses_.begin(), backup_poses_.end(), b.poses.begin());
-        std::copy(backup_times_.begin(), backup_times_.end(), b.time_diffs.begin());
+      const bool finite =
+          std::all_of(state_.begin(), state_.end(), [](double v) { return std::isfinite(v); });
+      if (finite && summary.IsSolutionUsable()) {
+        Unpack();
+      } else {
+        outcome.status = SolveStatus::kFailed;  // the band is left as it was
       }
       Costs(2.0 * summary.final_cost);
     } catch (...) {
@@ -204,7 +243,7 @@ class TebSolver::Impl {
 
  private:
   /// (Re)builds the Problem when the band's shape changed; otherwise keeps it: the blocks
-  /// point into the band's arrays, whose addresses never change.
+  /// point into state_, whose address never changes.
   void Build() {
     TebBand& b = *band_;
     const int n = b.segments();
@@ -212,42 +251,58 @@ class TebSolver::Impl {
     ceres::Problem::Options po;
     po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.disable_all_safety_checks = true;
     problem_ = std::make_unique<ceres::Problem>(po);
-    obstacle_ids_.clear();
-    auto pose = [&](int i) { return b.poses[static_cast<std::size_t>(i)].data(); };
-    auto dt = [&](int i) { return &b.time_diffs[static_cast<std::size_t>(i)]; };
-    for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(pose(i), 2);
+    auto block = [&](int i) { return state_.data() + static_cast<std::ptrdiff_t>(i) * kBlock; };
+    for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(block(i), kBlock);
+    problem_->SetManifold(block(0), start_manifold_.get());
+    // A lower bound makes Ceres add a projected line search to each step (a quarter of the
+    // instructions); an unbounded interval (clamped, or multiplicative ΔT·exp(δ)) measured
+    // faster but converged worse in 5 iterations: our hospital 13/11/1 against 18/5/2.
     for (int i = 0; i < n; ++i) {
-      problem_->AddParameterBlock(dt(i), 1);
-      problem_->SetParameterLowerBound(dt(i), 0, TebBand::kMinTimeDiff);
+      problem_->SetParameterLowerBound(block(i), 2, TebBand::kMinTimeDiff);
     }
-    problem_->SetParameterBlockConstant(pose(0));
-    problem_->SetParameterBlockConstant(pose(n));
-    for (int i = 0; i < n; ++i) {
-      problem_->AddResidualBlock(segment_[i].get(), nullptr, pose(i), pose(i + 1), dt(i));
-    }
-    problem_->AddResidualBlock(start_.get(), nullptr, pose(0), pose(1), dt(0));
+    problem_->SetParameterBlockConstant(block(n));
     for (int i = 1; i < n; ++i) {
-      problem_->AddResidualBlock(acceleration_[i].get(), nullptr, pose(i - 1), pose(i), pose(i + 1),
-                                 dt(i - 1), dt(i));
+      problem_->AddResidualBlock(pose_[i].get(), nullptr, block(i - 1), block(i), block(i + 1));
     }
-    if (b.final_goal)
-      problem_->AddResidualBlock(goal_.get(), nullptr, pose(n - 1), pose(n), dt(n - 1));
-    if (!obstacle_.empty()) {
-      for (int i = 1; i < n; ++i) {
-        obstacle_ids_.push_back(problem_->AddResidualBlock(obstacle_[i].get(), nullptr, pose(i)));
-      }
-    }
+    problem_->AddResidualBlock(end_[b.final_goal ? 1 : 0].get(), nullptr, block(n - 1), block(n));
     built_segments_ = n;
     built_final_goal_ = b.final_goal;
   }
 
+  void Pack() {
+    const TebBand& b = *band_;
+    const int n = b.segments();
+    for (int i = 0; i <= n; ++i) {
+      double* s = state_.data() + static_cast<std::ptrdiff_t>(i) * kBlock;
+      s[0] = b.poses[i].x();
+      s[1] = b.poses[i].y();
+      s[2] = i < n ? b.time_diffs[i] : 0.0;
+    }
+  }
+
+  void Unpack() {
+    TebBand& b = *band_;
+    const int n = b.segments();
+    for (int i = 0; i <= n; ++i) {
+      const double* s = state_.data() + static_cast<std::ptrdiff_t>(i) * kBlock;
+      if (i > 0 && i < n) b.poses[i] = {s[0], s[1]};
+      if (i < n) b.time_diffs[i] = s[2];
+    }
+  }
+
   void Costs(double total) {
+    const TebBand& b = *band_;
+    const int k = config_.obstacles_per_pose;
     double obstacle = 0.0;
-    for (const ceres::ResidualBlockId id : obstacle_ids_) {
-      double cost = 0.0;
-      problem_->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr);
-      obstacle += 2.0 * cost;
+    double r[32];
+    for (int i = 1; i < b.segments() && k > 0; ++i) {
+      teb_terms::Obstacles(sqrt_obstacle_, clearance_, k, b.obstacle_count[i],
+                           b.obstacles[static_cast<std::size_t>(i) * k].data(), b.poses[i].data(),
+                           r, nullptr);
+      for (int j = 0; j < k; ++j) obstacle += r[j] * r[j];
     }
     band_->cost = total;
     band_->obstacle_cost = obstacle;
@@ -255,12 +310,13 @@ class TebSolver::Impl {
 
   TebConfig config_;
   TebBand* band_;
-  std::vector<std::unique_ptr<ceres::CostFunction>> segment_, acceleration_, obstacle_;
-  std::unique_ptr<ceres::CostFunction> start_, goal_;
+  std::vector<std::unique_ptr<ceres::CostFunction>> pose_;
+  std::unique_ptr<ceres::CostFunction> end_[2];      ///< without and with the stop at the goal
+  std::unique_ptr<ceres::Manifold> start_manifold_;  ///< p_0 fixed, ΔT_0 free
   std::unique_ptr<ceres::Problem> problem_;
-  std::vector<ceres::ResidualBlockId> obstacle_ids_;
-  std::vector<Eigen::Vector2d> backup_poses_;
-  std::vector<double> backup_times_;
+  std::vector<double> state_;  ///< kBlock entries per pose
+  double sqrt_obstacle_{0.0};
+  double clearance_{0.0};
   ceres::Solver::Options options_;
   int built_segments_{-1};
   bool built_final_goal_{false};
