@@ -227,6 +227,7 @@ class TebSolver::Impl {
       ceres::Solver::Summary summary;
       ceres::Solve(options_, problem_.get(), &summary);
       outcome.status = ToStatus(summary);
+      outcome.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
       const bool finite =
           std::all_of(state_.begin(), state_.end(), [](double v) { return std::isfinite(v); });
       if (finite && summary.IsSolutionUsable()) {

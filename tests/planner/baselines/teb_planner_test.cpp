@@ -113,6 +113,7 @@ TEST(TebPlannerTest, TheIterationBudgetIsDeterministicAndLeavesAUsableBand) {
   EXPECT_TRUE(TebBandUsable(ra.status));
   EXPECT_GE(ra.classes, 1);
   EXPECT_LE(ra.iterations, ra.classes + config.max_number_classes);
+  EXPECT_GE(ra.iterations, 1);  // one per band optimised, each inner budget used up
   ASSERT_EQ(ra.poses.size(), rb.poses.size());
   for (std::size_t i = 0; i < ra.poses.size(); ++i) EXPECT_EQ(ra.poses[i], rb.poses[i]) << i;
   EXPECT_EQ(ra.time_diffs, rb.time_diffs);
