@@ -82,9 +82,10 @@ struct TebConfig {
   /// band after this many iterations is used even if not converged (status kMaxIter). With
   /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
   int no_inner_iterations{5};
-  /// Explore homotopy classes: several bands, the best one followed (original true; off
-  /// here: measured worse in our worlds, hospital 14/6/5 against 20/4/1, see README) [-].
-  bool enable_homotopy_class_planning{false};
+  /// Explore homotopy classes: several bands, the best one followed (original true). On all
+  /// 150 episodes: hospitals 18/3/4 (ours) and 18/6/1 (Arena's) against 18/5/2 and 14/9/2
+  /// with one band (README) [-].
+  bool enable_homotopy_class_planning{true};
   /// Most bands (classes) per call, the global-path band included (original 5) [-].
   int max_number_classes{4};
   /// A band's cost is multiplied by this while it is the one followed: others must be
