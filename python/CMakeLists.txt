@@ -13,7 +13,8 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 
 set(DGAP_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/dgap)
 pybind11_add_module(_dgap MODULE
-  src/module.cpp src/env.cpp src/planner_binding.cpp src/learned_binding.cpp)
+  src/module.cpp src/env.cpp src/planner_binding.cpp src/learned_binding.cpp src/vec_env.cpp
+  src/vec_env_binding.cpp)
 target_link_libraries(_dgap PRIVATE dgap_harness dgap_warnings)
 set_target_properties(_dgap PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DGAP_PYTHON_PACKAGE_DIR})
 

@@ -2,6 +2,7 @@
 """dgap: dynamic gap crowd navigation from Python.
 
 - ``Env``: a gymnasium-style environment over one scenario (``reset`` / ``step``).
+- ``VecEnv``: N episodes over a pool of scenarios stepped in one call, for the trainers.
 - ``run_episode``: one episode as ``dgap run`` runs it; its record as a dict.
 - ``load_results``: a ``results.jsonl`` file as records (a pandas DataFrame when available).
 - ``Planner``: the dynamic gap pipeline alone, fed NumPy scans.
@@ -194,6 +195,55 @@ def run_episode(scenario, planner="dgap", seed=None, *, map=None, **overrides):
     text = _dgap._run_episode_json(scenario, planner, map,
                                    None if seed is None else int(seed), timeout, overrides_json)
     return json.loads(text)
+
+
+STATUS = ("running", "success", "collision", "timeout")
+
+
+class VecEnv:
+    """N episodes stepped in one call (the trainers' environment, tools/train/ppo.py).
+
+    ``VecEnv(scenarios, n, *, seed=1, control_rate=10.0, timeout=None, scan_stack=1,
+    pedestrians=False, features=None, range_max=5.0, max_speed=1.0)``
+
+    Each of the ``n`` slots runs an episode on a scenario drawn from ``scenarios`` (weights
+    ``set_weights``, uniform at first) with a fresh root seed, both from a generator seeded by
+    ``seed``; when the episode ends the slot starts the next one within the same ``step``.
+    ``step(actions)`` takes an (n, 2) array in [−1, 1] (clipped), times ``max_speed`` the
+    robot-frame command (v_x, v_y), yaw rate 0, as ``Env.step`` would apply it.
+
+    The arrays below are views of C++ buffers, rewritten in place by every ``step``:
+    ``features`` (n, F) float32, the network input of ``features="rlca"`` or ``"trail"`` (the
+    encoders the C++ controllers use); ``scans`` (n, scan_stack, 512); ``goal`` (n, 2);
+    ``velocity`` (n, 3); ``subgoal`` (n, 2); ``pedestrians`` (n, P, 4), zero-padded to
+    ``pedestrian_count``; ``scenario_index`` and ``episode_seed`` (n,) of the current episodes.
+    What the last step did: ``status`` (n,) int8, an index into ``STATUS``; ``progress``,
+    ``distance`` (to the goal after the step) and ``scan_min`` (nearest return after it) (n,);
+    ``new_collisions`` (n,); for a slot that ended, ``final_features`` (its terminal input)
+    and ``ended_scenario`` (its pool index, −1 for slots still running).
+    """
+
+    def __init__(self, scenarios, n, *, seed=1, control_rate=10.0, timeout=None, scan_stack=1,
+                 pedestrians=False, features=None, range_max=5.0, max_speed=1.0):
+        scenarios = [_existing(s, "scenario") for s in scenarios]
+        self._env = _dgap._VecEnv(scenarios, int(n), int(seed), float(control_rate),
+                                  None if timeout is None else float(timeout), int(scan_stack),
+                                  bool(pedestrians), features or "none", float(range_max),
+                                  float(max_speed))
+        self.scenarios = scenarios
+        self.n = int(n)
+        self.feature_size = self._env.feature_size
+        self.max_pedestrians = self._env.max_pedestrians
+        for name, array in self._env.buffers().items():
+            setattr(self, name, array)
+
+    def set_weights(self, weights):
+        """Sampling weights of ``scenarios`` for the episodes started from now on."""
+        self._env.set_weights([float(w) for w in weights])
+
+    def step(self, actions):
+        """Steps every slot; the buffers then hold the new observations (see the class)."""
+        self._env.step(actions)
 
 
 def _flatten(record, prefix="", out=None):

@@ -12,6 +12,7 @@
 #include "env.hpp"
 #include "learned_binding.hpp"
 #include "planner_binding.hpp"
+#include "vec_env_binding.hpp"
 
 namespace py = pybind11;
 
@@ -200,4 +201,5 @@ PYBIND11_MODULE(_dgap, m) {
 
   AddPlanner(m);
   AddLearned(m);
+  AddVecEnv(m);
 }

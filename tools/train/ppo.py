@@ -85,98 +85,77 @@ def make_scenarios(out, root_seed, count, stages):
     return files
 
 
-# ---------------------------------------------------------------- vectorised environments
+# ---------------------------------------------------------------- tasks
+
+STATUS_SUCCESS, STATUS_COLLISION, STATUS_TIMEOUT = 1, 2, 3
+
+
+def wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+class TurnPenalty:
+    """−weight · min(w, 1) per slot when the direction of the command turns faster than
+    `threshold` (w its turn rate over one control period; commands under 0.2 m/s have none)."""
+
+    def __init__(self, n, threshold, weight, dt=0.1):
+        self.heading = np.full(n, np.nan)
+        self.threshold, self.weight, self.dt = threshold, weight, dt
+
+    def __call__(self, action):
+        speed = np.hypot(action[:, 0], action[:, 1])
+        heading = np.arctan2(action[:, 1], action[:, 0])
+        moving = speed > 0.2
+        w = np.abs(wrap(heading - self.heading)) / self.dt
+        hit = moving & ~np.isnan(self.heading) & (w > self.threshold)
+        self.heading = np.where(moving, heading, np.nan)
+        return np.where(hit, -self.weight * np.minimum(np.nan_to_num(w), 1.0), 0.0)
+
+    def restart(self, slots):
+        self.heading[slots] = np.nan
+
 
 class Task:
-    """What a policy script provides: env options, the observation encoder and the reward."""
+    """What a policy script provides: the VecEnv options (`features`, `scan_stack`,
+    `pedestrians`), the single-observation encoder (tests, export) and the vectorised reward."""
     env_kwargs = {}
+    features = None
+    timeout_is_terminal = False
 
     def encode(self, obs):
         raise NotImplementedError
 
-    def reward(self, obs, prev_obs, action, info, state):
+    def start(self, vec):
+        """Called once with the VecEnv before the first step."""
+
+    def before(self, vec):
+        """Called just before each vec.step (to keep what the reward needs of the
+        observation the action was chosen on)."""
+
+    def rewards(self, vec, action):
+        """The rewards (n,) float64 of the step just taken with `action` (n, 2) [m/s], read
+        from vec's buffers right after vec.step."""
         raise NotImplementedError
 
-    def new_state(self, obs):
-        return {}
+    def restart(self, vec, slots):
+        """Slots whose episode ended and restarted in the last step."""
+
+    @staticmethod
+    def stage_weights(frac, stages):
+        """Curriculum: the weight of each pedestrian stage at fraction `frac` of training."""
+        if frac < 0.15:
+            return {stages[0]: 1.0}
+        if frac < 0.35:
+            return {stages[0]: 0.3, stages[1]: 0.7}
+        return {stages[0]: 0.15, stages[1]: 0.25, stages[-1]: 0.6}
 
 
-class VecEnv:
-    """`n` environments over a pool of scenario files, each slot starting a new random scenario
-    (with a fresh seed) when its episode ends. Actions in [−1, 1]² are scaled to max_speed."""
-
-    def __init__(self, dgap, task, n, files_by_stage, rng, max_speed=1.0):
-        self.dgap, self.task, self.n, self.rng = dgap, task, n, rng
-        self.files_by_stage = files_by_stage
-        self.stage_weights = None
-        self.max_speed = max_speed
-        self.cache = collections.OrderedDict()
-        self.envs = [None] * n
-        self.paths = [None] * n
-        self.obs = [None] * n
-        self.state = [None] * n
-        self.ep_return = np.zeros(n)
-        self.ep_len = np.zeros(n, dtype=np.int64)
-        self.worlds = [None] * n
-        for i in range(n):
-            self._start(i)
-
-    def set_stages(self, weights):
-        self.stage_weights = weights
-
-    def _pick(self):
-        stages = sorted(self.files_by_stage)
-        w = self.stage_weights or {s: 1.0 for s in stages}
-        p = np.array([w.get(s, 0.0) for s in stages], dtype=float)
-        stage = stages[self.rng.choice(len(stages), p=p / p.sum())]
-        files = self.files_by_stage[stage]
-        return files[self.rng.integers(len(files))]
-
-    def _start(self, i):
-        # An Env is used by one slot at a time; finished ones wait in a small pool for reuse.
-        if self.envs[i] is not None:
-            self.cache[self.paths[i]] = self.envs[i]
-            while len(self.cache) > 32:
-                self.cache.popitem(last=False)
-        path = self._pick()
-        env = self.cache.pop(path, None)
-        if env is None:
-            env = self.dgap.Env(path, reward=lambda o, a, inf: 0.0, **self.task.env_kwargs)
-        self.paths[i] = path
-        obs, _ = env.reset(seed=int(self.rng.integers(1 << 62)))
-        self.envs[i], self.obs[i] = env, obs
-        self.state[i] = self.task.new_state(obs)
-        self.ep_return[i], self.ep_len[i] = 0.0, 0
-        self.worlds[i] = os.path.basename(os.path.dirname(path))
-
-    def features(self):
-        return np.stack([self.task.encode(o) for o in self.obs])
-
-    def step(self, actions):
-        """Steps every slot; (rewards, dones, truncs, final_features or None per slot, finished
-        episodes as (world, return, length, outcome))."""
-        rewards = np.zeros(self.n, dtype=np.float32)
-        dones = np.zeros(self.n, dtype=np.float32)
-        truncs = np.zeros(self.n, dtype=np.float32)
-        finals = [None] * self.n
-        finished = []
-        for i, env in enumerate(self.envs):
-            a = np.clip(actions[i], -1.0, 1.0) * self.max_speed
-            prev = self.obs[i]
-            obs, _, terminated, truncated, info = env.step(np.array([a[0], a[1], 0.0]))
-            r = self.task.reward(obs, prev, a, info, self.state[i])
-            rewards[i] = r
-            self.ep_return[i] += r
-            self.ep_len[i] += 1
-            self.obs[i] = obs
-            if terminated or truncated:
-                dones[i] = 1.0 if terminated or self.task.timeout_is_terminal else 0.0
-                truncs[i] = 0.0 if dones[i] else 1.0
-                finals[i] = self.task.encode(obs)
-                finished.append((self.worlds[i], float(self.ep_return[i]), int(self.ep_len[i]),
-                                 info["outcome"]))
-                self._start(i)
-        return rewards, dones, truncs, finals, finished
+def pool_weights(files, stage_weights, world_weights):
+    """The sampling weight of each pool file (a list of (stage, world, path)): its stage's and
+    its world's weight, shared evenly by that stage-world's files."""
+    count = collections.Counter((k, w) for k, w, _ in files)
+    return [stage_weights.get(k, 0.0) * world_weights.get(w, 0.0) / count[(k, w)]
+            for k, w, _ in files]
 
 
 # ---------------------------------------------------------------- PPO
@@ -218,6 +197,22 @@ def plot_curve(rows, path, title):
     plt.close(fig)
 
 
+def git_revision():
+    head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
+                          text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "tools/train",
+                            "python", "planner/src/baselines"], capture_output=True,
+                           text=True).stdout.strip()
+    return head + ("+dirty" if dirty else "")
+
+
+def setup(description, task_cls, net_cls, name):
+    """The command line of a trainer script: parse, build the task and network, train."""
+    args = parser(description).parse_args()
+    dgap = import_dgap()
+    train(args, task_cls(dgap), net_cls(), f"{name} (seed {args.seed})")
+
+
 def train(args, task, model, title):
     """Runs PPO for args.steps environment steps (or until args.wall seconds pass)."""
     torch.set_num_threads(1)
@@ -226,83 +221,111 @@ def train(args, task, model, title):
     dgap = import_dgap()
     os.makedirs(args.out, exist_ok=True)
     stages = sorted(args.stages)
-    files = make_scenarios(os.path.join(args.out, "scenarios"), args.scenario_seed,
-                           args.scenarios, stages)
-    files = {k: [f for f in v if os.path.basename(os.path.dirname(f)) in args.worlds]
-             for k, v in files.items()}
-    vec = VecEnv(dgap, task, args.envs, files, rng)
-    opt = torch.optim.Adam(model.parameters(), lr=args.lr)
+    by_stage = make_scenarios(os.path.join(args.out, "scenarios"), args.scenario_seed,
+                              args.scenarios, stages)
+    files = [(k, os.path.basename(os.path.dirname(f)), f) for k in stages for f in by_stage[k]
+             if os.path.basename(os.path.dirname(f)) in args.worlds]
+    world_of = np.array([w for _, w, _ in files])
+    world_weights = dict(zip(args.worlds, args.world_weights or [1.0] * len(args.worlds)))
     ckpt = os.path.join(args.out, "checkpoint.pt")
+    opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     steps, rows, history = 0, [], []
-    best, wall_before = -1.0, 0.0
+    best, wall_before, vec_seed = -1.0, 0.0, args.seed
+    revisions = [git_revision()]
     if args.resume and os.path.exists(ckpt):
         state = torch.load(ckpt)
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["opt"])
         steps, rows, history, best = state["steps"], state["rows"], state["history"], state["best"]
         rng = np.random.default_rng(state["seed_next"])
-        vec.rng = rng
+        vec_seed = int(rng.integers(1 << 62))
+        revisions = state.get("revisions", []) + revisions
         wall_before = rows[-1]["wall"] if rows else 0.0
         print(f"resumed at {steps} steps", file=sys.stderr)
+    for g in opt.param_groups:
+        g["lr"] = args.lr
+    vec = dgap.VecEnv([f for _, _, f in files], args.envs, seed=vec_seed, features=task.features,
+                      max_speed=1.0, **task.env_kwargs)
+    task.start(vec)
     started = time.time()
-    horizon, n = args.horizon, args.envs
-    feats = torch.as_tensor(vec.features())
+    horizon, n, size = args.horizon, args.envs, vec.feature_size
+    b_obs = torch.zeros(horizon, n, size)
+    b_act = torch.zeros(horizon, n, 2)
+    b_logp = torch.zeros(horizon, n)
+    b_val = torch.zeros(horizon + 1, n)
+    b_rew = torch.zeros(horizon, n)
+    b_done = torch.zeros(horizon, n)
+    ep_return = np.zeros(n)
+    ep_len = np.zeros(n, dtype=np.int64)
+    features = torch.from_numpy(vec.features)
+    final = torch.from_numpy(vec.final_features)
     while steps < args.steps and time.time() - started + wall_before < args.wall:
-        # Curriculum: weight of each stage from the fraction of training done.
+        # Curriculum: weight of each stage from the fraction of training done
         # (by steps or by wall time, whichever is further along).
         frac = max(steps / args.steps, (time.time() - started + wall_before) / args.wall)
-        vec.set_stages(task.stage_weights(frac, stages))
-        buf_obs, buf_act, buf_logp, buf_val, buf_rew, buf_done = [], [], [], [], [], []
-        buf_boot = []
+        vec.set_weights(pool_weights(files, task.stage_weights(frac, stages), world_weights))
         with torch.no_grad():
-            for _ in range(horizon):
-                mean, std, value = model(feats)
-                dist = torch.distributions.Normal(mean, std)
-                act = dist.sample()
-                logp = dist.log_prob(act).sum(-1)
-                rew, done, trunc, finals, finished = vec.step(act.numpy())
-                boot = np.zeros(n, dtype=np.float32)
-                for i, f in enumerate(finals):
-                    if f is not None and trunc[i]:
-                        boot[i] = float(model(torch.as_tensor(f[None]))[2][0])
-                buf_obs.append(feats)
-                buf_act.append(act)
-                buf_logp.append(logp)
-                buf_val.append(value)
-                buf_rew.append(torch.as_tensor(rew) + args.gamma * torch.as_tensor(boot))
-                buf_done.append(torch.as_tensor(np.maximum(done, trunc)))
-                history.extend(finished)
-                feats = torch.as_tensor(vec.features())
-            last_val = model(feats)[2]
+            for t in range(horizon):
+                b_obs[t].copy_(features)
+                mean, std, value = model(b_obs[t])
+                act = mean + std * torch.randn_like(mean)
+                b_act[t] = act
+                b_logp[t] = torch.distributions.Normal(mean, std).log_prob(act).sum(-1)
+                b_val[t] = value
+                a = act.numpy().astype(np.float64)
+                task.before(vec)
+                vec.step(a)
+                rew = task.rewards(vec, np.clip(a, -1.0, 1.0))
+                status = vec.status
+                ended = np.flatnonzero(status != 0)
+                done = np.zeros(n, dtype=np.float32)
+                if ended.size:
+                    timeout = status[ended] == STATUS_TIMEOUT
+                    done[ended] = 1.0
+                    cut = ended[timeout] if not task.timeout_is_terminal else ended[:0]
+                    if cut.size:
+                        # A timeout is a truncation: bootstrap from the terminal observation.
+                        boot = model(final[torch.from_numpy(cut)])[2].numpy()
+                        rew[cut] += args.gamma * boot
+                    task.restart(vec, ended)
+                ep_return += rew
+                ep_len += 1
+                for i in ended:
+                    outcome = ("running", "success", "collision", "timeout")[status[i]]
+                    history.append((str(world_of[vec.ended_scenario[i]]), float(ep_return[i]),
+                                    int(ep_len[i]), outcome))
+                ep_return[ended] = 0.0
+                ep_len[ended] = 0
+                b_rew[t] = torch.from_numpy(rew.astype(np.float32))
+                b_done[t] = torch.from_numpy(done)
+            b_val[horizon] = model(features)[2]
         steps += horizon * n
         # GAE
         adv = torch.zeros(horizon, n)
         gae = torch.zeros(n)
         for t in reversed(range(horizon)):
-            next_val = last_val if t == horizon - 1 else buf_val[t + 1]
-            nonterm = 1.0 - buf_done[t]
-            delta = buf_rew[t] + args.gamma * next_val * nonterm - buf_val[t]
+            nonterm = 1.0 - b_done[t]
+            delta = b_rew[t] + args.gamma * b_val[t + 1] * nonterm - b_val[t]
             gae = delta + args.gamma * args.lam * nonterm * gae
             adv[t] = gae
-        ret = adv + torch.stack(buf_val)
-        b_obs = torch.cat(buf_obs)
-        b_act = torch.cat(buf_act)
-        b_logp = torch.cat(buf_logp)
-        b_adv = adv.reshape(-1)
-        b_ret = ret.reshape(-1)
-        b_adv = (b_adv - b_adv.mean()) / (b_adv.std() + 1e-8)
-        total = b_obs.shape[0]
+        ret = (adv + b_val[:horizon]).reshape(-1)
+        obs_flat = b_obs.reshape(-1, size)
+        act_flat = b_act.reshape(-1, 2)
+        logp_flat = b_logp.reshape(-1)
+        adv_flat = adv.reshape(-1)
+        adv_flat = (adv_flat - adv_flat.mean()) / (adv_flat.std() + 1e-8)
+        total = obs_flat.shape[0]
         for _ in range(args.epochs):
             perm = torch.randperm(total)
             for s in range(0, total, args.minibatch):
                 idx = perm[s:s + args.minibatch]
-                mean, std, value = model(b_obs[idx])
+                mean, std, value = model(obs_flat[idx])
                 dist = torch.distributions.Normal(mean, std)
-                logp = dist.log_prob(b_act[idx]).sum(-1)
-                ratio = torch.exp(logp - b_logp[idx])
-                a = b_adv[idx]
+                logp = dist.log_prob(act_flat[idx]).sum(-1)
+                ratio = torch.exp(logp - logp_flat[idx])
+                a = adv_flat[idx]
                 pg = -torch.min(ratio * a, torch.clamp(ratio, 1 - args.clip, 1 + args.clip) * a).mean()
-                vl = 0.5 * (value - b_ret[idx]).pow(2).mean()
+                vl = 0.5 * (value - ret[idx]).pow(2).mean()
                 ent = dist.entropy().sum(-1).mean()
                 loss = pg + args.vf * vl - args.ent * ent
                 opt.zero_grad()
@@ -315,36 +338,38 @@ def train(args, task, model, title):
                "mean_return": float(np.mean([h[1] for h in recent])) if recent else float("nan"),
                "episodes": len(history), "std": float(std.mean())}
         for world in WORLDS:
-            w = [h for h in history if h[0] == world][-50:]
+            w = [h for h in history[-2000:] if h[0] == world][-50:]
             row[f"success_{world}"] = (sum(h[3] == "success" for h in w) / len(w)) if w else float("nan")
         rows.append(row)
-        score = float(np.nanmean([row[f"success_{w}"] for w in WORLDS]))
+        score = float(np.nanmean([row[f"success_{w}"] * world_weights.get(w, 0.0) for w in WORLDS])
+                      / np.mean([world_weights.get(w, 0.0) for w in WORLDS]))
         state = {"model": model.state_dict(), "opt": opt.state_dict(), "steps": steps,
-                 "rows": rows, "history": history, "best": best,
+                 "rows": rows, "history": history, "best": best, "revisions": revisions,
                  "seed_next": int(rng.integers(1 << 62)), "args": vars(args)}
-        if len(history) >= 50 and score > best:
+        # Only once the full crowd is in the mix does a success rate say something.
+        if len(history) >= 50 and frac >= 0.35 and score > best:
             best = score
             state["best"] = best
             torch.save(state, os.path.join(args.out, "best.pt"))
         torch.save(state, ckpt + ".tmp")
         os.replace(ckpt + ".tmp", ckpt)
         if len(rows) % 5 == 0 or steps >= args.steps:
-            plot_curve(rows, os.path.join(args.out, "curve.png"), title)
-            with open(os.path.join(args.out, "curve.csv"), "w", newline="") as f:
-                wr = csv.DictWriter(f, fieldnames=list(rows[-1].keys()))
-                wr.writeheader()
-                wr.writerows(rows)
+            write_curve(rows, args.out, title)
         progress_bar(steps, args.steps, started,
                      f"return {row['mean_return']:7.2f} success e/f/h "
                      f"{row['success_empty']:.2f}/{row['success_factory']:.2f}/{row['success_hospital']:.2f}"
                      f" std {row['std']:.2f}")
-    plot_curve(rows, os.path.join(args.out, "curve.png"), title)
-    with open(os.path.join(args.out, "curve.csv"), "w", newline="") as f:
-        if rows:
+    write_curve(rows, args.out, title)
+    print(f"\nstopped at {steps} steps after {(time.time() - started) / 60:.1f} min", file=sys.stderr)
+
+
+def write_curve(rows, out, title):
+    plot_curve(rows, os.path.join(out, "curve.png"), title)
+    if rows:
+        with open(os.path.join(out, "curve.csv"), "w", newline="") as f:
             wr = csv.DictWriter(f, fieldnames=list(rows[-1].keys()))
             wr.writeheader()
             wr.writerows(rows)
-    print(f"\nstopped at {steps} steps after {(time.time() - started) / 60:.1f} min", file=sys.stderr)
 
 
 def parser(description):
@@ -371,4 +396,6 @@ def parser(description):
                    help="worlds to train in (a resumed run may narrow them)")
     p.add_argument("--stages", type=int, nargs="+", default=[0, 5, 15],
                    help="curriculum: pedestrians per stage")
+    p.add_argument("--world-weights", type=float, nargs="+", default=None,
+                   help="sampling weight of each of --worlds (default: equal)")
     return p

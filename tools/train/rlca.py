@@ -20,11 +20,9 @@ Writes DIR/checkpoint.pt, DIR/best.pt, DIR/curve.png, DIR/curve.csv; export with
 tools/train/export.py.
 """
 
-import math
 import os
 import sys
 
-import numpy as np
 import torch
 from torch import nn
 
@@ -70,24 +68,9 @@ class RlcaNet(nn.Module):
         return mean, self.log_std.exp().expand_as(mean), self.v(h).squeeze(-1)
 
 
-def wrap(a):
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def turn_penalty(action, state, threshold, weight=0.1):
-    """−weight · min(w, 1) when the direction of the command turns faster than `threshold`."""
-    speed = math.hypot(action[0], action[1])
-    heading = math.atan2(action[1], action[0])
-    prev = state.get("heading")
-    state["heading"] = heading if speed > 0.2 else None
-    if prev is None or speed <= 0.2:
-        return 0.0
-    w = abs(wrap(heading - prev)) / DT
-    return -weight * min(w, 1.0) if w > threshold else 0.0
-
-
 class RlcaTask(ppo.Task):
     env_kwargs = {"scan_stack": FRAMES}
+    features = "rlca"
     timeout_is_terminal = False
 
     def __init__(self, dgap):
@@ -96,26 +79,20 @@ class RlcaTask(ppo.Task):
     def encode(self, obs):
         return self.encoder(obs["scans"], RANGE_MAX, obs["goal"], obs["velocity"], MAX_SPEED)
 
-    def reward(self, obs, prev_obs, action, info, state):
-        r = 2.5 * info["progress"]
-        if info["outcome"] == "success":
-            r += 15.0
-        r -= 15.0 * info["new_collisions"]
-        return r + turn_penalty(action, state, 0.7, weight=0.01)
+    def start(self, vec):
+        self.turn = ppo.TurnPenalty(vec.n, 0.7, 0.01, DT)
 
-    @staticmethod
-    def stage_weights(frac, stages):
-        if frac < 0.15:
-            return {stages[0]: 1.0}
-        if frac < 0.35:
-            return {stages[0]: 0.3, stages[1]: 0.7}
-        return {stages[0]: 0.15, stages[1]: 0.25, stages[-1]: 0.6}
+    def rewards(self, vec, action):
+        r = 2.5 * vec.progress + 15.0 * (vec.status == ppo.STATUS_SUCCESS)
+        r -= 15.0 * vec.new_collisions
+        return r + self.turn(action)
+
+    def restart(self, vec, slots):
+        self.turn.restart(slots)
 
 
 def main():
-    args = ppo.parser(__doc__.split("\n")[0]).parse_args()
-    dgap = ppo.import_dgap()
-    ppo.train(args, RlcaTask(dgap), RlcaNet(), f"RLCA (seed {args.seed})")
+    ppo.setup(__doc__.split("\n")[0], RlcaTask, RlcaNet, "RLCA")
 
 
 if __name__ == "__main__":

@@ -20,7 +20,6 @@ the velocity-obstacle heading term 0.6·(π/6 − |θ_d − θ_v|): θ_v the dir
 1 m/s) lies outside every collision cone (radius 0.675 m) of the pedestrians within 7 m.
 """
 
-import collections
 import math
 import os
 import sys
@@ -31,7 +30,7 @@ from torch import nn
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ppo  # noqa: E402
-from rlca import turn_penalty, wrap  # noqa: E402
+from ppo import wrap  # noqa: E402
 
 GRID, FRAMES = 32, 8
 MAP = 3 * GRID * GRID
@@ -86,39 +85,38 @@ class TrailNet(nn.Module):
         return mean, self.log_std.exp().expand_as(mean), value
 
 
-def vo_heading_term(obs, action):
-    """DRL-VO's velocity-obstacle heading reward, holonomic: see the module docstring."""
-    speed = math.hypot(action[0], action[1])
-    if speed < 0.05:
-        return 0.0
-    goal_bearing = math.atan2(obs["subgoal"][1], obs["subgoal"][0])
-    cand = np.stack([np.cos(HEADINGS), np.sin(HEADINGS)], 1) * MAX_SPEED
-    free = np.ones(len(HEADINGS), dtype=bool)
-    peds = obs["pedestrians"]
-    if len(peds):
-        p = peds[:, :2]
-        dist = np.linalg.norm(p, axis=1)
-        near = dist < 7.0
-        p, v, dist = p[near], peds[near, 2:], dist[near]
+def vo_heading_term(subgoal, peds, count, action):
+    """DRL-VO's velocity-obstacle heading reward, holonomic, for every slot at once: subgoal
+    (n, 2), peds (n, P, 4) of which the first count (n,) are real, action (n, 2); see the
+    module docstring."""
+    n, p_max = peds.shape[0], peds.shape[1]
+    cand = np.stack([np.cos(HEADINGS), np.sin(HEADINGS)], 1) * MAX_SPEED  # (H, 2)
+    free = np.ones((n, len(HEADINGS)), dtype=bool)
+    if p_max:
+        p, v = peds[:, :, :2], peds[:, :, 2:]
+        dist = np.hypot(p[..., 0], p[..., 1])
+        valid = (np.arange(p_max)[None, :] < count[:, None]) & (dist < 7.0)
         radius = 0.675
-        for k in range(len(p)):
-            if dist[k] <= radius:
-                half = math.pi / 2
-            else:
-                half = math.asin(radius / dist[k])
-            rel = cand - v[k]
-            ang = np.abs(np.angle((rel[:, 0] + 1j * rel[:, 1]) / (p[k, 0] + 1j * p[k, 1])))
-            free &= ang >= half
-    if not free.any():
-        return 0.0
-    diff = np.abs(np.angle(np.exp(1j * (HEADINGS[free] - goal_bearing))))
-    theta_d = HEADINGS[free][np.argmin(diff)]
-    theta_v = math.atan2(action[1], action[0])
-    return 0.6 * (math.pi / 6 - abs(wrap(theta_d - theta_v)))
+        half = np.where(dist <= radius, np.pi / 2,
+                        np.arcsin(np.minimum(1.0, radius / np.maximum(dist, 1e-9))))
+        rel = cand[None, None, :, :] - v[:, :, None, :]  # (n, P, H, 2)
+        bearing = np.arctan2(p[..., 1], p[..., 0])[:, :, None]
+        ang = np.abs(wrap(np.arctan2(rel[..., 1], rel[..., 0]) - bearing))
+        blocked = valid[:, :, None] & (ang < half[:, :, None])
+        free = ~blocked.any(axis=1)
+    goal_bearing = np.arctan2(subgoal[:, 1], subgoal[:, 0])
+    diff = np.abs(wrap(HEADINGS[None, :] - goal_bearing[:, None]))
+    diff = np.where(free, diff, np.inf)
+    theta_d = HEADINGS[np.argmin(diff, axis=1)]
+    theta_v = np.arctan2(action[:, 1], action[:, 0])
+    term = 0.6 * (math.pi / 6 - np.abs(wrap(theta_d - theta_v)))
+    moving = np.hypot(action[:, 0], action[:, 1]) >= 0.05
+    return np.where(moving & free.any(axis=1), term, 0.0)
 
 
 class TrailTask(ppo.Task):
     env_kwargs = {"scan_stack": FRAMES, "pedestrians": True}
+    features = "trail"
     timeout_is_terminal = True
 
     def __init__(self, dgap):
@@ -127,37 +125,32 @@ class TrailTask(ppo.Task):
     def encode(self, obs):
         return self.encoder(obs["scans"], RANGE_MAX, obs["pedestrians"], obs["subgoal"])
 
-    def new_state(self, obs):
-        return {"d": collections.deque([obs["goal"][0]] * 5, maxlen=5)}
+    def start(self, vec):
+        self.turn = ppo.TurnPenalty(vec.n, 1.0, 0.1)
+        self.d = np.repeat(vec.goal[:, :1], 5, axis=1)  # goal distances d_{t−5} … d_{t−1}
 
-    def reward(self, obs, prev_obs, action, info, state):
-        d = obs["goal"][0]
-        r = 3.2 * (state["d"][0] - d)
-        state["d"].append(d)
-        if info["outcome"] == "success":
-            r += 20.0
-        elif info["outcome"] == "timeout":
-            r -= 20.0
-        r -= 20.0 * info["new_collisions"]
-        d_min = float(np.min(obs["scan"]))
-        if d_min < 0.675:
-            r -= 0.2 * (0.675 - d_min)
-        r += turn_penalty(action, state, 1.0)
-        return r + vo_heading_term(obs, action)
+    def before(self, vec):
+        self.subgoal = vec.subgoal.copy()
+        self.peds = vec.pedestrians.copy()
+        self.count = vec.pedestrian_count.copy()
 
-    @staticmethod
-    def stage_weights(frac, stages):
-        if frac < 0.15:
-            return {stages[0]: 1.0}
-        if frac < 0.35:
-            return {stages[0]: 0.3, stages[1]: 0.7}
-        return {stages[0]: 0.15, stages[1]: 0.25, stages[-1]: 0.6}
+    def rewards(self, vec, action):
+        d = vec.distance
+        r = 3.2 * (self.d[:, 0] - d)
+        self.d = np.concatenate([self.d[:, 1:], d[:, None]], axis=1)
+        r += 20.0 * (vec.status == ppo.STATUS_SUCCESS) - 20.0 * (vec.status == ppo.STATUS_TIMEOUT)
+        r -= 20.0 * vec.new_collisions
+        r -= np.where(vec.scan_min < 0.675, 0.2 * (0.675 - vec.scan_min), 0.0)
+        r += self.turn(action)
+        return r + vo_heading_term(self.subgoal, self.peds, self.count, action)
+
+    def restart(self, vec, slots):
+        self.turn.restart(slots)
+        self.d[slots] = vec.goal[slots, :1]
 
 
 def main():
-    args = ppo.parser(__doc__.split("\n")[0]).parse_args()
-    dgap = ppo.import_dgap()
-    ppo.train(args, TrailTask(dgap), TrailNet(), f"trail (seed {args.seed})")
+    ppo.setup(__doc__.split("\n")[0], TrailTask, TrailNet, "trail")
 
 
 if __name__ == "__main__":

@@ -38,18 +38,30 @@ void RequireAllUsed(const TensorSet& set, const std::vector<std::string>& used) 
 }
 
 Linear::Linear(const TensorSet& set, const std::string& prefix, int in, int out)
-    : in_(in),
-      out_(out),
-      w_(Take(set, prefix + ".weight", {out, in})),
-      b_(Take(set, prefix + ".bias", {out})) {}
+    : in_(in), out_(out), b_(Take(set, prefix + ".bias", {out})) {
+  // Stored transposed (in × out), so Apply accumulates whole rows axpy-style: a loop the compiler
+  // vectorises without reordering any sum (-ffp-contract=off forbids only contraction).
+  const std::vector<float> w = Take(set, prefix + ".weight", {out, in});
+  wt_.resize(w.size());
+  for (int o = 0; o < out; ++o) {
+    for (int i = 0; i < in; ++i) {
+      wt_[static_cast<std::size_t>(i) * static_cast<std::size_t>(out) +
+          static_cast<std::size_t>(o)] =
+          w[static_cast<std::size_t>(o) * static_cast<std::size_t>(in) +
+            static_cast<std::size_t>(i)];
+    }
+  }
+}
 
 void Linear::Apply(const float* x, float* y) const {
-  for (int o = 0; o < out_; ++o) {
-    const float* w = &w_[static_cast<std::size_t>(o) * static_cast<std::size_t>(in_)];
-    float sum = 0.0f;
-    for (int i = 0; i < in_; ++i) sum += w[i] * x[i];
-    y[o] = sum + b_[static_cast<std::size_t>(o)];
+  // y[o] = (Σ_i W[o][i] x[i], summed in order i = 0, 1, ...) + b[o], as the dot-product form.
+  std::fill(y, y + out_, 0.0f);
+  for (int i = 0; i < in_; ++i) {
+    const float xi = x[i];
+    const float* w = &wt_[static_cast<std::size_t>(i) * static_cast<std::size_t>(out_)];
+    for (int o = 0; o < out_; ++o) y[o] += w[o] * xi;
   }
+  for (int o = 0; o < out_; ++o) y[o] += b_[static_cast<std::size_t>(o)];
 }
 
 Conv1dCircular::Conv1dCircular(const TensorSet& set, const std::string& prefix, int cin, int cout,
@@ -73,11 +85,18 @@ void Conv1dCircular::Apply(const float* x, float* y) const {
       const float* w = &w_[static_cast<std::size_t>((o * cin_ + c) * k_)];
       for (int j = 0; j < k_; ++j) {
         const float wj = w[j];
-        for (int t = 0; t < n; ++t) {
-          int s = t * stride_ + j - pad_;
-          s = s < 0 ? s + length_ : (s >= length_ ? s - length_ : s);
-          out[t] += wj * in[s];
+        // Outputs whose input sample needs no wrapping form one plain loop the compiler
+        // vectorises; the few at either end wrap round. Each out[t] sums in the same order.
+        const int t_lo = std::clamp((pad_ - j + stride_ - 1) / stride_, 0, n);
+        const int t_hi = std::max(t_lo, std::min(n, (length_ - 1 + pad_ - j) / stride_ + 1));
+        const float* base = in + j - pad_;
+        for (int t = 0; t < t_lo; ++t) out[t] += wj * in[Wrap(t * stride_ + j - pad_)];
+        if (stride_ == 1) {
+          for (int t = t_lo; t < t_hi; ++t) out[t] += wj * base[t];
+        } else {
+          for (int t = t_lo; t < t_hi; ++t) out[t] += wj * base[t * stride_];
         }
+        for (int t = t_hi; t < n; ++t) out[t] += wj * in[Wrap(t * stride_ + j - pad_)];
       }
     }
   }

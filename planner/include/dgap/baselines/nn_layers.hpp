@@ -53,7 +53,7 @@ class Linear {
 
  private:
   int in_{0}, out_{0};
-  std::vector<float> w_, b_;
+  std::vector<float> wt_, b_;  ///< W transposed (in × out), b
 };
 
 /// 1-D convolution over `length` samples with circular padding `pad` (a 360° scan has no ends).
@@ -69,6 +69,9 @@ class Conv1dCircular {
   int out_size() const { return cout_ * out_length(); }
 
  private:
+  /// The sample index s of a circularly padded input, for s ∈ [−length, 2 length).
+  int Wrap(int s) const { return s < 0 ? s + length_ : (s >= length_ ? s - length_ : s); }
+
   int cin_{0}, cout_{0}, k_{0}, stride_{1}, pad_{0}, length_{0};
   std::vector<float> w_, b_;
 };
