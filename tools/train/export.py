@@ -97,8 +97,11 @@ def main():
     rows = state["rows"]
     last = rows[-1] if rows else {}
     last_run = torch.load(os.path.join(args.out, "checkpoint.pt"))
-    revision = subprocess.run(["git", "-C", ppo.ROOT, "rev-parse", "HEAD"], capture_output=True,
-                              text=True).stdout.strip()
+    # The training code's revisions (one per run, a resumed run appends); older checkpoints
+    # lack them, and then the export's own revision stands in, marked "(export time)".
+    revision = last_run.get("revisions") or [
+        subprocess.run(["git", "-C", ppo.ROOT, "rev-parse", "HEAD"], capture_output=True,
+                       text=True).stdout.strip() + " (export time)"]
     header = {
         "format": "dgap-weights",
         "version": 1,
@@ -125,7 +128,7 @@ def main():
             "log_std": model.log_std.detach().numpy().tolist(),
             "hyperparameters": {k: state["args"][k] for k in (
                 "envs", "horizon", "epochs", "minibatch", "lr", "gamma", "lam", "clip", "vf",
-                "ent", "scenarios", "scenario_seed", "stages", "worlds") if k in state["args"]},
+                "ent", "scenarios", "scenario_seed", "stages", "worlds", "world_weights") if k in state["args"]},
         },
     }
     with open(os.path.join(weights_dir, args.name + ".json"), "w") as f:

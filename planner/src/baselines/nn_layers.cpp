@@ -37,21 +37,27 @@ void RequireAllUsed(const TensorSet& set, const std::vector<std::string>& used) 
   }
 }
 
-Linear::Linear(const TensorSet& set, const std::string& prefix, int in, int out)
-    : in_(in), out_(out), b_(Take(set, prefix + ".bias", {out})) {
-  // Stored transposed (in × out), so Apply accumulates whole rows axpy-style: a loop the compiler
-  // vectorises without reordering any sum (-ffp-contract=off forbids only contraction).
-  const std::vector<float> w = Take(set, prefix + ".weight", {out, in});
-  wt_.resize(w.size());
-  for (int o = 0; o < out; ++o) {
-    for (int i = 0; i < in; ++i) {
-      wt_[static_cast<std::size_t>(i) * static_cast<std::size_t>(out) +
-          static_cast<std::size_t>(o)] =
-          w[static_cast<std::size_t>(o) * static_cast<std::size_t>(in) +
-            static_cast<std::size_t>(i)];
-    }
+namespace {
+
+/// `w` (rows × cols, row-major) transposed.
+std::vector<float> Transposed(const std::vector<float>& w, int rows, int cols) {
+  std::vector<float> t(w.size());
+  const std::size_t r = static_cast<std::size_t>(rows), c = static_cast<std::size_t>(cols);
+  for (std::size_t i = 0; i < r; ++i) {
+    for (std::size_t j = 0; j < c; ++j) t[j * r + i] = w[i * c + j];
   }
+  return t;
 }
+
+}  // namespace
+
+// W is stored transposed (in × out), so Apply accumulates whole rows axpy-style: a loop the
+// compiler vectorises without reordering any sum (-ffp-contract=off forbids only contraction).
+Linear::Linear(const TensorSet& set, const std::string& prefix, int in, int out)
+    : in_(in),
+      out_(out),
+      wt_(Transposed(Take(set, prefix + ".weight", {out, in}), out, in)),
+      b_(Take(set, prefix + ".bias", {out})) {}
 
 void Linear::Apply(const float* x, float* y) const {
   // y[o] = (Σ_i W[o][i] x[i], summed in order i = 0, 1, ...) + b[o], as the dot-product form.
@@ -111,36 +117,51 @@ Conv2d::Conv2d(const TensorSet& set, const std::string& prefix, int cin, int cou
       pad_(pad),
       size_(size),
       w_(Take(set, prefix + ".weight", {cout, cin, k, k})),
-      b_(Take(set, prefix + ".bias", {cout})) {}
+      b_(Take(set, prefix + ".bias", {cout})),
+      wt_(Transposed(w_, cout, cin * k * k)),
+      acc_(static_cast<std::size_t>(cout)) {}
 
 void Conv2d::Apply(const float* x, float* y) const {
   const int m = out_side();
   const std::ptrdiff_t plane_in = static_cast<std::ptrdiff_t>(size_) * size_;
   const std::ptrdiff_t plane_out = static_cast<std::ptrdiff_t>(m) * m;
-  for (int o = 0; o < cout_; ++o) {
-    float* out = y + o * plane_out;
-    std::fill(out, out + plane_out, b_[static_cast<std::size_t>(o)]);
-    for (int c = 0; c < cin_; ++c) {
-      const float* in = x + c * plane_in;
-      for (int ky = 0; ky < k_; ++ky) {
-        for (int kx = 0; kx < k_; ++kx) {
-          const float w = w_[static_cast<std::size_t>(((o * cin_ + c) * k_ + ky) * k_ + kx)];
-          // Output columns whose input column lies inside the map (the rest read zero padding).
-          const int x_lo = std::max(0, (pad_ - kx + stride_ - 1) / stride_);
-          const int x_hi = std::min(m, (size_ - 1 + pad_ - kx) / stride_ + 1);
-          for (int r = 0; r < m; ++r) {
-            const int row = r * stride_ + ky - pad_;
-            if (row < 0 || row >= size_) continue;
-            const float* in_row = in + static_cast<std::ptrdiff_t>(row) * size_ + kx - pad_;
-            float* out_row = out + static_cast<std::ptrdiff_t>(r) * m;
-            if (stride_ == 1) {
-              for (int q = x_lo; q < x_hi; ++q) out_row[q] += w * in_row[q];
-            } else {
-              for (int q = x_lo; q < x_hi; ++q) out_row[q] += w * in_row[q * stride_];
-            }
+  if (k_ == 1 && stride_ == 1 && pad_ == 0) {
+    // A pointwise convolution: one axpy over the whole plane per input channel.
+    for (int o = 0; o < cout_; ++o) {
+      float* out = y + o * plane_out;
+      std::fill(out, out + plane_out, b_[static_cast<std::size_t>(o)]);
+      for (int c = 0; c < cin_; ++c) {
+        const float w = w_[static_cast<std::size_t>(o * cin_ + c)];
+        const float* in = x + c * plane_in;
+        for (std::ptrdiff_t q = 0; q < plane_out; ++q) out[q] += w * in[q];
+      }
+    }
+    return;
+  }
+  // Pixel by pixel, every output channel at once (an axpy over the transposed weights per
+  // tap); each output sums bias, then the taps inside the map in (c, ky, kx) order.
+  float* acc = acc_.data();
+  const std::size_t cout = static_cast<std::size_t>(cout_);
+  for (int r = 0; r < m; ++r) {
+    for (int q = 0; q < m; ++q) {
+      std::copy(b_.begin(), b_.end(), acc);
+      for (int c = 0; c < cin_; ++c) {
+        const float* in = x + c * plane_in;
+        for (int ky = 0; ky < k_; ++ky) {
+          const int row = r * stride_ + ky - pad_;
+          if (row < 0 || row >= size_) continue;
+          for (int kx = 0; kx < k_; ++kx) {
+            const int col = q * stride_ + kx - pad_;
+            if (col < 0 || col >= size_) continue;
+            const float v = in[static_cast<std::ptrdiff_t>(row) * size_ + col];
+            const float* w = &wt_[static_cast<std::size_t>((c * k_ + ky) * k_ + kx) * cout];
+            for (std::size_t o = 0; o < cout; ++o) acc[o] += w[o] * v;
           }
         }
       }
+      float* out = y + static_cast<std::ptrdiff_t>(r) * m + q;
+      for (std::size_t o = 0; o < cout; ++o)
+        out[static_cast<std::ptrdiff_t>(o) * plane_out] = acc[o];
     }
   }
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <tuple>
 #include <vector>
 
 namespace dgap::baselines::nn {
@@ -100,6 +102,79 @@ TEST(NnLayersTest, ActivationsAndAdd) {
   EXPECT_FLOAT_EQ(z[0], 0.0f);
   Tanh(x);
   EXPECT_NEAR(x[0], 0.7615942f, 1e-6);
+}
+
+// The layers' loops are arranged for vectorisation (axpy rows, pixel-major convolution); each
+// output must still be the plain definition's sum, in its order, bit for bit.
+std::vector<float> Random(std::size_t n, std::mt19937* rng) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<float> v(n);
+  for (float& f : v) f = u(*rng);
+  return v;
+}
+
+TEST(NnLayersTest, LayersSumInTheDefinitionsOrderExactly) {
+  std::mt19937 rng(7);
+  {
+    const int in = 37, out = 13;
+    const std::vector<float> w = Random(in * out, &rng), b = Random(out, &rng),
+                             x = Random(in, &rng);
+    const Linear fc(Set("fc", {out, in}, w, b), "fc", in, out);
+    std::vector<float> y(out);
+    fc.Apply(x.data(), y.data());
+    for (int o = 0; o < out; ++o) {
+      float sum = 0.0f;
+      for (int i = 0; i < in; ++i) sum += w[o * in + i] * x[i];
+      EXPECT_EQ(y[o], sum + b[o]) << o;
+    }
+  }
+  for (const int stride : {1, 2}) {
+    const int cin = 3, cout = 5, k = 5, pad = 2, len = 22;
+    const std::vector<float> w = Random(cout * cin * k, &rng), b = Random(cout, &rng),
+                             x = Random(cin * len, &rng);
+    const Conv1dCircular conv(Set("c", {cout, cin, k}, w, b), "c", cin, cout, k, stride, pad, len);
+    std::vector<float> y(conv.out_size());
+    conv.Apply(x.data(), y.data());
+    const int n = conv.out_length();
+    for (int o = 0; o < cout; ++o) {
+      for (int t = 0; t < n; ++t) {
+        float sum = b[o];
+        for (int c = 0; c < cin; ++c) {
+          for (int j = 0; j < k; ++j) {
+            const int s = ((t * stride + j - pad) % len + len) % len;
+            sum += w[(o * cin + c) * k + j] * x[c * len + s];
+          }
+        }
+        EXPECT_EQ(y[o * n + t], sum) << stride << " " << o << " " << t;
+      }
+    }
+  }
+  for (const auto& [k, stride, pad] : {std::tuple{3, 1, 1}, {3, 2, 1}, {1, 2, 0}, {1, 1, 0}}) {
+    const int cin = 4, cout = 6, size = 9;
+    const std::vector<float> w = Random(cout * cin * k * k, &rng), b = Random(cout, &rng),
+                             x = Random(cin * size * size, &rng);
+    const Conv2d conv(Set("c", {cout, cin, k, k}, w, b), "c", cin, cout, k, stride, pad, size);
+    std::vector<float> y(conv.out_size());
+    conv.Apply(x.data(), y.data());
+    const int m = conv.out_side();
+    for (int o = 0; o < cout; ++o) {
+      for (int r = 0; r < m; ++r) {
+        for (int q = 0; q < m; ++q) {
+          float sum = b[o];
+          for (int c = 0; c < cin; ++c) {
+            for (int ky = 0; ky < k; ++ky) {
+              for (int kx = 0; kx < k; ++kx) {
+                const int row = r * stride + ky - pad, col = q * stride + kx - pad;
+                if (row < 0 || row >= size || col < 0 || col >= size) continue;
+                sum += w[((o * cin + c) * k + ky) * k + kx] * x[(c * size + row) * size + col];
+              }
+            }
+          }
+          EXPECT_EQ(y[(o * m + r) * m + q], sum) << k << stride << " " << o << " " << r << q;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

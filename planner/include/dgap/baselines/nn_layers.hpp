@@ -76,7 +76,8 @@ class Conv1dCircular {
   std::vector<float> w_, b_;
 };
 
-/// 2-D convolution over a size × size map with zero padding.
+/// 2-D convolution over a size × size map with zero padding. Apply uses a scratch buffer of the
+/// layer's own, so one layer must not be applied from two threads at once.
 class Conv2d {
  public:
   Conv2d() = default;
@@ -91,6 +92,8 @@ class Conv2d {
  private:
   int cin_{0}, cout_{0}, k_{0}, stride_{1}, pad_{0}, size_{0};
   std::vector<float> w_, b_;
+  std::vector<float> wt_;           ///< weights as [cin][k][k][cout], for the pixel-major loop
+  mutable std::vector<float> acc_;  ///< one pixel's cout sums (scratch, sized at construction)
 };
 
 void Relu(std::span<float> x);
