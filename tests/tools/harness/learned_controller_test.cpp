@@ -149,7 +149,10 @@ TEST(LearnedControllerTest, BothControllersDriveAnEpisode) {
     const EpisodeResult r = RunEpisode(map, s, sim::SimConfig{}, EpisodeConfig{}, *controller);
     EXPECT_GE(r.counters.at(name + ".calls"), 90) << name;  // 10 Hz for up to 10 s
     EXPECT_GT(r.path_length, 1.0) << name;
-    EXPECT_EQ(r.controller_config.at(name).at("provenance").at("seed"), 1) << name;
+    // The record carries the weight file's provenance.
+    std::ifstream header(test::SourcePath("planner/weights/" + name + ".json"));
+    const nlohmann::json h = nlohmann::json::parse(header);
+    EXPECT_EQ(r.controller_config.at(name).at("provenance"), h.at("provenance")) << name;
   }
 }
 
