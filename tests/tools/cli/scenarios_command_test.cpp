@@ -76,7 +76,7 @@ TEST(ScenariosCommandTest, AnUnknownWorldNamesTheAvailableOnes) {
   REQUIRE_DGAP();
   const std::string dir = test::TempDir("scenarios_command_bad");
   const test::DgapOutcome o =
-      test::RunDgap("scenarios generate --world atlantis --count 1 --out " + dir + "/s");
+      test::RunDgap("scenarios generate --world atlantis --count 1 --seed 1 --out " + dir + "/s");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("--world"));
   EXPECT_THAT(o.err, HasSubstr("available: "));
