@@ -247,7 +247,10 @@ YamlMap YamlMap::Map(const std::string& key) { return YamlMap(Node(key), file_, 
 
 void YamlMap::Finish() const {
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw InputError(file_, LineOf(entry.first), path_, "a key must be a plain name");
+    }
+    const std::string key = entry.first.Scalar();
     if (read_.count(key) == 0) {
       throw InputError(file_, LineOf(entry.first), KeyPath(key), "unknown key");
     }
