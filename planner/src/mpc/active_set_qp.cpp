@@ -288,6 +288,18 @@ bool ActiveSetQp::SolveWorkingSet() {
   return u_.allFinite() && mu.allFinite();
 }
 
+int ActiveSetQp::MostNegativeMultiplier() const {
+  int worst = -1;
+  double most_negative = -kDualTol;
+  for (int j = 0; j < working_set_size(); ++j) {
+    if (mu_[j] < most_negative) {
+      most_negative = mu_[j];
+      worst = j;
+    }
+  }
+  return worst;
+}
+
 int ActiveSetQp::MostViolated() const {
   int violated = -1;
   double largest = kPrimalTol;
@@ -323,14 +335,7 @@ bool ActiveSetQp::SolveRefactoring(QpPoint* solution) {
       u_ = u_unc_;
       break;
     }
-    int worst = -1;
-    double most_negative = -kDualTol;
-    for (int j = 0; j < working_set_size(); ++j) {
-      if (mu_[j] < most_negative) {
-        most_negative = mu_[j];
-        worst = j;
-      }
-    }
+    const int worst = MostNegativeMultiplier();
     if (worst < 0) break;
     if (changes_ == max_changes_) return false;
     ++changes_;
@@ -522,14 +527,7 @@ bool ActiveSetQp::SolveGivens(QpPoint* solution) {
       u_ = u_unc_;
       break;
     }
-    int worst = -1;
-    double most_negative = -kDualTol;
-    for (int j = 0; j < working_set_size(); ++j) {
-      if (mu_[j] < most_negative) {
-        most_negative = mu_[j];
-        worst = j;
-      }
-    }
+    const int worst = MostNegativeMultiplier();
     if (worst < 0) break;
     if (changes_ == max_changes_) return false;
     ++changes_;

@@ -89,6 +89,8 @@ class ActiveSetQp final {
   bool SolveWorkingSet();
   /// The id of the most violated constraint outside W, −1 if none.
   int MostViolated() const;
+  /// The working-set position of the most negative multiplier below −kDualTol, −1 if none.
+  int MostNegativeMultiplier() const;
   bool AddToWorkingSet(int id);
   void RemoveFromWorkingSet(int position);
   void WriteSolution(QpPoint* solution);
