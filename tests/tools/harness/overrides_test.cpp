@@ -102,6 +102,37 @@ TEST(OverridesTest, ApplyMergesIntoTheScenarioTreeAndReadsSimAndEpisode) {
   EXPECT_FALSE(original["dgap"]["robot"]["inf_ratio"].IsDefined());
 }
 
+TEST(OverridesTest, EveryFieldTheRecordShowsIsAnOverridableKeyAndBack) {
+  // The record's "config.sim" and the accepted `--set sim.…` keys come from one list.
+  const nlohmann::json recorded = ToJson(sim::SimConfig{});
+  int leaves = 0;
+  for (const auto& [group, value] : recorded.items()) {
+    const auto set = [&](const std::string& key, const nlohmann::json& v) {
+      Overrides o;
+      o.Set("sim." + key + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
+      sim::Scenario scenario = ScenarioWith("");
+      sim::SimConfig sim_config;
+      EpisodeConfig config;
+      EXPECT_NO_THROW(o.Apply(&scenario, &sim_config, &config)) << key;
+      EXPECT_EQ(ToJson(sim_config), recorded) << key;
+      ++leaves;
+    };
+    if (!value.is_object()) {
+      set(group, value);
+      continue;
+    }
+    for (const auto& [name, leaf] : value.items()) set(group + "." + name, leaf);
+  }
+  EXPECT_GE(leaves, 30);
+  Overrides o;
+  o.Set("sim.pedestrians.leg_offset=0.07");
+  sim::Scenario scenario = ScenarioWith("");
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  o.Apply(&scenario, &sim_config, &config);
+  EXPECT_EQ(ToJson(sim_config)["pedestrians"]["leg_offset"], 0.07);
+}
+
 TEST(OverridesTest, NoOverridesLeaveEverythingAsItWas) {
   const Overrides o;
   sim::Scenario scenario = ScenarioWith("dgap: {robot: {max_vel_x: 0.7}}\n");

@@ -2,60 +2,46 @@
 #include "dgap/tools/episode_record.hpp"
 
 #include <filesystem>
+#include <string>
+#include <type_traits>
 
+#include "config_fields.hpp"
 #include "dgap/tools/overrides.hpp"
 #include "dgap/tools/provenance.hpp"
 
 namespace dgap::tools {
 
+namespace {
+
+/// Writes visit(key, field) as json[group][name] (or json[name] for a plain key).
+struct JsonWriter {
+  nlohmann::json* out;
+  template <class T>
+  void operator()(const std::string& key, const T& value) const {
+    const std::size_t dot = key.find('.');
+    nlohmann::json& slot =
+        dot == std::string::npos ? (*out)[key] : (*out)[key.substr(0, dot)][key.substr(dot + 1)];
+    if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
+      slot = value == sim::PedestrianBody::kDisc ? "disc" : "legs";
+    } else {
+      slot = value;
+    }
+  }
+};
+
+}  // namespace
+
 nlohmann::json ToJson(const sim::SimConfig& c) {
-  const auto& r = c.robot;
-  const auto& l = c.laser;
-  const auto& p = c.pedestrians;
-  return {
-      {"physics_dt", c.physics_dt},
-      {"robot",
-       {{"radius", r.radius},
-        {"max_speed", r.max_speed},
-        {"max_yaw_rate", r.max_yaw_rate},
-        {"velocity_gain", r.velocity_gain},
-        {"max_accel", r.max_accel},
-        {"max_yaw_accel", r.max_yaw_accel}}},
-      {"laser",
-       {{"beams", l.beams},
-        {"range_max", l.range_max},
-        {"range_min", l.range_min},
-        {"noise_stddev", l.noise_stddev}}},
-      {"pedestrians",
-       {{"v0", p.v0},
-        {"run_factor", p.run_factor},
-        {"run_toggle_probability", p.run_toggle_probability},
-        {"run_toggle_period", p.run_toggle_period},
-        {"tau", p.tau},
-        {"arrival_radius", p.arrival_radius},
-        {"radius", p.radius},
-        {"body", p.body == sim::PedestrianBody::kDisc ? "disc" : "legs"},
-        {"leg_radius", p.leg_radius},
-        {"social_factor", p.social_factor},
-        {"obstacle_factor", p.obstacle_factor},
-        {"random_factor", p.random_factor},
-        {"neighbour_range", p.neighbour_range},
-        {"react_to_robot", p.react_to_robot},
-        {"plan_around_walls", p.plan_around_walls},
-        {"stuck_period", p.stuck_period},
-        {"stuck_window", p.stuck_window},
-        {"stuck_mean_speed_sq", p.stuck_mean_speed_sq},
-        {"stuck_backoff", p.stuck_backoff}}},
-  };
+  nlohmann::json out = nlohmann::json::object();
+  VisitSimFields(c, JsonWriter{&out});
+  return out;
 }
 
 nlohmann::json ToJson(const EpisodeConfig& c, const ControllerRates& rates) {
-  return {{"scan_rate", rates.scan},
-          {"plan_rate", rates.plan},
-          {"control_rate", rates.control},
-          {"goal_radius", c.goal_radius},
-          {"personal_space", c.personal_space},
-          {"sample_rate", c.sample_rate}};
+  nlohmann::json out = {
+      {"scan_rate", rates.scan}, {"plan_rate", rates.plan}, {"control_rate", rates.control}};
+  VisitEpisodeFields(c, JsonWriter{&out});
+  return out;
 }
 
 nlohmann::json DefaultRunConfig() {
