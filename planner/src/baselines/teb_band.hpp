@@ -58,10 +58,18 @@ struct TebSolveOutcome {
   int iterations{0};
 };
 
-/// Ceres behind a pImpl: residual blocks created once for every index (max_samples), the
-/// Problem rebuilt only when the band's pose count or final-goal flag changes.
+/// The band's least-squares solver: one backend per TebConfig::solver, "banded" (a banded
+/// Levenberg-Marquardt, teb_banded.cpp) or "ceres" (teb_ceres.cpp: residual blocks created once
+/// for every index (max_samples), the Problem rebuilt only when the band's pose count or
+/// final-goal flag changes).
 class TebSolver final {
  public:
+  class Backend {
+   public:
+    virtual ~Backend() = default;
+    virtual TebSolveOutcome Solve() noexcept = 0;
+  };
+
   TebSolver(const TebConfig& config, TebBand* band);
   ~TebSolver();
   TebSolver(const TebSolver&) = delete;
@@ -69,11 +77,13 @@ class TebSolver final {
 
   /// Optimises the band in place from its current state (a warm start) and sets its cost
   /// and obstacle_cost. Never throws; on failure the band is left as it was.
-  TebSolveOutcome Solve() noexcept;
+  TebSolveOutcome Solve() noexcept { return backend_->Solve(); }
 
  private:
-  class Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Backend> backend_;
 };
+
+std::unique_ptr<TebSolver::Backend> MakeCeresTebBackend(const TebConfig& config, TebBand* band);
+std::unique_ptr<TebSolver::Backend> MakeBandedTebBackend(const TebConfig& config, TebBand* band);
 
 }  // namespace dgap::baselines

@@ -178,9 +178,9 @@ double TebBand::Duration() const {
   return t;
 }
 
-class TebSolver::Impl {
+class CeresBackend final : public TebSolver::Backend {
  public:
-  Impl(const TebConfig& config, TebBand* band) : config_(config), band_(band) {
+  CeresBackend(const TebConfig& config, TebBand* band) : config_(config), band_(band) {
     const int n = config.max_samples;
     const int k = config.obstacles_per_pose;
     const double eps = config.penalty_epsilon;
@@ -217,7 +217,7 @@ class TebSolver::Impl {
     options_.minimizer_progress_to_stdout = false;
   }
 
-  TebSolveOutcome Solve() noexcept {
+  TebSolveOutcome Solve() noexcept override {
     TebSolveOutcome outcome;
     TebBand& b = *band_;
     if (b.segments() < 1) return outcome;
@@ -323,9 +323,8 @@ class TebSolver::Impl {
   bool built_final_goal_{false};
 };
 
-TebSolver::TebSolver(const TebConfig& config, TebBand* band)
-    : impl_(std::make_unique<Impl>(config, band)) {}
-TebSolver::~TebSolver() = default;
-TebSolveOutcome TebSolver::Solve() noexcept { return impl_->Solve(); }
+std::unique_ptr<TebSolver::Backend> MakeCeresTebBackend(const TebConfig& config, TebBand* band) {
+  return std::make_unique<CeresBackend>(config, band);
+}
 
 }  // namespace dgap::baselines

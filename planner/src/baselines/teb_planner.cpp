@@ -84,6 +84,7 @@ std::vector<std::string> Validate(const TebConfig& c) {
           "in [1, 100]", c.no_outer_iterations, &e);
   Require(c.no_inner_iterations >= 1 && c.no_inner_iterations <= 1000, "no_inner_iterations",
           "in [1, 1000]", c.no_inner_iterations, &e);
+  Require(c.solver == "banded" || c.solver == "ceres", "solver", "banded or ceres", c.solver, &e);
   Require(c.max_number_classes >= 1 && c.max_number_classes <= 16, "max_number_classes",
           "in [1, 16]", c.max_number_classes, &e);
   Require(Positive(c.selection_cost_hysteresis), "selection_cost_hysteresis", "> 0",
@@ -164,6 +165,11 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig
     obstacle_count[i] = count;
   }
 }
+
+TebSolver::TebSolver(const TebConfig& config, TebBand* band)
+    : backend_(config.solver == "ceres" ? MakeCeresTebBackend(config, band)
+                                        : MakeBandedTebBackend(config, band)) {}
+TebSolver::~TebSolver() = default;
 
 TebPlanner::TebPlanner(const TebConfig& config)
     : config_(Validated(config)), roadmap_(std::make_unique<TebRoadmap>(config_)) {

@@ -82,6 +82,10 @@ struct TebConfig {
   /// band after this many iterations is used even if not converged (status kMaxIter). With
   /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
   int no_inner_iterations{5};
+  /// Least-squares backend of every band: "banded" (Levenberg-Marquardt on a banded LDLᵀ of
+  /// JᵀJ, no allocation per call) or "ceres" (Ceres' LM, sparse normal Cholesky). Not in the
+  /// original, which uses g2o [-].
+  std::string solver{"banded"};
   /// Explore homotopy classes: several bands, the best one followed (original true). On all
   /// 150 episodes: hospitals 18/3/4 (ours) and 18/6/1 (Arena's) against 18/5/2 and 14/9/2
   /// with one band (README) [-].
@@ -137,6 +141,7 @@ void VisitFields(Config& c,
   visit("weight_obstacle", c.weight_obstacle);
   visit("no_outer_iterations", c.no_outer_iterations);
   visit("no_inner_iterations", c.no_inner_iterations);
+  visit("solver", c.solver);
   visit("enable_homotopy_class_planning", c.enable_homotopy_class_planning);
   visit("max_number_classes", c.max_number_classes);
   visit("selection_cost_hysteresis", c.selection_cost_hysteresis);

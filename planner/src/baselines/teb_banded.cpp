@@ -1,0 +1,546 @@
+// SPDX-License-Identifier: MIT
+// The TEB band on a banded Levenberg-Marquardt solver (teb.solver: banded): the same variables
+// and residuals as the Ceres backend (teb_ceres.cpp, terms from teb_terms.hpp), but JᵀJ is
+// assembled straight into a band matrix (every residual block touches poses i−1, i, i+1) and
+// factored by a banded LDLᵀ in O(n·w²): no sparse symbolic analysis, no per-call allocation.
+// The iteration follows Ceres' trust-region LM (radius update on the gain ratio, the same
+// tolerances and Jacobi-scaled damping). The bound ΔT ≥ kMinTimeDiff is kept by an active set:
+// an interval at its bound whose gradient points outward is held for the step, the others are
+// solved for, and the step is projected onto the box.
+#include "teb_banded.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "teb_band.hpp"
+#include "teb_terms.hpp"
+
+namespace dgap::baselines {
+
+BandedSpdMatrix::BandedSpdMatrix(int capacity, int bandwidth)
+    : capacity_(capacity),
+      w_(bandwidth),
+      a_(static_cast<std::size_t>(capacity) * (bandwidth + 1), 0.0) {}
+
+void BandedSpdMatrix::Reset(int n) {
+  n_ = std::min(n, capacity_);
+  std::fill(a_.begin(), a_.begin() + static_cast<std::ptrdiff_t>(n_) * (w_ + 1), 0.0);
+}
+
+double BandedSpdMatrix::Get(int r, int c) const {
+  if (r < c) std::swap(r, c);
+  return r - c <= w_ ? At(r, c) : 0.0;
+}
+
+void BandedSpdMatrix::FixVariable(int j) {
+  for (int c = std::max(0, j - w_); c < j; ++c) At(j, c) = 0.0;
+  for (int r = j + 1; r <= std::min(n_ - 1, j + w_); ++r) At(r, j) = 0.0;
+  At(j, j) = 1.0;
+}
+
+void BandedSpdMatrix::Multiply(const double* x, double* y) const {
+  std::fill(y, y + n_, 0.0);
+  for (int c = 0; c < n_; ++c) {
+    y[c] += At(c, c) * x[c];
+    for (int r = c + 1; r <= std::min(n_ - 1, c + w_); ++r) {
+      const double a = At(r, c);
+      y[r] += a * x[c];
+      y[c] += a * x[r];
+    }
+  }
+}
+
+void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
+  n_ = std::min(other.n_, capacity_);
+  const auto count = static_cast<std::ptrdiff_t>(n_) * (w_ + 1);
+  std::copy(other.a_.begin(), other.a_.begin() + count, a_.begin());
+}
+
+bool BandedSpdMatrix::Factor() {
+  // Column by column: d_j = a_jj − Σ_k l_jk² d_k, l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, with k
+  // over the band (k ≥ i − w), which is all the fill an LDLᵀ of a band matrix has.
+  for (int j = 0; j < n_; ++j) {
+    const int k0 = std::max(0, j - w_);
+    double d = At(j, j);
+    for (int k = k0; k < j; ++k) {
+      const double l = At(j, k);
+      d -= l * l * At(k, k);
+    }
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    At(j, j) = d;
+    const int last = std::min(n_ - 1, j + w_);
+    for (int i = j + 1; i <= last; ++i) {
+      double s = At(i, j);
+      for (int k = std::max(k0, i - w_); k < j; ++k) s -= At(i, k) * At(j, k) * At(k, k);
+      At(i, j) = s / d;
+    }
+  }
+  return true;
+}
+
+void BandedSpdMatrix::Solve(double* b) const {
+  for (int i = 0; i < n_; ++i) {
+    double s = b[i];
+    for (int k = std::max(0, i - w_); k < i; ++k) s -= At(i, k) * b[k];
+    b[i] = s;
+  }
+  for (int i = 0; i < n_; ++i) b[i] /= At(i, i);
+  for (int i = n_ - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int k = i + 1; k <= std::min(n_ - 1, i + w_); ++k) s -= At(k, i) * b[k];
+    b[i] = s;
+  }
+}
+
+namespace {
+
+/// Variables per pose (x, y, ΔT after it); the last pose's ΔT is unused.
+constexpr int kBlock = 3;
+/// Scalar half-bandwidth of JᵀJ: a residual block on poses i−1..i+1 couples variable
+/// 3(i−1) with 3(i+1) + 1.
+constexpr int kBandwidth = 8;
+
+// Ceres' defaults for its trust-region Levenberg-Marquardt, which this backend follows.
+constexpr double kInitialRadius = 1e4;
+constexpr double kMaxRadius = 1e16;
+constexpr double kMinRadius = 1e-32;
+constexpr double kMinDiagonal = 1e-6;
+constexpr double kMaxDiagonal = 1e32;
+constexpr double kMinRelativeDecrease = 1e-3;
+constexpr double kFunctionTolerance = 1e-6;
+constexpr double kGradientTolerance = 1e-10;
+constexpr double kParameterTolerance = 1e-8;
+constexpr int kMaxConsecutiveInvalidSteps = 5;
+constexpr double kSufficientDecrease = 1e-4;
+constexpr double kMaxContraction = 1e-3;
+constexpr double kMinContraction = 0.6;
+constexpr int kMaxLineSearchIterations = 20;
+constexpr double kMinLineSearchStep = 1e-9;
+
+/// Most residuals of one term (the obstacle points of a pose: obstacles_per_pose ≤ 32).
+constexpr int kMaxRows = 32;
+
+class BandedBackend final : public TebSolver::Backend {
+ public:
+  BandedBackend(const TebConfig& config, TebBand* band)
+      : band_(band),
+        k_(config.obstacles_per_pose),
+        max_iterations_(config.no_inner_iterations),
+        hessian_(kBlock * config.max_samples, kBandwidth),
+        factor_(kBlock * config.max_samples, kBandwidth) {
+    const double eps = config.penalty_epsilon;
+    segment_ = {std::sqrt(config.weight_optimaltime), std::sqrt(config.weight_max_vel_x),
+                std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)};
+    sqrt_acceleration_ = std::sqrt(config.weight_acc_lim_x);
+    acceleration_limit_ = config.acc_lim_x - eps;
+    sqrt_obstacle_ = std::sqrt(config.weight_obstacle);
+    clearance_ = config.robot_radius + config.min_obstacle_dist + eps;
+    const auto size = static_cast<std::size_t>(kBlock * config.max_samples);
+    for (auto* v : {&x_, &candidate_, &gradient_, &scale_, &step_, &work_}) v->assign(size, 0.0);
+    held_.assign(size, 0);
+  }
+
+  TebSolveOutcome Solve() noexcept override {
+    TebSolveOutcome outcome;
+    TebBand& b = *band_;
+    n_ = b.segments();
+    if (n_ < 1) return outcome;
+    m_ = kBlock * n_;  // variables of poses 0..n−1; pose n is constant
+    Pack();
+    double cost = Evaluate(x_.data(), gradient_.data(), true);
+    if (!std::isfinite(cost)) {
+      outcome.status = SolveStatus::kFailed;
+      return outcome;
+    }
+    for (int j = 0; j < m_; ++j) {  // Ceres' Jacobi scaling, fixed at the start point
+      scale_[j] = 1.0 / (1.0 + std::sqrt(std::max(hessian_.At(j, j), 0.0)));
+    }
+    double radius = kInitialRadius;
+    double decrease_factor = 2.0;
+    int invalid = 0;
+    outcome.status = SolveStatus::kMaxIter;
+    bool done = ProjectedGradientNorm() <= kGradientTolerance;
+    if (done) outcome.status = SolveStatus::kSolved;
+    auto reject = [&] {
+      radius /= decrease_factor;
+      decrease_factor *= 2.0;
+    };
+    while (!done && outcome.iterations < max_iterations_) {
+      ++outcome.iterations;
+      double model_change = 0.0;
+      const bool valid = Step(radius, &model_change);
+      if (!valid) {
+        if (++invalid >= kMaxConsecutiveInvalidSteps) {
+          outcome.status = SolveStatus::kFailed;
+          break;
+        }
+        reject();
+        if (radius < kMinRadius) break;
+        continue;
+      }
+      invalid = 0;
+      const double candidate_cost = LineSearch(cost);
+      // Parameter tolerance on the projected step, as Ceres tests it before acceptance.
+      double x_norm = 0.0, step_norm = 0.0;
+      for (int j = 0; j < m_; ++j) {
+        x_norm += x_[j] * x_[j];
+        const double d = candidate_[j] - x_[j];
+        step_norm += d * d;
+      }
+      if (std::sqrt(step_norm) <= kParameterTolerance * (std::sqrt(x_norm) + kParameterTolerance)) {
+        outcome.status = SolveStatus::kSolved;
+        break;
+      }
+      const double change = std::isfinite(candidate_cost)
+                                ? cost - candidate_cost
+                                : -std::numeric_limits<double>::infinity();
+      if (std::fabs(change) <= kFunctionTolerance * cost) {
+        outcome.status = SolveStatus::kSolved;
+        break;
+      }
+      const double rho = change / model_change;
+      if (rho > kMinRelativeDecrease) {
+        std::copy(candidate_.begin(), candidate_.begin() + m_, x_.begin());
+        cost = Evaluate(x_.data(), gradient_.data(), true);
+        radius =
+            std::min(kMaxRadius, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
+        decrease_factor = 2.0;
+        if (ProjectedGradientNorm() <= kGradientTolerance) {
+          outcome.status = SolveStatus::kSolved;
+          break;
+        }
+      } else {
+        reject();
+      }
+      if (radius < kMinRadius) {
+        outcome.status = SolveStatus::kSolved;  // Ceres: converged, the radius collapsed
+        break;
+      }
+    }
+    if (outcome.status == SolveStatus::kFailed) return outcome;  // the band is left as it was
+    Unpack();
+    Costs(2.0 * cost);
+    return outcome;
+  }
+
+ private:
+  /// Adds one term's rows to JᵀJ and Jᵀr: row `row` of the Jacobian at jacobian + row·stride,
+  /// its entries over the variables `index[0..vars)` (−1: constant, skipped).
+  void Accumulate(const double* r, const double* jacobian, int rows, int stride, const int* index,
+                  int vars) {
+    int nz_index[8];
+    double nz_value[8];
+    for (int row = 0; row < rows; ++row) {
+      int nz = 0;
+      for (int v = 0; v < vars; ++v) {
+        const double j = jacobian[row * stride + v];
+        if (j == 0.0 || index[v] < 0) continue;
+        nz_index[nz] = index[v];
+        nz_value[nz++] = j;
+      }
+      for (int a = 0; a < nz; ++a) {
+        into_gradient_[nz_index[a]] += nz_value[a] * r[row];
+        if (!into_hessian_) continue;
+        for (int c = 0; c <= a; ++c) {
+          const int p = nz_index[a], q = nz_index[c];
+          hessian_.At(std::max(p, q), std::min(p, q)) += nz_value[a] * nz_value[c];
+        }
+      }
+    }
+  }
+
+  /// ½ Σ r² at x (kBlock entries per pose, poses 0..n); with `gradient` also Jᵀr into it (m_
+  /// entries) and, with `hessian`, JᵀJ into hessian_.
+  double Evaluate(const double* x, double* gradient, bool hessian) {
+    const bool jacobian = gradient != nullptr;
+    into_gradient_ = gradient;
+    into_hessian_ = jacobian && hessian;
+    if (jacobian) std::fill(gradient, gradient + m_, 0.0);
+    if (into_hessian_) hessian_.Reset(m_);
+    const TebBand& b = *band_;
+    // A variable's index in the system, −1 for the fixed p_0 and the constant pose n.
+    auto var = [&](int pose, int entry) {
+      if (pose >= n_ || (pose == 0 && entry < 2)) return -1;
+      return kBlock * pose + entry;
+    };
+    double sum = 0.0;
+    double r[kMaxRows];
+    double jl[kMaxRows * 8];
+    double j1[10], j2[10], j3[4], jt1[5], jt2[2], jo[2 * kMaxRows];
+    auto add = [&](int rows) {
+      for (int i = 0; i < rows; ++i) sum += r[i] * r[i];
+    };
+    for (int i = 1; i <= n_; ++i) {
+      const double* pa = x + kBlock * (i - 1);
+      const double* pb = x + kBlock * i;
+      // Local variables: x, y, ΔT of pose i−1; x, y, ΔT of pose i; x, y of pose i+1.
+      const int index[8] = {var(i - 1, 0), var(i - 1, 1), var(i - 1, 2), var(i, 0),
+                            var(i, 1),     var(i, 2),     var(i + 1, 0), var(i + 1, 1)};
+      // The segment i−1 → i.
+      teb_terms::Segment(segment_, pa, pb, pa[2], r, jacobian ? j1 : nullptr,
+                         jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
+      add(5);
+      if (jacobian) {
+        for (int row = 0; row < 5; ++row) {
+          double* l = jl + 8 * row;
+          l[0] = j1[2 * row];
+          l[1] = j1[2 * row + 1];
+          l[2] = jt1[row];
+          l[3] = j2[2 * row];
+          l[4] = j2[2 * row + 1];
+          l[5] = l[6] = l[7] = 0.0;
+        }
+        Accumulate(r, jl, 5, 8, index, 6);
+      }
+      if (i == n_) {  // the end: the stop at the global goal
+        if (b.final_goal) {
+          teb_terms::GoalAcceleration(sqrt_acceleration_, acceleration_limit_, pa, pb, pa[2], r,
+                                      jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
+                                      jacobian ? jt1 : nullptr);
+          add(2);
+          if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+        }
+        break;
+      }
+      const double* pc = x + kBlock * (i + 1);
+      teb_terms::Acceleration(sqrt_acceleration_, acceleration_limit_, pa, pb, pc, pa[2], pb[2], r,
+                              jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
+                              jacobian ? j3 : nullptr, jacobian ? jt1 : nullptr,
+                              jacobian ? jt2 : nullptr);
+      add(2);
+      if (jacobian) {
+        for (int row = 0; row < 2; ++row) {
+          double* l = jl + 8 * row;
+          l[0] = j1[2 * row];
+          l[1] = j1[2 * row + 1];
+          l[2] = jt1[row];
+          l[3] = j2[2 * row];
+          l[4] = j2[2 * row + 1];
+          l[5] = jt2[row];
+          l[6] = j3[2 * row];
+          l[7] = j3[2 * row + 1];
+        }
+        Accumulate(r, jl, 2, 8, index, 8);
+      }
+      if (k_ > 0) {
+        teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
+                             b.obstacles[static_cast<std::size_t>(i) * k_].data(), pb, r,
+                             jacobian ? jo : nullptr);
+        add(k_);
+        if (jacobian) Accumulate(r, jo, k_, 2, index + 3, 2);
+      }
+      if (i == 1) {
+        teb_terms::StartAcceleration(sqrt_acceleration_, acceleration_limit_, b.v_start.data(), pa,
+                                     pb, pa[2], r, jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
+                                     jacobian ? jt1 : nullptr);
+        add(2);
+        if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+      }
+    }
+    if (into_hessian_) {
+      // p_0 is fixed: its rows are the identity's (nothing was added to them).
+      hessian_.At(0, 0) = 1.0;
+      hessian_.At(1, 1) = 1.0;
+    }
+    return 0.5 * sum;
+  }
+
+  /// Two residuals on (p_{i−1}, ΔT_{i−1}) and p_i: the start and goal accelerations.
+  void AccumulateTwoPoses(const double* r, const double* j1, const double* jt, const double* j2,
+                          const int* index) {
+    double jl[2 * 5];
+    for (int row = 0; row < 2; ++row) {
+      double* l = jl + 5 * row;
+      l[0] = j1[2 * row];
+      l[1] = j1[2 * row + 1];
+      l[2] = jt[row];
+      l[3] = j2[2 * row];
+      l[4] = j2[2 * row + 1];
+    }
+    Accumulate(r, jl, 2, 5, index, 5);
+  }
+
+  /// Whether variable j is an interval (ΔT_i).
+  static bool IsInterval(int j) { return j % kBlock == 2; }
+  static bool IsFixed(int j) { return j < 2; }
+
+  /// ‖x − P(x − g)‖∞ over the free variables, P the projection onto ΔT ≥ kMinTimeDiff.
+  double ProjectedGradientNorm() const {
+    double norm = 0.0;
+    for (int j = 2; j < m_; ++j) {
+      double moved = x_[j] - gradient_[j];
+      if (IsInterval(j)) moved = std::max(moved, TebBand::kMinTimeDiff);
+      norm = std::max(norm, std::fabs(x_[j] - moved));
+    }
+    return norm;
+  }
+
+  /// The LM step at `radius` into candidate_ (projected onto the box), and its model cost
+  /// change −(gᵀδ + ½δᵀJᵀJδ) of the projected δ. False if the step is invalid.
+  bool Step(double radius, double* model_change) {
+    factor_.CopyFrom(hessian_);
+    for (int j = 0; j < m_; ++j) {
+      held_[j] =
+          IsFixed(j) || (IsInterval(j) && x_[j] <= TebBand::kMinTimeDiff && gradient_[j] > 0.0);
+    }
+    for (int j = 0; j < m_; ++j) {
+      if (held_[j]) {
+        factor_.FixVariable(j);
+        step_[j] = 0.0;
+        continue;
+      }
+      // Ceres' LM diagonal on the Jacobi-scaled problem, diag(JᵀJ) clamped, over the radius.
+      const double s2 = scale_[j] * scale_[j];
+      const double d = std::clamp(hessian_.At(j, j) * s2, kMinDiagonal, kMaxDiagonal) / s2;
+      factor_.At(j, j) += d / radius;
+      step_[j] = -gradient_[j];
+    }
+    if (!factor_.Factor()) return false;
+    factor_.Solve(step_.data());
+    for (int j = 0; j < m_; ++j) {
+      if (!std::isfinite(step_[j])) return false;
+    }
+    hessian_.Multiply(step_.data(), work_.data());
+    double change = 0.0;
+    for (int j = 0; j < m_; ++j) change -= step_[j] * (gradient_[j] + 0.5 * work_[j]);
+    *model_change = change;
+    return change > 0.0;
+  }
+
+  /// candidate_ = P(x + α·step) for the projection P onto the box, α from 1 backtracked until
+  /// Armijo's sufficient decrease holds, as Ceres' projected line search on bounded problems:
+  /// each trial α the minimiser of the cubic through φ(0), φ'(0), φ(α), φ'(α) (φ(t) the cost
+  /// at P(x + t·step)) within [kMaxContraction·α, kMinContraction·α]. Keeps α = 1 if the search
+  /// fails. Returns the candidate's cost.
+  double LineSearch(double cost) {
+    double slope = 0.0;  // φ'(0) = gᵀ·step
+    double step_max = 0.0;
+    for (int j = 0; j < m_; ++j) {
+      slope += gradient_[j] * step_[j];
+      step_max = std::max(step_max, std::fabs(step_[j]));
+    }
+    std::copy(x_.begin() + m_, x_.begin() + m_ + kBlock, candidate_.begin() + m_);  // pose n
+    double alpha = 1.0;
+    double full_cost = 0.0;
+    for (int iteration = 0;; ++iteration) {
+      for (int j = 0; j < m_; ++j) {
+        double c = x_[j] + alpha * step_[j];
+        if (IsInterval(j)) c = std::max(c, TebBand::kMinTimeDiff);
+        candidate_[j] = c;
+      }
+      const double phi = Evaluate(candidate_.data(), work_.data(), false);
+      if (iteration == 0) full_cost = phi;
+      const bool finite = std::isfinite(phi);
+      if (finite && phi <= cost + kSufficientDecrease * alpha * slope) return phi;
+      if (iteration + 1 >= kMaxLineSearchIterations) break;
+      const double lo = kMaxContraction * alpha;
+      const double hi = kMinContraction * alpha;
+      double next = std::clamp(0.5 * alpha, lo, hi);
+      if (finite) {
+        double d = 0.0;  // φ'(α)
+        for (int j = 0; j < m_; ++j) d += work_[j] * step_[j];
+        next = CubicMinimiser(cost, slope, alpha, phi, d, lo, hi);
+      }
+      if (!(next * step_max >= kMinLineSearchStep)) break;
+      alpha = next;
+    }
+    for (int j = 0; j < m_; ++j) {  // failed: the full projected step
+      double c = x_[j] + step_[j];
+      if (IsInterval(j)) c = std::max(c, TebBand::kMinTimeDiff);
+      candidate_[j] = c;
+    }
+    return full_cost;
+  }
+
+  /// The minimiser over [lo, hi] of the cubic p with p(0) = f0, p'(0) = g0, p(a) = fa,
+  /// p'(a) = ga: the better of the bounds and the stationary points inside.
+  static double CubicMinimiser(double f0, double g0, double a, double fa, double ga, double lo,
+                               double hi) {
+    const double e = fa - f0 - g0 * a;
+    const double c3 = ((ga - g0) * a - 2.0 * e) / (a * a * a);
+    const double c2 = (3.0 * e - (ga - g0) * a) / (a * a);
+    auto p = [&](double t) { return ((c3 * t + c2) * t + g0) * t; };
+    double best = lo;
+    double best_value = p(lo);
+    auto consider = [&](double t) {
+      if (!(t >= lo && t <= hi)) return;
+      const double v = p(t);
+      if (v < best_value) {
+        best = t;
+        best_value = v;
+      }
+    };
+    consider(hi);
+    // p'(t) = 3c3·t² + 2c2·t + g0.
+    if (c3 != 0.0) {
+      const double disc = c2 * c2 - 3.0 * c3 * g0;
+      if (disc >= 0.0) {
+        const double root = std::sqrt(disc);
+        consider((-c2 + root) / (3.0 * c3));
+        consider((-c2 - root) / (3.0 * c3));
+      }
+    } else if (c2 != 0.0) {
+      consider(-g0 / (2.0 * c2));
+    }
+    return best;
+  }
+
+  void Pack() {
+    const TebBand& b = *band_;
+    for (int i = 0; i <= n_; ++i) {
+      double* s = x_.data() + kBlock * i;
+      s[0] = b.poses[i].x();
+      s[1] = b.poses[i].y();
+      s[2] = i < n_ ? std::max(b.time_diffs[i], TebBand::kMinTimeDiff) : 0.0;
+    }
+  }
+
+  void Unpack() {
+    TebBand& b = *band_;
+    for (int i = 0; i <= n_; ++i) {
+      const double* s = x_.data() + kBlock * i;
+      if (i > 0 && i < n_) b.poses[i] = {s[0], s[1]};
+      if (i < n_) b.time_diffs[i] = s[2];
+    }
+  }
+
+  void Costs(double total) {
+    const TebBand& b = *band_;
+    double obstacle = 0.0;
+    double r[kMaxRows];
+    for (int i = 1; i < n_ && k_ > 0; ++i) {
+      teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
+                           b.obstacles[static_cast<std::size_t>(i) * k_].data(), b.poses[i].data(),
+                           r, nullptr);
+      for (int j = 0; j < k_; ++j) obstacle += r[j] * r[j];
+    }
+    band_->cost = total;
+    band_->obstacle_cost = obstacle;
+  }
+
+  TebBand* band_;
+  int k_;
+  int max_iterations_;
+  teb_terms::SegmentWeights segment_{};
+  double sqrt_acceleration_{0.0};
+  double acceleration_limit_{0.0};
+  double sqrt_obstacle_{0.0};
+  double clearance_{0.0};
+  int n_{0};                 ///< segments of the band being solved
+  int m_{0};                 ///< system variables: kBlock·n_
+  BandedSpdMatrix hessian_;  ///< JᵀJ at x_ (p_0's rows the identity's)
+  BandedSpdMatrix factor_;   ///< its damped copy, factored
+  std::vector<double> x_, candidate_, gradient_, scale_, step_, work_;
+  std::vector<char> held_;          ///< variables held for the current step
+  double* into_gradient_{nullptr};  ///< where Accumulate adds Jᵀr
+  bool into_hessian_{false};        ///< whether it adds JᵀJ to hessian_
+};
+
+}  // namespace
+
+std::unique_ptr<TebSolver::Backend> MakeBandedTebBackend(const TebConfig& config, TebBand* band) {
+  return std::make_unique<BandedBackend>(config, band);
+}
+
+}  // namespace dgap::baselines
