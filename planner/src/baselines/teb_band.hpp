@@ -18,6 +18,27 @@ namespace dgap::baselines {
 /// start → goal segment are kept).
 inline constexpr int kTebMaxClusters = 48;
 
+/// The finite scan points bucketed in a uniform grid whose cells are at least
+/// obstacle_cutoff_dist wide: the points within the cutoff of a pose lie in the 3 × 3 cells
+/// around it. Built once per planning call; buffers grow only with the scan's size.
+class TebPointGrid {
+ public:
+  /// Most cells per axis (the cells widen when the points spread farther).
+  static constexpr int kMaxCellsPerAxis = 64;
+
+  void Build(std::span<const Eigen::Vector2d> points, double cutoff);
+  /// Appends to `out` the indices of the points in the cells around p, ascending.
+  void Near(const Eigen::Vector2d& p, std::vector<int>* out) const;
+
+ private:
+  double cell_{1.0};
+  Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};
+  int nx_{0};
+  int ny_{0};
+  std::vector<int> start_;  ///< per cell, its first entry in index_ (CSR, nx·ny + 1)
+  std::vector<int> index_;  ///< point indices, cell by cell, ascending within a cell
+};
+
 struct TebBand {
   /// Lower bound of every ΔT [s].
   static constexpr double kMinTimeDiff = 0.01;
@@ -51,6 +72,15 @@ struct TebBand {
   /// Associates the nearest scan points with every free pose.
   void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
                  std::vector<Eigen::Vector2d>* scratch);
+  /// The same association, the candidates of each pose taken from `grid` (built on `points`)
+  /// instead of from every point: the same points in the same order, so the same result.
+  void Associate(std::span<const Eigen::Vector2d> points, const TebPointGrid& grid,
+                 const TebConfig& config, std::vector<Eigen::Vector2d>* scratch,
+                 std::vector<int>* indices);
+
+ private:
+  /// The nearest obstacles_per_pose of `scratch` at least obstacle_spacing apart, for pose i.
+  void SelectNearest(int i, const TebConfig& config, const std::vector<Eigen::Vector2d>& scratch);
 };
 
 struct TebSolveOutcome {

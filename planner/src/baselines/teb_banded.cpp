@@ -98,8 +98,8 @@ namespace {
 /// Variables per pose (x, y, ΔT after it); the last pose's ΔT is unused.
 constexpr int kBlock = 3;
 /// Scalar half-bandwidth of JᵀJ: a residual block on poses i−1..i+1 couples variable
-/// 3(i−1) with 3(i+1) + 1.
-constexpr int kBandwidth = 8;
+/// 3(i−1) with 3(i+1) + 1 at most (pose i+1's interval is not in it).
+constexpr int kBandwidth = 7;
 
 // Ceres' defaults for its trust-region Levenberg-Marquardt, which this backend follows.
 constexpr double kInitialRadius = 1e4;
@@ -429,7 +429,7 @@ class BandedBackend final : public TebSolver::Backend {
         if (IsInterval(j)) c = std::max(c, TebBand::kMinTimeDiff);
         candidate_[j] = c;
       }
-      const double phi = Evaluate(candidate_.data(), work_.data(), false);
+      double phi = Evaluate(candidate_.data(), nullptr, false);
       if (iteration == 0) full_cost = phi;
       const bool finite = std::isfinite(phi);
       if (finite && phi <= cost + kSufficientDecrease * alpha * slope) return phi;
@@ -438,7 +438,8 @@ class BandedBackend final : public TebSolver::Backend {
       const double hi = kMinContraction * alpha;
       double next = std::clamp(0.5 * alpha, lo, hi);
       if (finite) {
-        double d = 0.0;  // φ'(α)
+        phi = Evaluate(candidate_.data(), work_.data(), false);  // the gradient there too
+        double d = 0.0;                                          // φ'(α)
         for (int j = 0; j < m_; ++j) d += work_[j] * step_[j];
         next = CubicMinimiser(cost, slope, alpha, phi, d, lo, hi);
       }

@@ -4,7 +4,7 @@
 // Private to the TEB planner: a symmetric positive definite band matrix with an in-place LDLᵀ
 // factor, the linear algebra of the banded Levenberg-Marquardt backend (teb_banded.cpp). Every
 // residual block of a band touches the variables of three consecutive poses (x, y, ΔT each),
-// so JᵀJ is block-pentadiagonal: a scalar half-bandwidth of 8 holds it.
+// so JᵀJ is block-pentadiagonal: a scalar half-bandwidth of 7 holds it.
 
 #include <vector>
 

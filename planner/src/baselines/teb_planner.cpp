@@ -120,15 +120,108 @@ Eigen::Vector2d TebResult::VelocityAt(double elapsed, double max_vel) const {
   return Eigen::Vector2d::Zero();
 }
 
+void TebPointGrid::Build(std::span<const Eigen::Vector2d> points, double cutoff) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const Eigen::Vector2d& q : points) {
+    if (!q.allFinite()) continue;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  if (!(lo.x() <= hi.x())) {  // no finite point
+    nx_ = ny_ = 0;
+    start_.assign(1, 0);
+    index_.clear();
+    return;
+  }
+  const double extent = (hi - lo).maxCoeff();
+  cell_ = std::max({cutoff, extent / kMaxCellsPerAxis, 1e-9});
+  origin_ = lo;
+  nx_ = std::min(kMaxCellsPerAxis, static_cast<int>((hi.x() - lo.x()) / cell_) + 1);
+  ny_ = std::min(kMaxCellsPerAxis, static_cast<int>((hi.y() - lo.y()) / cell_) + 1);
+  auto cell_of = [&](const Eigen::Vector2d& q) {
+    const int cx = std::min(nx_ - 1, static_cast<int>((q.x() - origin_.x()) / cell_));
+    const int cy = std::min(ny_ - 1, static_cast<int>((q.y() - origin_.y()) / cell_));
+    return cy * nx_ + cx;
+  };
+  // Counting sort by cell: stable, so the indices stay ascending within each cell.
+  start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  int count = 0;
+  for (const Eigen::Vector2d& q : points) {
+    if (!q.allFinite()) continue;
+    ++start_[cell_of(q) + 1];
+    ++count;
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  index_.resize(static_cast<std::size_t>(count));
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (!points[i].allFinite()) continue;
+    index_[start_[cell_of(points[i])]++] = i;
+  }
+  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
+}
+
+void TebPointGrid::Near(const Eigen::Vector2d& p, std::vector<int>* out) const {
+  if (nx_ == 0 || !p.allFinite()) return;
+  const double fx = std::floor((p.x() - origin_.x()) / cell_);
+  const double fy = std::floor((p.y() - origin_.y()) / cell_);
+  if (fx < -1.0 || fy < -1.0 || fx > nx_ || fy > ny_) return;  // no cell within reach
+  const int cx = static_cast<int>(fx);
+  const int cy = static_cast<int>(fy);
+  const std::size_t first = out->size();
+  for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
+    const int row = y * nx_;
+    const int x0 = std::max(0, cx - 1);
+    const int x1 = std::min(nx_ - 1, cx + 1);
+    if (x0 > x1) continue;
+    // The cells of one row are contiguous in index_.
+    out->insert(out->end(), index_.begin() + start_[row + x0],
+                index_.begin() + start_[row + x1 + 1]);
+  }
+  std::sort(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
+}
+
+void TebBand::SelectNearest(int i, const TebConfig& config,
+                            const std::vector<Eigen::Vector2d>& scratch) {
+  const int k = config.obstacles_per_pose;
+  const double spacing2 = config.obstacle_spacing * config.obstacle_spacing;
+  const Eigen::Vector2d p = poses[i];
+  Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
+  int count = 0;
+  double previous = -1.0;
+  while (count < k) {
+    double best = std::numeric_limits<double>::infinity();
+    int pick = -1;
+    for (int c = 0; c < static_cast<int>(scratch.size()); ++c) {
+      const Eigen::Vector2d& q = scratch[c];
+      const double d2 = (q - p).squaredNorm();
+      if (d2 < previous || d2 >= best) continue;
+      bool crowded = false;
+      for (int j = 0; j < count; ++j) {
+        if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
+          crowded = true;
+          break;
+        }
+      }
+      if (crowded) continue;
+      best = d2;
+      pick = c;
+    }
+    if (pick < 0) break;
+    chosen[count++] = scratch[pick];
+    previous = best;
+  }
+  obstacle_count[i] = count;
+}
+
 void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
                         std::vector<Eigen::Vector2d>* scratch) {
   // Per pose: one pass collecting the points within the cutoff (squared distances), then the
   // nearest `k` of those at least obstacle_spacing apart, as SelectNearestPoints chooses them.
-  const int k = config.obstacles_per_pose;
   const double cutoff2 = config.obstacle_cutoff_dist * config.obstacle_cutoff_dist;
-  const double spacing2 = config.obstacle_spacing * config.obstacle_spacing;
   std::fill(obstacle_count.begin(), obstacle_count.end(), 0);
-  if (k == 0) return;
+  if (config.obstacles_per_pose == 0) return;
   for (int i = 1; i + 1 < static_cast<int>(poses.size()); ++i) {
     const Eigen::Vector2d p = poses[i];
     scratch->clear();
@@ -137,32 +230,28 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig
       if (scratch->size() == scratch->capacity()) break;  // never grows
       scratch->push_back(q);
     }
-    Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
-    int count = 0;
-    double previous = -1.0;
-    while (count < k) {
-      double best = std::numeric_limits<double>::infinity();
-      int pick = -1;
-      for (int c = 0; c < static_cast<int>(scratch->size()); ++c) {
-        const Eigen::Vector2d& q = (*scratch)[c];
-        const double d2 = (q - p).squaredNorm();
-        if (d2 < previous || d2 >= best) continue;
-        bool crowded = false;
-        for (int j = 0; j < count; ++j) {
-          if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
-            crowded = true;
-            break;
-          }
-        }
-        if (crowded) continue;
-        best = d2;
-        pick = c;
-      }
-      if (pick < 0) break;
-      chosen[count++] = (*scratch)[pick];
-      previous = best;
+    SelectNearest(i, config, *scratch);
+  }
+}
+
+void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointGrid& grid,
+                        const TebConfig& config, std::vector<Eigen::Vector2d>* scratch,
+                        std::vector<int>* indices) {
+  const double cutoff2 = config.obstacle_cutoff_dist * config.obstacle_cutoff_dist;
+  std::fill(obstacle_count.begin(), obstacle_count.end(), 0);
+  if (config.obstacles_per_pose == 0) return;
+  for (int i = 1; i + 1 < static_cast<int>(poses.size()); ++i) {
+    const Eigen::Vector2d p = poses[i];
+    scratch->clear();
+    indices->clear();
+    grid.Near(p, indices);
+    for (const int c : *indices) {
+      const Eigen::Vector2d& q = points[c];
+      if (!((q - p).squaredNorm() <= cutoff2)) continue;
+      if (scratch->size() == scratch->capacity()) break;  // never grows
+      scratch->push_back(q);
     }
-    obstacle_count[i] = count;
+    SelectNearest(i, config, *scratch);
   }
 }
 
@@ -172,7 +261,9 @@ TebSolver::TebSolver(const TebConfig& config, TebBand* band)
 TebSolver::~TebSolver() = default;
 
 TebPlanner::TebPlanner(const TebConfig& config)
-    : config_(Validated(config)), roadmap_(std::make_unique<TebRoadmap>(config_)) {
+    : config_(Validated(config)),
+      roadmap_(std::make_unique<TebRoadmap>(config_)),
+      grid_(std::make_unique<TebPointGrid>()) {
   const int slots = config_.max_number_classes + 1;  // one scratch slot for a candidate
   for (int i = 0; i < slots; ++i) {
     bands_.push_back(std::make_unique<TebBand>(config_));
@@ -183,6 +274,7 @@ TebPlanner::TebPlanner(const TebConfig& config)
   clusters_.reserve(static_cast<std::size_t>(kTebMaxClusters));
   polyline_.reserve(1024);
   scratch_.reserve(kMaxAssociationCandidates);
+  indices_.reserve(kMaxAssociationCandidates);
   const auto n = static_cast<std::size_t>(config_.max_samples);
   result_.poses.reserve(n);
   result_.time_diffs.reserve(n);
@@ -263,6 +355,7 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
   }
   goal_ = goal;
   std::fill(optimised_.begin(), optimised_.end(), false);
+  if (config_.obstacles_per_pose > 0) grid_->Build(in.obstacles, config_.obstacle_cutoff_dist);
   for (int i = 0; i < slots; ++i) {
     if (!bands_[i]->active) continue;
     UpdateBand(i, in, goal);
@@ -402,7 +495,7 @@ void TebPlanner::Optimise(int slot, const TebInputs& in) {
   b.iterations = 0;
   for (int outer = 0; outer < config_.no_outer_iterations; ++outer) {
     ResizeBand(slot);
-    b.Associate(in.obstacles, config_, &scratch_);
+    b.Associate(in.obstacles, *grid_, config_, &scratch_, &indices_);
     const TebSolveOutcome outcome = solvers_[slot]->Solve();
     b.iterations += outcome.iterations;
     // Like g2o's fixed iteration count in the original, a used-up inner budget still leaves

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 
+#include "../../../planner/src/baselines/teb_band.hpp"
 #include "support/baseline_scenes.hpp"
 
 namespace dgap::baselines {
@@ -306,6 +308,44 @@ TEST(TebPlannerTest, SelectionHysteresisHoldsTheClassUnlessTheOtherIsCheaperByTh
   r = plan(eager, 0.3);
   EXPECT_TRUE(r.switched);
   EXPECT_LT(SideAt(r, 3.0), 0.0);
+}
+
+TEST(TebPlannerTest, GridAssociationEqualsTheScanOfEveryPoint) {
+  // Points spread wide (so the grid's cells widen beyond the cutoff), some on exact cell
+  // borders, duplicates and non-finite ones; poses inside, at the edge of and beyond the points.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  for (const double cutoff : {0.5, 2.0, 7.0}) {
+    TebConfig config;
+    config.obstacle_cutoff_dist = cutoff;
+    std::vector<Eigen::Vector2d> points;
+    for (int i = 0; i < 600; ++i) points.emplace_back(u(rng), 0.2 * u(rng));
+    for (int i = 0; i < 20; ++i) points.emplace_back(2.0 * i, 0.0);
+    points.push_back(points[5]);
+    points.emplace_back(std::nan(""), 1.0);
+    points.emplace_back(std::numeric_limits<double>::infinity(), 0.0);
+    TebBand a(config), b(config);
+    for (int i = 0; i < config.max_samples; ++i) a.poses.emplace_back(-40.0 + 1.4 * i, 0.1 * i);
+    b.poses = a.poses;
+    TebPointGrid grid;
+    grid.Build(points, cutoff);
+    std::vector<Eigen::Vector2d> scratch;
+    scratch.reserve(2048);
+    std::vector<int> indices;
+    indices.reserve(2048);
+    a.Associate(points, config, &scratch);
+    b.Associate(points, grid, config, &scratch, &indices);
+    int associated = 0;
+    for (int i = 0; i < config.max_samples; ++i) {
+      ASSERT_EQ(a.obstacle_count[i], b.obstacle_count[i]) << cutoff << " " << i;
+      associated += a.obstacle_count[i];
+      for (int j = 0; j < a.obstacle_count[i]; ++j) {
+        const std::size_t at = static_cast<std::size_t>(i * config.obstacles_per_pose + j);
+        EXPECT_EQ(a.obstacles[at], b.obstacles[at]);
+      }
+    }
+    EXPECT_GT(associated, 20);
+  }
 }
 
 }  // namespace

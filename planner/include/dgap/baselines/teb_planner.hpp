@@ -198,6 +198,7 @@ inline bool TebBandUsable(SolveStatus status) {
 struct TebBand;
 class TebSolver;
 class TebRoadmap;
+class TebPointGrid;
 
 /// The TEB planner. One per controller; Plan every planning cycle.
 class TebPlanner final {
@@ -245,6 +246,8 @@ class TebPlanner final {
   std::vector<double> costs_;              ///< selection cost per slot
   std::vector<bool> optimised_;            ///< per slot: optimised in this call
   std::vector<Eigen::Vector2d> scratch_;   ///< SelectNearestPoints output
+  std::unique_ptr<TebPointGrid> grid_;     ///< the call's scan points bucketed for association
+  std::vector<int> indices_;               ///< grid candidates of one pose
   int selected_{-1};                       ///< slot followed since the last call, or −1
   int path_segment_{0};
   Eigen::Vector2d goal_{Eigen::Vector2d::Zero()};
