@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "dgap/baselines/teb_planner.hpp"
@@ -27,7 +28,7 @@ class TebPointGrid {
   static constexpr int kMaxCellsPerAxis = 64;
 
   void Build(std::span<const Eigen::Vector2d> points, double cutoff);
-  /// Appends to `out` the indices of the points in the cells around p, ascending.
+  /// Appends to `out` the indices of the points in the cells around p (cell by cell).
   void Near(const Eigen::Vector2d& p, std::vector<int>* out) const;
 
  private:
@@ -73,10 +74,11 @@ struct TebBand {
   void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
                  std::vector<Eigen::Vector2d>* scratch);
   /// The same association, the candidates of each pose taken from `grid` (built on `points`)
-  /// instead of from every point: the same points in the same order, so the same result.
+  /// instead of from every point: the same result whenever at most capacity() of
+  /// `candidates` points lie within the cutoff of a pose.
   void Associate(std::span<const Eigen::Vector2d> points, const TebPointGrid& grid,
-                 const TebConfig& config, std::vector<Eigen::Vector2d>* scratch,
-                 std::vector<int>* indices);
+                 const TebConfig& config, std::vector<int>* indices,
+                 std::vector<std::pair<double, int>>* candidates);
 
  private:
   /// The nearest obstacles_per_pose of `scratch` at least obstacle_spacing apart, for pose i.

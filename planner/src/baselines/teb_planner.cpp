@@ -169,7 +169,6 @@ void TebPointGrid::Near(const Eigen::Vector2d& p, std::vector<int>* out) const {
   if (fx < -1.0 || fy < -1.0 || fx > nx_ || fy > ny_) return;  // no cell within reach
   const int cx = static_cast<int>(fx);
   const int cy = static_cast<int>(fy);
-  const std::size_t first = out->size();
   for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
     const int row = y * nx_;
     const int x0 = std::max(0, cx - 1);
@@ -179,7 +178,6 @@ void TebPointGrid::Near(const Eigen::Vector2d& p, std::vector<int>* out) const {
     out->insert(out->end(), index_.begin() + start_[row + x0],
                 index_.begin() + start_[row + x1 + 1]);
   }
-  std::sort(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
 }
 
 void TebBand::SelectNearest(int i, const TebConfig& config,
@@ -235,23 +233,48 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebConfig
 }
 
 void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointGrid& grid,
-                        const TebConfig& config, std::vector<Eigen::Vector2d>* scratch,
-                        std::vector<int>* indices) {
+                        const TebConfig& config, std::vector<int>* indices,
+                        std::vector<std::pair<double, int>>* candidates) {
+  // As the scan of every point above, with ties in distance broken by the point's index
+  // explicitly rather than by the scan order, so the grid's cell order does not matter.
+  const int k = config.obstacles_per_pose;
   const double cutoff2 = config.obstacle_cutoff_dist * config.obstacle_cutoff_dist;
+  const double spacing2 = config.obstacle_spacing * config.obstacle_spacing;
   std::fill(obstacle_count.begin(), obstacle_count.end(), 0);
-  if (config.obstacles_per_pose == 0) return;
+  if (k == 0) return;
   for (int i = 1; i + 1 < static_cast<int>(poses.size()); ++i) {
     const Eigen::Vector2d p = poses[i];
-    scratch->clear();
     indices->clear();
     grid.Near(p, indices);
+    candidates->clear();
     for (const int c : *indices) {
-      const Eigen::Vector2d& q = points[c];
-      if (!((q - p).squaredNorm() <= cutoff2)) continue;
-      if (scratch->size() == scratch->capacity()) break;  // never grows
-      scratch->push_back(q);
+      const double d2 = (points[c] - p).squaredNorm();
+      if (!(d2 <= cutoff2)) continue;
+      if (candidates->size() == candidates->capacity()) break;  // never grows
+      candidates->emplace_back(d2, c);
     }
-    SelectNearest(i, config, *scratch);
+    Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
+    int count = 0;
+    std::pair<double, int> previous{-1.0, -1};
+    while (count < k) {
+      std::pair<double, int> best{std::numeric_limits<double>::infinity(), 0};
+      for (const std::pair<double, int>& c : *candidates) {
+        if (c <= previous || !(c < best)) continue;
+        const Eigen::Vector2d& q = points[c.second];
+        bool crowded = false;
+        for (int j = 0; j < count; ++j) {
+          if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
+            crowded = true;
+            break;
+          }
+        }
+        if (!crowded) best = c;
+      }
+      if (!(best.first < std::numeric_limits<double>::infinity())) break;
+      chosen[count++] = points[best.second];
+      previous = best;
+    }
+    obstacle_count[i] = count;
   }
 }
 
@@ -275,6 +298,7 @@ TebPlanner::TebPlanner(const TebConfig& config)
   polyline_.reserve(1024);
   scratch_.reserve(kMaxAssociationCandidates);
   indices_.reserve(kMaxAssociationCandidates);
+  candidates_.reserve(kMaxAssociationCandidates);
   const auto n = static_cast<std::size_t>(config_.max_samples);
   result_.poses.reserve(n);
   result_.time_diffs.reserve(n);
@@ -495,7 +519,7 @@ void TebPlanner::Optimise(int slot, const TebInputs& in) {
   b.iterations = 0;
   for (int outer = 0; outer < config_.no_outer_iterations; ++outer) {
     ResizeBand(slot);
-    b.Associate(in.obstacles, *grid_, config_, &scratch_, &indices_);
+    b.Associate(in.obstacles, *grid_, config_, &indices_, &candidates_);
     const TebSolveOutcome outcome = solvers_[slot]->Solve();
     b.iterations += outcome.iterations;
     // Like g2o's fixed iteration count in the original, a used-up inner budget still leaves

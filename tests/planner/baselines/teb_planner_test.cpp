@@ -333,8 +333,10 @@ TEST(TebPlannerTest, GridAssociationEqualsTheScanOfEveryPoint) {
     scratch.reserve(2048);
     std::vector<int> indices;
     indices.reserve(2048);
+    std::vector<std::pair<double, int>> candidates;
+    candidates.reserve(2048);
     a.Associate(points, config, &scratch);
-    b.Associate(points, grid, config, &scratch, &indices);
+    b.Associate(points, grid, config, &indices, &candidates);
     int associated = 0;
     for (int i = 0; i < config.max_samples; ++i) {
       ASSERT_EQ(a.obstacle_count[i], b.obstacle_count[i]) << cutoff << " " << i;

@@ -25,6 +25,7 @@
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
@@ -248,7 +249,8 @@ class TebPlanner final {
   std::vector<Eigen::Vector2d> scratch_;   ///< SelectNearestPoints output
   std::unique_ptr<TebPointGrid> grid_;     ///< the call's scan points bucketed for association
   std::vector<int> indices_;               ///< grid candidates of one pose
-  int selected_{-1};                       ///< slot followed since the last call, or −1
+  std::vector<std::pair<double, int>> candidates_;  ///< those within the cutoff: (d², index)
+  int selected_{-1};                                ///< slot followed since the last call, or −1
   int path_segment_{0};
   Eigen::Vector2d goal_{Eigen::Vector2d::Zero()};
   TebResult result_;
