@@ -7,8 +7,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "../../planner/src/baselines/teb_band.hpp"
 #include "dgap/baselines/dwa_planner.hpp"
 #include "dgap/baselines/learned_policies.hpp"
+#include "dgap/baselines/teb_planner.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/planner.hpp"
 #include "planner/baselines/learned_test_weights.hpp"
@@ -144,6 +146,36 @@ TEST(PlannerAllocTest, LearnedPolicyCallsDoNotAllocate) {
     trail.Act(y);
   }
   EXPECT_EQ(scope.count(), 0);
+}
+
+TEST(PlannerAllocTest, BandedTebSolvesDoNotAllocate) {
+  // The banded backend sizes every buffer by max_samples in its constructor: solving bands of
+  // any length up to that, with obstacles, allocates nothing.
+  baselines::TebConfig config;
+  config.solver = "banded";
+  baselines::TebBand band(config);
+  baselines::TebSolver solver(config, &band);
+  std::vector<Eigen::Vector2d> scratch;
+  scratch.reserve(2048);
+  const std::vector<Eigen::Vector2d> points{{1.0, 0.3}, {2.0, -0.35}, {3.0, 0.2}, {4.0, 0.5}};
+  long total = 0;
+  int usable = 0;
+  for (const int poses : {12, 60, 30, 3, 45}) {
+    band.poses.clear();
+    band.time_diffs.clear();
+    for (int i = 0; i < poses; ++i) band.poses.emplace_back(5.0 * i / (poses - 1), 0.0);
+    for (int i = 0; i + 1 < poses; ++i) band.time_diffs.push_back(0.3);
+    band.v_start = {0.5, 0.0};
+    band.final_goal = poses % 2 == 0;
+    band.Associate(points, config, &scratch);
+    AllocationScope scope;
+    for (int outer = 0; outer < 4; ++outer) {
+      usable += baselines::TebBandUsable(solver.Solve().status) ? 1 : 0;
+    }
+    total += scope.count();
+  }
+  EXPECT_EQ(total, 0);
+  EXPECT_EQ(usable, 20);
 }
 
 }  // namespace
