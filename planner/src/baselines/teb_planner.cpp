@@ -259,7 +259,11 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointG
     while (count < k) {
       std::pair<double, int> best{std::numeric_limits<double>::infinity(), 0};
       for (const std::pair<double, int>& c : *candidates) {
-        if (c <= previous || !(c < best)) continue;
+        // (d², index) lexicographically above `previous` and below `best`; the distances alone
+        // settle almost every comparison.
+        if (c.first < previous.first || c.first > best.first) continue;
+        if (c.first == previous.first && c.second <= previous.second) continue;
+        if (c.first == best.first && c.second >= best.second) continue;
         const Eigen::Vector2d& q = points[c.second];
         bool crowded = false;
         for (int j = 0; j < count; ++j) {
