@@ -227,11 +227,14 @@ class BandedBackend final : public TebSolver::Backend {
  private:
   /// Adds one term's rows to JᵀJ and Jᵀr: row `row` of the Jacobian at jacobian + row·stride,
   /// its entries over the variables `index[0..vars)` (−1: constant, skipped).
+  /// `index` ascends over its non-negative entries. With `penalty`, a row whose residual is zero
+  /// has a zero Jacobian too (a max(0, ·) penalty inside its interval) and is skipped.
   void Accumulate(const double* r, const double* jacobian, int rows, int stride, const int* index,
-                  int vars) {
+                  int vars, bool penalty) {
     int nz_index[8];
     double nz_value[8];
     for (int row = 0; row < rows; ++row) {
+      if (penalty && r[row] == 0.0) continue;
       int nz = 0;
       for (int v = 0; v < vars; ++v) {
         const double j = jacobian[row * stride + v];
@@ -243,8 +246,7 @@ class BandedBackend final : public TebSolver::Backend {
         into_gradient_[nz_index[a]] += nz_value[a] * r[row];
         if (!into_hessian_) continue;
         for (int c = 0; c <= a; ++c) {
-          const int p = nz_index[a], q = nz_index[c];
-          hessian_.At(std::max(p, q), std::min(p, q)) += nz_value[a] * nz_value[c];
+          hessian_.At(nz_index[a], nz_index[c]) += nz_value[a] * nz_value[c];
         }
       }
     }
@@ -291,7 +293,7 @@ class BandedBackend final : public TebSolver::Backend {
           l[4] = j2[2 * row + 1];
           l[5] = l[6] = l[7] = 0.0;
         }
-        Accumulate(r, jl, 5, 8, index, 6);
+        Accumulate(r, jl, 5, 8, index, 6, false);
       }
       if (i == n_) {  // the end: the stop at the global goal
         if (b.final_goal) {
@@ -321,14 +323,14 @@ class BandedBackend final : public TebSolver::Backend {
           l[6] = j3[2 * row];
           l[7] = j3[2 * row + 1];
         }
-        Accumulate(r, jl, 2, 8, index, 8);
+        Accumulate(r, jl, 2, 8, index, 8, true);
       }
       if (k_ > 0) {
         teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
                              b.obstacles[static_cast<std::size_t>(i) * k_].data(), pb, r,
                              jacobian ? jo : nullptr);
         add(k_);
-        if (jacobian) Accumulate(r, jo, k_, 2, index + 3, 2);
+        if (jacobian) Accumulate(r, jo, k_, 2, index + 3, 2, true);
       }
       if (i == 1) {
         teb_terms::StartAcceleration(sqrt_acceleration_, acceleration_limit_, b.v_start.data(), pa,
@@ -358,7 +360,7 @@ class BandedBackend final : public TebSolver::Backend {
       l[3] = j2[2 * row];
       l[4] = j2[2 * row + 1];
     }
-    Accumulate(r, jl, 2, 5, index, 5);
+    Accumulate(r, jl, 2, 5, index, 5, true);
   }
 
   /// Whether variable j is an interval (ΔT_i).
