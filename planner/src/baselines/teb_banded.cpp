@@ -311,7 +311,7 @@ class BandedBackend final : public TebSolver::Backend {
                               jacobian ? j3 : nullptr, jacobian ? jt1 : nullptr,
                               jacobian ? jt2 : nullptr);
       add(2);
-      if (jacobian) {
+      if (jacobian && (r[0] != 0.0 || r[1] != 0.0)) {  // both inside the limit: nothing to add
         for (int row = 0; row < 2; ++row) {
           double* l = jl + 8 * row;
           l[0] = j1[2 * row];
@@ -325,7 +325,7 @@ class BandedBackend final : public TebSolver::Backend {
         }
         Accumulate(r, jl, 2, 8, index, 8, true);
       }
-      if (k_ > 0) {
+      if (k_ > 0 && b.obstacle_count[i] > 0) {  // no point associated: k zero residuals
         teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
                              b.obstacles[static_cast<std::size_t>(i) * k_].data(), pb, r,
                              jacobian ? jo : nullptr);
