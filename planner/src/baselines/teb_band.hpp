@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "dgap/baselines/teb_planner.hpp"
@@ -17,6 +18,27 @@ namespace dgap::baselines {
 /// Most obstacle clusters taken into the homotopy signature (the nearest to the band's
 /// start → goal segment are kept).
 inline constexpr int kTebMaxClusters = 48;
+
+/// The finite scan points bucketed in a uniform grid whose cells are at least
+/// obstacle_cutoff_dist wide: the points within the cutoff of a pose lie in the 3 × 3 cells
+/// around it. Built once per planning call; buffers grow only with the scan's size.
+class TebPointGrid {
+ public:
+  /// Most cells per axis (the cells widen when the points spread farther).
+  static constexpr int kMaxCellsPerAxis = 64;
+
+  void Build(std::span<const Eigen::Vector2d> points, double cutoff);
+  /// Appends to `out` the indices of the points in the cells around p (cell by cell).
+  void Near(const Eigen::Vector2d& p, std::vector<int>* out) const;
+
+ private:
+  double cell_{1.0};
+  Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};
+  int nx_{0};
+  int ny_{0};
+  std::vector<int> start_;  ///< per cell, its first entry in index_ (CSR, nx·ny + 1)
+  std::vector<int> index_;  ///< point indices, cell by cell, ascending within a cell
+};
 
 struct TebBand {
   /// Lower bound of every ΔT [s].
@@ -51,6 +73,16 @@ struct TebBand {
   /// Associates the nearest scan points with every free pose.
   void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,
                  std::vector<Eigen::Vector2d>* scratch);
+  /// The same association, the candidates of each pose taken from `grid` (built on `points`)
+  /// instead of from every point: the same result whenever at most capacity() of
+  /// `candidates` points lie within the cutoff of a pose.
+  void Associate(std::span<const Eigen::Vector2d> points, const TebPointGrid& grid,
+                 const TebConfig& config, std::vector<int>* indices,
+                 std::vector<std::pair<double, int>>* candidates);
+
+ private:
+  /// The nearest obstacles_per_pose of `scratch` at least obstacle_spacing apart, for pose i.
+  void SelectNearest(int i, const TebConfig& config, const std::vector<Eigen::Vector2d>& scratch);
 };
 
 struct TebSolveOutcome {
@@ -58,10 +90,18 @@ struct TebSolveOutcome {
   int iterations{0};
 };
 
-/// Ceres behind a pImpl: residual blocks created once for every index (max_samples), the
-/// Problem rebuilt only when the band's pose count or final-goal flag changes.
+/// The band's least-squares solver: one backend per TebConfig::solver, "banded" (a banded
+/// Levenberg-Marquardt, teb_banded.cpp) or "ceres" (teb_ceres.cpp: residual blocks created once
+/// for every index (max_samples), the Problem rebuilt only when the band's pose count or
+/// final-goal flag changes).
 class TebSolver final {
  public:
+  class Backend {
+   public:
+    virtual ~Backend() = default;
+    virtual TebSolveOutcome Solve() noexcept = 0;
+  };
+
   TebSolver(const TebConfig& config, TebBand* band);
   ~TebSolver();
   TebSolver(const TebSolver&) = delete;
@@ -69,11 +109,13 @@ class TebSolver final {
 
   /// Optimises the band in place from its current state (a warm start) and sets its cost
   /// and obstacle_cost. Never throws; on failure the band is left as it was.
-  TebSolveOutcome Solve() noexcept;
+  TebSolveOutcome Solve() noexcept { return backend_->Solve(); }
 
  private:
-  class Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Backend> backend_;
 };
+
+std::unique_ptr<TebSolver::Backend> MakeCeresTebBackend(const TebConfig& config, TebBand* band);
+std::unique_ptr<TebSolver::Backend> MakeBandedTebBackend(const TebConfig& config, TebBand* band);
 
 }  // namespace dgap::baselines

@@ -25,6 +25,7 @@
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
@@ -82,6 +83,10 @@ struct TebConfig {
   /// band after this many iterations is used even if not converged (status kMaxIter). With
   /// no_outer_iterations and max_number_classes this bounds the work of a call [-].
   int no_inner_iterations{5};
+  /// Least-squares backend of every band: "banded" (Levenberg-Marquardt on a banded LDLᵀ of
+  /// JᵀJ, no allocation per call) or "ceres" (Ceres' LM, sparse normal Cholesky). Not in the
+  /// original, which uses g2o [-].
+  std::string solver{"banded"};
   /// Explore homotopy classes: several bands, the best one followed (original true). On all
   /// 150 episodes: hospitals 18/3/4 (ours) and 18/6/1 (Arena's) against 18/5/2 and 14/9/2
   /// with one band (README) [-].
@@ -137,6 +142,7 @@ void VisitFields(Config& c,
   visit("weight_obstacle", c.weight_obstacle);
   visit("no_outer_iterations", c.no_outer_iterations);
   visit("no_inner_iterations", c.no_inner_iterations);
+  visit("solver", c.solver);
   visit("enable_homotopy_class_planning", c.enable_homotopy_class_planning);
   visit("max_number_classes", c.max_number_classes);
   visit("selection_cost_hysteresis", c.selection_cost_hysteresis);
@@ -193,6 +199,7 @@ inline bool TebBandUsable(SolveStatus status) {
 struct TebBand;
 class TebSolver;
 class TebRoadmap;
+class TebPointGrid;
 
 /// The TEB planner. One per controller; Plan every planning cycle.
 class TebPlanner final {
@@ -240,7 +247,10 @@ class TebPlanner final {
   std::vector<double> costs_;              ///< selection cost per slot
   std::vector<bool> optimised_;            ///< per slot: optimised in this call
   std::vector<Eigen::Vector2d> scratch_;   ///< SelectNearestPoints output
-  int selected_{-1};                       ///< slot followed since the last call, or −1
+  std::unique_ptr<TebPointGrid> grid_;     ///< the call's scan points bucketed for association
+  std::vector<int> indices_;               ///< grid candidates of one pose
+  std::vector<std::pair<double, int>> candidates_;  ///< those within the cutoff: (d², index)
+  int selected_{-1};                                ///< slot followed since the last call, or −1
   int path_segment_{0};
   Eigen::Vector2d goal_{Eigen::Vector2d::Zero()};
   TebResult result_;
