@@ -12,12 +12,29 @@ conv3×3 s2 3→16, then one bottleneck per stage instead of two plus an extra (
 32→16→64 s2 at 8², 64→32→128 s2 at 4², each with a 1×1 projection skip), no batch norm,
 global average pooling, concat sub-goal, FC 256; SB3-style heads (policy 256 tanh, value 128
 tanh) over the shared features; a Gaussian over (v_x, v_y) with tanh means.
-Reward (DRL-VO's terms at 10 Hz): +20 at the goal, −20 at the timeout, 3.2·(d_{t−5} − d_t)
-progress, −20 collision, −0.2·(0.675 − d_min) when the nearest return is within 0.675 m,
-a rotation term −0.1 · min(w, 1) when the commanded direction turns faster than 1 rad/s, and
-the velocity-obstacle heading term 0.6·(π/6 − |θ_d − θ_v|): θ_v the direction of the command,
-θ_d the one of 60 evenly spaced headings closest to the sub-goal bearing whose velocity (at
-1 m/s) lies outside every collision cone (radius 0.675 m) of the pedestrians within 7 m.
+Reward: DRL-VO's terms (arrival, progress, collision, obstacle proximity, rotation, the
+velocity-obstacle heading term) with their weights bounded so that crashing is strictly worse
+than timing out. Per control step (10 Hz):
+  +20 at the goal; −20 at a collision; nothing at a timeout, which is a truncation (the value
+  of the final observation is bootstrapped, as in rlca.py);
+  progress 3.2 · (d_{t−1} − d_t), i.e. 3.2 per metre of goal distance gained;
+  proximity −0.004 · (0.675 − d_min) / 0.675 when the nearest return is within 0.675 m;
+  rotation −0.002 · min(w, 1) when the commanded direction turns faster than w = 1 rad/s;
+  VO heading 0.02 · (π/6 − Δ) / (π/6) for Δ ≤ π/6, else −0.004 · (Δ − π/6) / (5π/6), where
+  Δ = |θ_d − θ_v|, θ_v the direction of the command and θ_d the one of 60 evenly spaced
+  headings closest to the sub-goal bearing whose velocity (at 1 m/s) lies outside every
+  collision cone (radius 0.675 m) of the pedestrians within 7 m (0 when the command is under
+  0.05 m/s or no heading is free).
+Differences from DRL-VO and why: DRL-VO pays −20 at a timeout (here 0: with per-step
+penalties on top, a long timeout cost as much as an early crash, and the first trail runs
+learned to crash or drifted from 52 % to 4 % training success); its progress term compares
+with d_{t−5} (3.2 · 5 = 16 per metre summed over an episode, so a collision cost only 1.25 m
+of progress; here 6.25 m, close to rlca's 6 m); its proximity (−0.2 · (0.675 − d_min)),
+rotation (−0.1 · w) and heading (0.6 · (π/6 − Δ), down to −1.57 a step) terms are scaled so
+that the per-step penalties sum to at most 0.01, i.e. ≤ 9 over the longest training episode
+(900 steps) and ≤ 1 discounted at γ = 0.99, far below the collision's 20; the heading term's
+positive side is capped at 0.02 a step so that heading the right way without arriving cannot
+pay more than arriving.
 """
 
 import math
@@ -109,7 +126,9 @@ def vo_heading_term(subgoal, peds, count, action):
     diff = np.where(free, diff, np.inf)
     theta_d = HEADINGS[np.argmin(diff, axis=1)]
     theta_v = np.arctan2(action[:, 1], action[:, 0])
-    term = 0.6 * (math.pi / 6 - np.abs(wrap(theta_d - theta_v)))
+    delta = np.abs(wrap(theta_d - theta_v))
+    term = np.where(delta <= math.pi / 6, 0.02 * (math.pi / 6 - delta) / (math.pi / 6),
+                    -0.004 * (delta - math.pi / 6) / (5 * math.pi / 6))
     moving = np.hypot(action[:, 0], action[:, 1]) >= 0.05
     return np.where(moving & free.any(axis=1), term, 0.0)
 
@@ -117,7 +136,7 @@ def vo_heading_term(subgoal, peds, count, action):
 class TrailTask(ppo.Task):
     env_kwargs = {"scan_stack": FRAMES, "pedestrians": True}
     features = "trail"
-    timeout_is_terminal = True
+    timeout_is_terminal = False
 
     def __init__(self, dgap):
         self.encoder = dgap._dgap.encode_trail
@@ -126,8 +145,7 @@ class TrailTask(ppo.Task):
         return self.encoder(obs["scans"], RANGE_MAX, obs["pedestrians"], obs["subgoal"])
 
     def start(self, vec):
-        self.turn = ppo.TurnPenalty(vec.n, 1.0, 0.1)
-        self.d = np.repeat(vec.goal[:, :1], 5, axis=1)  # goal distances d_{t−5} … d_{t−1}
+        self.turn = ppo.TurnPenalty(vec.n, 1.0, 0.002)
 
     def before(self, vec):
         self.subgoal = vec.subgoal.copy()
@@ -135,18 +153,14 @@ class TrailTask(ppo.Task):
         self.count = vec.pedestrian_count.copy()
 
     def rewards(self, vec, action):
-        d = vec.distance
-        r = 3.2 * (self.d[:, 0] - d)
-        self.d = np.concatenate([self.d[:, 1:], d[:, None]], axis=1)
-        r += 20.0 * (vec.status == ppo.STATUS_SUCCESS) - 20.0 * (vec.status == ppo.STATUS_TIMEOUT)
+        r = 3.2 * vec.progress + 20.0 * (vec.status == ppo.STATUS_SUCCESS)
         r -= 20.0 * vec.new_collisions
-        r -= np.where(vec.scan_min < 0.675, 0.2 * (0.675 - vec.scan_min), 0.0)
+        r -= np.where(vec.scan_min < 0.675, 0.004 * (0.675 - vec.scan_min) / 0.675, 0.0)
         r += self.turn(action)
         return r + vo_heading_term(self.subgoal, self.peds, self.count, action)
 
     def restart(self, vec, slots):
         self.turn.restart(slots)
-        self.d[slots] = vec.goal[slots, :1]
 
 
 def main():
