@@ -149,10 +149,71 @@ TEST(LearnedControllerTest, BothControllersDriveAnEpisode) {
     const EpisodeResult r = RunEpisode(map, s, sim::SimConfig{}, EpisodeConfig{}, *controller);
     EXPECT_GE(r.counters.at(name + ".calls"), 90) << name;  // 10 Hz for up to 10 s
     EXPECT_GT(r.path_length, 1.0) << name;
+    // The encoding and forward pass run in Plan, so planner_time holds them, once per command.
+    EXPECT_EQ(r.plan_calls, r.counters.at(name + ".calls")) << name;
+    EXPECT_EQ(r.planner_time.count, r.plan_calls) << name;
+    EXPECT_GT(r.planner_time.mean, 0.0) << name;
+    EXPECT_GE(r.planner_time.max, r.planner_time.mean) << name;
     // The record carries the weight file's provenance.
     std::ifstream header(test::SourcePath("planner/weights/" + name + ".json"));
     const nlohmann::json h = nlohmann::json::parse(header);
     EXPECT_EQ(r.controller_config.at(name).at("provenance"), h.at("provenance")) << name;
+  }
+}
+
+int Calls(const LearnedController& controller) {
+  EpisodeResult r;
+  controller.Report(&r);
+  return r.counters.at(std::string(controller.name()) + ".calls");
+}
+
+TEST(LearnedControllerTest, PlanThenControlCommandsWhatControlAloneDoes) {
+  const sim::SimConfig sim_config;
+  sim::LaserScan scan;
+  scan.range_max = sim_config.laser.range_max;
+  scan.ranges.assign(512, 5.0);
+  for (std::size_t i = 200; i < 260; ++i) scan.ranges[i] = 1.2;
+  sim::RobotState robot;
+  robot.p_W = {2.0, 3.0};
+  robot.yaw = 0.3;
+  robot.v_W = {0.4, 0.1};
+  std::vector<sim::PedestrianState> peds(3);
+  for (std::size_t k = 0; k < peds.size(); ++k) {
+    peds[k].p_W = {3.0 + 0.5 * static_cast<double>(k), 3.5 - 0.4 * static_cast<double>(k)};
+    peds[k].v_W = {-0.5, 0.2};
+  }
+  const std::vector<Eigen::Vector2d> path = {{2.0, 3.0}, {10.0, 3.0}, {10.0, 12.0}};
+  Observation obs{.time = 0.0,
+                  .robot = &robot,
+                  .scan = &scan,
+                  .global_path = path,
+                  .goal = {10.0, 12.0},
+                  .pedestrians = peds};
+  for (const LearnedPolicy policy : {LearnedPolicy::kRlca, LearnedPolicy::kTrail}) {
+    const std::string name = ToString(policy);
+    const WeightFile w = LoadWeightFile(Weights(name), name);
+    LearnedController planned(policy, w, sim_config, peds.size());
+    LearnedController alone(policy, w, sim_config, peds.size());
+    for (int step = 0; step < 3; ++step) {
+      robot.p_W.x() += 0.1;
+      scan.ranges[static_cast<std::size_t>(300 + step)] = 0.8;
+      planned.OnScan(obs);
+      alone.OnScan(obs);
+      // The network runs in Plan (the call the episode loop times as planner_time), once.
+      EXPECT_EQ(planned.Plan(obs), PlanStatus::kOk);
+      EXPECT_EQ(Calls(planned), 2 * step + 1) << name;
+      const sim::VelocityCommand a = planned.Control(obs);
+      EXPECT_EQ(Calls(planned), 2 * step + 1) << name;
+      const sim::VelocityCommand b = alone.Control(obs);
+      EXPECT_EQ(a.v_W, b.v_W) << name << " step " << step;
+      EXPECT_EQ(a.yaw_rate, b.yaw_rate) << name << " step " << step;
+      // Without a new Plan call, Control runs the network on what it is given.
+      robot.v_W.y() += 0.2;
+      const sim::VelocityCommand c = planned.Control(obs);
+      EXPECT_EQ(Calls(planned), 2 * step + 2) << name;
+      const sim::VelocityCommand d = alone.Control(obs);
+      EXPECT_EQ(c.v_W, d.v_W) << name << " step " << step;
+    }
   }
 }
 

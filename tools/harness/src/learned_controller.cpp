@@ -179,7 +179,13 @@ void LearnedController::OnScan(const Observation& obs) {
   std::copy(r.begin(), r.end(), scans_.end() - static_cast<std::ptrdiff_t>(n));
 }
 
-sim::VelocityCommand LearnedController::Control(const Observation& obs) {
+PlanStatus LearnedController::Plan(const Observation& obs) {
+  action_ = Act(obs);
+  planned_ = true;
+  return PlanStatus::kOk;
+}
+
+Eigen::Vector2f LearnedController::Act(const Observation& obs) {
   const sim::RobotState& robot = *obs.robot;
   Eigen::Vector2f action;
   if (policy_ == LearnedPolicy::kRlca) {
@@ -204,6 +210,16 @@ sim::VelocityCommand LearnedController::Control(const Observation& obs) {
     action = trail_->Act(features_);
   }
   ++calls_;
+  return action;
+}
+
+sim::VelocityCommand LearnedController::Control(const Observation& obs) {
+  // The scheduler calls Plan just before Control on the same observation (both at 10 Hz), so
+  // the network's time lands in planner_time as the classical planners' does; a caller that
+  // drives Control alone (learned_bench) gets the forward pass here.
+  const Eigen::Vector2f action = planned_ ? action_ : Act(obs);
+  planned_ = false;
+  const sim::RobotState& robot = *obs.robot;
   const Eigen::Vector2d v_R = max_speed_ * action.cast<double>();
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
   return {.v_W = {c * v_R.x() - s * v_R.y(), s * v_R.x() + c * v_R.y()}, .yaw_rate = 0.0};

@@ -49,6 +49,9 @@ class LearnedController final : public Controller {
 
   ControllerRates rates() const override { return {.scan = 10.0, .plan = 10.0, .control = 10.0}; }
   void OnScan(const Observation& obs) override;
+  /// Encodes the observation and runs the network (timed by the episode loop as planner_time).
+  PlanStatus Plan(const Observation& obs) override;
+  /// The command of the last Plan call, or of a forward pass on `obs` when none is pending.
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
   std::string_view name() const override { return ToString(policy_); }
@@ -57,6 +60,8 @@ class LearnedController final : public Controller {
   std::span<const float> features() const { return features_; }
 
  private:
+  Eigen::Vector2f Act(const Observation& obs);  // features_ and the network's mean, in [-1, 1]
+
   LearnedPolicy policy_;
   double range_max_;
   double max_speed_;
@@ -67,6 +72,8 @@ class LearnedController final : public Controller {
   std::vector<double> pedestrians_;  // N × (x, y, v_x, v_y) in R
   std::vector<float> features_;
   bool have_scan_{false};
+  Eigen::Vector2f action_{Eigen::Vector2f::Zero()};  // the last Plan call's
+  bool planned_{false};                              // action_ is for the next Control call
   int calls_{0};
   nlohmann::json config_;
 };
