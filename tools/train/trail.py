@@ -25,8 +25,9 @@ than timing out. Per control step (10 Hz):
   headings closest to the sub-goal bearing whose velocity (at 1 m/s) lies outside every
   collision cone (radius 0.675 m) of the pedestrians within 7 m (0 when the command is under
   0.05 m/s or no heading is free).
-Differences from DRL-VO (as this trainer first implemented it) and why: it paid −20 at a timeout (here 0: with per-step
-penalties on top, a long timeout cost as much as an early crash, and the first trail runs
+Differences from DRL-VO (as this trainer first implemented it) and why: it paid −20 at a
+timeout (here 0: with per-step penalties on top, a long timeout cost as much as an early
+crash, and the first trail runs
 learned to crash or drifted from 52 % to 4 % training success); its progress term compares
 with d_{t−5} (3.2 · 5 = 16 per metre summed over an episode, so a collision cost only 1.25 m
 of progress; here 6.25 m, close to rlca's 6 m); its proximity (−0.2 · (0.675 − d_min)),
