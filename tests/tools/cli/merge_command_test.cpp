@@ -28,5 +28,28 @@ TEST(MergeCli, ConflictingShardsAreAnError) {
   EXPECT_THAT(o.err, ::testing::HasSubstr("'path/w/1' is also in"));
 }
 
+TEST(MergeCli, WarnsAboutAPlannerRunWithTwoConfigurationsNotAboutPlannersThatDiffer) {
+  REQUIRE_DGAP();
+  const std::string dir = test::TempDir("cli_configs");
+  const auto record = [](const std::string& planner, int trial, double scan_rate) {
+    return nlohmann::json{
+        {"episode_key", planner + "/w/" + std::to_string(trial)},
+        {"world", "w"},
+        {"planner", planner},
+        {"outcome", "success"},
+        {"config", {{"sim", {{"physics_dt", 0.02}}}, {"episode", {{"scan_rate", scan_rate}}}}}};
+  };
+  // Two planners at their own rates: one configuration each, no warning.
+  WriteResultsAtomically(dir + "/a.jsonl", {record("path", 1, 25.0), record("rlca", 1, 10.0)});
+  test::DgapOutcome o = test::RunDgap("merge " + dir + "/out1 " + dir + "/a.jsonl");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, ::testing::Not(::testing::HasSubstr("configurations")));
+  // One planner at two rates: the warning names it.
+  WriteResultsAtomically(dir + "/b.jsonl", {record("path", 2, 20.0)});
+  o = test::RunDgap("merge " + dir + "/out2 " + dir + "/a.jsonl " + dir + "/b.jsonl");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, ::testing::HasSubstr("the inputs ran path with 2 configurations"));
+}
+
 }  // namespace
 }  // namespace dgap::tools

@@ -2,6 +2,7 @@
 // `dgap merge OUT_DIR IN...`: the result files of several shards (or runs) as one batch.
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -49,23 +50,28 @@ void CheckExpected(const std::string& manifest, const std::vector<std::string>& 
                            " are not finished (rerun their shards with --resume): " + list);
 }
 
-/// Inputs that mix builds or configurations merge, but the user should know.
+/// Inputs that mix builds, or run one planner with several configurations, merge, but the
+/// user should know. Planners differ in their episode rates (a learned policy at 10 Hz), so
+/// configurations are compared per planner.
 void WarnOnMixedProvenance(const std::vector<json>& records) {
   std::set<std::string> revisions;
-  std::set<std::string> configs;
+  std::map<std::string, std::set<std::string>> configs;  // planner → its configurations
   for (const auto& r : records) {
     if (r.value("outcome", "") == "error") continue;
     revisions.insert(r.value(json::json_pointer("/provenance/build/git_revision"), std::string()));
     const json config = r.value("config", json::object());
-    configs.insert(config.value("sim", json()).dump() + config.value("episode", json()).dump());
+    configs[r.value("planner", std::string())].insert(config.value("sim", json()).dump() +
+                                                      config.value("episode", json()).dump());
   }
   if (revisions.size() > 1) {
     std::fprintf(stderr, "dgap: warning: the inputs come from %zu git revisions\n",
                  revisions.size());
   }
-  if (configs.size() > 1) {
-    std::fprintf(stderr, "dgap: warning: the inputs were run with %zu configurations\n",
-                 configs.size());
+  for (const auto& [planner, set] : configs) {
+    if (set.size() > 1) {
+      std::fprintf(stderr, "dgap: warning: the inputs ran %s with %zu configurations\n",
+                   planner.c_str(), set.size());
+    }
   }
 }
 
