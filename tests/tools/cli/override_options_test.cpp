@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "dgap/tools/bench_results.hpp"
 #include "support/bench_test_support.hpp"
@@ -132,17 +133,22 @@ TEST(OverridesCli, BenchSweepRunsTheGridWithOneSummaryRowPerValue) {
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::vector<json> records = test::RecordsIn(out);
   ASSERT_EQ(records.size(), 4u);
-  EXPECT_EQ(records[0]["episode_key"], "path[max_speed=0.5]/empty/empty_00");
-  EXPECT_EQ(records[0]["config"]["sim"]["robot"]["max_speed"], 0.5);
-  EXPECT_EQ(records[3]["planner"], "path[max_speed=1.0]");
-  EXPECT_EQ(records[3]["sweep"]["sim.robot.max_speed"], "1.0");
+  // Records are appended as workers finish (-j 2): look them up by key, not by position.
+  std::map<std::string, json> by_key;
+  for (const json& r : records) by_key[r["episode_key"].get<std::string>()] = r;
+  ASSERT_EQ(by_key.size(), 4u);
+  const json& slow_00 = by_key["path[max_speed=0.5]/empty/empty_00"];
+  EXPECT_EQ(slow_00["config"]["sim"]["robot"]["max_speed"], 0.5);
+  const json& default_00 = by_key["path[max_speed=1.0]/empty/empty_00"];
+  EXPECT_EQ(default_00["planner"], "path[max_speed=1.0]");
+  EXPECT_EQ(default_00["sweep"]["sim.robot.max_speed"], "1.0");
   const std::string summary = test::ReadText(out + "/summary.md");
   EXPECT_THAT(summary, HasSubstr("path[max_speed=0.5]"));
   EXPECT_THAT(summary, HasSubstr("path[max_speed=1.0]"));
   EXPECT_THAT(test::ReadText(out + "/results.csv"), HasSubstr("path[max_speed=0.5]"));
   // The cell with the default value is the plain batch's episode, bit for bit.
   const Outcome plain = Dgap("run " + Scenario() + " --planner path");
-  EXPECT_EQ(records[2]["trajectory_hash"], json::parse(plain.out)["trajectory_hash"]);
+  EXPECT_EQ(default_00["trajectory_hash"], json::parse(plain.out)["trajectory_hash"]);
   // Resume knows the cells: nothing runs again.
   const Outcome resumed = Dgap(args + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
