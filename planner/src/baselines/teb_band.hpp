@@ -69,6 +69,9 @@ struct TebBand {
 
   int segments() const { return static_cast<int>(time_diffs.size()); }
   double Duration() const;
+  /// Σ over the free poses of the squared obstacle residuals (sqrt_weight·(clearance − d)) of
+  /// their associated points, with the current positions; k = obstacles_per_pose (≤ 32).
+  double ObstacleCost(double sqrt_weight, double clearance, int k) const;
 
   /// Associates the nearest scan points with every free pose.
   void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,

@@ -229,6 +229,24 @@ class BandedBackend final : public TebSolver::Backend {
   /// its entries over the variables `index[0..vars)` (−1: constant, skipped).
   /// `index` ascends over its non-negative entries. With `penalty`, a row whose residual is zero
   /// has a zero Jacobian too (a max(0, ·) penalty inside its interval) and is skipped.
+  /// Lays a term's Jacobians out as `rows` rows of 8 local columns (x, y, ΔT of pose i−1;
+  /// x, y, ΔT of pose i; x, y of pose i+1): j1 and j2 hold 2 position columns per row, jt1
+  /// and jt2 one interval column; a null jt2 / j3 (a term without ΔT_i / p_{i+1}) gives zeros.
+  static void LocalRows(int rows, const double* j1, const double* jt1, const double* j2,
+                        const double* jt2, const double* j3, double* jl) {
+    for (int row = 0; row < rows; ++row) {
+      double* l = jl + 8 * row;
+      l[0] = j1[2 * row];
+      l[1] = j1[2 * row + 1];
+      l[2] = jt1[row];
+      l[3] = j2[2 * row];
+      l[4] = j2[2 * row + 1];
+      l[5] = jt2 ? jt2[row] : 0.0;
+      l[6] = j3 ? j3[2 * row] : 0.0;
+      l[7] = j3 ? j3[2 * row + 1] : 0.0;
+    }
+  }
+
   void Accumulate(const double* r, const double* jacobian, int rows, int stride, const int* index,
                   int vars, bool penalty) {
     int nz_index[8];
@@ -284,15 +302,7 @@ class BandedBackend final : public TebSolver::Backend {
                          jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
       add(5);
       if (jacobian) {
-        for (int row = 0; row < 5; ++row) {
-          double* l = jl + 8 * row;
-          l[0] = j1[2 * row];
-          l[1] = j1[2 * row + 1];
-          l[2] = jt1[row];
-          l[3] = j2[2 * row];
-          l[4] = j2[2 * row + 1];
-          l[5] = l[6] = l[7] = 0.0;
-        }
+        LocalRows(5, j1, jt1, j2, nullptr, nullptr, jl);
         Accumulate(r, jl, 5, 8, index, 6, false);
       }
       if (i == n_) {  // the end: the stop at the global goal
@@ -312,17 +322,7 @@ class BandedBackend final : public TebSolver::Backend {
                               jacobian ? jt2 : nullptr);
       add(2);
       if (jacobian && (r[0] != 0.0 || r[1] != 0.0)) {  // both inside the limit: nothing to add
-        for (int row = 0; row < 2; ++row) {
-          double* l = jl + 8 * row;
-          l[0] = j1[2 * row];
-          l[1] = j1[2 * row + 1];
-          l[2] = jt1[row];
-          l[3] = j2[2 * row];
-          l[4] = j2[2 * row + 1];
-          l[5] = jt2[row];
-          l[6] = j3[2 * row];
-          l[7] = j3[2 * row + 1];
-        }
+        LocalRows(2, j1, jt1, j2, jt2, j3, jl);
         Accumulate(r, jl, 2, 8, index, 8, true);
       }
       if (k_ > 0 && b.obstacle_count[i] > 0) {  // no point associated: k zero residuals
@@ -351,16 +351,9 @@ class BandedBackend final : public TebSolver::Backend {
   /// Two residuals on (p_{i−1}, ΔT_{i−1}) and p_i: the start and goal accelerations.
   void AccumulateTwoPoses(const double* r, const double* j1, const double* jt, const double* j2,
                           const int* index) {
-    double jl[2 * 5];
-    for (int row = 0; row < 2; ++row) {
-      double* l = jl + 5 * row;
-      l[0] = j1[2 * row];
-      l[1] = j1[2 * row + 1];
-      l[2] = jt[row];
-      l[3] = j2[2 * row];
-      l[4] = j2[2 * row + 1];
-    }
-    Accumulate(r, jl, 2, 5, index, 5, true);
+    double jl[2 * 8];
+    LocalRows(2, j1, jt, j2, nullptr, nullptr, jl);
+    Accumulate(r, jl, 2, 8, index, 5, true);
   }
 
   /// Whether variable j is an interval (ΔT_i).
@@ -509,17 +502,8 @@ class BandedBackend final : public TebSolver::Backend {
   }
 
   void Costs(double total) {
-    const TebBand& b = *band_;
-    double obstacle = 0.0;
-    double r[kMaxRows];
-    for (int i = 1; i < n_ && k_ > 0; ++i) {
-      teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
-                           b.obstacles[static_cast<std::size_t>(i) * k_].data(), b.poses[i].data(),
-                           r, nullptr);
-      for (int j = 0; j < k_; ++j) obstacle += r[j] * r[j];
-    }
     band_->cost = total;
-    band_->obstacle_cost = obstacle;
+    band_->obstacle_cost = band_->ObstacleCost(sqrt_obstacle_, clearance_, k_);
   }
 
   TebBand* band_;

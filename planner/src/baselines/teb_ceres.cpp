@@ -178,6 +178,18 @@ double TebBand::Duration() const {
   return t;
 }
 
+double TebBand::ObstacleCost(double sqrt_weight, double clearance, int k) const {
+  double obstacle = 0.0;
+  double r[32];
+  for (int i = 1; i < segments() && k > 0; ++i) {
+    teb_terms::Obstacles(sqrt_weight, clearance, k, obstacle_count[i],
+                         obstacles[static_cast<std::size_t>(i) * k].data(), poses[i].data(), r,
+                         nullptr);
+    for (int j = 0; j < k; ++j) obstacle += r[j] * r[j];
+  }
+  return obstacle;
+}
+
 class CeresBackend final : public TebSolver::Backend {
  public:
   CeresBackend(const TebConfig& config, TebBand* band) : config_(config), band_(band) {
@@ -295,18 +307,9 @@ class CeresBackend final : public TebSolver::Backend {
   }
 
   void Costs(double total) {
-    const TebBand& b = *band_;
-    const int k = config_.obstacles_per_pose;
-    double obstacle = 0.0;
-    double r[32];
-    for (int i = 1; i < b.segments() && k > 0; ++i) {
-      teb_terms::Obstacles(sqrt_obstacle_, clearance_, k, b.obstacle_count[i],
-                           b.obstacles[static_cast<std::size_t>(i) * k].data(), b.poses[i].data(),
-                           r, nullptr);
-      for (int j = 0; j < k; ++j) obstacle += r[j] * r[j];
-    }
     band_->cost = total;
-    band_->obstacle_cost = obstacle;
+    band_->obstacle_cost =
+        band_->ObstacleCost(sqrt_obstacle_, clearance_, config_.obstacles_per_pose);
   }
 
   TebConfig config_;
