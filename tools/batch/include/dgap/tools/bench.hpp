@@ -22,10 +22,10 @@ struct EpisodeSpec {
   std::string world;          ///< label: the name of the scenario's folder
   std::string scenario;       ///< the scenario file's stem
   std::string scenario_file;  ///< path of the scenario file
-  std::string map;            ///< ROS map YAML for an Arena-Rosnav JSON scenario, "" for ours
-  std::string variant;        ///< sweep cell label ("inf_ratio=1.5"), "" outside a sweep
+  std::string map{};          ///< ROS map YAML for an Arena-Rosnav JSON scenario, "" for ours
+  std::string variant{};      ///< sweep cell label ("inf_ratio=1.5"), "" outside a sweep
   /// The sweep cell's overrides, "key=value" each, for the worker's --set.
-  std::vector<std::string> sets;
+  std::vector<std::string> sets{};
 
   /// The planner column of its records: "dgap", or "dgap[inf_ratio=1.5]" in a sweep.
   std::string Label() const;

@@ -80,31 +80,31 @@ struct EpisodeResult {
   ControllerRates rates;  ///< the rates the controller was driven at
   Outcome outcome{Outcome::kTimeout};
   bool reached_goal{false};
-  double time_to_goal{0.0};                      ///< [s], valid when reached_goal
-  double duration{0.0};                          ///< simulated time of the episode [s]
-  int collisions{0};                             ///< rising edges of robot contact
-  std::vector<CollisionEvent> collision_events;  ///< one per collision, in time order
-  double path_length{0.0};                       ///< [m], integrated every physics step
-  double mean_speed{0.0};                        ///< path_length / duration [m/s]
+  double time_to_goal{0.0};                        ///< [s], valid when reached_goal
+  double duration{0.0};                            ///< simulated time of the episode [s]
+  int collisions{0};                               ///< rising edges of robot contact
+  std::vector<CollisionEvent> collision_events{};  ///< one per collision, in time order
+  double path_length{0.0};                         ///< [m], integrated every physics step
+  double mean_speed{0.0};                          ///< path_length / duration [m/s]
   double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
   double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
-  double mean_jerk{0.0};     ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
-  TimingStats planner_time;  ///< wall time per Plan call [s]
-  TimingStats control_time;  ///< wall time per Control call [s]
-  StageSeconds stage_seconds;
+  double mean_jerk{0.0};       ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  TimingStats planner_time{};  ///< wall time per Plan call [s]
+  TimingStats control_time{};  ///< wall time per Control call [s]
+  StageSeconds stage_seconds{};
   int plan_calls{0};
   int plan_no_trajectory{0};  ///< Plan calls that found no trajectory
   int plan_fallbacks{0};      ///< Plan calls that fell back
   int warnings{0};
   /// Controller-reported counts by name (e.g. "mpc_status.solved", "safety_filter_active").
-  std::map<std::string, int> counters;
+  std::map<std::string, int> counters{};
   /// Controller-reported wall times by name (e.g. "mpc_solve") [s].
-  std::map<std::string, TimingStats> controller_timings;
+  std::map<std::string, TimingStats> controller_timings{};
   /// The controller's effective configuration (null when it reports none).
-  nlohmann::json controller_config;
-  std::uint64_t trajectory_hash{0};       ///< hash of the world state at every sample (determinism)
-  std::vector<TrajectorySample> samples;  ///< at sample_rate
-  std::vector<Eigen::Vector2d> global_path;
+  nlohmann::json controller_config{};
+  std::uint64_t trajectory_hash{0};  ///< hash of the world state at every sample (determinism)
+  std::vector<TrajectorySample> samples{};  ///< at sample_rate
+  std::vector<Eigen::Vector2d> global_path{};
 };
 
 /// Called once per physics step after the world advanced; for recorders (renderer).
