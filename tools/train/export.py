@@ -28,7 +28,7 @@ import ppo  # noqa: E402
 
 ACTOR_PREFIXES = {
     "rlca": ("trunk.", "mu."),
-    "trail": ("stem.", "l1.", "l2.", "l3.", "fc.", "pi1.", "pi2."),
+    "trail": ("stem.", "l1.", "l2.", "l3.", "head.", "fc.", "pi1.", "pi2."),
 }
 VECTOR_SCENARIOS = ("scenarios/empty/empty_00.yaml", "scenarios/hospital/hospital_00.yaml")
 
@@ -40,7 +40,8 @@ def load(name, out, which):
     else:
         import trail as mod
         model, task_cls = mod.TrailNet(), mod.TrailTask
-    path = os.path.join(out, "best.pt" if which == "best" else "checkpoint.pt")
+    path = {"best": os.path.join(out, "best.pt"), "last": os.path.join(out, "checkpoint.pt")}.get(
+        which, os.path.join(out, which))
     state = torch.load(path)
     model.load_state_dict(state["model"])
     model.eval()
@@ -74,14 +75,18 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("name", choices=sorted(ACTOR_PREFIXES))
     p.add_argument("out", help="the training folder (--out of the trainer)")
-    p.add_argument("--checkpoint", choices=("best", "last"), default="best")
+    p.add_argument("--checkpoint", default="best",
+                   help="best, last, or a file in OUT (a kept copy, e.g. step0450000.pt)")
+    p.add_argument("--weights-dir", default=None,
+                   help="write NAME.json/.bin here instead of planner/weights, and no curve or "
+                        "test vectors (to benchmark a candidate with DGAP_DATA_DIR)")
     p.add_argument("--note", default="", help="free text stored as provenance.note")
     args = p.parse_args()
     torch.set_num_threads(1)
     dgap = ppo.import_dgap()
     model, task_cls, state, ckpt = load(args.name, args.out, args.checkpoint)
     task = task_cls(dgap)
-    weights_dir = os.path.join(ppo.ROOT, "planner", "weights")
+    weights_dir = args.weights_dir or os.path.join(ppo.ROOT, "planner", "weights")
     os.makedirs(weights_dir, exist_ok=True)
     tensors, blobs, offset = [], [], 0
     for key, value in model.state_dict().items():
@@ -134,6 +139,9 @@ def main():
     with open(os.path.join(weights_dir, args.name + ".json"), "w") as f:
         json.dump(header, f, indent=1)
         f.write("\n")
+    if args.weights_dir:
+        print(f"{args.name}: {len(data)} bytes from {ckpt} ({state['steps']} steps) in {weights_dir}")
+        return
     curve = os.path.join(args.out, "curve.png")
     if os.path.exists(curve):
         shutil.copy(curve, os.path.join(weights_dir, args.name + "_curve.png"))

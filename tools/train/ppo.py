@@ -351,6 +351,8 @@ def train(args, task, model, title):
             best = score
             state["best"] = best
             torch.save(state, os.path.join(args.out, "best.pt"))
+        if args.keep_every and steps // args.keep_every > (steps - horizon * n) // args.keep_every:
+            torch.save(state, os.path.join(args.out, f"step{steps:07d}.pt"))
         torch.save(state, ckpt + ".tmp")
         os.replace(ckpt + ".tmp", ckpt)
         if len(rows) % 5 == 0 or steps >= args.steps:
@@ -388,6 +390,8 @@ def parser(description):
     p.add_argument("--lam", type=float, default=0.95)
     p.add_argument("--clip", type=float, default=0.2)
     p.add_argument("--vf", type=float, default=0.5, help="value-loss weight")
+    p.add_argument("--keep-every", type=int, default=0,
+                   help="also keep a copy OUT/stepNNNNNNN.pt each time this many steps pass (0: none)")
     p.add_argument("--ent", type=float, default=0.0, help="entropy bonus weight")
     p.add_argument("--scenarios", type=int, default=30, help="generated scenarios per world")
     p.add_argument("--scenario-seed", type=int, default=180_001,
