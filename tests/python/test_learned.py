@@ -107,3 +107,36 @@ def test_controller_sees_what_the_trainer_sees(name):
         assert np.allclose(info["planner_action"][:2], expected, atol=1e-5), steps
         steps += 1
     assert steps >= 15
+
+
+def test_trail_observation_axes_agree(tmp_path):
+    """With the robot turned (yaw π/2), a pedestrian 1.5 m to its right walking backwards
+    relative to it shows up in the same place in all of trail's inputs: robot-frame
+    (0, −1.5) with velocity (−v, 0) in Env's pedestrians, the velocity map cell of that
+    position, the lidar sector of bearing −π/2 (sectors start at −π), and the sub-goal
+    straight ahead."""
+    scenario = tmp_path / "axes.yaml"
+    scenario.write_text(
+        f"name: axes\nworld: {os.path.join(ROOT, 'worlds', 'empty.yaml')}\nseed: 1\ntimeout: 5\n"
+        "robot: {start: [12.0, 10.0], start_yaw: 1.5707963267948966, goal: [12.0, 20.0]}\n"
+        "agents:\n  - waypoints: [[13.5, 10.3], [13.5, 2.0]]\n")
+    env = dgap.Env(str(scenario), scan_stack=8, pedestrians=True)
+    obs, _ = env.reset()
+    for _ in range(3):  # let the pedestrian get going
+        obs, _, _, _, _ = env.step(np.zeros(3))
+    px, py, vx, vy = obs["pedestrians"][0]
+    assert px == pytest.approx(0.0, abs=0.4) and py == pytest.approx(-1.5, abs=0.1)
+    assert vx < -0.2 and abs(vy) < 0.1
+    sx, sy = obs["subgoal"]
+    assert sx == pytest.approx(2.0, abs=0.1) and abs(sy) < 0.1
+    y = _dgap.encode_trail(obs["scans"], 5.0, obs["pedestrians"], obs["subgoal"])
+    maps = y[:-2].reshape(3, 32, 32)
+    i, j = int(np.floor((px + 4.0) / 0.25)), int(np.floor((py + 4.0) / 0.25))
+    assert j == 10
+    assert maps[1, i, j] == pytest.approx(vx / 2) and maps[2, i, j] == pytest.approx(vy / 2)
+    # The last frame's minimum map row (rows 2f, f = 7): the nearest sector is 8, i.e. bearings
+    # [−π/2, −π/2 + π/16) — or its neighbour 7 when a leg sits just right of −π/2.
+    nearest = int(np.argmin(maps[0, 14]))
+    assert nearest in (7, 8)
+    assert maps[0, 14, nearest] < 2 * 1.7 / 5 - 1
+    assert y[-2:] == pytest.approx([sx / 2, sy / 2])
