@@ -10,12 +10,14 @@ pedestrian kinematic map (v_x/2, v_y/2 in 0.25 m cells over 8 m × 8 m centred o
 plus the sub-goal 2 m along the global path / 2. Network, reduced from DRL-VO's ResNet: stem
 conv3×3 s2 3→16, then one bottleneck per stage instead of two plus an extra (16→8→32 at 16²,
 32→16→64 s2 at 8², 64→32→128 s2 at 4², each with a 1×1 projection skip), no batch norm,
-global average pooling, concat sub-goal, FC 256; SB3-style heads (policy 256 tanh, value 128
-tanh) over the shared features; a Gaussian over (v_x, v_y) with tanh means.
+then a 1×1 conv 128→32 whose 4×4 map is flattened (512 values, where DRL-VO average-pools:
+the pooled 128 channels could say that a pedestrian is near but not where), concat sub-goal,
+FC 256; SB3-style heads (policy 256 tanh, value 128 tanh) over the shared features; a Gaussian
+over (v_x, v_y) with tanh means.
 Reward: DRL-VO's terms (arrival, progress, collision, obstacle proximity, rotation, the
 velocity-obstacle heading term) with their weights bounded so that crashing is strictly worse
 than timing out. Per control step (10 Hz):
-  +20 at the goal; −20 at a collision; nothing at a timeout, which is a truncation (the value
+  +20 at the goal; −30 at a collision (was −20, see below); nothing at a timeout, which is a truncation (the value
   of the final observation is bootstrapped, as in rlca.py);
   progress 3.2 · (d_{t−1} − d_t), i.e. 3.2 per metre of goal distance gained;
   proximity −0.004 · (0.675 − d_min) / 0.675 when the nearest return is within 0.675 m;
@@ -35,7 +37,8 @@ rotation (−0.1 · w) and heading (0.6 · (π/6 − Δ), down to −1.57 a step
 that the per-step penalties sum to at most 0.01, i.e. ≤ 9 over the longest training episode
 (900 steps) and ≤ 1 discounted at γ = 0.99, far below the collision's 20; the heading term's
 positive side is capped at 0.02 a step so that heading the right way without arriving cannot
-pay more than arriving.
+pay more than arriving. The collision costs 30 (9.4 m of progress) since the run whose first
+collisions in every failed empty episode were with pedestrians (−20, 6.25 m).
 """
 
 import math
@@ -52,6 +55,8 @@ from ppo import wrap  # noqa: E402
 
 GRID, FRAMES = 32, 8
 MAP = 3 * GRID * GRID
+HEAD = 32  # channels of the 1×1 conv whose 4×4 map is flattened into the FC
+COLLISION = 30.0
 RANGE_MAX, MAX_SPEED = 5.0, 1.0
 HEADINGS = np.linspace(-math.pi, math.pi, 60, endpoint=False)
 
@@ -79,7 +84,8 @@ class TrailNet(nn.Module):
         self.l1 = Bottleneck(16, 8, 32, 1)
         self.l2 = Bottleneck(32, 16, 64, 2)
         self.l3 = Bottleneck(64, 32, 128, 2)
-        self.fc = nn.Linear(128 + 2, 256)
+        self.head = nn.Conv2d(128, HEAD, 1)
+        self.fc = nn.Linear(HEAD * 4 * 4 + 2, 256)
         self.pi1 = nn.Linear(256, 256)
         self.pi2 = nn.Linear(256, 2)
         self.vf1 = nn.Linear(256, 128)
@@ -90,7 +96,7 @@ class TrailNet(nn.Module):
         m = x[:, :MAP].reshape(-1, 3, GRID, GRID)
         h = torch.relu(self.stem(m))
         h = self.l3(self.l2(self.l1(h)))
-        h = h.mean(dim=(2, 3))
+        h = torch.relu(self.head(h)).flatten(1)
         return torch.relu(self.fc(torch.cat([h, x[:, MAP:]], 1)))
 
     def policy(self, x):
@@ -155,7 +161,7 @@ class TrailTask(ppo.Task):
 
     def rewards(self, vec, action):
         r = 3.2 * vec.progress + 20.0 * (vec.status == ppo.STATUS_SUCCESS)
-        r -= 20.0 * vec.new_collisions
+        r -= COLLISION * vec.new_collisions
         r -= np.where(vec.scan_min < 0.675, 0.004 * (0.675 - vec.scan_min) / 0.675, 0.0)
         r += self.turn(action)
         return r + vo_heading_term(self.subgoal, self.peds, self.count, action)

@@ -10,6 +10,9 @@ namespace dgap::baselines {
 
 namespace {
 
+constexpr int kHead = 32;             ///< trail's 1×1 head conv channels
+constexpr int kFlat = kHead * 4 * 4;  ///< its flattened 4×4 map
+
 std::vector<std::string> Names(std::initializer_list<const char*> prefixes) {
   std::vector<std::string> names;
   for (const char* p : prefixes) {
@@ -73,7 +76,8 @@ TrailPolicy::TrailPolicy(const nn::TensorSet& w)
       l3_{nn::Conv2d(w, "l3.a", 64, 32, 1, 1, 0, 8), nn::Conv2d(w, "l3.b", 32, 32, 3, 2, 1, 8),
           nn::Conv2d(w, "l3.c", 32, 128, 1, 1, 0, 4),
           nn::Conv2d(w, "l3.skip", 64, 128, 1, 2, 0, 8)},
-      fc_(w, "fc", 128 + 2, 256),
+      head_(w, "head", 128, kHead, 1, 1, 0, 4),
+      fc_(w, "fc", kFlat + 2, 256),
       pi1_(w, "pi1", 256, 256),
       pi2_(w, "pi2", 256, 2),
       s0_(16 * 16 * 16),
@@ -83,11 +87,12 @@ TrailPolicy::TrailPolicy(const nn::TensorSet& w)
       t1_(16 * 16 * 16),
       t2_(16 * 16 * 16),
       t3_(32 * 16 * 16),
-      pooled_(128 + 2),
+      flat_(kFlat + 2),
       f_(256),
       p_(256) {
-  nn::RequireAllUsed(w, Names({"stem", "l1.a", "l1.b", "l1.c", "l1.skip", "l2.a", "l2.b", "l2.c",
-                               "l2.skip", "l3.a", "l3.b", "l3.c", "l3.skip", "fc", "pi1", "pi2"}));
+  nn::RequireAllUsed(
+      w, Names({"stem", "l1.a", "l1.b", "l1.c", "l1.skip", "l2.a", "l2.b", "l2.c", "l2.skip",
+                "l3.a", "l3.b", "l3.c", "l3.skip", "head", "fc", "pi1", "pi2"}));
 }
 
 Eigen::Vector2f TrailPolicy::Act(std::span<const float> x) {
@@ -97,14 +102,12 @@ Eigen::Vector2f TrailPolicy::Act(std::span<const float> x) {
   l1_.Apply(s0_.data(), s1_.data(), t1_.data(), t2_.data(), t3_.data());
   l2_.Apply(s1_.data(), s2_.data(), t1_.data(), t2_.data(), t3_.data());
   l3_.Apply(s2_.data(), s3_.data(), t1_.data(), t2_.data(), t3_.data());
-  for (int c = 0; c < 128; ++c) {
-    float sum = 0.0f;
-    for (int i = 0; i < 16; ++i) sum += s3_[static_cast<std::size_t>(c * 16 + i)];
-    pooled_[static_cast<std::size_t>(c)] = sum / 16.0f;
-  }
-  pooled_[128] = x[TrailLayout::kMapSize];
-  pooled_[129] = x[TrailLayout::kMapSize + 1];
-  fc_.Apply(pooled_.data(), f_.data());
+  // The head's output (kHead channels × 4 × 4, channel-major) is the flattened map itself.
+  head_.Apply(s3_.data(), flat_.data());
+  nn::Relu(std::span<float>(flat_).first(kFlat));
+  flat_[kFlat] = x[TrailLayout::kMapSize];
+  flat_[kFlat + 1] = x[TrailLayout::kMapSize + 1];
+  fc_.Apply(flat_.data(), f_.data());
   nn::Relu(f_);
   pi1_.Apply(f_.data(), p_.data());
   nn::Tanh(p_);

@@ -31,8 +31,9 @@ class RlcaPolicy {
 };
 
 /// trail's actor: stem conv3×3 s2 3→16, bottlenecks 16→8→32, 32→16→64 (s2), 64→32→128 (s2)
-/// with 1×1 projection skips, average pool, concat sub-goal, FC 130→256, FC 256→256 tanh,
-/// FC 256→2 tanh.
+/// with 1×1 projection skips, a 1×1 conv 128→32 (ReLU) whose 4×4 map is flattened (channel-major,
+/// as torch's flatten) so that the FC sees where things are, concat sub-goal, FC 514→256, FC
+/// 256→256 tanh, FC 256→2 tanh.
 class TrailPolicy {
  public:
   /// @throws nn::WeightsError on a missing, misshapen or foreign tensor.
@@ -48,8 +49,9 @@ class TrailPolicy {
   };
   nn::Conv2d stem_;
   Bottleneck l1_, l2_, l3_;
+  nn::Conv2d head_;
   nn::Linear fc_, pi1_, pi2_;
-  std::vector<float> s0_, s1_, s2_, s3_, t1_, t2_, t3_, pooled_, f_, p_;
+  std::vector<float> s0_, s1_, s2_, s3_, t1_, t2_, t3_, flat_, f_, p_;
 };
 
 }  // namespace dgap::baselines
