@@ -158,6 +158,10 @@ BENCHMARK_CAPTURE(RunScenario, mpc_hospital, "scenarios/hospital/hospital_00.yam
 BENCHMARK_CAPTURE(RunScenario, teb_hospital, "scenarios/hospital/hospital_00.yaml", "teb", 90.0)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+// The factory: TEB's slowest world in episodes (shelves: many scan points near the band).
+BENCHMARK_CAPTURE(RunScenario, teb_factory, "scenarios/factory/factory_00.yaml", "teb", 90.0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 int main(int argc, char** argv) {
   int kept = 1;

@@ -19,9 +19,10 @@ namespace dgap::baselines {
 /// start → goal segment are kept).
 inline constexpr int kTebMaxClusters = 48;
 
-/// The finite scan points bucketed in a uniform grid whose cells are at least
-/// obstacle_cutoff_dist wide: the points within the cutoff of a pose lie in the 3 × 3 cells
-/// around it. Built once per planning call; buffers grow only with the scan's size.
+/// The finite scan points bucketed in a uniform grid whose cells are at least half the
+/// obstacle_cutoff_dist wide: the points within the cutoff of a pose lie in the 5 × 5 cells
+/// around it (3 × 3 when the points spread so far that the cells are wider than the cutoff).
+/// Built once per planning call; buffers grow only with the scan's size.
 class TebPointGrid {
  public:
   /// Most cells per axis (the cells widen when the points spread farther).
@@ -33,6 +34,7 @@ class TebPointGrid {
 
  private:
   double cell_{1.0};
+  int reach_{1};  ///< cells searched on each side of a point's cell
   Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};
   int nx_{0};
   int ny_{0};
@@ -66,6 +68,8 @@ struct TebBand {
   int iterations{0};                         ///< solver iterations in this call
   double cost{0.0};                          ///< Σ weight·penalty² after the last solve
   double obstacle_cost{0.0};                 ///< its obstacle terms
+  /// weight_adapt_factor^k in outer iteration k: multiplies weight_obstacle in the solve.
+  double obstacle_weight_scale{1.0};
 
   int segments() const { return static_cast<int>(time_diffs.size()); }
   double Duration() const;

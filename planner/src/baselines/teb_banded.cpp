@@ -59,21 +59,33 @@ void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
 
 bool BandedSpdMatrix::Factor() {
   // Column by column: d_j = a_jj − Σ_k l_jk² d_k, l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, with k
-  // over the band (k ≥ i − w), which is all the fill an LDLᵀ of a band matrix has.
+  // over the band (k ≥ i − w), which is all the fill an LDLᵀ of a band matrix has. Row j's
+  // l_jk and d_k are gathered once per column; entry (i, k) sits at a_[k·w + i].
+  constexpr int kMaxBandwidth = 32;
+  if (w_ > kMaxBandwidth) return false;
+  double* a = a_.data();
+  const int step = w_;  // (i, k) → (i, k + 1) in the storage
+  double ljk[kMaxBandwidth];
+  double dk[kMaxBandwidth];
   for (int j = 0; j < n_; ++j) {
     const int k0 = std::max(0, j - w_);
-    double d = At(j, j);
-    for (int k = k0; k < j; ++k) {
-      const double l = At(j, k);
-      d -= l * l * At(k, k);
+    const int count = j - k0;
+    double d = a[static_cast<std::size_t>(j) * (w_ + 1)];
+    for (int t = 0; t < count; ++t) {
+      const int k = k0 + t;
+      ljk[t] = a[static_cast<std::size_t>(k) * step + j];
+      dk[t] = a[static_cast<std::size_t>(k) * (w_ + 1)];
+      d -= ljk[t] * ljk[t] * dk[t];
     }
     if (!(d > 0.0) || !std::isfinite(d)) return false;
-    At(j, j) = d;
+    a[static_cast<std::size_t>(j) * (w_ + 1)] = d;
     const int last = std::min(n_ - 1, j + w_);
     for (int i = j + 1; i <= last; ++i) {
-      double s = At(i, j);
-      for (int k = std::max(k0, i - w_); k < j; ++k) s -= At(i, k) * At(j, k) * At(k, k);
-      At(i, j) = s / d;
+      const int t0 = std::max(k0, i - w_) - k0;
+      double s = a[static_cast<std::size_t>(j) * step + i];
+      const double* l = a + static_cast<std::size_t>(k0 + t0) * step + i;
+      for (int t = t0; t < count; ++t, l += step) s -= *l * ljk[t] * dk[t];
+      a[static_cast<std::size_t>(j) * step + i] = s / d;
     }
   }
   return true;
@@ -134,8 +146,10 @@ class BandedBackend final : public TebSolver::Backend {
                 std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)};
     sqrt_acceleration_ = std::sqrt(config.weight_acc_lim_x);
     acceleration_limit_ = config.acc_lim_x - eps;
-    sqrt_obstacle_ = std::sqrt(config.weight_obstacle);
+    sqrt_obstacle_base_ = std::sqrt(config.weight_obstacle);
     clearance_ = config.robot_radius + config.min_obstacle_dist + eps;
+    sqrt_inflation_ = std::sqrt(config.weight_inflation);
+    inflation_clearance_ = config.robot_radius + config.inflation_dist;
     const auto size = static_cast<std::size_t>(kBlock * config.max_samples);
     for (auto* v : {&x_, &candidate_, &gradient_, &scale_, &step_, &work_}) v->assign(size, 0.0);
     held_.assign(size, 0);
@@ -147,6 +161,7 @@ class BandedBackend final : public TebSolver::Backend {
     n_ = b.segments();
     if (n_ < 1) return outcome;
     m_ = kBlock * n_;  // variables of poses 0..n−1; pose n is constant
+    sqrt_obstacle_ = sqrt_obstacle_base_ * std::sqrt(b.obstacle_weight_scale);
     Pack();
     double cost = Evaluate(x_.data(), gradient_.data(), true);
     if (!std::isfinite(cost)) {
@@ -225,53 +240,26 @@ class BandedBackend final : public TebSolver::Backend {
   }
 
  private:
-  /// Adds one term's rows to JᵀJ and Jᵀr: row `row` of the Jacobian at jacobian + row·stride,
-  /// its entries over the variables `index[0..vars)` (−1: constant, skipped).
-  /// `index` ascends over its non-negative entries. With `penalty`, a row whose residual is zero
-  /// has a zero Jacobian too (a max(0, ·) penalty inside its interval) and is skipped.
-  /// Lays a term's Jacobians out as `rows` rows of 8 local columns (x, y, ΔT of pose i−1;
-  /// x, y, ΔT of pose i; x, y of pose i+1): j1 and j2 hold 2 position columns per row, jt1
-  /// and jt2 one interval column; a null jt2 / j3 (a term without ΔT_i / p_{i+1}) gives zeros.
-  static void LocalRows(int rows, const double* j1, const double* jt1, const double* j2,
-                        const double* jt2, const double* j3, double* jl) {
-    for (int row = 0; row < rows; ++row) {
-      double* l = jl + 8 * row;
-      l[0] = j1[2 * row];
-      l[1] = j1[2 * row + 1];
-      l[2] = jt1[row];
-      l[3] = j2[2 * row];
-      l[4] = j2[2 * row + 1];
-      l[5] = jt2 ? jt2[row] : 0.0;
-      l[6] = j3 ? j3[2 * row] : 0.0;
-      l[7] = j3 ? j3[2 * row + 1] : 0.0;
-    }
-  }
-
-  void Accumulate(const double* r, const double* jacobian, int rows, int stride, const int* index,
-                  int vars, bool penalty) {
-    int nz_index[8];
-    double nz_value[8];
-    for (int row = 0; row < rows; ++row) {
-      if (penalty && r[row] == 0.0) continue;
-      int nz = 0;
-      for (int v = 0; v < vars; ++v) {
-        const double j = jacobian[row * stride + v];
-        if (j == 0.0 || index[v] < 0) continue;
-        nz_index[nz] = index[v];
-        nz_value[nz++] = j;
-      }
-      for (int a = 0; a < nz; ++a) {
-        into_gradient_[nz_index[a]] += nz_value[a] * r[row];
-        if (!into_hessian_) continue;
-        for (int c = 0; c <= a; ++c) {
-          hessian_.At(nz_index[a], nz_index[c]) += nz_value[a] * nz_value[c];
-        }
+  /// Adds one Jacobian row to Jᵀr and, when assembling, to JᵀJ: residual r, entries val over
+  /// the variables idx (−1: the fixed p_0 or the constant pose n, skipped). idx ascends over
+  /// its non-negative entries, so every pair lands in the lower band. Each entry of Jᵀr and
+  /// JᵀJ receives its terms row by row, in the order the rows are added.
+  template <int N>
+  void AddRow(double r, const int (&idx)[N], const double (&val)[N]) {
+    for (int a = 0; a < N; ++a) {
+      if (idx[a] < 0) continue;
+      into_gradient_[idx[a]] += val[a] * r;
+      if (!into_hessian_) continue;
+      for (int c = 0; c <= a; ++c) {
+        if (idx[c] >= 0) hessian_.At(idx[a], idx[c]) += val[a] * val[c];
       }
     }
   }
 
   /// ½ Σ r² at x (kBlock entries per pose, poses 0..n); with `gradient` also Jᵀr into it (m_
-  /// entries) and, with `hessian`, JᵀJ into hessian_.
+  /// entries) and, with `hessian`, JᵀJ into hessian_. Each term's Jacobian is read at its
+  /// known non-zero entries (teb_terms.hpp's layouts); a max(0, ·) penalty row whose residual
+  /// is zero has a zero Jacobian too and is skipped.
   double Evaluate(const double* x, double* gradient, bool hessian) {
     const bool jacobian = gradient != nullptr;
     into_gradient_ = gradient;
@@ -286,7 +274,6 @@ class BandedBackend final : public TebSolver::Backend {
     };
     double sum = 0.0;
     double r[kMaxRows];
-    double jl[kMaxRows * 8];
     double j1[10], j2[10], j3[4], jt1[5], jt2[2], jo[2 * kMaxRows];
     auto add = [&](int rows) {
       for (int i = 0; i < rows; ++i) sum += r[i] * r[i];
@@ -294,16 +281,36 @@ class BandedBackend final : public TebSolver::Backend {
     for (int i = 1; i <= n_; ++i) {
       const double* pa = x + kBlock * (i - 1);
       const double* pb = x + kBlock * i;
-      // Local variables: x, y, ΔT of pose i−1; x, y, ΔT of pose i; x, y of pose i+1.
-      const int index[8] = {var(i - 1, 0), var(i - 1, 1), var(i - 1, 2), var(i, 0),
-                            var(i, 1),     var(i, 2),     var(i + 1, 0), var(i + 1, 1)};
-      // The segment i−1 → i.
+      // Variables: position axes and interval of pose i−1 (a, ta), of pose i (b, tb), and
+      // the position axes of pose i+1 (c).
+      const int a[2] = {var(i - 1, 0), var(i - 1, 1)};
+      const int bv[2] = {var(i, 0), var(i, 1)};
+      const int c[2] = {var(i + 1, 0), var(i + 1, 1)};
+      const int ta = var(i - 1, 2);
+      const int tb = var(i, 2);
+      // Two-pose penalty rows (start and goal acceleration): per axis on a, ta, b; 2×2
+      // diagonal position Jacobians, one interval column.
+      auto add_two_poses = [&] {
+        for (int e = 0; e < 2; ++e) {
+          if (r[e] != 0.0) AddRow<3>(r[e], {a[e], ta, bv[e]}, {j1[3 * e], jt1[e], j2[3 * e]});
+        }
+      };
+      // The segment i−1 → i: time (ΔT only), per-axis velocity, per-axis shortest path (its
+      // Jacobian constant, so added even at a zero residual).
       teb_terms::Segment(segment_, pa, pb, pa[2], r, jacobian ? j1 : nullptr,
                          jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
       add(5);
       if (jacobian) {
-        LocalRows(5, j1, jt1, j2, nullptr, nullptr, jl);
-        Accumulate(r, jl, 5, 8, index, 6, false);
+        AddRow<1>(r[0], {ta}, {jt1[0]});
+        for (int e = 0; e < 2; ++e) {
+          if (r[1 + e] != 0.0) {
+            AddRow<3>(r[1 + e], {a[e], ta, bv[e]}, {j1[2 + 3 * e], jt1[1 + e], j2[2 + 3 * e]});
+          }
+        }
+        for (int e = 0; e < 2; ++e) {
+          if (j1[6 + 3 * e] != 0.0)
+            AddRow<2>(r[3 + e], {a[e], bv[e]}, {j1[6 + 3 * e], j2[6 + 3 * e]});
+        }
       }
       if (i == n_) {  // the end: the stop at the global goal
         if (b.final_goal) {
@@ -311,7 +318,7 @@ class BandedBackend final : public TebSolver::Backend {
                                       jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                                       jacobian ? jt1 : nullptr);
           add(2);
-          if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+          if (jacobian) add_two_poses();
         }
         break;
       }
@@ -321,23 +328,37 @@ class BandedBackend final : public TebSolver::Backend {
                               jacobian ? j3 : nullptr, jacobian ? jt1 : nullptr,
                               jacobian ? jt2 : nullptr);
       add(2);
-      if (jacobian && (r[0] != 0.0 || r[1] != 0.0)) {  // both inside the limit: nothing to add
-        LocalRows(2, j1, jt1, j2, jt2, j3, jl);
-        Accumulate(r, jl, 2, 8, index, 8, true);
+      if (jacobian) {
+        for (int e = 0; e < 2; ++e) {
+          if (r[e] == 0.0) continue;
+          AddRow<5>(r[e], {a[e], ta, bv[e], tb, c[e]},
+                    {j1[3 * e], jt1[e], j2[3 * e], jt2[e], j3[3 * e]});
+        }
       }
       if (k_ > 0 && b.obstacle_count[i] > 0) {  // no point associated: k zero residuals
-        teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
-                             b.obstacles[static_cast<std::size_t>(i) * k_].data(), pb, r,
+        const double* points = b.obstacles[static_cast<std::size_t>(i) * k_].data();
+        auto add_points = [&] {
+          add(k_);
+          if (!jacobian) return;
+          for (int j = 0; j < k_; ++j) {
+            if (r[j] != 0.0) AddRow<2>(r[j], {bv[0], bv[1]}, {jo[2 * j], jo[2 * j + 1]});
+          }
+        };
+        teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i], points, pb, r,
                              jacobian ? jo : nullptr);
-        add(k_);
-        if (jacobian) Accumulate(r, jo, k_, 2, index + 3, 2, true);
+        add_points();
+        if (sqrt_inflation_ > 0.0) {  // the weaker margin, the same points
+          teb_terms::Obstacles(sqrt_inflation_, inflation_clearance_, k_, b.obstacle_count[i],
+                               points, pb, r, jacobian ? jo : nullptr);
+          add_points();
+        }
       }
       if (i == 1) {
         teb_terms::StartAcceleration(sqrt_acceleration_, acceleration_limit_, b.v_start.data(), pa,
                                      pb, pa[2], r, jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                                      jacobian ? jt1 : nullptr);
         add(2);
-        if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+        if (jacobian) add_two_poses();
       }
     }
     if (into_hessian_) {
@@ -346,14 +367,6 @@ class BandedBackend final : public TebSolver::Backend {
       hessian_.At(1, 1) = 1.0;
     }
     return 0.5 * sum;
-  }
-
-  /// Two residuals on (p_{i−1}, ΔT_{i−1}) and p_i: the start and goal accelerations.
-  void AccumulateTwoPoses(const double* r, const double* j1, const double* jt, const double* j2,
-                          const int* index) {
-    double jl[2 * 8];
-    LocalRows(2, j1, jt, j2, nullptr, nullptr, jl);
-    Accumulate(r, jl, 2, 8, index, 5, true);
   }
 
   /// Whether variable j is an interval (ΔT_i).
@@ -504,6 +517,9 @@ class BandedBackend final : public TebSolver::Backend {
   void Costs(double total) {
     band_->cost = total;
     band_->obstacle_cost = band_->ObstacleCost(sqrt_obstacle_, clearance_, k_);
+    if (sqrt_inflation_ > 0.0) {
+      band_->obstacle_cost += band_->ObstacleCost(sqrt_inflation_, inflation_clearance_, k_);
+    }
   }
 
   TebBand* band_;
@@ -512,15 +528,18 @@ class BandedBackend final : public TebSolver::Backend {
   teb_terms::SegmentWeights segment_{};
   double sqrt_acceleration_{0.0};
   double acceleration_limit_{0.0};
-  double sqrt_obstacle_{0.0};
+  double sqrt_obstacle_base_{0.0};  ///< sqrt(weight_obstacle)
+  double sqrt_obstacle_{0.0};       ///< of this solve: × sqrt(the band's obstacle_weight_scale)
   double clearance_{0.0};
+  double sqrt_inflation_{0.0};
+  double inflation_clearance_{0.0};
   int n_{0};                 ///< segments of the band being solved
   int m_{0};                 ///< system variables: kBlock·n_
   BandedSpdMatrix hessian_;  ///< JᵀJ at x_ (p_0's rows the identity's)
   BandedSpdMatrix factor_;   ///< its damped copy, factored
   std::vector<double> x_, candidate_, gradient_, scale_, step_, work_;
   std::vector<char> held_;          ///< variables held for the current step
-  double* into_gradient_{nullptr};  ///< where Accumulate adds Jᵀr
+  double* into_gradient_{nullptr};  ///< where AddRow adds Jᵀr
   bool into_hessian_{false};        ///< whether it adds JᵀJ to hessian_
 };
 

@@ -34,7 +34,8 @@ class BandedSpdMatrix {
   void CopyFrom(const BandedSpdMatrix& other);
 
   /// In-place LDLᵀ (L unit lower triangular in the band, D on the diagonal) in O(n·w²).
-  /// False, the matrix left partly overwritten, when a pivot is not positive and finite.
+  /// False, the matrix left partly overwritten, when a pivot is not positive and finite
+  /// (and, untouched, when the half-bandwidth exceeds 32).
   bool Factor();
   /// Solves A·x = b with the factor; b is overwritten by x.
   void Solve(double* b) const;

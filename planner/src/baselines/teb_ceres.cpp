@@ -42,7 +42,11 @@ struct TermConstants {
   double acceleration_limit;
   double sqrt_obstacle;
   double clearance;
-  int capacity;  ///< obstacles_per_pose
+  double sqrt_inflation;       ///< sqrt(weight_inflation), 0: no inflation rows
+  double inflation_clearance;  ///< robot_radius + inflation_dist
+  int capacity;                ///< obstacles_per_pose
+  /// Obstacle rows: capacity, twice that with the inflation term.
+  int ObstacleRows() const { return sqrt_inflation > 0.0 ? 2 * capacity : capacity; }
 };
 
 /// The terms of pose i (0 < i < n) on blocks i−1, i, i+1 (teb_terms.hpp, hand-written
@@ -52,9 +56,9 @@ struct TermConstants {
 class PoseCost final : public ceres::CostFunction {
  public:
   PoseCost(const TermConstants& c, const Eigen::Vector2d* points, const int* count,
-           const Eigen::Vector2d* v_start)
-      : c_(c), points_(points), count_(count), v_start_(v_start) {
-    set_num_residuals(7 + c.capacity + (v_start ? 2 : 0));
+           const Eigen::Vector2d* v_start, const double* obstacle_scale)
+      : c_(c), points_(points), count_(count), v_start_(v_start), scale_(obstacle_scale) {
+    set_num_residuals(7 + c.ObstacleRows() + (v_start ? 2 : 0));
     for (int b = 0; b < 3; ++b) mutable_parameter_block_sizes()->push_back(kBlock);
   }
   bool Evaluate(const double* const* x, double* r, double** j) const override {
@@ -87,17 +91,23 @@ class PoseCost final : public ceres::CostFunction {
     if (k > 0) {
       // Eigen::Vector2d is two packed doubles, so the points are x0, y0, x1, y1, ...
       double jo[64];
-      teb_terms::Obstacles(c_.sqrt_obstacle, c_.clearance, k, *count_, points_->data(), b, r + 7,
-                           jac ? jo : nullptr);
+      teb_terms::Obstacles(c_.sqrt_obstacle * std::sqrt(*scale_), c_.clearance, k, *count_,
+                           points_->data(), b, r + 7, jac ? jo : nullptr);
       ScatterPosition(jo, k, 7, 0, jb);
+      if (c_.sqrt_inflation > 0.0) {
+        teb_terms::Obstacles(c_.sqrt_inflation, c_.inflation_clearance, k, *count_, points_->data(),
+                             b, r + 7 + k, jac ? jo : nullptr);
+        ScatterPosition(jo, k, 7 + k, 0, jb);
+      }
     }
+    const int s = 7 + c_.ObstacleRows();
     if (v_start_) {
       teb_terms::StartAcceleration(c_.sqrt_acceleration, c_.acceleration_limit, v_start_->data(), a,
-                                   b, a[2], r + 7 + k, jac ? j1 : nullptr, jac ? j2 : nullptr,
+                                   b, a[2], r + s, jac ? j1 : nullptr, jac ? j2 : nullptr,
                                    jac ? jt1 : nullptr);
-      ScatterPosition(j1, 2, 7 + k, 0, ja);
-      ScatterInterval(jt1, 2, 7 + k, ja);
-      ScatterPosition(j2, 2, 7 + k, 0, jb);
+      ScatterPosition(j1, 2, s, 0, ja);
+      ScatterInterval(jt1, 2, s, ja);
+      ScatterPosition(j2, 2, s, 0, jb);
     }
     return true;
   }
@@ -107,6 +117,7 @@ class PoseCost final : public ceres::CostFunction {
   const Eigen::Vector2d* points_;  ///< capacity entries
   const int* count_;
   const Eigen::Vector2d* v_start_;  ///< only for pose 1
+  const double* scale_;             ///< the band's obstacle_weight_scale
 };
 static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double));
 
@@ -203,11 +214,14 @@ class CeresBackend final : public TebSolver::Backend {
         .acceleration_limit = config.acc_lim_x - eps,
         .sqrt_obstacle = std::sqrt(config.weight_obstacle),
         .clearance = config.robot_radius + config.min_obstacle_dist + eps,
+        .sqrt_inflation = std::sqrt(config.weight_inflation),
+        .inflation_clearance = config.robot_radius + config.inflation_dist,
         .capacity = k};
     for (int i = 0; i < n; ++i) {
       pose_.emplace_back(new PoseCost(c, band->obstacles.data() + static_cast<std::size_t>(i) * k,
                                       band->obstacle_count.data() + i,
-                                      i == 1 ? &band->v_start : nullptr));
+                                      i == 1 ? &band->v_start : nullptr,
+                                      &band->obstacle_weight_scale));
     }
     end_[0].reset(new EndCost(c, false));
     end_[1].reset(new EndCost(c, true));
@@ -215,6 +229,8 @@ class CeresBackend final : public TebSolver::Backend {
     state_.assign(static_cast<std::size_t>(n) * kBlock, 0.0);
     sqrt_obstacle_ = c.sqrt_obstacle;
     clearance_ = c.clearance;
+    sqrt_inflation_ = c.sqrt_inflation;
+    inflation_clearance_ = c.inflation_clearance;
 
     options_.minimizer_type = ceres::TRUST_REGION;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -308,8 +324,12 @@ class CeresBackend final : public TebSolver::Backend {
 
   void Costs(double total) {
     band_->cost = total;
-    band_->obstacle_cost =
-        band_->ObstacleCost(sqrt_obstacle_, clearance_, config_.obstacles_per_pose);
+    const int k = config_.obstacles_per_pose;
+    band_->obstacle_cost = band_->ObstacleCost(
+        sqrt_obstacle_ * std::sqrt(band_->obstacle_weight_scale), clearance_, k);
+    if (sqrt_inflation_ > 0.0) {
+      band_->obstacle_cost += band_->ObstacleCost(sqrt_inflation_, inflation_clearance_, k);
+    }
   }
 
   TebConfig config_;
@@ -321,6 +341,8 @@ class CeresBackend final : public TebSolver::Backend {
   std::vector<double> state_;  ///< kBlock entries per pose
   double sqrt_obstacle_{0.0};
   double clearance_{0.0};
+  double sqrt_inflation_{0.0};
+  double inflation_clearance_{0.0};
   ceres::Solver::Options options_;
   int built_segments_{-1};
   bool built_final_goal_{false};

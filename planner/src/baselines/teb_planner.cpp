@@ -80,6 +80,11 @@ std::vector<std::string> Validate(const TebConfig& c) {
           c.weight_shortest_path, &e);
   Require(NonNegative(c.weight_acc_lim_x), "weight_acc_lim_x", ">= 0", c.weight_acc_lim_x, &e);
   Require(NonNegative(c.weight_obstacle), "weight_obstacle", ">= 0", c.weight_obstacle, &e);
+  Require(NonNegative(c.inflation_dist), "inflation_dist", ">= 0", c.inflation_dist, &e);
+  Require(NonNegative(c.weight_inflation), "weight_inflation", ">= 0", c.weight_inflation, &e);
+  Require(std::isfinite(c.weight_adapt_factor) && c.weight_adapt_factor >= 1.0 &&
+              c.weight_adapt_factor <= 100.0,
+          "weight_adapt_factor", "in [1, 100]", c.weight_adapt_factor, &e);
   Require(c.no_outer_iterations >= 1 && c.no_outer_iterations <= 100, "no_outer_iterations",
           "in [1, 100]", c.no_outer_iterations, &e);
   Require(c.no_inner_iterations >= 1 && c.no_inner_iterations <= 1000, "no_inner_iterations",
@@ -135,7 +140,8 @@ void TebPointGrid::Build(std::span<const Eigen::Vector2d> points, double cutoff)
     return;
   }
   const double extent = (hi - lo).maxCoeff();
-  cell_ = std::max({cutoff, extent / kMaxCellsPerAxis, 1e-9});
+  cell_ = std::max({0.5 * cutoff, extent / kMaxCellsPerAxis, 1e-9});
+  reach_ = cell_ >= cutoff ? 1 : 2;
   origin_ = lo;
   nx_ = std::min(kMaxCellsPerAxis, static_cast<int>((hi.x() - lo.x()) / cell_) + 1);
   ny_ = std::min(kMaxCellsPerAxis, static_cast<int>((hi.y() - lo.y()) / cell_) + 1);
@@ -166,13 +172,14 @@ void TebPointGrid::Near(const Eigen::Vector2d& p, std::vector<int>* out) const {
   if (nx_ == 0 || !p.allFinite()) return;
   const double fx = std::floor((p.x() - origin_.x()) / cell_);
   const double fy = std::floor((p.y() - origin_.y()) / cell_);
-  if (fx < -1.0 || fy < -1.0 || fx > nx_ || fy > ny_) return;  // no cell within reach
+  const double reach = reach_;
+  if (fx < -reach || fy < -reach || fx > nx_ - 1 + reach || fy > ny_ - 1 + reach) return;
   const int cx = static_cast<int>(fx);
   const int cy = static_cast<int>(fy);
-  for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
+  for (int y = std::max(0, cy - reach_); y <= std::min(ny_ - 1, cy + reach_); ++y) {
     const int row = y * nx_;
-    const int x0 = std::max(0, cx - 1);
-    const int x1 = std::min(nx_ - 1, cx + 1);
+    const int x0 = std::max(0, cx - reach_);
+    const int x1 = std::min(nx_ - 1, cx + reach_);
     if (x0 > x1) continue;
     // The cells of one row are contiguous in index_.
     out->insert(out->end(), index_.begin() + start_[row + x0],
@@ -247,32 +254,39 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointG
     indices->clear();
     grid.Near(p, indices);
     candidates->clear();
+    // The nearest candidate (the first pick: nothing is chosen yet to crowd it) on the way.
+    std::pair<double, int> nearest{std::numeric_limits<double>::infinity(), 0};
     for (const int c : *indices) {
       const double d2 = (points[c] - p).squaredNorm();
       if (!(d2 <= cutoff2)) continue;
       if (candidates->size() == candidates->capacity()) break;  // never grows
       candidates->emplace_back(d2, c);
+      if (d2 < nearest.first || (d2 == nearest.first && c < nearest.second)) nearest = {d2, c};
     }
     Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
     int count = 0;
     std::pair<double, int> previous{-1.0, -1};
     while (count < k) {
       std::pair<double, int> best{std::numeric_limits<double>::infinity(), 0};
-      for (const std::pair<double, int>& c : *candidates) {
-        // (d², index) lexicographically above `previous` and below `best`; the distances alone
-        // settle almost every comparison.
-        if (c.first < previous.first || c.first > best.first) continue;
-        if (c.first == previous.first && c.second <= previous.second) continue;
-        if (c.first == best.first && c.second >= best.second) continue;
-        const Eigen::Vector2d& q = points[c.second];
-        bool crowded = false;
-        for (int j = 0; j < count; ++j) {
-          if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
-            crowded = true;
-            break;
+      if (count == 0) {
+        best = nearest;
+      } else {
+        for (const std::pair<double, int>& c : *candidates) {
+          // (d², index) lexicographically above `previous` and below `best`; the distances alone
+          // settle almost every comparison.
+          if (c.first < previous.first || c.first > best.first) continue;
+          if (c.first == previous.first && c.second <= previous.second) continue;
+          if (c.first == best.first && c.second >= best.second) continue;
+          const Eigen::Vector2d& q = points[c.second];
+          bool crowded = false;
+          for (int j = 0; j < count; ++j) {
+            if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
+              crowded = true;
+              break;
+            }
           }
+          if (!crowded) best = c;
         }
-        if (!crowded) best = c;
       }
       if (!(best.first < std::numeric_limits<double>::infinity())) break;
       chosen[count++] = points[best.second];
@@ -521,7 +535,9 @@ void TebPlanner::Optimise(int slot, const TebInputs& in) {
   TebBand& b = *bands_[slot];
   b.status = SolveStatus::kSolved;
   b.iterations = 0;
+  b.obstacle_weight_scale = 1.0;
   for (int outer = 0; outer < config_.no_outer_iterations; ++outer) {
+    if (outer > 0) b.obstacle_weight_scale *= config_.weight_adapt_factor;
     ResizeBand(slot);
     b.Associate(in.obstacles, *grid_, config_, &indices_, &candidates_);
     const TebSolveOutcome outcome = solvers_[slot]->Solve();

@@ -77,6 +77,15 @@ struct TebConfig {
   double weight_acc_lim_x{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
+  /// A second, weaker margin beyond the robot radius: a pose nearer than this to one of its
+  /// associated points pays weight_inflation·(robot_radius + inflation_dist − d)², no
+  /// penalty_epsilon (original 0.6; it acts only when above min_obstacle_dist) [m].
+  double inflation_dist{0.6};
+  /// Weight of that shortfall (original 0.1; 0 turns the term off) [1/m²].
+  double weight_inflation{0.0};
+  /// Outer iteration k solves with weight_obstacle·weight_adapt_factor^k (original 2): the
+  /// band is pushed out of obstacles harder after each resize (1 keeps the weight) [-].
+  double weight_adapt_factor{1.0};
   /// Outer iterations per call and band: resize, re-associate, solve (original 4) [-].
   int no_outer_iterations{4};
   /// Levenberg-Marquardt iterations per outer iteration (original 5). As in the original the
@@ -140,6 +149,9 @@ void VisitFields(Config& c,
   visit("weight_shortest_path", c.weight_shortest_path);
   visit("weight_acc_lim_x", c.weight_acc_lim_x);
   visit("weight_obstacle", c.weight_obstacle);
+  visit("inflation_dist", c.inflation_dist);
+  visit("weight_inflation", c.weight_inflation);
+  visit("weight_adapt_factor", c.weight_adapt_factor);
   visit("no_outer_iterations", c.no_outer_iterations);
   visit("no_inner_iterations", c.no_inner_iterations);
   visit("solver", c.solver);
