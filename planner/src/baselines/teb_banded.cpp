@@ -57,38 +57,62 @@ void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
   std::copy(other.a_.begin(), other.a_.begin() + count, a_.begin());
 }
 
-bool BandedSpdMatrix::Factor() {
-  // Column by column: d_j = a_jj − Σ_k l_jk² d_k, l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, with k
-  // over the band (k ≥ i − w), which is all the fill an LDLᵀ of a band matrix has. Row j's
-  // l_jk and d_k are gathered once per column; entry (i, k) sits at a_[k·w + i].
+namespace {
+
+/// The in-place band LDLᵀ of BandedSpdMatrix::Factor on its storage (entry (i, k) at
+/// a[k·w + i]), for half-bandwidth w = W when W > 0 (compile-time: the interior columns' loops
+/// unroll) or w otherwise. Column by column: d_j = a_jj − Σ_k l_jk² d_k,
+/// l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, k ascending over the band (k ≥ i − w), which is all
+/// the fill an LDLᵀ of a band matrix has; row j's l_jk and d_k gathered once per column.
+template <int W>
+bool FactorBand(double* a, int n, int runtime_w) {
   constexpr int kMaxBandwidth = 32;
-  if (w_ > kMaxBandwidth) return false;
-  double* a = a_.data();
-  const int step = w_;  // (i, k) → (i, k + 1) in the storage
+  const int w = W > 0 ? W : runtime_w;
+  if (w > kMaxBandwidth) return false;
   double ljk[kMaxBandwidth];
   double dk[kMaxBandwidth];
-  for (int j = 0; j < n_; ++j) {
-    const int k0 = std::max(0, j - w_);
+  for (int j = 0; j < n; ++j) {
+    const int k0 = std::max(0, j - w);
     const int count = j - k0;
-    double d = a[static_cast<std::size_t>(j) * (w_ + 1)];
+    double* diagonal = a + static_cast<std::size_t>(j) * (w + 1);
+    double d = *diagonal;
     for (int t = 0; t < count; ++t) {
       const int k = k0 + t;
-      ljk[t] = a[static_cast<std::size_t>(k) * step + j];
-      dk[t] = a[static_cast<std::size_t>(k) * (w_ + 1)];
+      ljk[t] = a[static_cast<std::size_t>(k) * w + j];
+      dk[t] = a[static_cast<std::size_t>(k) * (w + 1)];
       d -= ljk[t] * ljk[t] * dk[t];
     }
     if (!(d > 0.0) || !std::isfinite(d)) return false;
-    a[static_cast<std::size_t>(j) * (w_ + 1)] = d;
-    const int last = std::min(n_ - 1, j + w_);
+    *diagonal = d;
+    double* column = a + static_cast<std::size_t>(j) * w;  // column[i] = entry (i, j)
+    if (W > 0 && count == W && j + W < n) {
+      // Interior column: row i = j + q meets k = k0 + q .. j − 1.
+      for (int q = 1; q <= W; ++q) {
+        double s = column[j + q];
+        const double* l = a + static_cast<std::size_t>(k0 + q) * W + j + q;
+        for (int t = q; t < W; ++t, l += W) s -= *l * ljk[t] * dk[t];
+        column[j + q] = s / d;
+      }
+      continue;
+    }
+    const int last = std::min(n - 1, j + w);
     for (int i = j + 1; i <= last; ++i) {
-      const int t0 = std::max(k0, i - w_) - k0;
-      double s = a[static_cast<std::size_t>(j) * step + i];
-      const double* l = a + static_cast<std::size_t>(k0 + t0) * step + i;
-      for (int t = t0; t < count; ++t, l += step) s -= *l * ljk[t] * dk[t];
-      a[static_cast<std::size_t>(j) * step + i] = s / d;
+      const int t0 = std::max(k0, i - w) - k0;
+      double s = column[i];
+      const double* l = a + static_cast<std::size_t>(k0 + t0) * w + i;
+      for (int t = t0; t < count; ++t, l += w) s -= *l * ljk[t] * dk[t];
+      column[i] = s / d;
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool BandedSpdMatrix::Factor() {
+  // The TEB band's half-bandwidth (teb_banded.cpp's kBandwidth) has its own instance.
+  if (w_ == 7) return FactorBand<7>(a_.data(), n_, w_);
+  return FactorBand<0>(a_.data(), n_, w_);
 }
 
 void BandedSpdMatrix::Solve(double* b) const {

@@ -213,5 +213,87 @@ TEST(TebBandedSolverTest, AnEmptyBandIsAFailureAndTheConfigNamesTheSolver) {
   EXPECT_EQ(errors[0], "teb.solver: must be banded or ceres (got g2o)");
 }
 
+// Σ over the free poses and their associated points of the two obstacle penalties, weights as
+// the solver applies them (weight_obstacle × the band's adapted scale; weight_inflation).
+double ObstacleCostByHand(const Fixture& f) {
+  const TebConfig& c = f.config;
+  const int k = c.obstacles_per_pose;
+  double sum = 0.0;
+  for (int i = 1; i < f.band.segments(); ++i) {
+    for (int j = 0; j < f.band.obstacle_count[i]; ++j) {
+      const double d =
+          (f.band.poses[i] - f.band.obstacles[static_cast<std::size_t>(i) * k + j]).norm();
+      const double hard =
+          std::max(0.0, c.robot_radius + c.min_obstacle_dist + c.penalty_epsilon - d);
+      const double soft = std::max(0.0, c.robot_radius + c.inflation_dist - d);
+      sum += c.weight_obstacle * f.band.obstacle_weight_scale * hard * hard +
+             c.weight_inflation * soft * soft;
+    }
+  }
+  return sum;
+}
+
+TEST(TebBandedSolverTest, InflationAndTheAdaptedObstacleWeightEnterBothBackendsAlike) {
+  // weight_inflation's margin and weight_adapt_factor's scale on weight_obstacle: in both
+  // backends obstacle_cost is exactly the two penalties at the solved band, and each backend
+  // started from the other's solution finds a cost no higher than the other's (the same
+  // objective). Run to convergence from the same start they may settle in different local
+  // optima: the heavier terms make the problem less convex.
+  TebConfig config;
+  config.no_inner_iterations = 200;
+  config.weight_inflation = 0.1;
+  config.inflation_dist = 0.6;
+  for (const Case& c : Cases()) {
+    if (c.points.empty()) continue;
+    Fixture banded(config, c.poses, c.goal, c.points, c.v0, c.final_goal);
+    Fixture ceres(config, c.poses, c.goal, c.points, c.v0, c.final_goal);
+    banded.band.obstacle_weight_scale = ceres.band.obstacle_weight_scale = 4.0;
+    ASSERT_TRUE(TebBandUsable(SolveWith("banded", &banded).status)) << c.poses;
+    ASSERT_TRUE(TebBandUsable(SolveWith("ceres", &ceres).status)) << c.poses;
+    EXPECT_NEAR(banded.band.obstacle_cost, ObstacleCostByHand(banded), 1e-9) << c.poses;
+    EXPECT_NEAR(ceres.band.obstacle_cost, ObstacleCostByHand(ceres), 1e-9) << c.poses;
+    // The inflation margin is wider than the hard one, so it pays wherever a pose is near.
+    EXPECT_GT(banded.band.obstacle_cost, 0.0) << c.poses;
+    const double banded_cost = banded.band.cost;
+    const double ceres_cost = ceres.band.cost;
+    ASSERT_TRUE(TebBandUsable(SolveWith("ceres", &banded).status));
+    ASSERT_TRUE(TebBandUsable(SolveWith("banded", &ceres).status));
+    EXPECT_LE(banded.band.cost, banded_cost * (1.0 + 1e-9) + 1e-12) << c.poses;
+    EXPECT_LE(ceres.band.cost, ceres_cost * (1.0 + 1e-9) + 1e-12) << c.poses;
+    EXPECT_NEAR(ceres.band.obstacle_cost, ObstacleCostByHand(ceres), 1e-9) << c.poses;
+  }
+}
+
+TEST(TebBandedSolverTest, AHeavierObstacleWeightKeepsTheBandFartherFromAPointOnItsPath) {
+  // The effect weight_adapt_factor relies on: the same band solved with weight_obstacle scaled
+  // by 8 (factor 2, the fourth outer iteration) passes the point with more clearance.
+  const TebConfig config;
+  const std::vector<Eigen::Vector2d> points{{2.0, 0.05}};
+  auto clearance = [&](double scale) {
+    Fixture f(config, 17, 4.0, points, 0.5, false);
+    f.band.obstacle_weight_scale = scale;
+    for (int outer = 0; outer < config.no_outer_iterations; ++outer) {
+      EXPECT_TRUE(TebBandUsable(SolveWith("banded", &f).status));
+    }
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& p : f.band.poses)
+      nearest = std::min(nearest, (p - points[0]).norm());
+    return nearest;
+  };
+  EXPECT_GT(clearance(8.0), clearance(1.0));
+}
+
+TEST(TebBandedSolverTest, TheNewObstacleOptionsAreValidated) {
+  TebConfig config;
+  config.inflation_dist = -0.1;
+  config.weight_inflation = -1.0;
+  config.weight_adapt_factor = 0.5;
+  const std::vector<std::string> errors = Validate(config);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[0], "teb.inflation_dist: must be >= 0 (got -0.1)");
+  EXPECT_EQ(errors[1], "teb.weight_inflation: must be >= 0 (got -1)");
+  EXPECT_EQ(errors[2], "teb.weight_adapt_factor: must be in [1, 100] (got 0.5)");
+}
+
 }  // namespace
 }  // namespace dgap::baselines

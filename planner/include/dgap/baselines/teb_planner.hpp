@@ -81,11 +81,13 @@ struct TebConfig {
   /// associated points pays weight_inflation·(robot_radius + inflation_dist − d)², no
   /// penalty_epsilon (original 0.6; it acts only when above min_obstacle_dist) [m].
   double inflation_dist{0.6};
-  /// Weight of that shortfall (original 0.1; 0 turns the term off) [1/m²].
+  /// Weight of that shortfall (original 0.1; 0 turns the term off). Off here: with 0.1 on all
+  /// 150 episodes our hospital fell to 13/3/9 (inflation_dist 0.6) and 10/7/8 (0.4) from
+  /// 19/3/3 — the margin holds the band out of the doors (README) [1/m²].
   double weight_inflation{0.0};
   /// Outer iteration k solves with weight_obstacle·weight_adapt_factor^k (original 2): the
   /// band is pushed out of obstacles harder after each resize (1 keeps the weight) [-].
-  double weight_adapt_factor{1.0};
+  double weight_adapt_factor{2.0};
   /// Outer iterations per call and band: resize, re-associate, solve (original 4) [-].
   int no_outer_iterations{4};
   /// Levenberg-Marquardt iterations per outer iteration (original 5). As in the original the
