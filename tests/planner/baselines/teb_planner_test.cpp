@@ -312,7 +312,8 @@ TEST(TebPlannerTest, SelectionHysteresisHoldsTheClassUnlessTheOtherIsCheaperByTh
 
 TEST(TebPlannerTest, GridAssociationEqualsTheScanOfEveryPoint) {
   // Points spread wide (so the grid's cells widen beyond the cutoff), some on exact cell
-  // borders, duplicates and non-finite ones; poses inside, at the edge of and beyond the points.
+  // borders, a dense wall, duplicates and non-finite ones; poses inside, at the edge of and
+  // beyond the points.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-30.0, 30.0);
   for (const double cutoff : {0.5, 2.0, 7.0}) {
@@ -321,6 +322,8 @@ TEST(TebPlannerTest, GridAssociationEqualsTheScanOfEveryPoint) {
     std::vector<Eigen::Vector2d> points;
     for (int i = 0; i < 600; ++i) points.emplace_back(u(rng), 0.2 * u(rng));
     for (int i = 0; i < 20; ++i) points.emplace_back(2.0 * i, 0.0);
+    // A wall scanned at 1 cm: a pose's nearest points crowd each other (obstacle_spacing).
+    for (int i = 0; i < 300; ++i) points.emplace_back(-10.0 + 0.01 * i, 0.5);
     points.push_back(points[5]);
     points.emplace_back(std::nan(""), 1.0);
     points.emplace_back(std::numeric_limits<double>::infinity(), 0.0);
