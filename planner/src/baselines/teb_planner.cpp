@@ -46,8 +46,6 @@ constexpr double kArrived = 1e-3;
 /// Scan points within obstacle_cutoff_dist of a pose considered for its association (a
 /// 512-beam scan has at most 512).
 constexpr std::size_t kMaxAssociationCandidates = 2048;
-/// Candidates kept sorted per pose while gathering for association (the picks' usual pool).
-constexpr int kNearest = 8;
 /// Resize passes per outer iteration (each pass splits or merges each interval at most once).
 constexpr int kResizePasses = 3;
 
@@ -256,49 +254,39 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointG
     indices->clear();
     grid.Near(p, indices);
     candidates->clear();
-    // The kNearest nearest candidates, in (d², index) order, kept on the way: the picks are
-    // almost always among them.
-    std::pair<double, int> nearest[kNearest];
-    int nearest_count = 0;
+    // The nearest candidate (the first pick: nothing is chosen yet to crowd it) on the way.
+    std::pair<double, int> nearest{std::numeric_limits<double>::infinity(), 0};
     for (const int c : *indices) {
       const double d2 = (points[c] - p).squaredNorm();
       if (!(d2 <= cutoff2)) continue;
       if (candidates->size() == candidates->capacity()) break;  // never grows
       candidates->emplace_back(d2, c);
-      const std::pair<double, int> entry{d2, c};
-      if (nearest_count == kNearest && !(entry < nearest[kNearest - 1])) continue;
-      int slot = nearest_count < kNearest ? nearest_count++ : kNearest - 1;
-      for (; slot > 0 && entry < nearest[slot - 1]; --slot) nearest[slot] = nearest[slot - 1];
-      nearest[slot] = entry;
+      if (d2 < nearest.first || (d2 == nearest.first && c < nearest.second)) nearest = {d2, c};
     }
     Eigen::Vector2d* chosen = obstacles.data() + static_cast<std::size_t>(i) * k;
     int count = 0;
-    auto crowded = [&](const Eigen::Vector2d& q) {
-      for (int j = 0; j < count; ++j) {
-        if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) return true;
-      }
-      return false;
-    };
-    // Nearest first, each pick the next candidate not crowded by the ones before: a candidate
-    // crowded once stays crowded, so taking them in order is the same choice.
-    for (int t = 0; t < nearest_count && count < k; ++t) {
-      const Eigen::Vector2d& q = points[nearest[t].second];
-      if (!crowded(q)) chosen[count++] = q;
-    }
-    // Fewer than k picks among the nearest, and more candidates beyond them: the next picks
-    // one pass each over the candidates above the last one considered.
-    std::pair<double, int> previous =
-        nearest_count > 0 ? nearest[nearest_count - 1] : std::pair<double, int>{-1.0, -1};
-    const bool exhausted = static_cast<int>(candidates->size()) == nearest_count;
-    while (count < k && !exhausted) {
+    std::pair<double, int> previous{-1.0, -1};
+    while (count < k) {
       std::pair<double, int> best{std::numeric_limits<double>::infinity(), 0};
-      for (const std::pair<double, int>& c : *candidates) {
-        // (d², index) lexicographically above `previous` and below `best`; the distances alone
-        // settle almost every comparison.
-        if (c.first < previous.first || c.first > best.first) continue;
-        if (c.first == previous.first && c.second <= previous.second) continue;
-        if (c.first == best.first && c.second >= best.second) continue;
-        if (!crowded(points[c.second])) best = c;
+      if (count == 0) {
+        best = nearest;
+      } else {
+        for (const std::pair<double, int>& c : *candidates) {
+          // (d², index) lexicographically above `previous` and below `best`; the distances alone
+          // settle almost every comparison.
+          if (c.first < previous.first || c.first > best.first) continue;
+          if (c.first == previous.first && c.second <= previous.second) continue;
+          if (c.first == best.first && c.second >= best.second) continue;
+          const Eigen::Vector2d& q = points[c.second];
+          bool crowded = false;
+          for (int j = 0; j < count; ++j) {
+            if ((chosen[j] - q).squaredNorm() < spacing2 || chosen[j] == q) {
+              crowded = true;
+              break;
+            }
+          }
+          if (!crowded) best = c;
+        }
       }
       if (!(best.first < std::numeric_limits<double>::infinity())) break;
       chosen[count++] = points[best.second];
