@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "teb_band.hpp"
@@ -25,7 +26,8 @@ BandedSpdMatrix::BandedSpdMatrix(int capacity, int bandwidth)
 
 void BandedSpdMatrix::Reset(int n) {
   n_ = std::min(n, capacity_);
-  std::fill(a_.begin(), a_.begin() + static_cast<std::ptrdiff_t>(n_) * (w_ + 1), 0.0);
+  // All-zero bytes are +0.0: the same entries as a fill, in one memset.
+  std::memset(a_.data(), 0, sizeof(double) * static_cast<std::size_t>(n_) * (w_ + 1));
 }
 
 double BandedSpdMatrix::Get(int r, int c) const {
@@ -39,16 +41,72 @@ void BandedSpdMatrix::FixVariable(int j) {
   At(j, j) = 1.0;
 }
 
-void BandedSpdMatrix::Multiply(const double* x, double* y) const {
-  std::fill(y, y + n_, 0.0);
-  for (int c = 0; c < n_; ++c) {
-    y[c] += At(c, c) * x[c];
-    for (int r = c + 1; r <= std::min(n_ - 1, c + w_); ++r) {
-      const double a = At(r, c);
-      y[r] += a * x[c];
-      y[c] += a * x[r];
+namespace {
+
+/// y = A·x on the band storage (entry (r, c) at a[c·w + r]) for half-bandwidth W > 0 known at
+/// compile time, or w otherwise: column by column, y_c += a_cc·x_c then, r ascending,
+/// y_r += a_rc·x_c and y_c += a_rc·x_r (each entry of y receives its terms in this order).
+template <int W>
+void MultiplyBand(const double* a, int n, int runtime_w, const double* x, double* y) {
+  const int w = W > 0 ? W : runtime_w;
+  std::memset(y, 0, sizeof(double) * static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    const double* column = a + static_cast<std::size_t>(c) * w;  // column[r] = entry (r, c)
+    y[c] += column[c] * x[c];
+    if (W > 0 && c + W < n) {  // interior column: W entries below the diagonal
+      for (int q = 1; q <= W; ++q) {
+        const double v = column[c + q];
+        y[c + q] += v * x[c];
+        y[c] += v * x[c + q];
+      }
+      continue;
+    }
+    const int last = std::min(n - 1, c + w);
+    for (int r = c + 1; r <= last; ++r) {
+      const double v = column[r];
+      y[r] += v * x[c];
+      y[c] += v * x[r];
     }
   }
+}
+
+/// Forward and back substitution with the LDLᵀ factor (storage as MultiplyBand's), in the
+/// order of BandedSpdMatrix::Solve: L·z = b (k ascending), z /= D, Lᵀ·x = z (k ascending).
+template <int W>
+void SolveBand(const double* a, int n, int runtime_w, double* b) {
+  const int w = W > 0 ? W : runtime_w;
+  for (int i = 0; i < n; ++i) {
+    double s = b[i];
+    if (W > 0 && i >= W) {  // interior row: W entries left of the diagonal
+      const double* l = a + static_cast<std::size_t>(i - W) * W + i;  // entry (i, i − W)
+      for (int t = 0; t < W; ++t, l += W) s -= *l * b[i - W + t];
+    } else {
+      const int k0 = std::max(0, i - w);
+      const double* l = a + static_cast<std::size_t>(k0) * w + i;  // entry (i, k0)
+      for (int k = k0; k < i; ++k, l += w) s -= *l * b[k];
+    }
+    b[i] = s;
+  }
+  for (int i = 0; i < n; ++i) b[i] /= a[static_cast<std::size_t>(i) * (w + 1)];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    const double* column = a + static_cast<std::size_t>(i) * w;  // column[k] = entry (k, i)
+    if (W > 0 && i + W < n) {
+      for (int q = 1; q <= W; ++q) s -= column[i + q] * b[i + q];
+    } else {
+      const int last = std::min(n - 1, i + w);
+      for (int k = i + 1; k <= last; ++k) s -= column[k] * b[k];
+    }
+    b[i] = s;
+  }
+}
+
+}  // namespace
+
+void BandedSpdMatrix::Multiply(const double* x, double* y) const {
+  // The TEB band's half-bandwidth (teb_banded.cpp's kBandwidth) has its own instance.
+  if (w_ == 7) return MultiplyBand<7>(a_.data(), n_, w_, x, y);
+  MultiplyBand<0>(a_.data(), n_, w_, x, y);
 }
 
 void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
@@ -116,17 +174,8 @@ bool BandedSpdMatrix::Factor() {
 }
 
 void BandedSpdMatrix::Solve(double* b) const {
-  for (int i = 0; i < n_; ++i) {
-    double s = b[i];
-    for (int k = std::max(0, i - w_); k < i; ++k) s -= At(i, k) * b[k];
-    b[i] = s;
-  }
-  for (int i = 0; i < n_; ++i) b[i] /= At(i, i);
-  for (int i = n_ - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int k = i + 1; k <= std::min(n_ - 1, i + w_); ++k) s -= At(k, i) * b[k];
-    b[i] = s;
-  }
+  if (w_ == 7) return SolveBand<7>(a_.data(), n_, w_, b);
+  SolveBand<0>(a_.data(), n_, w_, b);
 }
 
 namespace {
@@ -187,7 +236,7 @@ class BandedBackend final : public TebSolver::Backend {
     m_ = kBlock * n_;  // variables of poses 0..n−1; pose n is constant
     sqrt_obstacle_ = sqrt_obstacle_base_ * std::sqrt(b.obstacle_weight_scale);
     Pack();
-    double cost = Evaluate(x_.data(), gradient_.data(), true);
+    double cost = Evaluate<true, true>(x_.data(), gradient_.data());
     if (!std::isfinite(cost)) {
       outcome.status = SolveStatus::kFailed;
       return outcome;
@@ -241,7 +290,7 @@ class BandedBackend final : public TebSolver::Backend {
       const double rho = change / model_change;
       if (rho > kMinRelativeDecrease) {
         std::copy(candidate_.begin(), candidate_.begin() + m_, x_.begin());
-        cost = Evaluate(x_.data(), gradient_.data(), true);
+        cost = Evaluate<true, true>(x_.data(), gradient_.data());
         radius =
             std::min(kMaxRadius, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
         decrease_factor = 2.0;
@@ -268,12 +317,12 @@ class BandedBackend final : public TebSolver::Backend {
   /// the variables idx (−1: the fixed p_0 or the constant pose n, skipped). idx ascends over
   /// its non-negative entries, so every pair lands in the lower band. Each entry of Jᵀr and
   /// JᵀJ receives its terms row by row, in the order the rows are added.
-  template <int N>
+  template <bool kHessian, int N>
   void AddRow(double r, const int (&idx)[N], const double (&val)[N]) {
     for (int a = 0; a < N; ++a) {
       if (idx[a] < 0) continue;
       into_gradient_[idx[a]] += val[a] * r;
-      if (!into_hessian_) continue;
+      if (!kHessian) continue;
       for (int c = 0; c <= a; ++c) {
         if (idx[c] >= 0) hessian_.At(idx[a], idx[c]) += val[a] * val[c];
       }
@@ -284,12 +333,15 @@ class BandedBackend final : public TebSolver::Backend {
   /// entries) and, with `hessian`, JᵀJ into hessian_. Each term's Jacobian is read at its
   /// known non-zero entries (teb_terms.hpp's layouts); a max(0, ·) penalty row whose residual
   /// is zero has a zero Jacobian too and is skipped.
-  double Evaluate(const double* x, double* gradient, bool hessian) {
-    const bool jacobian = gradient != nullptr;
+  /// Instantiated per use (kGradient: Jᵀr into gradient; kHessian: JᵀJ too), so that the
+  /// cost-only evaluations of the line search carry no Jacobian work at all.
+  template <bool kGradient, bool kHessian>
+  double Evaluate(const double* x, double* gradient) {
+    constexpr bool jacobian = kGradient;
+    constexpr bool kAssemble = kGradient && kHessian;
     into_gradient_ = gradient;
-    into_hessian_ = jacobian && hessian;
-    if (jacobian) std::fill(gradient, gradient + m_, 0.0);
-    if (into_hessian_) hessian_.Reset(m_);
+    if (jacobian) std::memset(gradient, 0, sizeof(double) * static_cast<std::size_t>(m_));
+    if (kAssemble) hessian_.Reset(m_);
     const TebBand& b = *band_;
     // A variable's index in the system, −1 for the fixed p_0 and the constant pose n.
     auto var = [&](int pose, int entry) {
@@ -316,7 +368,8 @@ class BandedBackend final : public TebSolver::Backend {
       // diagonal position Jacobians, one interval column.
       auto add_two_poses = [&] {
         for (int e = 0; e < 2; ++e) {
-          if (r[e] != 0.0) AddRow<3>(r[e], {a[e], ta, bv[e]}, {j1[3 * e], jt1[e], j2[3 * e]});
+          if (r[e] != 0.0)
+            AddRow<kAssemble, 3>(r[e], {a[e], ta, bv[e]}, {j1[3 * e], jt1[e], j2[3 * e]});
         }
       };
       // The segment i−1 → i: time (ΔT only), per-axis velocity, per-axis shortest path (its
@@ -325,15 +378,16 @@ class BandedBackend final : public TebSolver::Backend {
                          jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
       add(5);
       if (jacobian) {
-        AddRow<1>(r[0], {ta}, {jt1[0]});
+        AddRow<kAssemble, 1>(r[0], {ta}, {jt1[0]});
         for (int e = 0; e < 2; ++e) {
           if (r[1 + e] != 0.0) {
-            AddRow<3>(r[1 + e], {a[e], ta, bv[e]}, {j1[2 + 3 * e], jt1[1 + e], j2[2 + 3 * e]});
+            AddRow<kAssemble, 3>(r[1 + e], {a[e], ta, bv[e]},
+                                 {j1[2 + 3 * e], jt1[1 + e], j2[2 + 3 * e]});
           }
         }
         for (int e = 0; e < 2; ++e) {
           if (j1[6 + 3 * e] != 0.0)
-            AddRow<2>(r[3 + e], {a[e], bv[e]}, {j1[6 + 3 * e], j2[6 + 3 * e]});
+            AddRow<kAssemble, 2>(r[3 + e], {a[e], bv[e]}, {j1[6 + 3 * e], j2[6 + 3 * e]});
         }
       }
       if (i == n_) {  // the end: the stop at the global goal
@@ -355,25 +409,28 @@ class BandedBackend final : public TebSolver::Backend {
       if (jacobian) {
         for (int e = 0; e < 2; ++e) {
           if (r[e] == 0.0) continue;
-          AddRow<5>(r[e], {a[e], ta, bv[e], tb, c[e]},
-                    {j1[3 * e], jt1[e], j2[3 * e], jt2[e], j3[3 * e]});
+          AddRow<kAssemble, 5>(r[e], {a[e], ta, bv[e], tb, c[e]},
+                               {j1[3 * e], jt1[e], j2[3 * e], jt2[e], j3[3 * e]});
         }
       }
       if (k_ > 0 && b.obstacle_count[i] > 0) {  // no point associated: k zero residuals
+        // Only the `count` associated points: the residuals after them are zero, and adding
+        // 0² to the sum or nothing to Jᵀr leaves both exactly as they are.
+        const int count = std::min(b.obstacle_count[i], k_);
         const double* points = b.obstacles[static_cast<std::size_t>(i) * k_].data();
         auto add_points = [&] {
-          add(k_);
+          add(count);
           if (!jacobian) return;
-          for (int j = 0; j < k_; ++j) {
-            if (r[j] != 0.0) AddRow<2>(r[j], {bv[0], bv[1]}, {jo[2 * j], jo[2 * j + 1]});
+          for (int j = 0; j < count; ++j) {
+            if (r[j] != 0.0) AddRow<kAssemble, 2>(r[j], {bv[0], bv[1]}, {jo[2 * j], jo[2 * j + 1]});
           }
         };
-        teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i], points, pb, r,
+        teb_terms::Obstacles(sqrt_obstacle_, clearance_, count, count, points, pb, r,
                              jacobian ? jo : nullptr);
         add_points();
         if (sqrt_inflation_ > 0.0) {  // the weaker margin, the same points
-          teb_terms::Obstacles(sqrt_inflation_, inflation_clearance_, k_, b.obstacle_count[i],
-                               points, pb, r, jacobian ? jo : nullptr);
+          teb_terms::Obstacles(sqrt_inflation_, inflation_clearance_, count, count, points, pb, r,
+                               jacobian ? jo : nullptr);
           add_points();
         }
       }
@@ -385,7 +442,7 @@ class BandedBackend final : public TebSolver::Backend {
         if (jacobian) add_two_poses();
       }
     }
-    if (into_hessian_) {
+    if (kAssemble) {
       // p_0 is fixed: its rows are the identity's (nothing was added to them).
       hessian_.At(0, 0) = 1.0;
       hessian_.At(1, 1) = 1.0;
@@ -461,7 +518,7 @@ class BandedBackend final : public TebSolver::Backend {
         if (IsInterval(j)) c = std::max(c, TebBand::kMinTimeDiff);
         candidate_[j] = c;
       }
-      double phi = Evaluate(candidate_.data(), nullptr, false);
+      double phi = Evaluate<false, false>(candidate_.data(), nullptr);
       if (iteration == 0) full_cost = phi;
       const bool finite = std::isfinite(phi);
       if (finite && phi <= cost + kSufficientDecrease * alpha * slope) return phi;
@@ -470,8 +527,8 @@ class BandedBackend final : public TebSolver::Backend {
       const double hi = kMinContraction * alpha;
       double next = std::clamp(0.5 * alpha, lo, hi);
       if (finite) {
-        phi = Evaluate(candidate_.data(), work_.data(), false);  // the gradient there too
-        double d = 0.0;                                          // φ'(α)
+        phi = Evaluate<true, false>(candidate_.data(), work_.data());  // the gradient there too
+        double d = 0.0;                                                // φ'(α)
         for (int j = 0; j < m_; ++j) d += work_[j] * step_[j];
         next = CubicMinimiser(cost, slope, alpha, phi, d, lo, hi);
       }
@@ -564,7 +621,6 @@ class BandedBackend final : public TebSolver::Backend {
   std::vector<double> x_, candidate_, gradient_, scale_, step_, work_;
   std::vector<char> held_;          ///< variables held for the current step
   double* into_gradient_{nullptr};  ///< where AddRow adds Jᵀr
-  bool into_hessian_{false};        ///< whether it adds JᵀJ to hessian_
 };
 
 }  // namespace

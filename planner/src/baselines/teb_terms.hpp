@@ -34,8 +34,9 @@ struct SegmentWeights {
 /// One segment p1 → p2 over dt, 5 residuals: time sqrt(w_t)·ΔT, per-axis velocity
 /// sqrt(w_v)·max(0, |Δp/ΔT| − limit) and shortest path sqrt(w_s)·Δp (the original's edge has
 /// error |Δp|: the same cost, smooth at 0). Jacobians 5×2, 5×2, 5×1.
-inline void Segment(const SegmentWeights& w, const double* p1, const double* p2, double dt,
-                    double* r, double* j_p1, double* j_p2, double* j_dt) {
+[[gnu::always_inline]] inline void Segment(const SegmentWeights& w, const double* p1,
+                                           const double* p2, double dt, double* r, double* j_p1,
+                                           double* j_p2, double* j_dt) {
   r[0] = w.sqrt_time * dt;
   if (j_p1) std::fill(j_p1, j_p1 + 10, 0.0);
   if (j_p2) std::fill(j_p2, j_p2 + 10, 0.0);
@@ -65,9 +66,10 @@ inline void Segment(const SegmentWeights& w, const double* p1, const double* p2,
 
 /// Acceleration at the pose between segments p0 → p1 (dt1) and p1 → p2 (dt2), per axis
 /// sqrt(w)·max(0, |a| − limit) with a = 2(v2 − v1)/(dt1 + dt2). Jacobians 2×2 (three), 2×1 (two).
-inline void Acceleration(double sqrt_weight, double limit, const double* p0, const double* p1,
-                         const double* p2, double dt1, double dt2, double* r, double* j_p0,
-                         double* j_p1, double* j_p2, double* j_dt1, double* j_dt2) {
+[[gnu::always_inline]] inline void Acceleration(double sqrt_weight, double limit, const double* p0,
+                                                const double* p1, const double* p2, double dt1,
+                                                double dt2, double* r, double* j_p0, double* j_p1,
+                                                double* j_p2, double* j_dt1, double* j_dt2) {
   if (j_p0) std::fill(j_p0, j_p0 + 4, 0.0);
   if (j_p1) std::fill(j_p1, j_p1 + 4, 0.0);
   if (j_p2) std::fill(j_p2, j_p2 + 4, 0.0);
@@ -92,9 +94,10 @@ inline void Acceleration(double sqrt_weight, double limit, const double* p0, con
 
 /// The start acceleration from the measured velocity, per axis (Δp_0/ΔT_0 − v_start)/ΔT_0.
 /// Jacobians 2×2, 2×2, 2×1.
-inline void StartAcceleration(double sqrt_weight, double limit, const double* v_start,
-                              const double* p0, const double* p1, double dt, double* r,
-                              double* j_p0, double* j_p1, double* j_dt) {
+[[gnu::always_inline]] inline void StartAcceleration(double sqrt_weight, double limit,
+                                                     const double* v_start, const double* p0,
+                                                     const double* p1, double dt, double* r,
+                                                     double* j_p0, double* j_p1, double* j_dt) {
   if (j_p0) std::fill(j_p0, j_p0 + 4, 0.0);
   if (j_p1) std::fill(j_p1, j_p1 + 4, 0.0);
   const double inv = 1.0 / dt;
@@ -111,8 +114,10 @@ inline void StartAcceleration(double sqrt_weight, double limit, const double* v_
 
 /// At the global goal the band ends at rest, per axis (Δp_{n−1}/ΔT_{n−1})/ΔT_{n−1}.
 /// Jacobians 2×2, 2×2, 2×1.
-inline void GoalAcceleration(double sqrt_weight, double limit, const double* p1, const double* p2,
-                             double dt, double* r, double* j_p1, double* j_p2, double* j_dt) {
+[[gnu::always_inline]] inline void GoalAcceleration(double sqrt_weight, double limit,
+                                                    const double* p1, const double* p2, double dt,
+                                                    double* r, double* j_p1, double* j_p2,
+                                                    double* j_dt) {
   if (j_p1) std::fill(j_p1, j_p1 + 4, 0.0);
   if (j_p2) std::fill(j_p2, j_p2 + 4, 0.0);
   const double inv = 1.0 / dt;
@@ -130,8 +135,9 @@ inline void GoalAcceleration(double sqrt_weight, double limit, const double* p1,
 /// For each of the `count` obstacle points: sqrt(w)·max(0, clearance − ‖p − o_j‖); the
 /// residuals from count to capacity are zero (the block's shape does not depend on the
 /// association). Jacobian capacity×2.
-inline void Obstacles(double sqrt_weight, double clearance, int capacity, int count,
-                      const double* points_xy, const double* p, double* r, double* j_p) {
+[[gnu::always_inline]] inline void Obstacles(double sqrt_weight, double clearance, int capacity,
+                                             int count, const double* points_xy, const double* p,
+                                             double* r, double* j_p) {
   for (int j = 0; j < capacity; ++j) {
     r[j] = 0.0;
     if (j_p) j_p[2 * j] = j_p[2 * j + 1] = 0.0;
