@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "teb_band.hpp"
@@ -25,7 +26,8 @@ BandedSpdMatrix::BandedSpdMatrix(int capacity, int bandwidth)
 
 void BandedSpdMatrix::Reset(int n) {
   n_ = std::min(n, capacity_);
-  std::fill(a_.begin(), a_.begin() + static_cast<std::ptrdiff_t>(n_) * (w_ + 1), 0.0);
+  // All-zero bytes are +0.0: the same entries as a fill, in one memset.
+  std::memset(a_.data(), 0, sizeof(double) * static_cast<std::size_t>(n_) * (w_ + 1));
 }
 
 double BandedSpdMatrix::Get(int r, int c) const {
@@ -39,16 +41,72 @@ void BandedSpdMatrix::FixVariable(int j) {
   At(j, j) = 1.0;
 }
 
-void BandedSpdMatrix::Multiply(const double* x, double* y) const {
-  std::fill(y, y + n_, 0.0);
-  for (int c = 0; c < n_; ++c) {
-    y[c] += At(c, c) * x[c];
-    for (int r = c + 1; r <= std::min(n_ - 1, c + w_); ++r) {
-      const double a = At(r, c);
-      y[r] += a * x[c];
-      y[c] += a * x[r];
+namespace {
+
+/// y = A·x on the band storage (entry (r, c) at a[c·w + r]) for half-bandwidth W > 0 known at
+/// compile time, or w otherwise: column by column, y_c += a_cc·x_c then, r ascending,
+/// y_r += a_rc·x_c and y_c += a_rc·x_r (each entry of y receives its terms in this order).
+template <int W>
+void MultiplyBand(const double* a, int n, int runtime_w, const double* x, double* y) {
+  const int w = W > 0 ? W : runtime_w;
+  std::memset(y, 0, sizeof(double) * static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    const double* column = a + static_cast<std::size_t>(c) * w;  // column[r] = entry (r, c)
+    y[c] += column[c] * x[c];
+    if (W > 0 && c + W < n) {  // interior column: W entries below the diagonal
+      for (int q = 1; q <= W; ++q) {
+        const double v = column[c + q];
+        y[c + q] += v * x[c];
+        y[c] += v * x[c + q];
+      }
+      continue;
+    }
+    const int last = std::min(n - 1, c + w);
+    for (int r = c + 1; r <= last; ++r) {
+      const double v = column[r];
+      y[r] += v * x[c];
+      y[c] += v * x[r];
     }
   }
+}
+
+/// Forward and back substitution with the LDLᵀ factor (storage as MultiplyBand's), in the
+/// order of BandedSpdMatrix::Solve: L·z = b (k ascending), z /= D, Lᵀ·x = z (k ascending).
+template <int W>
+void SolveBand(const double* a, int n, int runtime_w, double* b) {
+  const int w = W > 0 ? W : runtime_w;
+  for (int i = 0; i < n; ++i) {
+    double s = b[i];
+    if (W > 0 && i >= W) {  // interior row: W entries left of the diagonal
+      const double* l = a + static_cast<std::size_t>(i - W) * W + i;  // entry (i, i − W)
+      for (int t = 0; t < W; ++t, l += W) s -= *l * b[i - W + t];
+    } else {
+      const int k0 = std::max(0, i - w);
+      const double* l = a + static_cast<std::size_t>(k0) * w + i;  // entry (i, k0)
+      for (int k = k0; k < i; ++k, l += w) s -= *l * b[k];
+    }
+    b[i] = s;
+  }
+  for (int i = 0; i < n; ++i) b[i] /= a[static_cast<std::size_t>(i) * (w + 1)];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    const double* column = a + static_cast<std::size_t>(i) * w;  // column[k] = entry (k, i)
+    if (W > 0 && i + W < n) {
+      for (int q = 1; q <= W; ++q) s -= column[i + q] * b[i + q];
+    } else {
+      const int last = std::min(n - 1, i + w);
+      for (int k = i + 1; k <= last; ++k) s -= column[k] * b[k];
+    }
+    b[i] = s;
+  }
+}
+
+}  // namespace
+
+void BandedSpdMatrix::Multiply(const double* x, double* y) const {
+  // The TEB band's half-bandwidth (teb_banded.cpp's kBandwidth) has its own instance.
+  if (w_ == 7) return MultiplyBand<7>(a_.data(), n_, w_, x, y);
+  MultiplyBand<0>(a_.data(), n_, w_, x, y);
 }
 
 void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
@@ -57,40 +115,67 @@ void BandedSpdMatrix::CopyFrom(const BandedSpdMatrix& other) {
   std::copy(other.a_.begin(), other.a_.begin() + count, a_.begin());
 }
 
-bool BandedSpdMatrix::Factor() {
-  // Column by column: d_j = a_jj − Σ_k l_jk² d_k, l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, with k
-  // over the band (k ≥ i − w), which is all the fill an LDLᵀ of a band matrix has.
-  for (int j = 0; j < n_; ++j) {
-    const int k0 = std::max(0, j - w_);
-    double d = At(j, j);
-    for (int k = k0; k < j; ++k) {
-      const double l = At(j, k);
-      d -= l * l * At(k, k);
+namespace {
+
+/// The in-place band LDLᵀ of BandedSpdMatrix::Factor on its storage (entry (i, k) at
+/// a[k·w + i]), for half-bandwidth w = W when W > 0 (compile-time: the interior columns' loops
+/// unroll) or w otherwise. Column by column: d_j = a_jj − Σ_k l_jk² d_k,
+/// l_ij = (a_ij − Σ_k l_ik l_jk d_k) / d_j, k ascending over the band (k ≥ i − w), which is all
+/// the fill an LDLᵀ of a band matrix has; row j's l_jk and d_k gathered once per column.
+template <int W>
+bool FactorBand(double* a, int n, int runtime_w) {
+  constexpr int kMaxBandwidth = 32;
+  const int w = W > 0 ? W : runtime_w;
+  if (w > kMaxBandwidth) return false;
+  double ljk[kMaxBandwidth];
+  double dk[kMaxBandwidth];
+  for (int j = 0; j < n; ++j) {
+    const int k0 = std::max(0, j - w);
+    const int count = j - k0;
+    double* diagonal = a + static_cast<std::size_t>(j) * (w + 1);
+    double d = *diagonal;
+    for (int t = 0; t < count; ++t) {
+      const int k = k0 + t;
+      ljk[t] = a[static_cast<std::size_t>(k) * w + j];
+      dk[t] = a[static_cast<std::size_t>(k) * (w + 1)];
+      d -= ljk[t] * ljk[t] * dk[t];
     }
     if (!(d > 0.0) || !std::isfinite(d)) return false;
-    At(j, j) = d;
-    const int last = std::min(n_ - 1, j + w_);
+    *diagonal = d;
+    double* column = a + static_cast<std::size_t>(j) * w;  // column[i] = entry (i, j)
+    if (W > 0 && count == W && j + W < n) {
+      // Interior column: row i = j + q meets k = k0 + q .. j − 1.
+      for (int q = 1; q <= W; ++q) {
+        double s = column[j + q];
+        const double* l = a + static_cast<std::size_t>(k0 + q) * W + j + q;
+        for (int t = q; t < W; ++t, l += W) s -= *l * ljk[t] * dk[t];
+        column[j + q] = s / d;
+      }
+      continue;
+    }
+    const int last = std::min(n - 1, j + w);
     for (int i = j + 1; i <= last; ++i) {
-      double s = At(i, j);
-      for (int k = std::max(k0, i - w_); k < j; ++k) s -= At(i, k) * At(j, k) * At(k, k);
-      At(i, j) = s / d;
+      const int t0 = std::max(k0, i - w) - k0;
+      double s = column[i];
+      const double* l = a + static_cast<std::size_t>(k0 + t0) * w + i;
+      for (int t = t0; t < count; ++t, l += w) s -= *l * ljk[t] * dk[t];
+      column[i] = s / d;
     }
   }
   return true;
 }
 
+}  // namespace
+
+bool BandedSpdMatrix::Factor() {
+  // The TEB band's half-bandwidth (teb_banded.cpp's kBandwidth) has its own instance.
+  if (w_ == 7) return FactorBand<7>(a_.data(), n_, w_);
+  return FactorBand<0>(a_.data(), n_, w_);
+}
+
 void BandedSpdMatrix::Solve(double* b) const {
-  for (int i = 0; i < n_; ++i) {
-    double s = b[i];
-    for (int k = std::max(0, i - w_); k < i; ++k) s -= At(i, k) * b[k];
-    b[i] = s;
-  }
-  for (int i = 0; i < n_; ++i) b[i] /= At(i, i);
-  for (int i = n_ - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int k = i + 1; k <= std::min(n_ - 1, i + w_); ++k) s -= At(k, i) * b[k];
-    b[i] = s;
-  }
+  if (w_ == 7) return SolveBand<7>(a_.data(), n_, w_, b);
+  SolveBand<0>(a_.data(), n_, w_, b);
 }
 
 namespace {
@@ -134,8 +219,10 @@ class BandedBackend final : public TebSolver::Backend {
                 std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)};
     sqrt_acceleration_ = std::sqrt(config.weight_acc_lim_x);
     acceleration_limit_ = config.acc_lim_x - eps;
-    sqrt_obstacle_ = std::sqrt(config.weight_obstacle);
+    sqrt_obstacle_base_ = std::sqrt(config.weight_obstacle);
     clearance_ = config.robot_radius + config.min_obstacle_dist + eps;
+    sqrt_inflation_ = std::sqrt(config.weight_inflation);
+    inflation_clearance_ = config.robot_radius + config.inflation_dist;
     const auto size = static_cast<std::size_t>(kBlock * config.max_samples);
     for (auto* v : {&x_, &candidate_, &gradient_, &scale_, &step_, &work_}) v->assign(size, 0.0);
     held_.assign(size, 0);
@@ -147,8 +234,9 @@ class BandedBackend final : public TebSolver::Backend {
     n_ = b.segments();
     if (n_ < 1) return outcome;
     m_ = kBlock * n_;  // variables of poses 0..n−1; pose n is constant
+    sqrt_obstacle_ = sqrt_obstacle_base_ * std::sqrt(b.obstacle_weight_scale);
     Pack();
-    double cost = Evaluate(x_.data(), gradient_.data(), true);
+    double cost = Evaluate<true, true>(x_.data(), gradient_.data());
     if (!std::isfinite(cost)) {
       outcome.status = SolveStatus::kFailed;
       return outcome;
@@ -202,7 +290,7 @@ class BandedBackend final : public TebSolver::Backend {
       const double rho = change / model_change;
       if (rho > kMinRelativeDecrease) {
         std::copy(candidate_.begin(), candidate_.begin() + m_, x_.begin());
-        cost = Evaluate(x_.data(), gradient_.data(), true);
+        cost = Evaluate<true, true>(x_.data(), gradient_.data());
         radius =
             std::min(kMaxRadius, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
         decrease_factor = 2.0;
@@ -225,59 +313,35 @@ class BandedBackend final : public TebSolver::Backend {
   }
 
  private:
-  /// Adds one term's rows to JᵀJ and Jᵀr: row `row` of the Jacobian at jacobian + row·stride,
-  /// its entries over the variables `index[0..vars)` (−1: constant, skipped).
-  /// `index` ascends over its non-negative entries. With `penalty`, a row whose residual is zero
-  /// has a zero Jacobian too (a max(0, ·) penalty inside its interval) and is skipped.
-  /// Lays a term's Jacobians out as `rows` rows of 8 local columns (x, y, ΔT of pose i−1;
-  /// x, y, ΔT of pose i; x, y of pose i+1): j1 and j2 hold 2 position columns per row, jt1
-  /// and jt2 one interval column; a null jt2 / j3 (a term without ΔT_i / p_{i+1}) gives zeros.
-  static void LocalRows(int rows, const double* j1, const double* jt1, const double* j2,
-                        const double* jt2, const double* j3, double* jl) {
-    for (int row = 0; row < rows; ++row) {
-      double* l = jl + 8 * row;
-      l[0] = j1[2 * row];
-      l[1] = j1[2 * row + 1];
-      l[2] = jt1[row];
-      l[3] = j2[2 * row];
-      l[4] = j2[2 * row + 1];
-      l[5] = jt2 ? jt2[row] : 0.0;
-      l[6] = j3 ? j3[2 * row] : 0.0;
-      l[7] = j3 ? j3[2 * row + 1] : 0.0;
-    }
-  }
-
-  void Accumulate(const double* r, const double* jacobian, int rows, int stride, const int* index,
-                  int vars, bool penalty) {
-    int nz_index[8];
-    double nz_value[8];
-    for (int row = 0; row < rows; ++row) {
-      if (penalty && r[row] == 0.0) continue;
-      int nz = 0;
-      for (int v = 0; v < vars; ++v) {
-        const double j = jacobian[row * stride + v];
-        if (j == 0.0 || index[v] < 0) continue;
-        nz_index[nz] = index[v];
-        nz_value[nz++] = j;
-      }
-      for (int a = 0; a < nz; ++a) {
-        into_gradient_[nz_index[a]] += nz_value[a] * r[row];
-        if (!into_hessian_) continue;
-        for (int c = 0; c <= a; ++c) {
-          hessian_.At(nz_index[a], nz_index[c]) += nz_value[a] * nz_value[c];
-        }
+  /// Adds one Jacobian row to Jᵀr and, when assembling, to JᵀJ: residual r, entries val over
+  /// the variables idx (−1: the fixed p_0 or the constant pose n, skipped). idx ascends over
+  /// its non-negative entries, so every pair lands in the lower band. Each entry of Jᵀr and
+  /// JᵀJ receives its terms row by row, in the order the rows are added.
+  template <bool kHessian, int N>
+  void AddRow(double r, const int (&idx)[N], const double (&val)[N]) {
+    for (int a = 0; a < N; ++a) {
+      if (idx[a] < 0) continue;
+      into_gradient_[idx[a]] += val[a] * r;
+      if (!kHessian) continue;
+      for (int c = 0; c <= a; ++c) {
+        if (idx[c] >= 0) hessian_.At(idx[a], idx[c]) += val[a] * val[c];
       }
     }
   }
 
   /// ½ Σ r² at x (kBlock entries per pose, poses 0..n); with `gradient` also Jᵀr into it (m_
-  /// entries) and, with `hessian`, JᵀJ into hessian_.
-  double Evaluate(const double* x, double* gradient, bool hessian) {
-    const bool jacobian = gradient != nullptr;
+  /// entries) and, with `hessian`, JᵀJ into hessian_. Each term's Jacobian is read at its
+  /// known non-zero entries (teb_terms.hpp's layouts); a max(0, ·) penalty row whose residual
+  /// is zero has a zero Jacobian too and is skipped.
+  /// Instantiated per use (kGradient: Jᵀr into gradient; kHessian: JᵀJ too), so that the
+  /// cost-only evaluations of the line search carry no Jacobian work at all.
+  template <bool kGradient, bool kHessian>
+  double Evaluate(const double* x, double* gradient) {
+    constexpr bool jacobian = kGradient;
+    constexpr bool kAssemble = kGradient && kHessian;
     into_gradient_ = gradient;
-    into_hessian_ = jacobian && hessian;
-    if (jacobian) std::fill(gradient, gradient + m_, 0.0);
-    if (into_hessian_) hessian_.Reset(m_);
+    if (jacobian) std::memset(gradient, 0, sizeof(double) * static_cast<std::size_t>(m_));
+    if (kAssemble) hessian_.Reset(m_);
     const TebBand& b = *band_;
     // A variable's index in the system, −1 for the fixed p_0 and the constant pose n.
     auto var = [&](int pose, int entry) {
@@ -286,7 +350,6 @@ class BandedBackend final : public TebSolver::Backend {
     };
     double sum = 0.0;
     double r[kMaxRows];
-    double jl[kMaxRows * 8];
     double j1[10], j2[10], j3[4], jt1[5], jt2[2], jo[2 * kMaxRows];
     auto add = [&](int rows) {
       for (int i = 0; i < rows; ++i) sum += r[i] * r[i];
@@ -294,16 +357,38 @@ class BandedBackend final : public TebSolver::Backend {
     for (int i = 1; i <= n_; ++i) {
       const double* pa = x + kBlock * (i - 1);
       const double* pb = x + kBlock * i;
-      // Local variables: x, y, ΔT of pose i−1; x, y, ΔT of pose i; x, y of pose i+1.
-      const int index[8] = {var(i - 1, 0), var(i - 1, 1), var(i - 1, 2), var(i, 0),
-                            var(i, 1),     var(i, 2),     var(i + 1, 0), var(i + 1, 1)};
-      // The segment i−1 → i.
+      // Variables: position axes and interval of pose i−1 (a, ta), of pose i (b, tb), and
+      // the position axes of pose i+1 (c).
+      const int a[2] = {var(i - 1, 0), var(i - 1, 1)};
+      const int bv[2] = {var(i, 0), var(i, 1)};
+      const int c[2] = {var(i + 1, 0), var(i + 1, 1)};
+      const int ta = var(i - 1, 2);
+      const int tb = var(i, 2);
+      // Two-pose penalty rows (start and goal acceleration): per axis on a, ta, b; 2×2
+      // diagonal position Jacobians, one interval column.
+      auto add_two_poses = [&] {
+        for (int e = 0; e < 2; ++e) {
+          if (r[e] != 0.0)
+            AddRow<kAssemble, 3>(r[e], {a[e], ta, bv[e]}, {j1[3 * e], jt1[e], j2[3 * e]});
+        }
+      };
+      // The segment i−1 → i: time (ΔT only), per-axis velocity, per-axis shortest path (its
+      // Jacobian constant, so added even at a zero residual).
       teb_terms::Segment(segment_, pa, pb, pa[2], r, jacobian ? j1 : nullptr,
                          jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
       add(5);
       if (jacobian) {
-        LocalRows(5, j1, jt1, j2, nullptr, nullptr, jl);
-        Accumulate(r, jl, 5, 8, index, 6, false);
+        AddRow<kAssemble, 1>(r[0], {ta}, {jt1[0]});
+        for (int e = 0; e < 2; ++e) {
+          if (r[1 + e] != 0.0) {
+            AddRow<kAssemble, 3>(r[1 + e], {a[e], ta, bv[e]},
+                                 {j1[2 + 3 * e], jt1[1 + e], j2[2 + 3 * e]});
+          }
+        }
+        for (int e = 0; e < 2; ++e) {
+          if (j1[6 + 3 * e] != 0.0)
+            AddRow<kAssemble, 2>(r[3 + e], {a[e], bv[e]}, {j1[6 + 3 * e], j2[6 + 3 * e]});
+        }
       }
       if (i == n_) {  // the end: the stop at the global goal
         if (b.final_goal) {
@@ -311,7 +396,7 @@ class BandedBackend final : public TebSolver::Backend {
                                       jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                                       jacobian ? jt1 : nullptr);
           add(2);
-          if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+          if (jacobian) add_two_poses();
         }
         break;
       }
@@ -321,39 +406,48 @@ class BandedBackend final : public TebSolver::Backend {
                               jacobian ? j3 : nullptr, jacobian ? jt1 : nullptr,
                               jacobian ? jt2 : nullptr);
       add(2);
-      if (jacobian && (r[0] != 0.0 || r[1] != 0.0)) {  // both inside the limit: nothing to add
-        LocalRows(2, j1, jt1, j2, jt2, j3, jl);
-        Accumulate(r, jl, 2, 8, index, 8, true);
+      if (jacobian) {
+        for (int e = 0; e < 2; ++e) {
+          if (r[e] == 0.0) continue;
+          AddRow<kAssemble, 5>(r[e], {a[e], ta, bv[e], tb, c[e]},
+                               {j1[3 * e], jt1[e], j2[3 * e], jt2[e], j3[3 * e]});
+        }
       }
       if (k_ > 0 && b.obstacle_count[i] > 0) {  // no point associated: k zero residuals
-        teb_terms::Obstacles(sqrt_obstacle_, clearance_, k_, b.obstacle_count[i],
-                             b.obstacles[static_cast<std::size_t>(i) * k_].data(), pb, r,
+        // Only the `count` associated points: the residuals after them are zero, and adding
+        // 0² to the sum or nothing to Jᵀr leaves both exactly as they are.
+        const int count = std::min(b.obstacle_count[i], k_);
+        const double* points = b.obstacles[static_cast<std::size_t>(i) * k_].data();
+        auto add_points = [&] {
+          add(count);
+          if (!jacobian) return;
+          for (int j = 0; j < count; ++j) {
+            if (r[j] != 0.0) AddRow<kAssemble, 2>(r[j], {bv[0], bv[1]}, {jo[2 * j], jo[2 * j + 1]});
+          }
+        };
+        teb_terms::Obstacles(sqrt_obstacle_, clearance_, count, count, points, pb, r,
                              jacobian ? jo : nullptr);
-        add(k_);
-        if (jacobian) Accumulate(r, jo, k_, 2, index + 3, 2, true);
+        add_points();
+        if (sqrt_inflation_ > 0.0) {  // the weaker margin, the same points
+          teb_terms::Obstacles(sqrt_inflation_, inflation_clearance_, count, count, points, pb, r,
+                               jacobian ? jo : nullptr);
+          add_points();
+        }
       }
       if (i == 1) {
         teb_terms::StartAcceleration(sqrt_acceleration_, acceleration_limit_, b.v_start.data(), pa,
                                      pb, pa[2], r, jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                                      jacobian ? jt1 : nullptr);
         add(2);
-        if (jacobian) AccumulateTwoPoses(r, j1, jt1, j2, index);
+        if (jacobian) add_two_poses();
       }
     }
-    if (into_hessian_) {
+    if (kAssemble) {
       // p_0 is fixed: its rows are the identity's (nothing was added to them).
       hessian_.At(0, 0) = 1.0;
       hessian_.At(1, 1) = 1.0;
     }
     return 0.5 * sum;
-  }
-
-  /// Two residuals on (p_{i−1}, ΔT_{i−1}) and p_i: the start and goal accelerations.
-  void AccumulateTwoPoses(const double* r, const double* j1, const double* jt, const double* j2,
-                          const int* index) {
-    double jl[2 * 8];
-    LocalRows(2, j1, jt, j2, nullptr, nullptr, jl);
-    Accumulate(r, jl, 2, 8, index, 5, true);
   }
 
   /// Whether variable j is an interval (ΔT_i).
@@ -424,7 +518,7 @@ class BandedBackend final : public TebSolver::Backend {
         if (IsInterval(j)) c = std::max(c, TebBand::kMinTimeDiff);
         candidate_[j] = c;
       }
-      double phi = Evaluate(candidate_.data(), nullptr, false);
+      double phi = Evaluate<false, false>(candidate_.data(), nullptr);
       if (iteration == 0) full_cost = phi;
       const bool finite = std::isfinite(phi);
       if (finite && phi <= cost + kSufficientDecrease * alpha * slope) return phi;
@@ -433,8 +527,8 @@ class BandedBackend final : public TebSolver::Backend {
       const double hi = kMinContraction * alpha;
       double next = std::clamp(0.5 * alpha, lo, hi);
       if (finite) {
-        phi = Evaluate(candidate_.data(), work_.data(), false);  // the gradient there too
-        double d = 0.0;                                          // φ'(α)
+        phi = Evaluate<true, false>(candidate_.data(), work_.data());  // the gradient there too
+        double d = 0.0;                                                // φ'(α)
         for (int j = 0; j < m_; ++j) d += work_[j] * step_[j];
         next = CubicMinimiser(cost, slope, alpha, phi, d, lo, hi);
       }
@@ -504,6 +598,9 @@ class BandedBackend final : public TebSolver::Backend {
   void Costs(double total) {
     band_->cost = total;
     band_->obstacle_cost = band_->ObstacleCost(sqrt_obstacle_, clearance_, k_);
+    if (sqrt_inflation_ > 0.0) {
+      band_->obstacle_cost += band_->ObstacleCost(sqrt_inflation_, inflation_clearance_, k_);
+    }
   }
 
   TebBand* band_;
@@ -512,16 +609,18 @@ class BandedBackend final : public TebSolver::Backend {
   teb_terms::SegmentWeights segment_{};
   double sqrt_acceleration_{0.0};
   double acceleration_limit_{0.0};
-  double sqrt_obstacle_{0.0};
+  double sqrt_obstacle_base_{0.0};  ///< sqrt(weight_obstacle)
+  double sqrt_obstacle_{0.0};       ///< of this solve: × sqrt(the band's obstacle_weight_scale)
   double clearance_{0.0};
+  double sqrt_inflation_{0.0};
+  double inflation_clearance_{0.0};
   int n_{0};                 ///< segments of the band being solved
   int m_{0};                 ///< system variables: kBlock·n_
   BandedSpdMatrix hessian_;  ///< JᵀJ at x_ (p_0's rows the identity's)
   BandedSpdMatrix factor_;   ///< its damped copy, factored
   std::vector<double> x_, candidate_, gradient_, scale_, step_, work_;
   std::vector<char> held_;          ///< variables held for the current step
-  double* into_gradient_{nullptr};  ///< where Accumulate adds Jᵀr
-  bool into_hessian_{false};        ///< whether it adds JᵀJ to hessian_
+  double* into_gradient_{nullptr};  ///< where AddRow adds Jᵀr
 };
 
 }  // namespace
