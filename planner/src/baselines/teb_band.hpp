@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dgap/baselines/teb_planner.hpp"
+#include "teb_terms.hpp"
 
 namespace dgap::baselines {
 
@@ -73,9 +74,10 @@ struct TebBand {
 
   int segments() const { return static_cast<int>(time_diffs.size()); }
   double Duration() const;
-  /// Σ over the free poses of the squared obstacle residuals (sqrt_weight·(clearance − d)) of
-  /// their associated points, with the current positions; k = obstacles_per_pose (≤ 32).
-  double ObstacleCost(double sqrt_weight, double clearance, int k) const;
+  /// Σ over the free poses of the squared obstacle residuals of their associated points, with
+  /// the current positions: the obstacle term at sqrt_obstacle·sqrt(obstacle_weight_scale),
+  /// plus the inflation term when it is on; c.capacity = obstacles_per_pose (≤ 32).
+  double ObstacleCost(const teb_terms::Constants& c) const;
 
   /// Associates the nearest scan points with every free pose.
   void Associate(std::span<const Eigen::Vector2d> points, const TebConfig& config,

@@ -210,19 +210,11 @@ class BandedBackend final : public TebSolver::Backend {
  public:
   BandedBackend(const TebConfig& config, TebBand* band)
       : band_(band),
+        c_(teb_terms::ConstantsOf(config)),
         k_(config.obstacles_per_pose),
         max_iterations_(config.no_inner_iterations),
         hessian_(kBlock * config.max_samples, kBandwidth),
         factor_(kBlock * config.max_samples, kBandwidth) {
-    const double eps = config.penalty_epsilon;
-    segment_ = {std::sqrt(config.weight_optimaltime), std::sqrt(config.weight_max_vel_x),
-                std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)};
-    sqrt_acceleration_ = std::sqrt(config.weight_acc_lim_x);
-    acceleration_limit_ = config.acc_lim_x - eps;
-    sqrt_obstacle_base_ = std::sqrt(config.weight_obstacle);
-    clearance_ = config.robot_radius + config.min_obstacle_dist + eps;
-    sqrt_inflation_ = std::sqrt(config.weight_inflation);
-    inflation_clearance_ = config.robot_radius + config.inflation_dist;
     const auto size = static_cast<std::size_t>(kBlock * config.max_samples);
     for (auto* v : {&x_, &candidate_, &gradient_, &scale_, &step_, &work_}) v->assign(size, 0.0);
     held_.assign(size, 0);
@@ -234,7 +226,7 @@ class BandedBackend final : public TebSolver::Backend {
     n_ = b.segments();
     if (n_ < 1) return outcome;
     m_ = kBlock * n_;  // variables of poses 0..n−1; pose n is constant
-    sqrt_obstacle_ = sqrt_obstacle_base_ * std::sqrt(b.obstacle_weight_scale);
+    sqrt_obstacle_ = c_.sqrt_obstacle * std::sqrt(b.obstacle_weight_scale);
     Pack();
     double cost = Evaluate<true, true>(x_.data(), gradient_.data());
     if (!std::isfinite(cost)) {
@@ -374,7 +366,7 @@ class BandedBackend final : public TebSolver::Backend {
       };
       // The segment i−1 → i: time (ΔT only), per-axis velocity, per-axis shortest path (its
       // Jacobian constant, so added even at a zero residual).
-      teb_terms::Segment(segment_, pa, pb, pa[2], r, jacobian ? j1 : nullptr,
+      teb_terms::Segment(c_.segment, pa, pb, pa[2], r, jacobian ? j1 : nullptr,
                          jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
       add(5);
       if (jacobian) {
@@ -392,7 +384,7 @@ class BandedBackend final : public TebSolver::Backend {
       }
       if (i == n_) {  // the end: the stop at the global goal
         if (b.final_goal) {
-          teb_terms::GoalAcceleration(sqrt_acceleration_, acceleration_limit_, pa, pb, pa[2], r,
+          teb_terms::GoalAcceleration(c_.sqrt_acceleration, c_.acceleration_limit, pa, pb, pa[2], r,
                                       jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                                       jacobian ? jt1 : nullptr);
           add(2);
@@ -401,8 +393,8 @@ class BandedBackend final : public TebSolver::Backend {
         break;
       }
       const double* pc = x + kBlock * (i + 1);
-      teb_terms::Acceleration(sqrt_acceleration_, acceleration_limit_, pa, pb, pc, pa[2], pb[2], r,
-                              jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
+      teb_terms::Acceleration(c_.sqrt_acceleration, c_.acceleration_limit, pa, pb, pc, pa[2], pb[2],
+                              r, jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
                               jacobian ? j3 : nullptr, jacobian ? jt1 : nullptr,
                               jacobian ? jt2 : nullptr);
       add(2);
@@ -425,19 +417,19 @@ class BandedBackend final : public TebSolver::Backend {
             if (r[j] != 0.0) AddRow<kAssemble, 2>(r[j], {bv[0], bv[1]}, {jo[2 * j], jo[2 * j + 1]});
           }
         };
-        teb_terms::Obstacles(sqrt_obstacle_, clearance_, count, count, points, pb, r,
+        teb_terms::Obstacles(sqrt_obstacle_, c_.clearance, count, count, points, pb, r,
                              jacobian ? jo : nullptr);
         add_points();
-        if (sqrt_inflation_ > 0.0) {  // the weaker margin, the same points
-          teb_terms::Obstacles(sqrt_inflation_, inflation_clearance_, count, count, points, pb, r,
-                               jacobian ? jo : nullptr);
+        if (c_.sqrt_inflation > 0.0) {  // the weaker margin, the same points
+          teb_terms::Obstacles(c_.sqrt_inflation, c_.inflation_clearance, count, count, points, pb,
+                               r, jacobian ? jo : nullptr);
           add_points();
         }
       }
       if (i == 1) {
-        teb_terms::StartAcceleration(sqrt_acceleration_, acceleration_limit_, b.v_start.data(), pa,
-                                     pb, pa[2], r, jacobian ? j1 : nullptr, jacobian ? j2 : nullptr,
-                                     jacobian ? jt1 : nullptr);
+        teb_terms::StartAcceleration(c_.sqrt_acceleration, c_.acceleration_limit, b.v_start.data(),
+                                     pa, pb, pa[2], r, jacobian ? j1 : nullptr,
+                                     jacobian ? j2 : nullptr, jacobian ? jt1 : nullptr);
         add(2);
         if (jacobian) add_two_poses();
       }
@@ -597,27 +589,18 @@ class BandedBackend final : public TebSolver::Backend {
 
   void Costs(double total) {
     band_->cost = total;
-    band_->obstacle_cost = band_->ObstacleCost(sqrt_obstacle_, clearance_, k_);
-    if (sqrt_inflation_ > 0.0) {
-      band_->obstacle_cost += band_->ObstacleCost(sqrt_inflation_, inflation_clearance_, k_);
-    }
+    band_->obstacle_cost = band_->ObstacleCost(c_);
   }
 
   TebBand* band_;
+  teb_terms::Constants c_;  ///< the terms' weights and limits
   int k_;
   int max_iterations_;
-  teb_terms::SegmentWeights segment_{};
-  double sqrt_acceleration_{0.0};
-  double acceleration_limit_{0.0};
-  double sqrt_obstacle_base_{0.0};  ///< sqrt(weight_obstacle)
-  double sqrt_obstacle_{0.0};       ///< of this solve: × sqrt(the band's obstacle_weight_scale)
-  double clearance_{0.0};
-  double sqrt_inflation_{0.0};
-  double inflation_clearance_{0.0};
-  int n_{0};                 ///< segments of the band being solved
-  int m_{0};                 ///< system variables: kBlock·n_
-  BandedSpdMatrix hessian_;  ///< JᵀJ at x_ (p_0's rows the identity's)
-  BandedSpdMatrix factor_;   ///< its damped copy, factored
+  double sqrt_obstacle_{0.0};  ///< of this solve: c_.sqrt_obstacle·sqrt(obstacle_weight_scale)
+  int n_{0};                   ///< segments of the band being solved
+  int m_{0};                   ///< system variables: kBlock·n_
+  BandedSpdMatrix hessian_;    ///< JᵀJ at x_ (p_0's rows the identity's)
+  BandedSpdMatrix factor_;     ///< its damped copy, factored
   std::vector<double> x_, candidate_, gradient_, scale_, step_, work_;
   std::vector<char> held_;          ///< variables held for the current step
   double* into_gradient_{nullptr};  ///< where AddRow adds Jᵀr

@@ -35,19 +35,7 @@ void ScatterInterval(const double* j, int rows, int row, double* block) {
   for (int r = 0; r < rows; ++r) block[(row + r) * kBlock + 2] += j[r];
 }
 
-/// Weights and limits of every term.
-struct TermConstants {
-  teb_terms::SegmentWeights segment;
-  double sqrt_acceleration;
-  double acceleration_limit;
-  double sqrt_obstacle;
-  double clearance;
-  double sqrt_inflation;       ///< sqrt(weight_inflation), 0: no inflation rows
-  double inflation_clearance;  ///< robot_radius + inflation_dist
-  int capacity;                ///< obstacles_per_pose
-  /// Obstacle rows: capacity, twice that with the inflation term.
-  int ObstacleRows() const { return sqrt_inflation > 0.0 ? 2 * capacity : capacity; }
-};
+using TermConstants = teb_terms::Constants;
 
 /// The terms of pose i (0 < i < n) on blocks i−1, i, i+1 (teb_terms.hpp, hand-written
 /// Jacobians): the segment i−1 → i (5 residuals), the acceleration at i (2), the obstacle
@@ -189,16 +177,30 @@ double TebBand::Duration() const {
   return t;
 }
 
-double TebBand::ObstacleCost(double sqrt_weight, double clearance, int k) const {
-  double obstacle = 0.0;
+namespace {
+
+/// Σ of the squared residuals of one obstacle term over the band's free poses.
+double SquaredObstacleResiduals(const TebBand& b, double sqrt_weight, double clearance, int k) {
+  double sum = 0.0;
   double r[32];
-  for (int i = 1; i < segments() && k > 0; ++i) {
-    teb_terms::Obstacles(sqrt_weight, clearance, k, obstacle_count[i],
-                         obstacles[static_cast<std::size_t>(i) * k].data(), poses[i].data(), r,
+  for (int i = 1; i < b.segments() && k > 0; ++i) {
+    teb_terms::Obstacles(sqrt_weight, clearance, k, b.obstacle_count[i],
+                         b.obstacles[static_cast<std::size_t>(i) * k].data(), b.poses[i].data(), r,
                          nullptr);
-    for (int j = 0; j < k; ++j) obstacle += r[j] * r[j];
+    for (int j = 0; j < k; ++j) sum += r[j] * r[j];
   }
-  return obstacle;
+  return sum;
+}
+
+}  // namespace
+
+double TebBand::ObstacleCost(const teb_terms::Constants& c) const {
+  double sum = SquaredObstacleResiduals(*this, c.sqrt_obstacle * std::sqrt(obstacle_weight_scale),
+                                        c.clearance, c.capacity);
+  if (c.sqrt_inflation > 0.0) {
+    sum += SquaredObstacleResiduals(*this, c.sqrt_inflation, c.inflation_clearance, c.capacity);
+  }
+  return sum;
 }
 
 class CeresBackend final : public TebSolver::Backend {
@@ -206,17 +208,7 @@ class CeresBackend final : public TebSolver::Backend {
   CeresBackend(const TebConfig& config, TebBand* band) : config_(config), band_(band) {
     const int n = config.max_samples;
     const int k = config.obstacles_per_pose;
-    const double eps = config.penalty_epsilon;
-    const TermConstants c{
-        .segment = {std::sqrt(config.weight_optimaltime), std::sqrt(config.weight_max_vel_x),
-                    std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)},
-        .sqrt_acceleration = std::sqrt(config.weight_acc_lim_x),
-        .acceleration_limit = config.acc_lim_x - eps,
-        .sqrt_obstacle = std::sqrt(config.weight_obstacle),
-        .clearance = config.robot_radius + config.min_obstacle_dist + eps,
-        .sqrt_inflation = std::sqrt(config.weight_inflation),
-        .inflation_clearance = config.robot_radius + config.inflation_dist,
-        .capacity = k};
+    const TermConstants c = teb_terms::ConstantsOf(config);
     for (int i = 0; i < n; ++i) {
       pose_.emplace_back(new PoseCost(c, band->obstacles.data() + static_cast<std::size_t>(i) * k,
                                       band->obstacle_count.data() + i,
@@ -227,10 +219,7 @@ class CeresBackend final : public TebSolver::Backend {
     end_[1].reset(new EndCost(c, true));
     start_manifold_ = std::make_unique<ceres::SubsetManifold>(kBlock, std::vector<int>{0, 1});
     state_.assign(static_cast<std::size_t>(n) * kBlock, 0.0);
-    sqrt_obstacle_ = c.sqrt_obstacle;
-    clearance_ = c.clearance;
-    sqrt_inflation_ = c.sqrt_inflation;
-    inflation_clearance_ = c.inflation_clearance;
+    constants_ = c;
 
     options_.minimizer_type = ceres::TRUST_REGION;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -324,12 +313,7 @@ class CeresBackend final : public TebSolver::Backend {
 
   void Costs(double total) {
     band_->cost = total;
-    const int k = config_.obstacles_per_pose;
-    band_->obstacle_cost = band_->ObstacleCost(
-        sqrt_obstacle_ * std::sqrt(band_->obstacle_weight_scale), clearance_, k);
-    if (sqrt_inflation_ > 0.0) {
-      band_->obstacle_cost += band_->ObstacleCost(sqrt_inflation_, inflation_clearance_, k);
-    }
+    band_->obstacle_cost = band_->ObstacleCost(constants_);
   }
 
   TebConfig config_;
@@ -339,10 +323,7 @@ class CeresBackend final : public TebSolver::Backend {
   std::unique_ptr<ceres::Manifold> start_manifold_;  ///< p_0 fixed, ΔT_0 free
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<double> state_;  ///< kBlock entries per pose
-  double sqrt_obstacle_{0.0};
-  double clearance_{0.0};
-  double sqrt_inflation_{0.0};
-  double inflation_clearance_{0.0};
+  TermConstants constants_{};
   ceres::Solver::Options options_;
   int built_segments_{-1};
   bool built_final_goal_{false};

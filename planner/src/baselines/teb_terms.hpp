@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dgap/baselines/teb_planner.hpp"
+
 namespace dgap::baselines::teb_terms {
 
 /// max(0, |a| − limit) and its derivative in a (0 inside the interval).
@@ -30,6 +32,35 @@ struct SegmentWeights {
   double limit;          ///< max_vel_x − penalty_epsilon
   double sqrt_path;      ///< sqrt(weight_shortest_path)
 };
+
+/// The weights and limits of every term, from the configuration (both backends).
+struct Constants {
+  SegmentWeights segment;
+  double sqrt_acceleration;    ///< sqrt(weight_acc_lim_x)
+  double acceleration_limit;   ///< acc_lim_x − penalty_epsilon
+  double sqrt_obstacle;        ///< sqrt(weight_obstacle), before the band's obstacle_weight_scale
+  double clearance;            ///< robot_radius + min_obstacle_dist + penalty_epsilon
+  double sqrt_inflation;       ///< sqrt(weight_inflation), 0: no inflation rows
+  double inflation_clearance;  ///< robot_radius + inflation_dist
+  int capacity;                ///< obstacles_per_pose
+
+  /// Obstacle rows: capacity, twice that with the inflation term.
+  int ObstacleRows() const { return sqrt_inflation > 0.0 ? 2 * capacity : capacity; }
+};
+
+inline Constants ConstantsOf(const TebConfig& config) {
+  const double eps = config.penalty_epsilon;
+  return {
+      .segment = {std::sqrt(config.weight_optimaltime), std::sqrt(config.weight_max_vel_x),
+                  std::max(config.max_vel_x - eps, 0.0), std::sqrt(config.weight_shortest_path)},
+      .sqrt_acceleration = std::sqrt(config.weight_acc_lim_x),
+      .acceleration_limit = config.acc_lim_x - eps,
+      .sqrt_obstacle = std::sqrt(config.weight_obstacle),
+      .clearance = config.robot_radius + config.min_obstacle_dist + eps,
+      .sqrt_inflation = std::sqrt(config.weight_inflation),
+      .inflation_clearance = config.robot_radius + config.inflation_dist,
+      .capacity = config.obstacles_per_pose};
+}
 
 /// One segment p1 → p2 over dt, 5 residuals: time sqrt(w_t)·ΔT, per-axis velocity
 /// sqrt(w_v)·max(0, |Δp/ΔT| − limit) and shortest path sqrt(w_s)·Δp (the original's edge has
