@@ -42,6 +42,9 @@ def load(name, out, which):
         model, task_cls = mod.TrailNet(), mod.TrailTask
     path = {"best": os.path.join(out, "best.pt"), "last": os.path.join(out, "checkpoint.pt")}.get(
         which, os.path.join(out, which))
+    if not os.path.isfile(path):
+        print(f"export.py: --checkpoint {which}: no such checkpoint {path}", file=sys.stderr)
+        sys.exit(2)
     state = torch.load(path)
     model.load_state_dict(state["model"])
     model.eval()
