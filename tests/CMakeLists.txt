@@ -29,6 +29,7 @@ dgap_add_test_suite(tools_tests tools dgap_cli)
 # Cross-cutting tests that mirror no single source: allocation-free hot loops across planners,
 # batch workflows and the bad-input corpus through the built dgap binary.
 dgap_add_test_suite(integration_tests integration dgap_cli)
+dgap_add_test_suite(scene_tests scene dgap_scene)
 if(DGAP_BUILD_RENDER)
   dgap_add_test_suite(render_tests render dgap_render)
 endif()
@@ -49,4 +50,20 @@ set_tests_properties(slurm_cluster PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETU
 
 if(DGAP_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+# The HTML viewer and report in headless Chromium (tests/browser/, Selenium); skipped with the
+# reason where Chromium is not installed. Screenshots land in build/test-artifacts/.
+# Debian's interpreter: python3-selenium and python3-pytest install into it.
+find_program(DGAP_BROWSER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DGAP_BROWSER_PYTHON)
+  find_program(DGAP_BROWSER_PYTHON python3)
+endif()
+if(DGAP_BROWSER_PYTHON)
+  add_test(NAME browser_tests
+           COMMAND ${DGAP_BROWSER_PYTHON} -m pytest -q -rs -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/browser
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser_tests PROPERTIES TIMEOUT 600 LABELS browser
+    ENVIRONMENT "DGAP_EXE=$<TARGET_FILE:dgap>;DGAP_ARTIFACT_DIR=${PROJECT_BINARY_DIR}/test-artifacts;PYTHONDONTWRITEBYTECODE=1")
 endif()

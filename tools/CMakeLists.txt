@@ -5,7 +5,11 @@
 #   batch/        dgap_batch        bench, merge, check: worker processes and result files only
 #   experiments/  dgap_experiments  Experiment 1 and its figure; planner (+ render) only
 #   cli/          dgap_cli          command parsing and wiring only; links everything
-#   render/       dgap_render       OSMesa renderer of plain frame records (optional)
+#   scene/        dgap_scene        plain frame records, frame sampling, view transform, labels (no GL)
+#   viewer/       dgap_viewer       the self-contained HTML viewer and report; scene only
+#   render/       dgap_render       OSMesa renderer of the scene records (optional)
+add_subdirectory(scene)
+add_subdirectory(viewer)
 if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
 endif()
@@ -27,10 +31,10 @@ function(dgap_tools_library name dir)
 endfunction()
 
 dgap_tools_library(dgap_harness harness
-  dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
+  dgap_sim dgap_planner dgap_scene nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_batch batch dgap_harness nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_experiments experiments dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
-dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments CLI11::CLI11)
+dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments dgap_viewer CLI11::CLI11)
 
 add_executable(dgap cli/main.cpp)
 target_link_libraries(dgap PRIVATE dgap_cli dgap_warnings)

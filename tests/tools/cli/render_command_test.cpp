@@ -43,7 +43,8 @@ nlohmann::json Metrics(const EpisodeResult& result) { return CanonicalRecord(ToJ
 RenderOptions SmallRender(const std::string& dir) {
   RenderOptions options;
   options.out_dir = dir;
-  options.size = 200;
+  options.width = 200;
+  options.height = 200;
   return options;
 }
 

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: MIT
-#if defined(DGAP_HAVE_RENDER)
-
 #include "dgap/tools/episode_recorder.hpp"
 
 #include <gtest/gtest.h>
@@ -170,11 +168,17 @@ TEST(EpisodeRecorderTest, RecordsEveryCollisionWhereTheRobotWas) {
   EXPECT_EQ(recorder.episode().outcome, "timeout");
 }
 
-TEST(EpisodeRecorderTest, MapRecordCopiesExtentWallsAndGrid) {
+TEST(EpisodeRecorderTest, MapRecordFramesTheWallsAndCopiesThemAndTheGrid) {
   const sim::StaticMap map = sim::LoadWorld(test::SourcePath("worlds/hospital.yaml"));
   const render::MapRecord record = MakeMapRecord(map);
-  EXPECT_EQ(record.min_W, map.min);
-  EXPECT_EQ(record.max_W, map.max);
+  EXPECT_TRUE((record.min_W.array() >= map.min.array()).all());
+  EXPECT_TRUE((record.max_W.array() <= map.max.array()).all());
+  for (const sim::Segment& wall : map.walls) {
+    for (const Eigen::Vector2d& p : {wall.a, wall.b}) {
+      EXPECT_TRUE((p.array() >= record.min_W.array()).all() &&
+                  (p.array() <= record.max_W.array()).all());
+    }
+  }
   ASSERT_EQ(record.walls.size(), map.walls.size());
   EXPECT_EQ(record.walls.back().b_W, map.walls.back().b);
   EXPECT_EQ(record.occupancy.width, map.grid.width);
@@ -233,5 +237,3 @@ TEST(EpisodeRecorderTest, PlannerDebugIsTransformedFromTheScanFrameToTheWorld) {
 
 }  // namespace
 }  // namespace dgap::tools
-
-#endif  // DGAP_HAVE_RENDER

@@ -31,6 +31,7 @@
 #include "dgap/tools/provenance.hpp"
 #include "dgap/tools/results_csv.hpp"
 #include "dgap/tools/sweep.hpp"
+#include "dgap/viewer/report.hpp"
 
 namespace dgap::tools {
 
@@ -54,8 +55,9 @@ struct BenchOptions {
   double timeout_wall{600.0};
   bool summary_only{false};
   int progress_every{10};
-  std::string plan;  ///< "": run the batch; else write DIR/manifest.json only
-  bool csv{false};   ///< also write DIR/results.csv
+  std::string plan;    ///< "": run the batch; else write DIR/manifest.json only
+  bool csv{false};     ///< also write DIR/results.csv
+  bool viewer{false};  ///< also write DIR/viewer/<key>.viewer per episode
   OverrideOptions overrides;
   std::vector<std::string> sweeps;  ///< --sweep KEY=V1,V2,... (cartesian product)
 };
@@ -198,6 +200,16 @@ void PrintCost(const std::vector<nlohmann::json>& records, double wall_seconds, 
       stderr);
 }
 
+/// `command` with `--viewer-data OUT/viewer/KEY.viewer` appended for each episode.
+WorkerCommand WithViewerData(WorkerCommand command, const std::string& out) {
+  return [command = std::move(command), out](const EpisodeSpec& e) {
+    std::vector<std::string> argv = command(e);
+    argv.push_back("--viewer-data");
+    argv.push_back(viewer::ViewerDataPath(out, e.Key()));
+    return argv;
+  };
+}
+
 void Bench(const BenchOptions& o) {
   if (o.summary_only) {
     Summarise(o);
@@ -247,8 +259,9 @@ void Bench(const BenchOptions& o) {
   {
     const StopSignals stop_signals;
     g_stop_signal = 0;
-    ProcessLauncher launcher(SelfRunCommand(WorkerOverrideArgs(o.overrides)), o.timeout_wall,
-                             [] { return g_stop_signal != 0; });
+    WorkerCommand command = SelfRunCommand(WorkerOverrideArgs(o.overrides));
+    if (o.viewer) command = WithViewerData(std::move(command), o.out);
+    ProcessLauncher launcher(std::move(command), o.timeout_wall, [] { return g_stop_signal != 0; });
     report = RunBatch(spec, launcher, show);
   }
   if (terminal) std::fprintf(stderr, "\n");
@@ -326,6 +339,9 @@ void AddBenchCommand(CLI::App& app) {
   bench->add_option("--plan", o->plan,
                     "Write DIR/manifest.json (every episode key of the batch, all shards) and "
                     "run nothing; check the shards with dgap merge --expect");
+  bench->add_flag("--viewer", o->viewer,
+                  "Also record each episode for the HTML viewer: --out/viewer/KEY.viewer (about "
+                  "0.2-1 MB per 100 s), opened by dgap view and dgap report");
   bench->add_flag("--csv", o->csv,
                   "Also write --out/results.csv: one row per episode, one column per metric");
   AddOverrideOptions(bench, &o->overrides);

@@ -12,6 +12,8 @@ void AddAllCommands(CLI::App& app) {
   AddMergeCommand(app);
   AddCheckCommand(app);
   AddWorldsCommand(app);
+  AddViewCommand(app);
+  AddReportCommand(app);
 }
 
 }  // namespace dgap::tools

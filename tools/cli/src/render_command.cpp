@@ -2,7 +2,9 @@
 // `dgap render SCENARIO --out DIR`: one episode drawn to PNG frames, a summary picture and
 // optionally a video; its JSON record on stdout as for `dgap run`. Also the implementation of
 // RunRenderedEpisode, which `dgap run --render DIR` shares.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -54,10 +56,10 @@ fs::path PrepareOutputDirectory(const std::string& dir) {
   return frames;
 }
 
-render::RenderConfig MakeRenderConfig(const RenderOptions& options) {
+render::RenderConfig MakeRenderConfig(const RenderOptions& options, const sim::StaticMap& map) {
   render::RenderConfig config;
-  config.width = options.size;
-  config.height = options.size;
+  config.width = options.width;
+  config.height = ImageHeight(options, map);
   config.legend = options.legend;
   config.view = options.view == RenderView::kFollowRobot ? render::ViewMode::kFollowRobot
                                                          : render::ViewMode::kFitMap;
@@ -67,6 +69,39 @@ render::RenderConfig MakeRenderConfig(const RenderOptions& options) {
 #endif  // DGAP_HAVE_RENDER
 
 }  // namespace
+
+constexpr int kMinImageSide = 16;    // [px]
+constexpr int kMaxImageSide = 8192;  // [px]
+
+void ParseImageSize(const std::string& text, RenderOptions* options) {
+  const std::size_t x = text.find('x');
+  const auto side = [&text](const std::string& part) {
+    std::size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || value < kMinImageSide || value > kMaxImageSide) {
+      throw sim::InputError(
+          "", 0, "--size",
+          "expected W or WxH, whole numbers of pixels in [16, 8192] (got '" + text + "')");
+    }
+    return value;
+  };
+  options->width = side(text.substr(0, x));
+  options->height = x == std::string::npos ? 0 : side(text.substr(x + 1));
+}
+
+int ImageHeight(const RenderOptions& options, const sim::StaticMap& map) {
+  if (options.height > 0) return options.height;
+  if (options.view == RenderView::kFollowRobot) return options.width;
+  const Eigen::Vector2d extent = map.max - map.min;
+  const double ratio = extent.x() > 0.0 ? extent.y() / extent.x() : 1.0;
+  return std::clamp(static_cast<int>(std::lround(options.width * ratio)), kMinImageSide,
+                    kMaxImageSide);
+}
 
 #if defined(DGAP_HAVE_RENDER)
 
@@ -80,7 +115,7 @@ EpisodeResult RunRenderedEpisode(const sim::StaticMap& map, const sim::Scenario&
   const fs::path frames_dir = PrepareOutputDirectory(options.out_dir);
   const fs::path out_dir(options.out_dir);
 
-  render::Renderer renderer(MakeRenderConfig(options), MakeMapRecord(map));
+  render::Renderer renderer(MakeRenderConfig(options, map), MakeMapRecord(map));
   render::Image image;
   double draw_seconds = 0.0;  // wall time in DrawFrame + WritePng, for the log line only
   auto write_frame = [&](const render::FrameRecord& frame, std::int64_t index) {
@@ -132,6 +167,7 @@ struct RenderCommandOptions {
   std::uint64_t seed{0};
   bool seed_given{false};
   bool follow{false};
+  std::string size{"800"};  ///< --size W[xH]
   RenderOptions render;
   OverrideOptions overrides;
 };
@@ -148,6 +184,7 @@ void Render(const RenderCommandOptions& options) {
     std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
     RenderOptions render = options.render;
     render.view = options.follow ? RenderView::kFollowRobot : RenderView::kWholeMap;
+    ParseImageSize(options.size, &render);
     const EpisodeResult result =
         RunRenderedEpisode(map, scenario, sim_config, config, *controller, render, std::cerr);
     std::cout << MakeEpisodeRecord(scenario, options.planner, sim_config, config, result, overrides)
@@ -181,8 +218,9 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_flag("--video", options->render.video, "Also encode episode.mp4 (needs ffmpeg)");
   cmd->add_flag("--legend", options->render.legend, "Draw a legend in every frame");
   cmd->add_flag("--follow", options->follow, "Follow the robot instead of showing the whole map");
-  cmd->add_option("--size", options->render.size, "Image width and height [px]")
-      ->check(IntegerValue(16, 8192))
+  cmd->add_option("--size", options->size,
+                  "Image size W or WxH [px]; with W alone the whole-map view takes the map's "
+                  "aspect ratio (the follow view is square)")
       ->capture_default_str();
   AddOverrideOptions(cmd, &options->overrides);
   cmd->callback([options] { Render(*options); });

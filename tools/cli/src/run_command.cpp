@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/static_map.hpp"
@@ -13,6 +14,8 @@
 #include "dgap/tools/override_options.hpp"
 #include "dgap/tools/render_episode.hpp"
 #include "dgap/tools/trajectory_csv.hpp"
+#include "dgap/tools/viewer_capture.hpp"
+#include "dgap/viewer/viewer_page.hpp"
 
 namespace dgap::tools {
 
@@ -25,8 +28,10 @@ struct RunOptions {
   std::uint64_t seed{0};
   bool seed_given{false};
   bool pretty{false};
-  RenderOptions render;    ///< drawn when render.out_dir is set (--render DIR)
-  std::string trajectory;  ///< per-step CSV when set (--trajectory FILE.csv)
+  RenderOptions render;     ///< drawn when render.out_dir is set (--render DIR)
+  std::string trajectory;   ///< per-step CSV when set (--trajectory FILE.csv)
+  std::string html;         ///< viewer page when set (--html FILE.html)
+  std::string viewer_data;  ///< compressed viewer document when set (--viewer-data FILE)
   OverrideOptions overrides;
 };
 
@@ -52,24 +57,47 @@ void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim
              const sim::SimConfig& sim_config, const EpisodeConfig& config,
              const Overrides& overrides) {
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
+  const bool viewed = !options.html.empty() || !options.viewer_data.empty();
+  const bool observed = viewed || !options.trajectory.empty();
+  if (!options.render.out_dir.empty() && observed) {
+    throw sim::InputError("", 0, "--render",
+                          "give --render without --trajectory, --html and --viewer-data");
+  }
+  const auto record_of = [&](const EpisodeResult& result) {
+    return MakeEpisodeRecord(scenario, options.planner, sim_config, config, result, overrides);
+  };
   EpisodeResult result;
-  if (!options.trajectory.empty()) {
-    if (!options.render.out_dir.empty()) {
-      throw sim::InputError("", 0, "--trajectory", "give either --trajectory or --render");
-    }
-    TrajectoryCsv csv(options.trajectory);
-    CommandTap tap(*controller);
-    result = RunEpisode(map, scenario, sim_config, config, tap, csv.Observer(tap));
-    csv.Finish();
-  } else if (options.render.out_dir.empty()) {
-    result = RunEpisode(map, scenario, sim_config, config, *controller);
-  } else {
+  std::string viewer_data;
+  if (!options.render.out_dir.empty()) {
     result = RunRenderedEpisode(map, scenario, sim_config, config, *controller, options.render,
                                 std::cerr);
+  } else if (!observed) {
+    result = RunEpisode(map, scenario, sim_config, config, *controller);
+  } else if (options.trajectory.empty()) {
+    result = RunViewedEpisode(map, scenario, sim_config, config, *controller, options.render.fps,
+                              record_of, &viewer_data);
+  } else {
+    // The tap forwards every call, so the episode is the one without it.
+    CommandTap tap(*controller);
+    TrajectoryCsv csv(options.trajectory);
+    std::optional<ViewerCapture> capture;
+    if (viewed) capture.emplace(map, scenario, sim_config, config, options.render.fps);
+    const StepObserver to_csv = csv.Observer(tap);
+    const StepObserver to_viewer = capture ? capture->Observer(tap) : StepObserver{};
+    result = RunEpisode(map, scenario, sim_config, config, tap,
+                        [&](const sim::World& world, const Observation& obs) {
+                          to_csv(world, obs);
+                          if (to_viewer) to_viewer(world, obs);
+                        });
+    csv.Finish();
+    if (capture) viewer_data = capture->Finish(result, record_of(result));
   }
-  const nlohmann::json record =
-      MakeEpisodeRecord(scenario, options.planner, sim_config, config, result, overrides);
-  std::cout << record.dump(options.pretty ? 2 : -1) << "\n";
+  if (!options.viewer_data.empty()) viewer::WriteFile(options.viewer_data, viewer_data);
+  if (!options.html.empty()) {
+    viewer::WriteFile(options.html, viewer::ViewerPage({viewer_data}, scenario.name + " \u2014 " +
+                                                                          options.planner));
+  }
+  std::cout << record_of(result).dump(options.pretty ? 2 : -1) << "\n";
 }
 
 }  // namespace
@@ -90,12 +118,18 @@ void AddRunCommand(CLI::App& app) {
   run->add_flag("--pretty", options->pretty, "Indent the JSON record");
   run->add_option("--render", options->render.out_dir,
                   "Also draw the episode into this directory (as `dgap render --out`)");
-  run->add_option("--fps", options->render.fps, "Frames per simulated second with --render [Hz]")
+  run->add_option("--fps", options->render.fps,
+                  "Frames per simulated second with --render and --html [Hz]")
       ->check(PositiveValue())
       ->capture_default_str();
   run->add_option("--trajectory", options->trajectory,
                   "Also write the robot's state at every physics step to this CSV file");
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
+  run->add_option(
+      "--html", options->html,
+      "Also write a self-contained HTML page replaying the episode (open in a browser)");
+  run->add_option("--viewer-data", options->viewer_data,
+                  "Also write the episode's compressed viewer data (for dgap view / dgap report)");
   AddOverrideOptions(run, &options->overrides);
   run->callback([options] { Run(*options); });
 }

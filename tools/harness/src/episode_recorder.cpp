@@ -1,8 +1,4 @@
 // SPDX-License-Identifier: MIT
-// Compiled only with the renderer: dgap_cli's sources are globbed, and this adapter is the one
-// file of them that needs the render headers besides render_command.cpp.
-#if defined(DGAP_HAVE_RENDER)
-
 #include "dgap/tools/episode_recorder.hpp"
 
 #include <algorithm>
@@ -22,6 +18,8 @@ namespace {
 
 /// Propagated gap sides drawn per gap: a few instants spread over the horizon, not every step.
 constexpr int kPropagatedShown = 3;
+/// Free border around the walls' bounding box in the drawn extent [m].
+constexpr double kWallFramePadding = 0.5;
 
 const char* PlanStatusName(dgap::PlanStatus status) {
   switch (status) {
@@ -84,10 +82,19 @@ Eigen::Vector2d Pose2::ToWorld(const Eigen::Vector2d& p_R) const {
 
 render::MapRecord MakeMapRecord(const sim::StaticMap& map) {
   render::MapRecord record;
-  record.min_W = map.min;
-  record.max_W = map.max;
   record.walls.reserve(map.walls.size());
-  for (const sim::Segment& wall : map.walls) record.walls.push_back({wall.a, wall.b});
+  Eigen::Vector2d lo = map.max;
+  Eigen::Vector2d hi = map.min;
+  for (const sim::Segment& wall : map.walls) {
+    record.walls.push_back({wall.a, wall.b});
+    lo = lo.cwiseMin(wall.a).cwiseMin(wall.b);
+    hi = hi.cwiseMax(wall.a).cwiseMax(wall.b);
+  }
+  // Show what is built: a ROS map's image is often mostly unknown space around the building.
+  const bool framed = !map.walls.empty() && (hi - lo).minCoeff() > 0.0;
+  const Eigen::Vector2d pad = Eigen::Vector2d::Constant(kWallFramePadding);
+  record.min_W = framed ? (lo - pad).cwiseMax(map.min) : map.min;
+  record.max_W = framed ? (hi + pad).cwiseMin(map.max) : map.max;
   record.occupancy.resolution = map.grid.resolution;
   record.occupancy.origin = map.grid.origin;
   record.occupancy.width = map.grid.width;
@@ -262,5 +269,3 @@ void EpisodeRecorder::RecordFrame(const sim::World& world, const sim::LaserScan&
 }
 
 }  // namespace dgap::tools
-
-#endif  // DGAP_HAVE_RENDER

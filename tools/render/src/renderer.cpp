@@ -30,6 +30,10 @@ constexpr double kArcStep = 3.0 * std::numbers::pi / 180.0;  // gap arc tessella
 constexpr int kMaxArcSegments = 120;
 constexpr GLushort kDashPattern = 0x0F0F;  // 4 on, 4 off (× stipple factor)
 constexpr std::size_t kTextReserve = 128;
+// The robot's marker when its body would be drawn smaller than kRobotMarkerMinRadius [px].
+constexpr double kRobotMarkerMinRadius = 4.0;  // [px]
+constexpr double kRobotMarkerRing = 11.0;      // ring radius [px]
+constexpr double kRobotMarkerTick = 7.0;       // heading tick beyond the ring [px]
 
 struct UnitCircle {
   std::array<double, kDiscSegments + 1> c{};
@@ -268,6 +272,8 @@ Renderer::Renderer(const RenderConfig& config, const MapRecord& map)
     : config_(config), map_view_(ValidatedMapView(config, map)) {
   context_ = CreateOffscreenContext(config_.width, config_.height);
   text_.reserve(kTextReserve);
+  gap_labels_.reserve(kTextReserve);
+  label_requests_.reserve(kTextReserve);
 
   const OccupancyRecord& grid = map.occupancy;
   if (grid.width > 0 && grid.height > 0) {
@@ -436,17 +442,49 @@ void Renderer::DrawPlannerDebug(const FrameRecord& frame, const ViewTransform& v
       Cross(mid, 6.0 * px);
     }
     if (!gap.label.empty()) {
-      // Label just outside the arc's mid point, away from the robot.
-      const Point2 out =
-          (mid - centre).norm() > 1e-9 ? Point2((mid - centre).normalized()) : Point2(1, 0);
-      const Eigen::Vector2d p = view.WorldToPixel(mid + 10.0 * px * out);
-      const int w = TextWidth(gap.label, config_.text_scale);
-      text_.push_back(
-          {static_cast<int>(p.x()) - (out.x() < 0 ? w : 0),
-           static_cast<int>(p.y()) - (out.y() > 0 ? kGlyphHeight * config_.text_scale : 0),
-           gap.label, c});
+      // Placed later, without overlaps: feasible gaps first, then the nearer ones.
+      gap_labels_.push_back({0, 0, gap.label, c});
+      label_requests_.push_back({view.WorldToPixel(mid), TextWidth(gap.label, config_.text_scale),
+                                 kGlyphHeight * config_.text_scale,
+                                 (feasible ? 0.0 : 1e6) + (mid - centre).norm()});
     }
   }
+}
+
+void Renderer::PlaceGapLabels() {
+  const std::array<PixelBox, 1> status_row = {{{0, 0, config_.width, status_line_height()}}};
+  const auto placed = PlaceLabels(label_requests_, config_.width, config_.height, status_row);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    if (placed[i])
+      text_.push_back({placed[i]->x, placed[i]->y, gap_labels_[i].text, gap_labels_[i].colour});
+  }
+  gap_labels_.clear();
+  label_requests_.clear();
+}
+
+void Renderer::DrawRobot(const RobotState& robot, double px) {
+  const Palette& pal = config_.palette;
+  const Point2 forward(std::cos(robot.heading), std::sin(robot.heading));
+  const double radius_px = robot.radius / px;
+  Colour(pal.robot);
+  if (radius_px < kRobotMarkerMinRadius) {
+    // Too small to see on a whole-map view of a large map: a ring and a heading tick of fixed
+    // pixel size around the body.
+    glLineWidth(1.5f);
+    Colour(pal.wall);
+    CircleOutline(robot.p_W, (kRobotMarkerRing + 2.5) * px);
+    Colour(pal.robot);
+    glLineWidth(3.0f);
+    CircleOutline(robot.p_W, kRobotMarkerRing * px);
+    Disc(robot.p_W, kRobotMarkerMinRadius * px);
+    Segment(robot.p_W + kRobotMarkerRing * px * forward,
+            robot.p_W + (kRobotMarkerRing + kRobotMarkerTick) * px * forward);
+    return;
+  }
+  Disc(robot.p_W, robot.radius);
+  glLineWidth(2.0f);
+  Colour(pal.robot_heading);
+  Segment(robot.p_W, robot.p_W + robot.radius * forward);
 }
 
 void Renderer::DrawStatusPanel(int status_width) {
@@ -558,13 +596,7 @@ void Renderer::DrawFrame(const FrameRecord& frame, Image* out) {
     Arrow(ped.p_W, ped.p_W + config_.velocity_arrow_time * ped.v_W, 6.0 * px);
   }
 
-  const RobotState& robot = frame.robot;
-  Colour(pal.robot);
-  Disc(robot.p_W, robot.radius);
-  glLineWidth(2.0f);
-  Colour(pal.robot_heading);
-  Segment(robot.p_W,
-          robot.p_W + robot.radius * Point2(std::cos(robot.heading), std::sin(robot.heading)));
+  DrawRobot(frame.robot, px);
 
   const int n =
       std::snprintf(status_buffer_.data(), status_buffer_.size(), "t = %.2f s   v = %.2f m/s   %s",
@@ -573,6 +605,7 @@ void Renderer::DrawFrame(const FrameRecord& frame, Image* out) {
   const int s = config_.text_scale;
   DrawStatusPanel(TextWidth(status, s));
   text_.push_back({2 * s, 2 * s, status, pal.text});
+  PlaceGapLabels();
   if (config_.legend) {
     DrawLegend(FrameLegend(pal), config_, status_line_height(),
                [this, &pal](int x, int y, std::string_view label) {

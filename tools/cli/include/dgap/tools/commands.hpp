@@ -16,6 +16,8 @@ void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
 void AddWorldsCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 
 /// Registers every subcommand above.
 void AddAllCommands(CLI::App& app);

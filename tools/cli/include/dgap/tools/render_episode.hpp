@@ -26,8 +26,17 @@ struct RenderOptions {
   bool video{false};                       ///< also encode out_dir/episode.mp4 through ffmpeg
   bool legend{false};                      ///< draw a legend in every frame
   RenderView view{RenderView::kWholeMap};  ///< frame view
-  int size{800};                           ///< image width and height [px]
+  int width{800};                          ///< image width [px]
+  int height{0};  ///< image height [px]; 0: the map's aspect (whole-map view) or square (follow)
 };
+
+/// Parses `--size W[xH]` ("800", "800x600") into options->width and height (0 when omitted).
+/// @throws sim::InputError (key "--size") unless each side is a whole number in [16, 8192].
+void ParseImageSize(const std::string& text, RenderOptions* options);
+
+/// The image height of `options` on `map`: options.height when given, else width for the
+/// follow view and width × the map's extent ratio for the whole-map view, within [16, 8192].
+int ImageHeight(const RenderOptions& options, const sim::StaticMap& map);
 
 /// Runs one episode exactly like RunEpisode (same metrics and trajectory hash) while writing
 /// out_dir/frames/frame_NNNNNN.png at options.fps (stale frame_*.png files there are removed

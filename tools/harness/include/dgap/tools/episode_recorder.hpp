@@ -5,7 +5,8 @@
 // controller's planner debug output into plain render::FrameRecord values at a fixed rate of
 // simulated time, and collects the robot and pedestrian tracks and the collisions of an episode
 // for the summary picture. The recorder only reads the world, so an episode runs exactly the
-// same with or without one attached. Only built with the renderer (DGAP_HAVE_RENDER).
+// same with or without one attached. GL-free (dgap_scene): the PNG renderer and the HTML viewer
+// both consume its frames.
 
 #include <Eigen/Core>
 #include <array>
@@ -33,7 +34,8 @@ struct Pose2 {
   Eigen::Vector2d ToWorld(const Eigen::Vector2d& p_R) const;
 };
 
-/// The static world as the renderer draws it: extent, wall segments and occupancy grid.
+/// The static world as the renderer draws it: wall segments, occupancy grid and, as the extent,
+/// the walls' bounding box plus 0.5 m within the map's extent (the whole extent without walls).
 render::MapRecord MakeMapRecord(const sim::StaticMap& map);
 
 /// Converts the planner's last result into the renderer's debug record in the world frame.

@@ -24,6 +24,7 @@ inline constexpr std::string_view kTrajectoryCsvHeader =
 class CommandTap final : public Controller {
  public:
   explicit CommandTap(Controller& inner) : inner_(inner) {}
+  ControllerRates rates() const override { return inner_.rates(); }
   void OnScan(const Observation& obs) override { inner_.OnScan(obs); }
   PlanStatus Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;

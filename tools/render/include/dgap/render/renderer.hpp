@@ -18,6 +18,7 @@
 
 #include "dgap/render/frame_record.hpp"
 #include "dgap/render/image.hpp"
+#include "dgap/render/label_layout.hpp"
 #include "dgap/render/render_config.hpp"
 #include "dgap/render/view_transform.hpp"
 
@@ -76,6 +77,8 @@ class Renderer final {
   void BeginPicture(const ViewTransform& view, Backdrop backdrop);
   void CacheMapViewBackground();
   void DrawPlannerDebug(const FrameRecord& frame, const ViewTransform& view);
+  void PlaceGapLabels();
+  void DrawRobot(const RobotState& robot, double px);
   void DrawStatusPanel(int status_width);
   void FinishPicture(Backdrop backdrop, Image* out);
 
@@ -87,9 +90,11 @@ class Renderer final {
   Image background_;                           // map-view picture of background + map
   Point2 grid_min_W_{0.0, 0.0};                // grid texture corners [m]
   Point2 grid_max_W_{0.0, 0.0};
-  std::vector<TextItem> text_;             // scratch: text to blit this picture
-  std::array<char, 256> status_buffer_{};  // scratch: formatted status line
-  std::array<char, 32> colour_bar_end_{};  // scratch: colour-bar end label
+  std::vector<TextItem> text_;                // scratch: text to blit this picture
+  std::vector<TextItem> gap_labels_;          // scratch: gap labels waiting for PlaceGapLabels
+  std::vector<LabelRequest> label_requests_;  // scratch: their boxes and priorities
+  std::array<char, 256> status_buffer_{};     // scratch: formatted status line
+  std::array<char, 32> colour_bar_end_{};     // scratch: colour-bar end label
 };
 
 }  // namespace dgap::render
