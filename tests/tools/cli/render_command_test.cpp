@@ -182,3 +182,44 @@ TEST(RenderCommandTest, RejectsANonPositiveFrameRateOnTheCommandLine) {
 }  // namespace dgap::tools
 
 #endif  // DGAP_HAVE_RENDER
+
+// Image size parsing needs no renderer.
+#include <gtest/gtest.h>
+
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/static_map.hpp"
+#include "dgap/tools/render_episode.hpp"
+#include "support/test_paths.hpp"
+
+namespace dgap::tools {
+namespace {
+
+TEST(ParseImageSize, ReadsWidthAloneOrBothSides) {
+  RenderOptions o;
+  ParseImageSize("640", &o);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 0);
+  ParseImageSize("640x360", &o);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 360);
+  for (const char* bad : {"", "x", "640x", "12", "640x9000", "6.5", "640y480", "-640"}) {
+    EXPECT_THROW(ParseImageSize(bad, &o), sim::InputError) << bad;
+  }
+}
+
+TEST(ImageHeight, TakesTheDrawnExtentsAspectUnlessGivenOrFollowing) {
+  sim::StaticMap map;
+  map.min = {0.0, 0.0};
+  map.max = {40.0, 40.0};
+  map.walls = {{{5.0, 5.0}, {25.0, 5.0}}, {{5.0, 5.0}, {5.0, 15.0}}};  // 20 m × 10 m of walls
+  RenderOptions o;
+  o.width = 800;
+  EXPECT_EQ(ImageHeight(o, map), 419);  // 800 × (10 + 2 × 0.5) / (20 + 2 × 0.5), rounded
+  o.view = RenderView::kFollowRobot;
+  EXPECT_EQ(ImageHeight(o, map), 800);
+  o.height = 300;
+  EXPECT_EQ(ImageHeight(o, map), 300);
+}
+
+}  // namespace
+}  // namespace dgap::tools

@@ -15,6 +15,7 @@
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/episode_recorder.hpp"
 #include "dgap/tools/override_options.hpp"
 #include "dgap/tools/render_episode.hpp"
 
@@ -24,7 +25,6 @@
 #include "dgap/render/png_writer.hpp"
 #include "dgap/render/renderer.hpp"
 #include "dgap/render/video.hpp"
-#include "dgap/tools/episode_recorder.hpp"
 #endif
 
 namespace dgap::tools {
@@ -97,7 +97,8 @@ void ParseImageSize(const std::string& text, RenderOptions* options) {
 int ImageHeight(const RenderOptions& options, const sim::StaticMap& map) {
   if (options.height > 0) return options.height;
   if (options.view == RenderView::kFollowRobot) return options.width;
-  const Eigen::Vector2d extent = map.max - map.min;
+  const render::MapRecord drawn = MakeMapRecord(map);
+  const Eigen::Vector2d extent = drawn.max_W - drawn.min_W;
   const double ratio = extent.x() > 0.0 ? extent.y() / extent.x() : 1.0;
   return std::clamp(static_cast<int>(std::lround(options.width * ratio)), kMinImageSide,
                     kMaxImageSide);

@@ -30,8 +30,9 @@ constexpr double kArcStep = 3.0 * std::numbers::pi / 180.0;  // gap arc tessella
 constexpr int kMaxArcSegments = 120;
 constexpr GLushort kDashPattern = 0x0F0F;  // 4 on, 4 off (× stipple factor)
 constexpr std::size_t kTextReserve = 128;
-// The robot's marker when its body would be drawn smaller than kRobotMarkerMinRadius [px].
-constexpr double kRobotMarkerMinRadius = 4.0;  // [px]
+// The robot's marker when its body would be drawn with a radius below kRobotMarkerBelow.
+constexpr double kRobotMarkerBelow = 8.0;      // [px]
+constexpr double kRobotMarkerMinRadius = 4.0;  // smallest body radius drawn [px]
 constexpr double kRobotMarkerRing = 11.0;      // ring radius [px]
 constexpr double kRobotMarkerTick = 7.0;       // heading tick beyond the ring [px]
 
@@ -466,8 +467,7 @@ void Renderer::DrawRobot(const RobotState& robot, double px) {
   const Palette& pal = config_.palette;
   const Point2 forward(std::cos(robot.heading), std::sin(robot.heading));
   const double radius_px = robot.radius / px;
-  Colour(pal.robot);
-  if (radius_px < kRobotMarkerMinRadius) {
+  if (radius_px < kRobotMarkerBelow) {
     // Too small to see on a whole-map view of a large map: a ring and a heading tick of fixed
     // pixel size around the body.
     glLineWidth(1.5f);
@@ -476,11 +476,12 @@ void Renderer::DrawRobot(const RobotState& robot, double px) {
     Colour(pal.robot);
     glLineWidth(3.0f);
     CircleOutline(robot.p_W, kRobotMarkerRing * px);
-    Disc(robot.p_W, kRobotMarkerMinRadius * px);
+    Disc(robot.p_W, std::max(radius_px, kRobotMarkerMinRadius) * px);
     Segment(robot.p_W + kRobotMarkerRing * px * forward,
             robot.p_W + (kRobotMarkerRing + kRobotMarkerTick) * px * forward);
     return;
   }
+  Colour(pal.robot);
   Disc(robot.p_W, robot.radius);
   glLineWidth(2.0f);
   Colour(pal.robot_heading);

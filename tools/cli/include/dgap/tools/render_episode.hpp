@@ -35,7 +35,8 @@ struct RenderOptions {
 void ParseImageSize(const std::string& text, RenderOptions* options);
 
 /// The image height of `options` on `map`: options.height when given, else width for the
-/// follow view and width × the map's extent ratio for the whole-map view, within [16, 8192].
+/// follow view and width × the drawn extent's ratio (MakeMapRecord) for the whole-map view,
+/// within [16, 8192].
 int ImageHeight(const RenderOptions& options, const sim::StaticMap& map);
 
 /// Runs one episode exactly like RunEpisode (same metrics and trajectory hash) while writing
