@@ -19,7 +19,8 @@
     if (v === null || v === undefined) return '\u2014';
     if (typeof v !== 'number') return String(v);
     if (Number.isInteger(v)) return String(v);
-    return Math.abs(v) >= 100 ? v.toFixed(1) : Math.abs(v) >= 1 ? v.toFixed(2) : v.toPrecision(3);
+    return Math.abs(v) >= 100 ? v.toFixed(1) : Math.abs(v) >= 1 ? v.toFixed(2)
+      : String(Number(v.toPrecision(3)));
   }
 
   // Clicking a header sorts by that column; clicking again reverses. Numbers sort as numbers.

@@ -423,9 +423,10 @@
       this.Cross(ctx, X(e.goal[0]), Y(e.goal[1]), 6, COLOURS.goal, 2);
       this.Cross(ctx, X(e.start[0]), Y(e.start[1]), 5, COLOURS.start, 1.5);
       if (!frame) return;
+      this.DrawRobot(ctx, frame, e, X, Y, tr.scale, true);
       if (L.scan) {
         ctx.fillStyle = COLOURS.scan;
-        const s = Math.max(2, Math.min(4, 0.05 * tr.scale));
+        const s = Math.max(3, Math.min(5, 0.06 * tr.scale));
         for (let k = 0; k < frame.scan.length; k += 2) {
           ctx.fillRect(X(frame.scan[k]) - s / 2, Y(frame.scan[k + 1]) - s / 2, s, s);
         }
@@ -439,7 +440,7 @@
           if (c.t <= this.time + 1e-9) this.Cross(ctx, X(c.x), Y(c.y), 9, COLOURS.collision, 3);
         }
       }
-      this.DrawRobot(ctx, frame, e, X, Y, tr.scale);
+      this.DrawRobot(ctx, frame, e, X, Y, tr.scale, false);
       const collisions = e.collisions.filter((c) => c.t <= this.time + 1e-9).length;
       pane.status.textContent = frame.status.split('   ')[0] + ' \u00b7 v = ' +
         frame.speed.toFixed(2) + ' m/s \u00b7 nearest pedestrian ' +
@@ -447,11 +448,13 @@
         ' \u00b7 collisions ' + collisions;
     }
 
-    DrawRobot(ctx, frame, e, X, Y, scale) {
+    // With `halo`, only the fixed-size ring that keeps a small robot visible (drawn under the
+    // planner's layers); without, the body, footprint and heading.
+    DrawRobot(ctx, frame, e, X, Y, scale, halo) {
       const r = e.doc.robot_radius * scale;
       const px = X(frame.x), py = Y(frame.y);
       // A halo of fixed pixel size keeps the robot visible on a whole-map view of a large map.
-      if (r < 8) {
+      if (halo && r < 8) {
         ctx.strokeStyle = COLOURS.wall;
         ctx.lineWidth = 1;
         ctx.beginPath();
@@ -465,6 +468,7 @@
         ctx.stroke();
         ctx.globalAlpha = 1;
       }
+      if (halo) return;
       const body = Math.max(r, 4);
       ctx.fillStyle = COLOURS.robot;
       ctx.beginPath();
