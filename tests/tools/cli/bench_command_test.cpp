@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "dgap/tools/bench_results.hpp"
+#include "dgap/viewer/report.hpp"
+#include "dgap/viewer/viewer_data.hpp"
 #include "support/bench_test_support.hpp"
 #include "support/dgap_cli.hpp"
 #include "support/test_paths.hpp"
@@ -88,6 +90,27 @@ TEST(ClusterCli, CsvIsTheFlatTableOfTheBatch) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_THAT(csv, HasSubstr("\npath/empty/empty_00,path,empty,empty_00,"));
   EXPECT_THAT(test::ReadText(root + "/summary.md"), HasSubstr("success 95 % CI"));
+}
+
+TEST(BenchCli, ViewerRecordsEveryEpisodeWithoutChangingIt) {
+  REQUIRE_DGAP();
+  const std::string plain = test::TempDir("bench_command_plain");
+  const std::string viewed = test::TempDir("bench_command_viewer");
+  const std::string batch = "bench --worlds empty --planners path --trials 2 -j 2 --out ";
+  ASSERT_EQ(test::RunDgap(batch + plain).exit_code, 0);
+  ASSERT_EQ(test::RunDgap(batch + viewed + " --viewer").exit_code, 0);
+  const std::vector<nlohmann::json> a = test::RecordsIn(plain);
+  const std::vector<nlohmann::json> b = test::RecordsIn(viewed);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_FALSE(fs::exists(plain + "/viewer"));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["trajectory_hash"], b[i]["trajectory_hash"]);
+    const std::string key = b[i]["episode_key"];
+    const nlohmann::json doc =
+        viewer::DecompressViewerData(test::ReadText(viewer::ViewerDataPath(viewed, key)), key);
+    EXPECT_EQ(doc["record"]["trajectory_hash"], b[i]["trajectory_hash"]) << key;
+  }
 }
 
 }  // namespace

@@ -17,7 +17,13 @@ render::FrameRecord FrameAt(double t) {
   f.robot.p_W = {1.0 + 0.5 * t, -2.0 + 0.25 * t};
   f.robot.heading = 3.1 - 0.2 * t;  // crosses +π → -π: the delta must stay small
   f.robot.v_W = {0.5, 0.25};
-  f.pedestrians.push_back({0, {4.0 - t, 1.0}, {-1.0, 0.0}, 0.3});
+  const bool odd = std::llround(10 * t) % 2 == 1;
+  f.pedestrians.push_back(
+      {0,
+       {4.0 - t, 1.0},
+       {-1.0, 0.0},
+       0.3,
+       odd ? render::PedestrianGait::kRunning : render::PedestrianGait::kWalking});
   f.laser.push_back({{3.0, 0.0}, render::LaserHit::kHit});
   f.laser.push_back({{9.0, 9.0}, render::LaserHit::kNoHit});
   f.has_planner_debug = true;
@@ -66,9 +72,12 @@ TEST(ViewerDataWriter, DecodesBackToTheFramesInCentimetres) {
     EXPECT_NEAR(std::remainder(h[k] / 1e3 - want.robot.heading, 2 * M_PI), 0.0, 1.5e-3);
     if (k > 0) EXPECT_LE(std::abs(f["robot"][4 * k + 2].get<int>()), 200);
   }
-  // Pedestrian 0 moves 10 cm left per frame: after the first frame its deltas are -10, 0.
-  EXPECT_EQ(f["peds"][4], -10);
-  EXPECT_EQ(f["peds"][5], 0);
+  // Pedestrian 0 moves 10 cm left per frame: after the first frame its deltas are -10, 0; it
+  // runs in odd frames.
+  EXPECT_EQ(f["peds"][5], -10);
+  EXPECT_EQ(f["peds"][6], 0);
+  EXPECT_EQ(f["peds"][4], 0);
+  EXPECT_EQ(f["peds"][9], 1);
   // The no-hit laser ray is left out; the hit is stored relative to the robot.
   EXPECT_EQ(f["scan_counts"][0], 1);
   EXPECT_EQ(f["scan"][0], 300 - 100);

@@ -227,7 +227,9 @@ void EpisodeRecorder::RecordFrame(const sim::World& world, const sim::LaserScan&
   frame_.pedestrians.clear();
   const std::span<const sim::PedestrianState> peds = world.pedestrians();
   for (std::size_t i = 0; i < peds.size(); ++i) {
-    frame_.pedestrians.push_back({static_cast<int>(i), peds[i].p_W, peds[i].v_W, ped_radius});
+    frame_.pedestrians.push_back(
+        {static_cast<int>(i), peds[i].p_W, peds[i].v_W, ped_radius,
+         peds[i].running ? render::PedestrianGait::kRunning : render::PedestrianGait::kWalking});
   }
 
   frame_.laser.clear();

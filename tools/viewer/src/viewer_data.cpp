@@ -15,7 +15,7 @@ constexpr double kCentimetresPerMetre = 100.0;
 constexpr double kMilliradiansPerRadian = 1000.0;
 constexpr double kPi = 3.14159265358979323846;
 /// Document format version; viewer.js refuses other versions.
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
 
 std::int64_t Centimetres(double metres) { return std::llround(metres * kCentimetresPerMetre); }
 
@@ -106,7 +106,8 @@ void ViewerDataWriter::Add(const render::FrameRecord& frame) {
     const std::int64_t px = Centimetres(ped.p_W.x());
     const std::int64_t py = Centimetres(ped.p_W.y());
     peds_.insert(peds_.end(), {px - previous_.ped_xy[2 * i], py - previous_.ped_xy[2 * i + 1],
-                               Centimetres(ped.v_W.x()), Centimetres(ped.v_W.y())});
+                               Centimetres(ped.v_W.x()), Centimetres(ped.v_W.y()),
+                               ped.gait == render::PedestrianGait::kRunning ? 1 : 0});
     previous_.ped_xy[2 * i] = px;
     previous_.ped_xy[2 * i + 1] = py;
   }

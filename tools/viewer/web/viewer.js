@@ -8,7 +8,7 @@
 //   frames.t          time minus the previous frame's time
 //   frames.robot      per frame dx, dy, dheading (from the previous frame), speed [cm/s]
 //   frames.peds       per pedestrian (ped_counts per frame) dx, dy from the same pedestrian's
-//                     previous position, vx, vy [cm/s]
+//                     previous position, vx, vy [cm/s], 1 when running (else walking)
 //   frames.scan       hits (scan_counts per frame): first minus the robot, then minus the last
 //   frames.gaps       left x, y, right x, y minus the robot, 2 * label string + infeasible
 //   frames.selected   chosen trajectory (selected_counts), first minus the robot, then deltas
@@ -18,11 +18,12 @@
 'use strict';
 
 (function () {
-  const FORMAT_VERSION = 1;
+  const FORMAT_VERSION = 2;
   const CM = 0.01;
   const COLOURS = {
     wall: '#282828', path: '#00a000', goal: '#00a000', start: '#007800', robot: '#1e6ee6',
-    heading: '#ffffff', footprint: '#0b3a80', ped: '#e68c1e', velocity: '#783c00',
+    heading: '#ffffff', footprint: '#0b3a80', ped: '#e68c1e', pedRunning: '#b4320a',
+    velocity: '#783c00',
     scan: '#dc143c', gap: '#00aaaa', gapBad: '#dc0000', selected: '#1414a0', mpc: '#c800c8',
     collision: '#ff0000', text: '#111111',
   };
@@ -70,13 +71,14 @@
         time: t / 1000, x: x * CM, y: y * CM, heading: h / 1000, speed: f.robot[4 * i + 3] * CM,
         peds: [], gaps: [], status: doc.strings[f.status[i]] || '',
       };
-      for (let k = 0; k < f.ped_counts[i]; ++k, pedOffset += 4) {
+      for (let k = 0; k < f.ped_counts[i]; ++k, pedOffset += 5) {
         if (pedXY.length < 2 * (k + 1)) pedXY.push(0, 0);
         pedXY[2 * k] += f.peds[pedOffset];
         pedXY[2 * k + 1] += f.peds[pedOffset + 1];
         frame.peds.push({
           id: k, x: pedXY[2 * k] * CM, y: pedXY[2 * k + 1] * CM,
           vx: f.peds[pedOffset + 2] * CM, vy: f.peds[pedOffset + 3] * CM,
+          running: f.peds[pedOffset + 4] === 1,
         });
       }
       frame.scan = ReadPolyline(f.scan, 2 * scanOffset, f.scan_counts[i], x, y);
@@ -445,7 +447,8 @@
       pane.status.textContent = frame.status.split('   ')[0] + ' \u00b7 v = ' +
         frame.speed.toFixed(2) + ' m/s \u00b7 nearest pedestrian ' +
         (isFinite(e.clearance[index]) ? e.clearance[index].toFixed(2) + ' m' : '\u2014') +
-        ' \u00b7 collisions ' + collisions;
+        ' \u00b7 collisions ' + collisions + ' \u00b7 pedestrians ' + frame.peds.length +
+        ' (' + frame.peds.filter((p) => p.running).length + ' running, darker)';
     }
 
     // With `halo`, only the fixed-size ring that keeps a small robot visible (drawn under the
@@ -489,7 +492,7 @@
     DrawPedestrians(ctx, frame, e, X, Y, scale) {
       const r = Math.max(2.5, e.doc.pedestrian_radius * scale);
       for (const p of frame.peds) {
-        ctx.fillStyle = COLOURS.ped;
+        ctx.fillStyle = p.running ? COLOURS.pedRunning : COLOURS.ped;
         ctx.beginPath();
         ctx.arc(X(p.x), Y(p.y), r, 0, 2 * Math.PI);
         ctx.fill();
@@ -669,6 +672,7 @@
                                     y: r.top + (tr.top - f.y) * tr.scale } : null,
             robot_radius_page: tr ? Math.max(e.doc.robot_radius * tr.scale, 4) : null,
             pedestrians: f ? f.peds.length : 0, gaps: f ? f.gaps.length : 0,
+            running: f ? f.peds.filter((p) => p.running).length : 0,
             status: f ? f.status : '', collisions: e.collisions.length,
           };
         }),

@@ -27,12 +27,16 @@ struct RobotState {
   Point2 v_W{0.0, 0.0};  ///< velocity [m/s]
 };
 
+/// A pedestrian's current behaviour, where the simulator has one.
+enum class PedestrianGait : std::uint8_t { kWalking, kRunning };
+
 /// One pedestrian at the frame's instant.
 struct PedestrianState {
-  int id{0};             ///< stable id across frames (matches EpisodeRecord tracks)
-  Point2 p_W{0.0, 0.0};  ///< centre position [m]
-  Point2 v_W{0.0, 0.0};  ///< velocity [m/s]
-  double radius{0.3};    ///< body radius [m]
+  int id{0};                                      ///< stable id across frames (matches tracks)
+  Point2 p_W{0.0, 0.0};                           ///< centre position [m]
+  Point2 v_W{0.0, 0.0};                           ///< velocity [m/s]
+  double radius{0.3};                             ///< body radius [m]
+  PedestrianGait gait{PedestrianGait::kWalking};  ///< shown by the viewer
 };
 
 /// Whether a laser ray hit something within range.
