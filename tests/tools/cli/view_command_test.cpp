@@ -59,5 +59,16 @@ TEST(ViewCli, RefusesAFileThatIsNeitherDataNorRecord) {
   EXPECT_THAT(o.err, ::testing::HasSubstr("neither viewer data nor an episode record"));
 }
 
+TEST(ViewCli, RefusesViewerDataOfAnotherFormatVersion) {
+  REQUIRE_DGAP();
+  const std::string root = test::TempDir("view_command_version");
+  viewer::WriteFile(root + "/old.viewer",
+                    viewer::CompressViewerData({{"format", "dgap-viewer"}, {"version", 1}}));
+  const test::DgapOutcome o =
+      test::RunDgap("view " + root + "/old.viewer --out " + root + "/x.html");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, ::testing::HasSubstr("old.viewer: viewer data of format version 1"));
+}
+
 }  // namespace
 }  // namespace dgap::tools

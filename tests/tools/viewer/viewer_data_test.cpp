@@ -115,6 +115,9 @@ TEST(CompressViewerData, RoundTripsAndRefusesOtherBytes) {
   EXPECT_THROW(DecompressViewerData("not zlib", "x.viewer"), std::runtime_error);
   EXPECT_THROW(DecompressViewerData(CompressViewerData({{"format", "other"}}), "x.viewer"),
                std::runtime_error);
+  json old = doc;
+  old["version"] = 1;
+  EXPECT_THROW(DecompressViewerData(CompressViewerData(old), "x.viewer"), std::runtime_error);
 }
 
 }  // namespace

@@ -96,7 +96,11 @@ std::string ViewRecord(const json& record, const std::string& input, const ViewO
 std::string ViewerDataOf(const std::string& input, const ViewOptions& o) {
   const std::string bytes = viewer::ReadFile(input);
   if (!bytes.empty() && static_cast<unsigned char>(bytes[0]) == 0x78) {  // zlib header
-    viewer::DecompressViewerData(bytes, input);  // refuse damaged files here, not in the page
+    try {
+      viewer::DecompressViewerData(bytes, "");  // refuse damaged files here, not in the page
+    } catch (const std::runtime_error& e) {
+      throw sim::InputError(input, 0, "", std::string(e.what()).substr(2));  // drop ": "
+    }
     return bytes;
   }
   const std::string first_line = bytes.substr(0, bytes.find('\n'));

@@ -223,6 +223,11 @@ nlohmann::json DecompressViewerData(const std::string& bytes, const std::string&
   if (document.is_discarded() || document.value("format", "") != "dgap-viewer") {
     throw std::runtime_error(source + ": the zlib stream holds no dgap viewer document");
   }
+  if (document.value("version", 0) != kFormatVersion) {
+    throw std::runtime_error(source + ": viewer data of format version " +
+                             std::to_string(document.value("version", 0)) + ", this dgap reads " +
+                             std::to_string(kFormatVersion) + " (record it again)");
+  }
   return document;
 }
 
