@@ -48,8 +48,11 @@ class ViewerDataWriter {
     std::vector<std::int64_t> ped_xy;  // per pedestrian index: x, y [cm]
   };
 
+  /// Appends at most limits_.max_path_points points of `path`, the first relative to the robot.
   void AddPolyline(const render::Polyline& path, std::vector<int>* counts,
                    std::vector<std::int64_t>* values) const;
+  /// Index of `text` in strings_, appended on first use.
+  int StringIndex(const std::string& text);
 
   ViewerLimits limits_;
   double frame_rate_;
@@ -58,7 +61,7 @@ class ViewerDataWriter {
   std::vector<std::int64_t> time_ms_;   // delta [ms]
   std::vector<std::int64_t> robot_;     // per frame dx, dy [cm], dheading [mrad], speed [cm/s]
   std::vector<int> ped_counts_;         // pedestrians per frame
-  std::vector<std::int64_t> peds_;      // per pedestrian dx, dy [cm], vx, vy [cm/s]
+  std::vector<std::int64_t> peds_;      // per pedestrian dx, dy [cm], vx, vy [cm/s], running
   std::vector<int> scan_counts_;        // laser hits per frame
   std::vector<std::int64_t> scan_;      // hit minus previous hit (first: minus robot) [cm]
   std::vector<int> gap_counts_;         // gaps per frame
@@ -71,11 +74,9 @@ class ViewerDataWriter {
   std::vector<std::string> strings_;    // gap labels and status texts, first use order
   render::Polyline global_path_W_;      // of the first frame (the plan is made once)
   render::Point2 goal_W_{0.0, 0.0};
-  double goal_radius_{0.0};
-  double robot_radius_{0.0};
-  double pedestrian_radius_{0.0};
-
-  int StringIndex(const std::string& text);
+  double goal_radius_{0.0};        // [m]
+  double robot_radius_{0.0};       // [m]
+  double pedestrian_radius_{0.0};  // [m]
 };
 
 /// Deflates (zlib) `document` serialised compactly: the bytes `dgap run --viewer-data` writes
