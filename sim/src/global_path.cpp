@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 
 #include "segment_geometry.hpp"
@@ -112,6 +114,56 @@ CostField MakeCostField(const StaticMap& map, const GlobalPathConfig& config) {
       field.multiplier[i] = 1.0F;
     }
   }
+  return field;
+}
+
+/// The geometry and costs a CostField is made from, copied, so that a memoised field is served
+/// only for exactly the same inputs.
+struct FieldInputs {
+  std::vector<Segment> walls;
+  OccupancyGrid grid;
+  Eigen::Vector2d min;
+  Eigen::Vector2d max;
+  GlobalPathConfig config;
+
+  bool Matches(const StaticMap& map, const GlobalPathConfig& c) const {
+    const auto same_segment = [](const Segment& x, const Segment& y) {
+      return x.a == y.a && x.b == y.b;
+    };
+    const OccupancyGrid& g = map.grid;
+    return config.clearance == c.clearance && config.preferred_clearance == c.preferred_clearance &&
+           config.proximity_cost == c.proximity_cost && min == map.min && max == map.max &&
+           grid.resolution == g.resolution && grid.origin == g.origin && grid.width == g.width &&
+           grid.height == g.height && grid.cells == g.cells &&
+           std::equal(walls.begin(), walls.end(), map.walls.begin(), map.walls.end(), same_segment);
+  }
+};
+
+/// MakeCostField, memoised for the last few (map, config) inputs of this process: a batch worker
+/// or a learning loop plans on the same few maps over and over, and the field is most of the
+/// planning work. A pure function's memo: the field returned is the one MakeCostField would
+/// compute, so results cannot depend on what ran before. Comparing the inputs costs a copy-sized
+/// compare, small against the field.
+std::shared_ptr<const CostField> CostFieldOf(const StaticMap& map, const GlobalPathConfig& config) {
+  struct Entry {
+    FieldInputs inputs;
+    std::shared_ptr<const CostField> field;
+  };
+  constexpr std::size_t kEntries = 4;
+  static std::mutex mutex;
+  static std::vector<Entry> memo;  // most recently used last
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = memo.begin(); it != memo.end(); ++it) {
+      if (!it->inputs.Matches(map, config)) continue;
+      std::rotate(it, it + 1, memo.end());
+      return memo.back().field;
+    }
+  }
+  auto field = std::make_shared<const CostField>(MakeCostField(map, config));
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (memo.size() == kEntries) memo.erase(memo.begin());
+  memo.push_back({{map.walls, map.grid, map.min, map.max, config}, field});
   return field;
 }
 
@@ -253,7 +305,8 @@ std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::V
       !(config.preferred_clearance >= 0.0) || !(config.proximity_cost >= 0.0)) {
     return {};
   }
-  const CostField field = MakeCostField(map, config);
+  const std::shared_ptr<const CostField> memo = CostFieldOf(map, config);
+  const CostField& field = *memo;
   const std::optional<int> s = SnapToFree(g, field.multiplier, start);
   const std::optional<int> t = SnapToFree(g, field.multiplier, goal);
   if (!s || !t) return {};

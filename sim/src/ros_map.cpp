@@ -400,6 +400,7 @@ StaticMap LoadRosMap(const YAML::Node& root, const std::string& path) {
                         " wall edges exceed the limit of " + std::to_string(kMaxWallEdges) +
                         " (a noisy image? the global path costs grow with edges)");
   }
+  map.inputs.push_back(image_path.string());
   map.BuildIndex();
   return map;
 }

@@ -246,6 +246,7 @@ StaticMap LoadWorld(const std::string& path) {
                      "map)");
   }
   map.source = path;
+  map.inputs.insert(map.inputs.begin(), path);
   if (map.index.wall_count != map.walls.size() || map.index.Empty()) map.BuildIndex();
   return map;
 }

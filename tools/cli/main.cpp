@@ -2,10 +2,9 @@
 // `dgap`: the simulator, the planner and the benchmark behind one command line.
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <exception>
+#include <string>
+#include <vector>
 
-#include "dgap/sim/input_error.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/version.hpp"
 
@@ -15,21 +14,5 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", dgap::tools::VersionText(),
                        "Print the version and git revision");
   dgap::tools::AddAllCommands(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" that succeed; every real one is bad input (exit 2).
-    // A validator's message already names the option and the value, worded as InputError's.
-    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    const bool validation = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr;
-    std::fprintf(stderr, "dgap: error: %s%s\n", e.what(), validation ? "" : " (see --help)");
-    return 2;
-  } catch (const dgap::sim::InputError& e) {
-    std::fprintf(stderr, "dgap: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dgap: failed: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return dgap::tools::RunCommandLine(app, std::vector<std::string>(argv + 1, argv + argc));
 }

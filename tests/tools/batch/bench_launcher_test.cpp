@@ -155,5 +155,104 @@ TEST(ProcessLauncher, ABatchKilledWithSigkillAndResumedEqualsAnUninterruptedOne)
   EXPECT_EQ(CanonicalHash(test::RecordsIn(killed)), CanonicalHash(test::RecordsIn(full)));
 }
 
+/// A persistent worker in sh standing in for `dgap worker`: per input line (["SCENARIO"]) it
+/// answers {"scenario": ..., "pid": ...}; scenario "crash" kills the worker, "hang" sleeps, "bad"
+/// answers as `dgap run` exiting 2 would.
+std::vector<std::string> ShellWorker() {
+  return {"/bin/sh", "-c",
+          "while IFS= read -r line; do s=${line#'[\"'}; s=${s%'\"]'}; case $s in "
+          "crash) echo 'about to crash' >&2; kill -SEGV $$;; "
+          "hang) sleep 30;; "
+          "bad) echo 'dgap: error: bad scenario' >&2; printf '{\"dgap_worker_exit\":2}\\n';; "
+          "*) echo \"noise for $s\" >&2; printf '{\"scenario\":\"%s\",\"pid\":%d}\\n' \"$s\" $$;; "
+          "esac; done"};
+}
+
+RunArguments ScenarioOnly() {
+  return [](const EpisodeSpec& e) { return std::vector<std::string>{e.scenario}; };
+}
+
+EpisodeSpec Named(const std::string& scenario) { return {"path", "w", scenario, "/x.yaml", ""}; }
+
+/// Runs `scenarios` one at a time in `pool`: the finished episodes in order.
+std::vector<FinishedEpisode> RunInTurn(WorkerPool& pool,
+                                       const std::vector<std::string>& scenarios) {
+  std::vector<FinishedEpisode> finished;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    pool.Start(i, Named(scenarios[i]));
+    std::optional<FinishedEpisode> f = pool.WaitAny();
+    EXPECT_TRUE(f.has_value());
+    if (f) finished.push_back(*f);
+  }
+  return finished;
+}
+
+TEST(WorkerPool, OneWorkerRunsEpisodeAfterEpisode) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), 30.0);
+  const std::vector<FinishedEpisode> f = RunInTurn(pool, {"s1", "s2", "s3"});
+  ASSERT_EQ(f.size(), 3u);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    ASSERT_TRUE(f[i].record.has_value()) << f[i].error;
+    EXPECT_EQ(f[i].id, i);
+    EXPECT_EQ((*f[i].record)["scenario"], "s" + std::to_string(i + 1));
+    EXPECT_EQ((*f[i].record)["pid"], (*f[0].record)["pid"]);
+  }
+  EXPECT_EQ(pool.workers_started(), 1);
+}
+
+TEST(WorkerPool, AWorkerCrashingOnEpisodeKLosesNothingElse) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), 30.0);
+  const std::vector<FinishedEpisode> f = RunInTurn(pool, {"s1", "crash", "s3", "s4"});
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_FALSE(f[1].record.has_value());
+  EXPECT_THAT(f[1].error, HasSubstr("killed by signal 11"));
+  EXPECT_THAT(f[1].error, HasSubstr("about to crash"));
+  for (std::size_t i : {0u, 2u, 3u}) ASSERT_TRUE(f[i].record.has_value()) << f[i].error;
+  EXPECT_NE((*f[2].record)["pid"], (*f[0].record)["pid"]);  // replaced
+  EXPECT_EQ((*f[3].record)["pid"], (*f[2].record)["pid"]);
+  EXPECT_EQ(pool.workers_started(), 2);
+}
+
+TEST(WorkerPool, AWorkerOverTheWallTimeLimitIsKilledAndReplaced) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), /*timeout_wall=*/0.3);
+  const std::vector<FinishedEpisode> f = RunInTurn(pool, {"s1", "hang", "s3"});
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[1].error, "wall-time limit exceeded (0.3 s): killed");
+  EXPECT_LT(f[1].wall_time, 10.0);
+  ASSERT_TRUE(f[2].record.has_value()) << f[2].error;
+  EXPECT_EQ(pool.workers_started(), 2);
+}
+
+TEST(WorkerPool, BadInputIsTheExitCodeWithThisEpisodesMessageOnly) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), 30.0);
+  const std::vector<FinishedEpisode> f = RunInTurn(pool, {"s1", "bad", "s3"});
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[1].error, "exit code 2: dgap: error: bad scenario");  // not s1's noise
+  ASSERT_TRUE(f[2].record.has_value()) << f[2].error;
+  EXPECT_EQ(pool.workers_started(), 1);
+}
+
+TEST(WorkerPool, RunsWorkersConcurrentlyAndReturnsEachOnce) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), 30.0);
+  const auto episodes = test::FakeEpisodes(1, 1, 3);
+  std::set<std::size_t> ids;
+  for (std::size_t i = 0; i < episodes.size(); ++i) pool.Start(i, episodes[i]);
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const auto f = pool.WaitAny();
+    ASSERT_TRUE(f.has_value());
+    ASSERT_TRUE(f->record.has_value()) << f->error;
+    EXPECT_EQ((*f->record)["scenario"], episodes[f->id].scenario);
+    ids.insert(f->id);
+  }
+  EXPECT_EQ(ids.size(), episodes.size());
+  EXPECT_EQ(pool.workers_started(), 3);
+}
+
+TEST(WorkerPool, AnInterruptAbandonsTheRunningWorkers) {
+  WorkerPool pool(ShellWorker(), ScenarioOnly(), 60.0, [] { return true; });
+  pool.Start(0, Named("hang"));
+  EXPECT_FALSE(pool.WaitAny().has_value());
+}
+
 }  // namespace
 }  // namespace dgap::tools

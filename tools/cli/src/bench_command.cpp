@@ -247,8 +247,8 @@ void Bench(const BenchOptions& o) {
   {
     const StopSignals stop_signals;
     g_stop_signal = 0;
-    ProcessLauncher launcher(SelfRunCommand(WorkerOverrideArgs(o.overrides)), o.timeout_wall,
-                             [] { return g_stop_signal != 0; });
+    WorkerPool launcher(SelfWorker(), SelfRunArguments(WorkerOverrideArgs(o.overrides)),
+                        o.timeout_wall, [] { return g_stop_signal != 0; });
     report = RunBatch(spec, launcher, show);
   }
   if (terminal) std::fprintf(stderr, "\n");

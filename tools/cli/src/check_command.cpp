@@ -107,7 +107,8 @@ std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
   spec.git_revision = BuildProvenance().value("git_revision", std::string());
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const ProgressCallback show = ProgressPrinter(terminal, "dgap check", 10);
-  ProcessLauncher launcher(SelfRunCommand(WorkerOverrideArgs(o.overrides)), o.timeout_wall);
+  WorkerPool launcher(SelfWorker(), SelfRunArguments(WorkerOverrideArgs(o.overrides)),
+                      o.timeout_wall);
   const BatchReport report = RunBatch(spec, launcher, show);
   if (terminal) std::fprintf(stderr, "\n");
   for (const auto& w : report.warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());

@@ -13,6 +13,7 @@
 #include "dgap/tools/override_options.hpp"
 #include "dgap/tools/render_episode.hpp"
 #include "dgap/tools/trajectory_csv.hpp"
+#include "dgap/tools/world_cache.hpp"
 
 namespace dgap::tools {
 
@@ -40,7 +41,7 @@ void Run(const RunOptions& options) {
   if (const std::string warning = sim::CostWarning(scenario); !warning.empty()) {
     std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
   }
-  const sim::StaticMap map = sim::LoadWorld(scenario.world);
+  const sim::StaticMap& map = CachedWorld(scenario.world);
   const Overrides overrides = ResolveOverrides(options.overrides);
   sim::SimConfig sim_config;
   EpisodeConfig config;

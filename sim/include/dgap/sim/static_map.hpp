@@ -56,6 +56,9 @@ struct SegmentIndex {
 struct StaticMap {
   std::string name;               ///< world name, e.g. "hospital"
   std::string source;             ///< path of the file it was loaded from
+  /// Every file the map was read from: `source`, then a ROS map's image (for caches that must
+  /// notice an edit).
+  std::vector<std::string> inputs;
   Eigen::Vector2d min{0.0, 0.0};  ///< lower-left corner of the map's extent [m]
   Eigen::Vector2d max{0.0, 0.0};  ///< upper-right corner of the map's extent [m]
   std::vector<Segment> walls;     ///< every wall edge (solid for robot, pedestrians, laser)
