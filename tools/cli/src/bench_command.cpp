@@ -200,10 +200,10 @@ void PrintCost(const std::vector<nlohmann::json>& records, double wall_seconds, 
       stderr);
 }
 
-/// `command` with `--viewer-data OUT/viewer/KEY.viewer` appended for each episode.
-WorkerCommand WithViewerData(WorkerCommand command, const std::string& out) {
-  return [command = std::move(command), out](const EpisodeSpec& e) {
-    std::vector<std::string> argv = command(e);
+/// `arguments` with `--viewer-data OUT/viewer/KEY.viewer` appended for each episode.
+RunArguments WithViewerData(RunArguments arguments, const std::string& out) {
+  return [arguments = std::move(arguments), out](const EpisodeSpec& e) {
+    std::vector<std::string> argv = arguments(e);
     argv.push_back("--viewer-data");
     argv.push_back(viewer::ViewerDataPath(out, e.Key()));
     return argv;
@@ -259,9 +259,10 @@ void Bench(const BenchOptions& o) {
   {
     const StopSignals stop_signals;
     g_stop_signal = 0;
-    WorkerCommand command = SelfRunCommand(WorkerOverrideArgs(o.overrides));
-    if (o.viewer) command = WithViewerData(std::move(command), o.out);
-    ProcessLauncher launcher(std::move(command), o.timeout_wall, [] { return g_stop_signal != 0; });
+    RunArguments arguments = SelfRunArguments(WorkerOverrideArgs(o.overrides));
+    if (o.viewer) arguments = WithViewerData(std::move(arguments), o.out);
+    WorkerPool launcher(SelfWorker(), std::move(arguments), o.timeout_wall,
+                        [] { return g_stop_signal != 0; });
     report = RunBatch(spec, launcher, show);
   }
   if (terminal) std::fprintf(stderr, "\n");

@@ -16,6 +16,7 @@
 #include "dgap/tools/trajectory_csv.hpp"
 #include "dgap/tools/viewer_capture.hpp"
 #include "dgap/viewer/viewer_page.hpp"
+#include "dgap/tools/world_cache.hpp"
 
 namespace dgap::tools {
 
@@ -45,7 +46,7 @@ void Run(const RunOptions& options) {
   if (const std::string warning = sim::CostWarning(scenario); !warning.empty()) {
     std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
   }
-  const sim::StaticMap map = sim::LoadWorld(scenario.world);
+  const sim::StaticMap& map = CachedWorld(scenario.world);
   const Overrides overrides = ResolveOverrides(options.overrides);
   sim::SimConfig sim_config;
   EpisodeConfig config;
