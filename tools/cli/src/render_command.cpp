@@ -84,9 +84,8 @@ void ParseImageSize(const std::string& text, RenderOptions* options) {
       used = 0;
     }
     if (part.empty() || used != part.size() || value < kMinImageSide || value > kMaxImageSide) {
-      throw sim::InputError(
-          "", 0, "--size",
-          "expected W or WxH, whole numbers of pixels in [16, 8192] (got '" + text + "')");
+      throw sim::InputError("", 0, "--size",
+                            "must be W or WxH, whole numbers of pixels in [16, 8192], got " + text);
     }
     return value;
   };
