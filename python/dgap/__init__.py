@@ -201,7 +201,7 @@ STATUS = ("running", "success", "collision", "timeout")
 
 
 class VecEnv:
-    """N episodes stepped in one call (the trainers' environment, tools/train/ppo.py).
+    """N episodes stepped in one call (the trainers' environment, python/train/ppo.py).
 
     ``VecEnv(scenarios, n, *, seed=1, control_rate=10.0, timeout=None, scan_stack=1,
     pedestrians=False, features=None, range_max=5.0, max_speed=1.0)``

@@ -2,7 +2,7 @@
 #pragma once
 
 // The observation encoders of the learned baselines (dgap/baselines/learned_features.hpp), for
-// the trainers in tools/train/: the networks see the numbers the C++ controllers feed them.
+// the trainers in python/train/: the networks see the numbers the C++ controllers feed them.
 
 #include <pybind11/pybind11.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// N episodes stepped in one call, for the trainers (tools/train/): each slot runs an Env over
+// N episodes stepped in one call, for the trainers (python/train/): each slot runs an Env over
 // a scenario drawn from a weighted pool, restarts with a fresh scenario and seed when its
 // episode ends, and after every step the observations, the encoded network inputs (the same
 // encoders the C++ controllers use) and the facts a reward is made of are written into flat

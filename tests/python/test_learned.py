@@ -52,7 +52,7 @@ def test_learned_planners_act_in_env(planner):
 def test_trainer_networks_match_the_committed_vectors():
     torch = pytest.importorskip("torch", reason="torch (python3-torch) is not installed")
     import sys
-    sys.path.insert(0, os.path.join(ROOT, "tools", "train"))
+    sys.path.insert(0, os.path.join(ROOT, "python", "train"))
     import json
     import rlca
     import trail
@@ -83,7 +83,7 @@ def test_controller_sees_what_the_trainer_sees(name):
     for the trainer's observation of the same step: same history, sub-goal and encoding."""
     torch = pytest.importorskip("torch", reason="torch (python3-torch) is not installed")
     import sys
-    sys.path.insert(0, os.path.join(ROOT, "tools", "train"))
+    sys.path.insert(0, os.path.join(ROOT, "python", "train"))
     import json
     import rlca
     import trail

@@ -28,7 +28,7 @@ struct Vectors {
   std::vector<std::vector<float>> x, y;
 };
 
-/// tests/planner/data/NAME_vectors.txt, written by tools/train/export.py from torch.
+/// tests/planner/data/NAME_vectors.txt, written by python/train/export.py from torch.
 Vectors ReadVectors(const std::string& name) {
   std::ifstream in(test::SourcePath("tests/planner/data/" + name + "_vectors.txt"));
   EXPECT_TRUE(in) << name;

@@ -2,7 +2,7 @@
 #pragma once
 
 // The observation encoders of the learned baselines RLCA and trail (DRL-VO style), shared by the
-// C++ controllers and, through the Python binding, by the trainers (tools/train/), so the
+// C++ controllers and, through the Python binding, by the trainers (python/train/), so the
 // network sees the same numbers in training and in the benchmark. Layouts are in
 // planner/weights/README.md. Inputs are plain robot-frame numbers (no simulator types).
 

@@ -2,8 +2,8 @@
 #pragma once
 
 // The forward passes of the learned baselines' policy networks (the deterministic action, the
-// Gaussian's mean), from the tensors tools/train/export.py writes. The architectures are the
-// ones tools/train/rlca.py and tools/train/trail.py train; planner/weights/README.md lists them.
+// Gaussian's mean), from the tensors python/train/export.py writes. The architectures are the
+// ones python/train/rlca.py and python/train/trail.py train; planner/weights/README.md lists them.
 // After construction Act never allocates.
 
 #include <Eigen/Core>

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """Trains the DRL-VO-style baseline "trail" (Xie & Dames, T-RO 2023) with PPO in our simulator.
 
-    python3 tools/train/trail.py --steps N --seed S --out DIR [--resume] [--wall SECONDS]
+    python3 python/train/trail.py --steps N --seed S --out DIR [--resume] [--wall SECONDS]
 
 Observation (dgap._dgap.encode_trail, the controller's C++ encoder): a 3 × 32 × 32 map, i.e.
 the lidar min/mean map of the last 8 scans over 32 sectors (tiled 2×) and the ground-truth

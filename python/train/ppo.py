@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The PPO trainer shared by tools/train/rlca.py and tools/train/trail.py.
+"""The PPO trainer shared by python/train/rlca.py and python/train/trail.py.
 
 Several dgap.Env instances are stepped in one process (one batched forward pass per step);
 advantages by GAE, the clipped surrogate objective, checkpoint + resume, a progress bar and a
@@ -200,7 +200,7 @@ def plot_curve(rows, path, title):
 def git_revision():
     head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
                           text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "tools/train",
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--",
                             "python", "planner/src/baselines"], capture_output=True,
                            text=True).stdout.strip()
     return head + ("+dirty" if dirty else "")

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 """Exports a trained policy for the C++ forward pass (planner/weights/README.md).
 
-    python3 tools/train/export.py rlca  /tmp/train-rlca  [--checkpoint best|last]
-    python3 tools/train/export.py trail /tmp/train-trail [--checkpoint best|last]
+    python3 python/train/export.py rlca  /tmp/train-rlca  [--checkpoint best|last]
+    python3 python/train/export.py trail /tmp/train-trail [--checkpoint best|last]
 
 Writes planner/weights/NAME.bin (the actor's float32 tensors, little-endian, in header order),
 planner/weights/NAME.json (shapes, offsets, provenance: seed, steps, git revision, final
@@ -121,7 +121,7 @@ def main():
         "sha256": hashlib.sha256(data).hexdigest(),
         "tensors": tensors,
         "provenance": {
-            "trainer": f"tools/train/{args.name}.py",
+            "trainer": f"python/train/{args.name}.py",
             "note": args.note,
             "checkpoint": args.checkpoint,
             "seed": state["args"]["seed"],
@@ -156,7 +156,7 @@ def main():
     os.makedirs(vec_dir, exist_ok=True)
     with open(os.path.join(vec_dir, args.name + "_vectors.txt"), "w") as f:
         f.write(f"# {args.name}: cases, input size, output size; then per case the inputs and the "
-                f"torch outputs (tools/train/export.py)\n")
+                f"torch outputs (python/train/export.py)\n")
         f.write(f"{len(xs)} {xs.shape[1]} {ys.shape[1]}\n")
         for x, y in zip(xs, ys):
             f.write(" ".join(f"{v:.9g}" for v in x) + "\n")

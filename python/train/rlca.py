@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """Trains the RLCA baseline (Long et al., ICRA 2018) with PPO in our simulator.
 
-    python3 tools/train/rlca.py --steps N --seed S --out DIR [--resume] [--wall SECONDS]
+    python3 python/train/rlca.py --steps N --seed S --out DIR [--resume] [--wall SECONDS]
 
 Observation: the last 3 scans (512 beams, r/5 − 0.5), the goal (min(d, 10)/10, cos and sin of
 its bearing) and the robot-frame velocity / 1 m/s, encoded by the C++ encoder the controller
@@ -17,7 +17,7 @@ paper's weight 0.1 the exploration noise alone triggered it every step, and with
 penalty ending the episode in a −15 collision paid better than 600 steps of it: the first run
 learned to crash).
 Writes DIR/checkpoint.pt, DIR/best.pt, DIR/curve.png, DIR/curve.csv; export with
-tools/train/export.py.
+python/train/export.py.
 """
 
 import os
