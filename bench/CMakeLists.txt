@@ -9,8 +9,10 @@ foreach(src ${DGAP_BENCH_SOURCES})
   # Each bench links only the library it measures: bench/render_bench.cpp -> dgap_render, etc.
   if(name STREQUAL "render_bench")
     target_link_libraries(${name} PRIVATE dgap_render)
-  elseif(name STREQUAL "mpc_bench" OR name STREQUAL "planner_bench" OR name STREQUAL "dwa_bench")
+  elseif(name STREQUAL "mpc_bench" OR name STREQUAL "planner_bench")
     target_link_libraries(${name} PRIVATE dgap_planner)
+  elseif(name STREQUAL "dwa_bench")
+    target_link_libraries(${name} PRIVATE dgap_baselines)
   elseif(name STREQUAL "sim_bench" OR name STREQUAL "world_bench")
     # sim_bench also measures the private laser and Box2D adapter directly.
     target_link_libraries(${name} PRIVATE dgap_sim box2d::box2d)

@@ -1,9 +1,10 @@
 # Install rules and the CMake / pkg-config packages (issue 19): `cmake --install build --prefix P`
-# gives P/bin/dgap, the dgap_sim and dgap_planner libraries with their headers, the package
-# dgapConfig.cmake exporting dgap::sim and dgap::planner, dgap.pc, and the data the commands read
-# (worlds, scenarios, the baseline results, the plot script) under P/share/dgap. The build tree
-# gets the same data folder as links to the sources (build/share/dgap), so the binary finds its
-# data the same way in both: beside the executable, or $DGAP_DATA_DIR (tools/src/data_dir.cpp).
+# gives P/bin/dgap, the dgap_sim, dgap_planner and dgap_baselines libraries with their headers,
+# the package dgapConfig.cmake exporting dgap::sim, dgap::planner and dgap::baselines, dgap.pc,
+# and the data the commands read (worlds, scenarios, the baseline results, the plot script)
+# under P/share/dgap. The build tree gets the same data folder as links to the sources
+# (build/share/dgap), so the binary finds its data the same way in both: beside the executable,
+# or $DGAP_DATA_DIR (tools/src/data_dir.cpp).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -24,11 +25,13 @@ foreach(lib IN ITEMS sim planner)
     EXPORT_NAME ${lib})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+# The baselines' headers sit beside the planner's (dgap/baselines/), installed with them.
+set_target_properties(dgap_baselines PROPERTIES EXPORT_NAME baselines)
 
 # A sanitized build's archives need the sanitizer runtime in whatever links them.
 set(DGAP_PC_EXTRA_LIBS "")
 if(DGAP_SANITIZE)
-  foreach(lib IN ITEMS dgap_sim dgap_planner)
+  foreach(lib IN ITEMS dgap_sim dgap_planner dgap_baselines)
     target_link_options(${lib} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
   endforeach()
   set(DGAP_PC_EXTRA_LIBS "-fsanitize=address,undefined")
@@ -36,7 +39,7 @@ endif()
 
 install(TARGETS dgap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # dgap_warnings is a private, compile-only dependency; the export needs it named all the same.
-install(TARGETS dgap_sim dgap_planner dgap_warnings EXPORT dgapTargets
+install(TARGETS dgap_sim dgap_planner dgap_baselines dgap_warnings EXPORT dgapTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 set(DGAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dgap)

@@ -1,9 +1,19 @@
-# Dynamic gap planner library: Eigen, Ipopt and Ceres only (no Box2D, no GL, no sim, no YAML).
-file(GLOB_RECURSE DGAP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Two libraries, one folder each for sources (headers share include/dgap/):
+#   dgap_planner    the dynamic gap planner, its MPC and projection operator (src/, src/mpc/):
+#                   Eigen and Ipopt only (no Box2D, no GL, no sim, no YAML)
+#   dgap_baselines  the classical and learned baselines (src/baselines/): on dgap_planner,
+#                   plus Ceres for TEB's reference backend, private to this library
+file(GLOB DGAP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/*.cpp)
 add_library(dgap_planner ${DGAP_PLANNER_SOURCES})
 add_library(dgap::planner ALIAS dgap_planner)
 target_include_directories(dgap_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Ceres::ceres dgap_warnings)
+target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT dgap_warnings)
+
+file(GLOB DGAP_BASELINES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/baselines/*.cpp)
+add_library(dgap_baselines ${DGAP_BASELINES_SOURCES})
+add_library(dgap::baselines ALIAS dgap_baselines)
+target_link_libraries(dgap_baselines PUBLIC dgap_planner PRIVATE Ceres::ceres dgap_warnings)
 
 # The learned baselines' layers are loops over independent outputs (axpy rows, convolution
 # rows); GCC's -O2 cost model ("very cheap") leaves loops of unknown length scalar. Vectorising

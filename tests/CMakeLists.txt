@@ -10,9 +10,16 @@ target_compile_definitions(dgap_test_support PUBLIC
   DGAP_ARENA_DIR="${PROJECT_SOURCE_DIR}/../shared/arena")
 target_link_libraries(dgap_test_support PUBLIC GTest::gtest)
 
-# dgap_add_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR becomes part of NAME.
+# dgap_add_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR becomes part of NAME, but
+# for those in a sub-folder that is a suite of its own (a library of its own in the sources).
+set(DGAP_OWN_SUITE_DIRS planner/baselines)
 function(dgap_add_test_suite name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(own IN LISTS DGAP_OWN_SUITE_DIRS)
+    if(NOT own STREQUAL dir)
+      list(FILTER sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${own}/")
+    endif()
+  endforeach()
   if(NOT sources)
     return()
   endif()
@@ -25,6 +32,7 @@ endfunction()
 
 dgap_add_test_suite(sim_tests sim dgap_sim)
 dgap_add_test_suite(planner_tests planner dgap_planner)
+dgap_add_test_suite(baselines_tests planner/baselines dgap_baselines)
 dgap_add_test_suite(tools_tests tools dgap_cli)
 # Cross-cutting tests that mirror no single source: allocation-free hot loops across planners,
 # batch workflows and the bad-input corpus through the built dgap binary.

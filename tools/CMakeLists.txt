@@ -2,6 +2,7 @@
 # live there and what it may include (public headers keep the dgap/tools/ prefix):
 #   harness/      dgap_harness      episode loop (scheduler, metrics), records, provenance and the
 #                                   planner adapters (frames and statistics only); sim + planner
+#                                   + baselines
 #   batch/        dgap_batch        bench, merge, check: worker processes and result files only
 #   experiments/  dgap_experiments  Experiment 1 and its figure; planner (+ render) only
 #   cli/          dgap_cli          command parsing and wiring only; links everything
@@ -27,7 +28,7 @@ function(dgap_tools_library name dir)
 endfunction()
 
 dgap_tools_library(dgap_harness harness
-  dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
+  dgap_sim dgap_planner dgap_baselines nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_batch batch dgap_harness nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_experiments experiments dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments CLI11::CLI11)

@@ -2,7 +2,7 @@
 # install_test.sh BUILD_DIR MODE: the installed package as another project and another user see it.
 #   package:    cmake --install into a temporary prefix; a tiny outside project finds dgap with
 #               find_package(dgap) and with pkg-config (dgap.pc), builds against dgap::planner
-#               and runs.
+#               and against dgap::baselines, and runs both.
 #   relocation: install, move the prefix elsewhere, then run the moved bin/dgap from a folder
 #               outside every tree, DGAP_DATA_DIR unset: --version, dgap run on an installed
 #               scenario and a one-episode dgap bench (data found beside the executable), and
@@ -21,11 +21,15 @@ case "$mode" in
       -DCMAKE_BUILD_TYPE=Release >"$work/consumer.log"
     cmake --build "$work/consumer" >>"$work/consumer.log"
     "$work/consumer/consumer"
+    "$work/consumer/consumer_baselines"
     pcdir=$(dirname "$(find "$work/prefix" -name dgap.pc | head -1)")
     flags=$(PKG_CONFIG_PATH="$pcdir" pkg-config --cflags --libs dgap)
     # shellcheck disable=SC2086  # the flags are words
     c++ -std=c++20 -O1 "$here/consumer/main.cpp" -o "$work/consumer_pc" $flags
     "$work/consumer_pc"
+    # shellcheck disable=SC2086
+    c++ -std=c++20 -O1 "$here/consumer/baselines_main.cpp" -o "$work/consumer_baselines_pc" $flags
+    "$work/consumer_baselines_pc"
     echo "install_test: package OK"
     ;;
   relocation)
