@@ -88,14 +88,7 @@ void Navigator::OnScan(const NavigatorInput& in) {
   // Returns in W, for the MPC barriers and the filter between scans.
   scan_p_W_ = in.p_W;
   scan_yaw_ = in.yaw;
-  points_W_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
-    const double r = scan.ranges[i];
-    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    points_W_.push_back(in.p_W +
-                        R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
-  }
+  ScanToWorldPoints(scan, in.p_W, in.yaw, &points_W_);
   scan_time_ = in.time;
   moving_W_.clear();
   for (const MovingReturn& m : planner_.moving_returns_R()) {

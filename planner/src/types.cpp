@@ -1,12 +1,25 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/types.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 #include "dgap/angles.hpp"
 
 namespace dgap {
+
+void ScanToWorldPoints(const ScanView& scan, const Eigen::Vector2d& p_W, double yaw,
+                       std::vector<Eigen::Vector2d>* points_W) {
+  points_W->clear();
+  const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  for (std::size_t i = 0; i < scan.ranges.size() && points_W->size() < points_W->capacity(); ++i) {
+    const double r = scan.ranges[i];
+    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
+    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+    points_W->push_back(p_W + R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
+  }
+}
 
 Eigen::Vector2d ScanData::Point(int i) const {
   const double b = Bearing(i);

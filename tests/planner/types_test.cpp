@@ -13,6 +13,60 @@
 namespace dgap {
 namespace {
 
+/// A 4-beam scan (east, north, west, south of the robot) over `ranges`.
+ScanView FourBeams(const std::vector<double>& ranges) {
+  return ScanView{.angle_min = 0.0,
+                  .angle_increment = std::numbers::pi / 2.0,
+                  .range_min = 0.1,
+                  .range_max = 5.0,
+                  .ranges = ranges};
+}
+
+TEST(ScanToWorldPointsTest, ReturnsBecomeWorldPointsAtThePose) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(8);
+  // Facing north: the scan's east beam points north.
+  const std::vector<double> ranges = {1.0, 2.0, 3.0, 4.0};
+  ScanToWorldPoints(FourBeams(ranges), {1.0, 2.0}, std::numbers::pi / 2.0, &points);
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_NEAR(points[0].x(), 1.0, 1e-12);
+  EXPECT_NEAR(points[0].y(), 3.0, 1e-12);
+  EXPECT_NEAR(points[1].x(), -1.0, 1e-12);
+  EXPECT_NEAR(points[1].y(), 2.0, 1e-12);
+  EXPECT_NEAR(points[3].x(), 5.0, 1e-12);
+  EXPECT_NEAR(points[3].y(), 2.0, 1e-12);
+}
+
+TEST(ScanToWorldPointsTest, NoReturnsAndRangesBelowRangeMinAreSkipped) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(8);
+  points.emplace_back(9.0, 9.0);  // cleared first
+  const std::vector<double> ranges = {5.0, std::nan(""), 0.05, 2.0};
+  ScanToWorldPoints(FourBeams(ranges), Eigen::Vector2d::Zero(), 0.0, &points);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].y(), -2.0, 1e-12);
+}
+
+TEST(ScanToWorldPointsTest, RangesWithinTheNoReturnToleranceOfRangeMaxAreSkipped) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(8);
+  const std::vector<double> ranges = {5.0 - 0.5 * kNoReturnTolerance,
+                                      5.0 - 2.0 * kNoReturnTolerance, 5.0 - kNoReturnTolerance,
+                                      6.0};
+  ScanToWorldPoints(FourBeams(ranges), Eigen::Vector2d::Zero(), 0.0, &points);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].y(), 5.0 - 2.0 * kNoReturnTolerance, 1e-12);
+}
+
+TEST(ScanToWorldPointsTest, ThePointBufferNeverGrows) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(2);
+  const std::vector<double> ranges(4, 1.0);
+  ScanToWorldPoints(FourBeams(ranges), Eigen::Vector2d::Zero(), 0.0, &points);
+  EXPECT_EQ(points.size(), 2u);
+  EXPECT_EQ(points.capacity(), 2u);
+}
+
 TEST(ScanDataTest, NeighbourWrapsOnlyOnAFullCircle) {
   const std::vector<double> ranges(8, 1.0);
   ScanData scan = test::MakeScanData(ranges);

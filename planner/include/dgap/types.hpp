@@ -34,6 +34,13 @@ struct ScanView {
   std::span<const double> ranges;  ///< [m]
 };
 
+/// The returns of `scan`, taken at position `p_W` with heading `yaw` (world frame W), as
+/// world points into `points_W`: cleared first, never grown past its capacity. Beams below
+/// range_min and beams without a return (IsReturn) are skipped. The one scan → world
+/// conversion of the navigator and of the baselines' adapters.
+void ScanToWorldPoints(const ScanView& scan, const Eigen::Vector2d& p_W, double yaw,
+                       std::vector<Eigen::Vector2d>* points_W);
+
 /// Ego motion at one instant.
 struct EgoState {
   Eigen::Vector2d v_R{0.0, 0.0};  ///< robot velocity expressed in the robot frame [m/s]

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -24,50 +23,25 @@ sim::LaserScan FourBeams(std::vector<double> ranges) {
   return scan;
 }
 
-TEST(BaselineSupportTest, ReturnsBecomeWorldPointsAtTheRobotsPose) {
+// The adapter hands the simulator's scan and robot pose to dgap::ScanToWorldPoints (whose
+// geometry tests/planner/types_test.cpp checks) unchanged.
+TEST(BaselineSupportTest, ScanToWorldPointsPassesTheScanAndPoseThrough) {
   sim::RobotState robot;
   robot.p_W = {1.0, 2.0};
-  robot.yaw = std::numbers::pi / 2.0;  // facing north: the scan's east beam points north
-  std::vector<Eigen::Vector2d> points;
+  robot.yaw = 0.3;
+  const sim::LaserScan scan = FourBeams({1.0, 5.0, 0.05, 4.0});
+  std::vector<Eigen::Vector2d> points, expected;
   points.reserve(8);
-  ScanToWorldPoints(FourBeams({1.0, 2.0, 3.0, 4.0}), robot, &points);
-  ASSERT_EQ(points.size(), 4u);
-  EXPECT_NEAR(points[0].x(), 1.0, 1e-12);
-  EXPECT_NEAR(points[0].y(), 3.0, 1e-12);
-  EXPECT_NEAR(points[1].x(), -1.0, 1e-12);
-  EXPECT_NEAR(points[1].y(), 2.0, 1e-12);
-  EXPECT_NEAR(points[3].x(), 5.0, 1e-12);
-  EXPECT_NEAR(points[3].y(), 2.0, 1e-12);
+  expected.reserve(8);
+  ScanToWorldPoints(scan, robot, &points);
+  dgap::ScanToWorldPoints(
+      ScanView{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, scan.ranges},
+      robot.p_W, robot.yaw, &expected);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points, expected);
 }
 
-TEST(BaselineSupportTest, NoReturnsAndInvalidRangesAreSkipped) {
-  const sim::RobotState robot;
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(8);
-  points.emplace_back(9.0, 9.0);  // cleared first
-  ScanToWorldPoints(FourBeams({5.0, std::nan(""), 0.05, 2.0}), robot, &points);
-  ASSERT_EQ(points.size(), 1u);
-  EXPECT_NEAR(points[0].y(), -2.0, 1e-12);
-}
-
-TEST(BaselineSupportTest, RangesWithinTheNoReturnToleranceOfRangeMaxAreSkipped) {
-  const sim::RobotState robot;
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(8);
-  ScanToWorldPoints(FourBeams({5.0 - 0.5 * kNoReturnTolerance, 5.0 - 2.0 * kNoReturnTolerance,
-                               5.0 - kNoReturnTolerance, 6.0}),
-                    robot, &points);
-  ASSERT_EQ(points.size(), 1u);
-  EXPECT_NEAR(points[0].y(), 5.0 - 2.0 * kNoReturnTolerance, 1e-12);
-}
-
-TEST(BaselineSupportTest, ThePointBufferNeverGrows) {
-  const sim::RobotState robot;
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(2);
-  ScanToWorldPoints(FourBeams({1.0, 1.0, 1.0, 1.0}), robot, &points);
-  EXPECT_EQ(points.size(), 2u);
-  EXPECT_EQ(points.capacity(), 2u);
+TEST(BaselineSupportTest, SamplesStopAtTheBufferCapacity) {
   std::vector<double> samples;
   samples.reserve(1);
   PushSample(&samples, 1.0);

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/baseline_support.hpp"
 
-#include <Eigen/Geometry>
-#include <cmath>
 #include <map>
 
 #include "dgap/types.hpp"
@@ -11,15 +9,12 @@ namespace dgap::tools {
 
 void ScanToWorldPoints(const sim::LaserScan& scan, const sim::RobotState& robot,
                        std::vector<Eigen::Vector2d>* points_W) {
-  points_W->clear();
-  const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W->size() < points_W->capacity(); ++i) {
-    const double r = scan.ranges[i];
-    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    points_W->push_back(robot.p_W +
-                        R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
-  }
+  const ScanView view{.angle_min = scan.angle_min,
+                      .angle_increment = scan.angle_increment,
+                      .range_min = scan.range_min,
+                      .range_max = scan.range_max,
+                      .ranges = scan.ranges};
+  dgap::ScanToWorldPoints(view, robot.p_W, robot.yaw, points_W);
 }
 
 void SolveStatusCounts::WriteTo(const std::string& prefix,

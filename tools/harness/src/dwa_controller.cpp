@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/dwa_controller.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/baseline_support.hpp"
 #include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
-#include "dgap/types.hpp"
 
 namespace dgap::tools {
 
@@ -94,17 +93,7 @@ DwaController::DwaController(const DwaControllerConfig& config)
 }
 
 void DwaController::OnScan(const Observation& obs) {
-  const sim::RobotState& robot = *obs.robot;
-  const sim::LaserScan& scan = *obs.scan;
-  const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  points_W_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
-    const double r = scan.ranges[i];
-    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    const Eigen::Vector2d p_R(r * std::cos(bearing), r * std::sin(bearing));
-    points_W_.push_back(robot.p_W + R_WR * p_R);
-  }
+  ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
 }
 
 void DwaController::CutLocalPath(const Observation& obs) {

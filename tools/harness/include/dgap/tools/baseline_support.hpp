@@ -27,8 +27,7 @@ nlohmann::json FieldsToJson(const Config& config) {
   return j;
 }
 
-/// Appends the returns of `scan` (taken at `robot`) as world points to `points_W` (cleared,
-/// never grown past its capacity). Beams reporting range_max (no return) are skipped.
+/// dgap::ScanToWorldPoints (dgap/types.hpp) on the simulator's scan taken at `robot`.
 void ScanToWorldPoints(const sim::LaserScan& scan, const sim::RobotState& robot,
                        std::vector<Eigen::Vector2d>* points_W);
 
