@@ -10,10 +10,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../ipopt_solver.hpp"
 #include "../require_field.hpp"
 #include "dgap/baselines/local_geometry.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
-#include "mpc_local_ipopt.hpp"
+#include "dgap/mpc/condensable_qp.hpp"
+#include "dgap/mpc/ipopt_qp_backend.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -33,6 +35,8 @@ Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
 
 // Inactive obstacle rows: zero coefficients and the trivially true 0 ≥ −1.
 constexpr double kInactiveLower = -1.0;
+// An infinite bound for the QP solvers.
+constexpr double kInfinity = mpc::kQpInfinity;
 
 const Eigen::Vector2d kNoPoint(std::numeric_limits<double>::quiet_NaN(),
                                std::numeric_limits<double>::quiet_NaN());
@@ -113,13 +117,45 @@ Eigen::Vector2d MpcLocalResult::VelocityAt(double elapsed, double dt_ref) const 
   return velocities[static_cast<std::size_t>(k)];
 }
 
+/// The QP in solver-neutral sparse form, read by both solvers through Condensable():
+///   min ½ zᵀ diag(h) z + cᵀz + c0   s.t.  g_L ≤ J z ≤ g_U,  z_L ≤ z ≤ z_U
+struct MpcLocalQp {
+  int num_variables{0};
+  int num_constraints{0};
+  std::vector<double> hess_diag;  ///< h, size num_variables
+  std::vector<int> hess_index;    ///< 0, 1, …, num_variables − 1 (the diagonal's structure)
+  std::vector<double> linear;     ///< c
+  double constant{0.0};           ///< c0
+  std::vector<int> jac_rows, jac_cols;
+  std::vector<double> jac_values;
+  std::vector<double> z_lower, z_upper, g_lower, g_upper;
+
+  /// Inputs v_0..v_{N−1}, states p_1..p_N, dynamics rows first.
+  mpc::CondensableQp Condensable() const {
+    return {.num_inputs = num_variables / 2,
+            .num_states = num_variables / 2,
+            .num_constraints = num_constraints,
+            .hess_diag = hess_diag,
+            .hess_index = hess_index,
+            .linear = linear,
+            .constant = &constant,
+            .jac_rows = jac_rows,
+            .jac_cols = jac_cols,
+            .jac_values = jac_values,
+            .z_lower = z_lower,
+            .z_upper = z_upper,
+            .g_lower = g_lower,
+            .g_upper = g_upper};
+  }
+};
+
 /// Variable layout z = [v_0 .. v_{N−1}, p_1 .. p_N]; rows: 2N dynamics, 2N acceleration,
 /// K·N obstacle half-planes (stage k = 1..N, slot j).
 struct MpcLocalPlanner::Problem {
   int n{0};  ///< stages N
   int k{0};  ///< obstacle slots per stage
   MpcLocalQp qp;
-  QpIterate start, solution;
+  mpc::QpPoint start, solution;
   std::vector<int> obstacle_nz;  ///< first Jacobian entry of each obstacle row
   /// The exact solver on this QP's arrays (constructed once they have their final size).
   std::optional<mpc::ActiveSetQp> active_set;
@@ -145,8 +181,8 @@ struct MpcLocalPlanner::Problem {
     qp.hess_index.resize(nv);
     std::iota(qp.hess_index.begin(), qp.hess_index.end(), 0);
     qp.linear.assign(nv, 0.0);
-    qp.z_lower.assign(nv, -kIpoptInfinity);
-    qp.z_upper.assign(nv, kIpoptInfinity);
+    qp.z_lower.assign(nv, -kInfinity);
+    qp.z_upper.assign(nv, kInfinity);
     qp.g_lower.assign(nc, 0.0);
     qp.g_upper.assign(nc, 0.0);
     for (int s = 0; s < n; ++s) {
@@ -182,7 +218,7 @@ struct MpcLocalPlanner::Problem {
         Add(ObstacleRow(s, j), P(s), 0.0);
         Add(ObstacleRow(s, j), P(s) + 1, 0.0);
         qp.g_lower[ObstacleRow(s, j)] = kInactiveLower;
-        qp.g_upper[ObstacleRow(s, j)] = kIpoptInfinity;
+        qp.g_upper[ObstacleRow(s, j)] = kInfinity;
       }
     }
     start.Resize(qp.num_variables, qp.num_constraints);
@@ -193,6 +229,19 @@ struct MpcLocalPlanner::Problem {
 };
 
 namespace {
+
+mpc::IpoptQpSettings IpoptQpSettingsOf(const MpcLocalConfig& config) {
+  mpc::IpoptQpSettings s;
+  s.tol = config.tol;
+  s.max_iter = config.max_iter;
+  s.max_cpu_time = config.max_cpu_time;
+  // Measured with bench/classic_bench.cpp: 1e-4 needs fewer iterations than 1e-6 (the
+  // shifted point is not central once pedestrians move the half-planes).
+  s.warm_mu_init = 1e-4;
+  // A fresh problem adapter per solve (OptimizeTNLP), as this planner was tuned with.
+  s.reoptimize = false;
+  return s;
+}
 
 const MpcLocalConfig& Validated(const MpcLocalConfig& config) {
   const std::vector<std::string> errors = Validate(config);
@@ -223,7 +272,8 @@ void ShiftBlocks(const double* src, double* dst, int count, int block, double sh
 MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
     : config_(Validated(config)),
       problem_(std::make_unique<Problem>(config_)),
-      backend_(std::make_unique<MpcLocalIpopt>(config_, &problem_->qp)) {
+      backend_(std::make_unique<mpc::IpoptQpBackend>(IpoptQpSettingsOf(config_),
+                                                     problem_->qp.Condensable())) {
   const auto n = static_cast<std::size_t>(config_.grid_size_ref);
   reference_.assign(n, Eigen::Vector2d::Zero());
   anchor_.assign(n, Eigen::Vector2d::Zero());
@@ -298,12 +348,13 @@ SolveStatus MpcLocalPlanner::SolveQp(bool warm) {
     // Proved infeasible: Ipopt would only confirm it after its restoration phase.
     if (pr.active_set->proved_infeasible()) return SolveStatus::kInfeasible;
   }
-  const BackendOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
+  const mpc::QpSolveOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
   result_.iterations += outcome.iterations;
   ++result_.ipopt_solves;
+  const SolveStatus status = detail::ToStatus<SolveStatus>(outcome.status);
   // The next exact solve starts from Ipopt's active set.
-  if (HasSolution(outcome.status)) pr.active_set->SeedFrom(pr.solution);
-  return outcome.status;
+  if (HasSolution(status)) pr.active_set->SeedFrom(pr.solution);
+  return status;
 }
 
 void MpcLocalPlanner::BuildReference(const MpcLocalInputs& in) {

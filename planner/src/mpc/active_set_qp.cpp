@@ -24,6 +24,25 @@ constexpr double kSeedSlack = 1e-3;
 
 bool Finite(double bound) { return bound > -0.5 * kQpInfinity && bound < 0.5 * kQpInfinity; }
 
+/// The partial step of a Goldfarb–Idnani iteration: as the working-set multipliers move along
+/// μ − t·r, the first to reach zero (the j with r_j > 0 of least μ_j / r_j) and its t; −1 and
+/// t = ∞ when none does.
+struct PartialStep {
+  int leaving{-1};
+  double t{std::numeric_limits<double>::infinity()};
+};
+PartialStep FirstMultiplierToZero(const Eigen::VectorXd& mu,
+                                  const Eigen::Ref<const Eigen::VectorXd>& r) {
+  PartialStep step;
+  for (int j = 0; j < r.size(); ++j) {
+    if (r[j] > 0.0 && mu[j] / r[j] < step.t) {
+      step.t = mu[j] / r[j];
+      step.leaving = j;
+    }
+  }
+  return step;
+}
+
 }  // namespace
 
 ActiveSetQp::ActiveSetQp(const MpcQp* qp, int max_changes)
@@ -362,15 +381,7 @@ bool ActiveSetQp::SolveRefactoring(QpPoint* solution) {
       tmp_.noalias() -= v_.leftCols(w) * r;
       const double curvature = tmp_.squaredNorm();  // a_p·z
       h_factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(tmp_);
-      // Partial step: the first working-set multiplier to reach zero.
-      int leaving = -1;
-      double t_partial = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < w; ++j) {
-        if (r[j] > 0.0 && mu_[j] / r[j] < t_partial) {
-          t_partial = mu_[j] / r[j];
-          leaving = j;
-        }
-      }
+      const auto [leaving, t_partial] = FirstMultiplierToZero(mu_, r);
       const bool dependent = curvature <= kMinPivotRatio * q_.squaredNorm();
       if (dependent && leaving < 0) {
         proved_infeasible_ = true;
@@ -548,14 +559,7 @@ bool ActiveSetQp::SolveGivens(QpPoint* solution) {
       auto r = r_.head(w);
       r = dq_.head(w);
       r_tri_.topLeftCorner(w, w).triangularView<Eigen::Upper>().solveInPlace(r);
-      int leaving = -1;
-      double t_partial = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < w; ++j) {
-        if (r[j] > 0.0 && mu_[j] / r[j] < t_partial) {
-          t_partial = mu_[j] / r[j];
-          leaving = j;
-        }
-      }
+      const auto [leaving, t_partial] = FirstMultiplierToZero(mu_, r);
       const bool dependent = curvature <= kMinPivotRatio * dq_.squaredNorm();
       if (dependent && leaving < 0) {
         proved_infeasible_ = true;

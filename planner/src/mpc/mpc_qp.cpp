@@ -47,10 +47,7 @@ MpcQp::MpcQp(const MpcConfig& config)
     hess_diag_[StateIndex(k)] = hess_diag_[StateIndex(k) + 1] = 2.0 * w;
   }
   for (int i = 0; i < nv; ++i) {
-    if (hess_diag_[i] != 0.0) {
-      hess_index_.push_back(i);
-      hess_values_.push_back(hess_diag_[i]);
-    }
+    if (hess_diag_[i] != 0.0) hess_index_.push_back(i);
   }
   linear_cost_.assign(nv, 0.0);
 
@@ -274,19 +271,12 @@ void MpcQp::UpdateBarriers(const Eigen::Vector2d& p0) {
   }
 }
 
-double MpcQp::Objective(const double* z) const {
-  double f = constant_cost_;
-  for (int i = 0; i < num_variables(); ++i) {
-    f += (0.5 * hess_diag_[i] * z[i] + linear_cost_[i]) * z[i];
-  }
-  return f;
-}
-
 CondensableQp MpcQp::Condensable() const {
   return {.num_inputs = 2 * n_,
           .num_states = 4 * n_,
           .num_constraints = num_constraints(),
           .hess_diag = hess_diag_,
+          .hess_index = hess_index_,
           .linear = linear_cost_,
           .constant = &constant_cost_,
           .jac_rows = jac_rows_,
@@ -296,17 +286,6 @@ CondensableQp MpcQp::Condensable() const {
           .z_upper = z_upper_,
           .g_lower = g_lower_,
           .g_upper = g_upper_};
-}
-
-void MpcQp::Gradient(const double* z, double* grad) const {
-  for (int i = 0; i < num_variables(); ++i) grad[i] = hess_diag_[i] * z[i] + linear_cost_[i];
-}
-
-void MpcQp::Constraints(const double* z, double* g) const {
-  std::fill(g, g + num_constraints(), 0.0);
-  for (std::size_t e = 0; e < jac_values_.size(); ++e) {
-    g[jac_rows_[e]] += jac_values_[e] * z[jac_cols_[e]];
-  }
 }
 
 }  // namespace dgap::mpc

@@ -43,11 +43,32 @@ const MpcConfig& Validated(const MpcConfig& config) {
 
 }  // namespace
 
+IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config) {
+  IpoptQpSettings s;
+  s.tol = config.tol;
+  s.max_iter = config.max_iter;
+  s.max_cpu_time = config.max_cpu_time;
+  // Small: the shifted solution is already near-central. 1e-5 rather than smaller: fewer
+  // iterations on the bench replay (4.16 vs 4.43 at 1e-6; 1e-7 and 1e-4 both need more).
+  s.warm_mu_init = 1e-5;
+  // MUMPS dominates the solve (≈ 85 % of instructions), at a near-fixed cost per call: one
+  // back-solve costs a third of a factorisation on this 300-row KKT system. By default
+  // Ipopt always does one refinement solve per step; with 0 it still computes the residual
+  // and refines only if that is above residual_ratio_max, which a direct solve of this
+  // system never is. Same iteration counts on the replay, ≈ 20 % fewer instructions.
+  s.min_refinement_steps = 0;
+  // The QP's structure is fixed (MpcQp), so Ipopt's problem adapter is kept between solves.
+  // warm_start_same_structure would also skip re-reading the sparsity and MUMPS' setup, but
+  // saves under 1 % and freezes the NLP scaling at the first solve's.
+  s.reoptimize = true;
+  return s;
+}
+
 MpcSolver::MpcSolver(const MpcConfig& config)
     : config_(Validated(config)),
       qp_(config_),
       active_set_(&qp_, config_.active_set_changes),
-      backend_(std::make_unique<IpoptQpBackend>(config_, &qp_)),
+      backend_(std::make_unique<IpoptQpBackend>(IpoptQpSettingsOf(config_), qp_.Condensable())),
       model_(config_.dt) {
   const int n = config_.horizon_steps;
   start_.Resize(qp_.num_variables(), qp_.num_constraints());

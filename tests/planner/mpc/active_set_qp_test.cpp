@@ -71,8 +71,8 @@ double KktResidual(const MpcQp& qp, const QpPoint& s) {
   const int nv = qp.num_variables();
   const int nc = qp.num_constraints();
   Eigen::VectorXd grad(nv), g(nc);
-  qp.Gradient(s.z.data(), grad.data());
-  qp.Constraints(s.z.data(), g.data());
+  qp.Condensable().Gradient(s.z.data(), grad.data());
+  qp.Condensable().Constraints(s.z.data(), g.data());
   Eigen::VectorXd stationarity = grad - s.z_lower + s.z_upper;
   for (std::size_t e = 0; e < qp.jac_values().size(); ++e) {
     stationarity[qp.jac_cols()[e]] += qp.jac_values()[e] * s.lambda[qp.jac_rows()[e]];
@@ -126,7 +126,7 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   const MpcConfig config = TightConfig();
   MpcQp qp(config);
   ActiveSetQp shortcut(&qp, 100);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(20261215);
   QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int accepted = 0, active_constraints = 0, compared = 0, proved = 0;
@@ -169,7 +169,7 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   const MpcConfig config = TightConfig();
   MpcQp qp(config);
   ActiveSetQp shortcut(&qp, 50);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(7);
   QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int seeded = 0;
@@ -261,7 +261,7 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   const MpcConfig config = TightConfig();
   MpcQp qp(config);
   ActiveSetQp shortcut(&qp, 50);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   Problem p;
   p.x0 << 0.0, 0.0, 0.5, 0.0;
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(0.5 * k * config.dt, 0.0);

@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "dgap/mpc/mpc_solver.hpp"
+
 namespace dgap::mpc {
 namespace {
 
@@ -26,7 +28,7 @@ QpPoint PointFor(const MpcQp& qp) {
 /// Largest violation of the QP's bounds and constraint rows at z.
 double Infeasibility(const MpcQp& qp, const Eigen::VectorXd& z) {
   Eigen::VectorXd g(qp.num_constraints());
-  qp.Constraints(z.data(), g.data());
+  qp.Condensable().Constraints(z.data(), g.data());
   double worst = 0.0;
   for (int i = 0; i < qp.num_variables(); ++i) {
     worst = std::max({worst, qp.z_lower()[i] - z[i], z[i] - qp.z_upper()[i]});
@@ -37,9 +39,11 @@ double Infeasibility(const MpcQp& qp, const Eigen::VectorXd& z) {
   return worst;
 }
 
-/// A robot at rest asked to follow a point moving along +x at 0.5 m/s, and Ipopt on its QP.
+/// A robot at rest asked to follow a point moving along +x at 0.5 m/s, and Ipopt on its QP
+/// with the tracking MPC's settings.
 struct StraightLine {
-  explicit StraightLine(const MpcConfig& c) : config(c), qp(c), backend(c, &qp) {
+  explicit StraightLine(const MpcConfig& c)
+      : config(c), qp(c), backend(IpoptQpSettingsOf(c), qp.Condensable()) {
     std::vector<Eigen::Vector2d> p_des;
     for (int k = 1; k <= config.horizon_steps; ++k) p_des.emplace_back(0.5 * k * config.dt, 0.0);
     qp.Update(State::Zero(), p_des, nullptr, {});

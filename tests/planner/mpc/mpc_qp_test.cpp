@@ -52,7 +52,8 @@ TEST(MpcQpTest, StructureIsFixedAndFreeOfDuplicates) {
   EXPECT_EQ(f.qp.active_barriers(), 0);
   // Every inactive inequality is the trivially true 0 ≥ −1.
   Eigen::VectorXd g(f.qp.num_constraints());
-  f.qp.Constraints(Eigen::VectorXd::Ones(f.qp.num_variables()).eval().data(), g.data());
+  f.qp.Condensable().Constraints(Eigen::VectorXd::Ones(f.qp.num_variables()).eval().data(),
+                                 g.data());
   for (int row = 4 * f.config.horizon_steps; row < f.qp.num_constraints(); ++row) {
     EXPECT_EQ(g[row], 0.0);
     EXPECT_LT(f.qp.g_lower()[row], 0.0);
@@ -68,7 +69,7 @@ TEST(MpcQpTest, ConstraintRowsMatchTheirDefinitionsOnRandomPoints) {
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd z = RandomZ(f.qp.num_variables(), &rng);
     Eigen::VectorXd g(f.qp.num_constraints());
-    f.qp.Constraints(z.data(), g.data());
+    f.qp.Condensable().Constraints(z.data(), g.data());
     auto x = [&](int k) -> State {
       return k == 0 ? f.x0 : State(z.segment<4>(f.qp.StateIndex(k)));
     };
@@ -137,15 +138,18 @@ TEST(MpcQpTest, ObjectiveAndGradientMatchTheTrackingCost) {
     expected += w * (z.segment<2>(f.qp.StateIndex(k)) - f.p_des[k - 1]).squaredNorm();
     expected += c.r_acceleration * z.segment<2>(f.qp.InputIndex(k - 1)).squaredNorm();
   }
-  EXPECT_NEAR(f.qp.Objective(z.data()), expected, 1e-9);
+  EXPECT_NEAR(f.qp.Condensable().Objective(z.data()), expected, 1e-9);
   // Gradient against central differences (exact for a quadratic up to rounding).
   Eigen::VectorXd grad(z.size());
-  f.qp.Gradient(z.data(), grad.data());
+  f.qp.Condensable().Gradient(z.data(), grad.data());
   for (int i = 0; i < z.size(); ++i) {
     Eigen::VectorXd zp = z, zm = z;
     zp[i] += 1e-5;
     zm[i] -= 1e-5;
-    EXPECT_NEAR(grad[i], (f.qp.Objective(zp.data()) - f.qp.Objective(zm.data())) / 2e-5, 1e-6);
+    EXPECT_NEAR(
+        grad[i],
+        (f.qp.Condensable().Objective(zp.data()) - f.qp.Condensable().Objective(zm.data())) / 2e-5,
+        1e-6);
   }
 }
 

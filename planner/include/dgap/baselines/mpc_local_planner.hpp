@@ -27,6 +27,10 @@
 
 #include "dgap/baselines/solve_status.hpp"
 
+namespace dgap::mpc {
+class IpoptQpBackend;
+}  // namespace dgap::mpc
+
 namespace dgap::baselines {
 
 /// MPC local planner parameters (names follow mpc_local_planner where one exists).
@@ -136,8 +140,6 @@ struct MpcLocalResult {
   Eigen::Vector2d VelocityAt(double elapsed, double dt_ref) const;
 };
 
-class MpcLocalIpopt;
-
 /// Receding-horizon MPC local planner. One per controller; Solve every planning cycle.
 class MpcLocalPlanner final {
  public:
@@ -172,7 +174,7 @@ class MpcLocalPlanner final {
 
   MpcLocalConfig config_;
   std::unique_ptr<Problem> problem_;
-  std::unique_ptr<MpcLocalIpopt> backend_;
+  std::unique_ptr<mpc::IpoptQpBackend> backend_;
   int path_segment_{0};
   bool have_previous_{false};
   double previous_time_{0.0};

@@ -78,20 +78,15 @@ class MpcQp final {
   /// Barrier row of point slot j at step k: h_{k+1} ≥ (1 − γ) h_k (k = 0..N−1).
   int BarrierRow(int j, int k) const { return 6 * n_ + j * n_ + k; }
 
-  double Objective(const double* z) const;
-  /// Views of this QP for ActiveSetQp: inputs u_0..u_{N−1}, states x_1..x_N, dynamics rows
-  /// first. Valid for the life of this object.
+  /// Views of this QP for its solvers (ActiveSetQp, IpoptQpBackend; objective, gradient and
+  /// constraint values): inputs u_0..u_{N−1}, states x_1..x_N, dynamics rows first. Valid for
+  /// the life of this object.
   CondensableQp Condensable() const;
-  void Gradient(const double* z, double* grad) const;
-  /// g = J z.
-  void Constraints(const double* z, double* g) const;
 
-  // Sparse structure (0-based triplets). Hessian: lower triangle (here diagonal).
+  // Sparse structure (0-based triplets).
   std::span<const int> jac_rows() const { return jac_rows_; }
   std::span<const int> jac_cols() const { return jac_cols_; }
   std::span<const double> jac_values() const { return jac_values_; }
-  std::span<const int> hess_indices() const { return hess_index_; }
-  std::span<const double> hess_values() const { return hess_values_; }
   std::span<const double> z_lower() const { return z_lower_; }
   std::span<const double> z_upper() const { return z_upper_; }
   std::span<const double> g_lower() const { return g_lower_; }
@@ -123,7 +118,6 @@ class MpcQp final {
   std::vector<double> linear_cost_;  ///< c
   double constant_cost_{0.0};        ///< c0
   std::vector<int> hess_index_;      ///< variables with a nonzero Hessian diagonal
-  std::vector<double> hess_values_;  ///< H at those variables
 
   // Constraint Jacobian triplets and per-row offsets into them.
   std::vector<int> jac_rows_, jac_cols_;

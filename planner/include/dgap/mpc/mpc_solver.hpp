@@ -80,6 +80,11 @@ struct MpcResult {
 };
 
 class IpoptQpBackend;
+struct IpoptQpSettings;
+
+/// The tracking MPC's Ipopt settings: tolerance and budgets from `config`, the warm start,
+/// refinement and problem-adapter choices measured with bench/mpc_bench.cpp.
+IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config);
 
 /// Receding-horizon tracking MPC. Construct once per process; call Solve every control step.
 class MpcSolver final {
