@@ -72,9 +72,9 @@ class CpuTimedController final : public Controller {
   CpuTimedController(std::unique_ptr<Controller> inner, std::vector<double>* times)
       : inner_(std::move(inner)), times_(times) {}
   void OnScan(const Observation& obs) override { inner_->OnScan(obs); }
-  dgap::tools::PlanStatus Plan(const Observation& obs) override {
+  dgap::tools::PlanOutcome Plan(const Observation& obs) override {
     const double start = ThreadCpuSeconds();
-    const dgap::tools::PlanStatus status = inner_->Plan(obs);
+    const dgap::tools::PlanOutcome status = inner_->Plan(obs);
     times_->push_back(ThreadCpuSeconds() - start);
     return status;
   }

@@ -108,22 +108,22 @@ class ProblemTnlp final : public Ipopt::TNLP {
   bool finalized_{false};
 };
 
-NlpStatus FromIpopt(Ipopt::ApplicationReturnStatus status) {
+SolveStatus FromIpopt(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
-      return NlpStatus::kSolved;
+      return SolveStatus::kSolved;
     case Ipopt::Solved_To_Acceptable_Level:
-      return NlpStatus::kAcceptable;
+      return SolveStatus::kAcceptable;
     case Ipopt::Maximum_Iterations_Exceeded:
-      return NlpStatus::kMaxIter;
+      return SolveStatus::kMaxIter;
     case Ipopt::Maximum_CpuTime_Exceeded:
-      return NlpStatus::kCpuTime;
+      return SolveStatus::kCpuTime;
     // For the convex QPs a failed restoration phase means no feasible point was found.
     case Ipopt::Infeasible_Problem_Detected:
     case Ipopt::Restoration_Failed:
-      return NlpStatus::kInfeasible;
+      return SolveStatus::kInfeasible;
     default:
-      return NlpStatus::kFailed;
+      return SolveStatus::kFailed;
   }
 }
 
@@ -173,8 +173,8 @@ class IpoptSolver::Impl {
     }
   }
 
-  NlpOutcome Solve(NlpProblem* problem, bool warm) noexcept {
-    NlpOutcome outcome;
+  SolveOutcome Solve(NlpProblem* problem, bool warm) noexcept {
+    SolveOutcome outcome;
     try {
       Ipopt::OptionsList& o = *app_->Options();
       o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
@@ -196,10 +196,10 @@ class IpoptSolver::Impl {
         // ReOptimizeTNLP needs a solve that got to an iterate.
         have_run_ = settings_.reoptimize && tnlp_->finalized();
       }
-      outcome.status = tnlp_->finalized() ? FromIpopt(status) : NlpStatus::kFailed;
+      outcome.status = tnlp_->finalized() ? FromIpopt(status) : SolveStatus::kFailed;
       outcome.iterations = tnlp_->iterations();
     } catch (const std::exception&) {
-      outcome.status = NlpStatus::kFailed;  // e.g. bad_alloc inside Ipopt or MUMPS
+      outcome.status = SolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt or MUMPS
     }
     return outcome;
   }
@@ -232,7 +232,7 @@ IpoptSolver::IpoptSolver(const IpoptSettings& settings) : impl_(std::make_unique
 
 IpoptSolver::~IpoptSolver() = default;
 
-NlpOutcome IpoptSolver::Solve(NlpProblem* problem, bool warm) noexcept {
+SolveOutcome IpoptSolver::Solve(NlpProblem* problem, bool warm) noexcept {
   return impl_->Solve(problem, warm);
 }
 

@@ -12,38 +12,9 @@
 #include <memory>
 #include <string_view>
 
+#include "dgap/solve_status.hpp"
+
 namespace dgap::detail {
-
-/// Ipopt's verdict, reduced to what the planners distinguish.
-enum class NlpStatus {
-  kSolved,      ///< converged to `tol`
-  kAcceptable,  ///< stopped at Ipopt's "acceptable" tolerance
-  kMaxIter,     ///< iteration budget exhausted
-  kCpuTime,     ///< CPU-time budget exhausted
-  kInfeasible,  ///< infeasibility detected, or the restoration phase failed
-  kFailed,      ///< anything else, including a final iterate the problem rejected
-};
-
-/// The same verdict in another status enum with enumerators of these names (a planner's own
-/// status, or the MPC backend's).
-template <class Status, class From = NlpStatus>
-Status ToStatus(From status) {
-  switch (status) {
-    case From::kSolved:
-      return Status::kSolved;
-    case From::kAcceptable:
-      return Status::kAcceptable;
-    case From::kMaxIter:
-      return Status::kMaxIter;
-    case From::kCpuTime:
-      return Status::kCpuTime;
-    case From::kInfeasible:
-      return Status::kInfeasible;
-    case From::kFailed:
-      return Status::kFailed;
-  }
-  return Status::kFailed;
-}
 
 /// min f(x) s.t. g_L ≤ g(x) ≤ g_U, x_L ≤ x ≤ x_U, with sparse Jacobian and Hessian of the
 /// Lagrangian in 0-based triplets (lower triangle for the Hessian). Callbacks must not
@@ -96,11 +67,6 @@ struct IpoptSettings {
   bool reoptimize{false};
 };
 
-struct NlpOutcome {
-  NlpStatus status{NlpStatus::kFailed};
-  int iterations{0};  ///< interior-point iterations of this solve
-};
-
 class IpoptSolver final {
  public:
   /// @throws std::runtime_error if Ipopt fails to initialise.
@@ -112,7 +78,8 @@ class IpoptSolver final {
   /// Solves `problem` from its starting point: primal-dual with warm_mu_init when `warm`,
   /// primal with cold_mu_init otherwise. With `reoptimize`, every call must pass the same
   /// problem object. Never throws.
-  NlpOutcome Solve(NlpProblem* problem, bool warm) noexcept;
+  /// Ipopt's verdict as a SolveStatus (never kInvalidInput) and its interior-point iterations.
+  SolveOutcome Solve(NlpProblem* problem, bool warm) noexcept;
 
   /// Sets one Ipopt option: integer-looking values as integers, then numbers, then strings.
   /// "mu_init" and "warm_mu_init" set the cold and warm barrier parameters, "max_cpu_time"

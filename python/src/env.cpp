@@ -81,8 +81,8 @@ void CommandController::OnScan(const tools::Observation& obs) {
   if (inner_) inner_->OnScan(obs);
 }
 
-tools::PlanStatus CommandController::Plan(const tools::Observation& obs) {
-  return inner_ ? inner_->Plan(obs) : tools::PlanStatus::kOk;
+tools::PlanOutcome CommandController::Plan(const tools::Observation& obs) {
+  return inner_ ? inner_->Plan(obs) : tools::PlanOutcome::kOk;
 }
 
 sim::VelocityCommand CommandController::Control(const tools::Observation& obs) {

@@ -52,7 +52,7 @@ class CommandController final : public tools::Controller {
 
   tools::ControllerRates rates() const override;
   void OnScan(const tools::Observation& obs) override;
-  tools::PlanStatus Plan(const tools::Observation& obs) override;
+  tools::PlanOutcome Plan(const tools::Observation& obs) override;
   sim::VelocityCommand Control(const tools::Observation& obs) override;
   void Report(tools::EpisodeResult* result) const override;
   std::string_view name() const override;

@@ -62,8 +62,8 @@ class Projection final : public NlpProblem {
 TEST(IpoptSolverTest, SolvesASmallConstrainedProblem) {
   IpoptSolver solver(IpoptSettings{});
   Projection problem;
-  const NlpOutcome outcome = solver.Solve(&problem, false);
-  ASSERT_EQ(outcome.status, NlpStatus::kSolved);
+  const SolveOutcome outcome = solver.Solve(&problem, false);
+  ASSERT_EQ(outcome.status, SolveStatus::kSolved);
   EXPECT_GT(outcome.iterations, 0);
   EXPECT_NEAR(problem.x_[0], 1.5, 1e-6);
   EXPECT_NEAR(problem.x_[1], 0.5, 1e-6);
@@ -75,7 +75,7 @@ TEST(IpoptSolverTest, ARejectedFinalIterateIsAFailure) {
   IpoptSolver solver(IpoptSettings{});
   Projection problem;
   problem.accept_ = false;
-  EXPECT_EQ(solver.Solve(&problem, false).status, NlpStatus::kFailed);
+  EXPECT_EQ(solver.Solve(&problem, false).status, SolveStatus::kFailed);
 }
 
 TEST(IpoptSolverTest, TheIterationBudgetBinds) {
@@ -84,7 +84,7 @@ TEST(IpoptSolverTest, TheIterationBudgetBinds) {
   IpoptSolver solver(settings);
   Projection problem;
   problem.start_ = 9.0;
-  EXPECT_EQ(solver.Solve(&problem, false).status, NlpStatus::kMaxIter);
+  EXPECT_EQ(solver.Solve(&problem, false).status, SolveStatus::kMaxIter);
 }
 
 TEST(IpoptSolverTest, OptionsAreCheckedByIpopt) {
@@ -92,14 +92,6 @@ TEST(IpoptSolverTest, OptionsAreCheckedByIpopt) {
   EXPECT_TRUE(solver.SetOption("max_iter", "20"));
   EXPECT_TRUE(solver.SetOption("mu_init", "0.01"));
   EXPECT_FALSE(solver.SetOption("no_such_ipopt_option", "1"));
-}
-
-TEST(NlpStatusTest, ToStatusKeepsTheVerdictByName) {
-  enum class Mine { kSolved, kAcceptable, kMaxIter, kCpuTime, kInfeasible, kFailed };
-  EXPECT_EQ(ToStatus<Mine>(NlpStatus::kSolved), Mine::kSolved);
-  EXPECT_EQ(ToStatus<Mine>(NlpStatus::kCpuTime), Mine::kCpuTime);
-  EXPECT_EQ(ToStatus<Mine>(NlpStatus::kInfeasible), Mine::kInfeasible);
-  EXPECT_EQ(ToStatus<Mine>(NlpStatus::kFailed), Mine::kFailed);
 }
 
 }  // namespace

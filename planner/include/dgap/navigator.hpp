@@ -86,7 +86,6 @@ struct NavigatorInput {
 
 /// How a command was made.
 enum class CommandSource { kNone, kMpc, kMpcFallback, kRepulsion };
-inline constexpr int kNumPlanStatus = 7;
 
 /// The navigator's episode statistics: counts by status and per event, and timing samples.
 struct NavigatorStats {

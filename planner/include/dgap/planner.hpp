@@ -46,6 +46,9 @@ enum class PlanStatus {
   kNoScan,         ///< no valid scan yet (or the last one was rejected)
   kNoGlobalPath,   ///< the global path is empty
 };
+/// Number of PlanStatus values, for per-status counters.
+inline constexpr int kNumPlanStatus = 7;
+static_assert(static_cast<int>(PlanStatus::kNoGlobalPath) + 1 == kNumPlanStatus);
 /// "following_gap", "go_to_goal", …: the names used in result files.
 std::string_view ToString(PlanStatus status);
 

@@ -2,8 +2,9 @@
 #pragma once
 
 // Outcome of one solve of an optimisation-based planner or controller: the tracking MPC
-// (mpc::MpcStatus) and the classical baselines, MPC local planner and TEB
-// (baselines::SolveStatus), are this one enum. Only kSolved and kAcceptable carry a
+// (mpc::MpcStatus), the classical baselines, MPC local planner and TEB
+// (baselines::SolveStatus), and the solvers under them (Ipopt, the QP backend) are this one
+// enum. Only kSolved and kAcceptable carry a
 // solution; every other value means the caller got the braking fallback.
 
 #include <string_view>
@@ -22,6 +23,13 @@ enum class SolveStatus {
 
 /// Number of SolveStatus values, for per-status counters.
 inline constexpr int kNumSolveStatus = 7;
+static_assert(static_cast<int>(SolveStatus::kInvalidInput) + 1 == kNumSolveStatus);
+
+/// The verdict of one solver call and what it took.
+struct SolveOutcome {
+  SolveStatus status{SolveStatus::kFailed};
+  int iterations{0};  ///< solver iterations of this call [-]
+};
 
 /// Short stable name of `status` ("solved", "max_iter", ...), for metrics files.
 std::string_view ToString(SolveStatus status);

@@ -10,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "../ipopt_solver.hpp"
 #include "../require_field.hpp"
 #include "dgap/baselines/local_geometry.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
@@ -348,13 +347,12 @@ SolveStatus MpcLocalPlanner::SolveQp(bool warm) {
     // Proved infeasible: Ipopt would only confirm it after its restoration phase.
     if (pr.active_set->proved_infeasible()) return SolveStatus::kInfeasible;
   }
-  const mpc::QpSolveOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
+  const SolveOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
   result_.iterations += outcome.iterations;
   ++result_.ipopt_solves;
-  const SolveStatus status = detail::ToStatus<SolveStatus>(outcome.status);
   // The next exact solve starts from Ipopt's active set.
-  if (HasSolution(status)) pr.active_set->SeedFrom(pr.solution);
-  return status;
+  if (HasSolution(outcome.status)) pr.active_set->SeedFrom(pr.solution);
+  return outcome.status;
 }
 
 void MpcLocalPlanner::BuildReference(const MpcLocalInputs& in) {

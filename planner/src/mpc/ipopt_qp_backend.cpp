@@ -101,11 +101,9 @@ class IpoptQpBackend::Impl {
     solver_.SetOption("min_refinement_steps", std::to_string(settings.min_refinement_steps));
   }
 
-  QpSolveOutcome Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept {
+  SolveOutcome Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept {
     nlp_.Prepare(&start, solution);
-    const detail::NlpOutcome outcome = solver_.Solve(&nlp_, warm);
-    return {.status = detail::ToStatus<QpSolveStatus>(outcome.status),
-            .iterations = outcome.iterations};
+    return solver_.Solve(&nlp_, warm);
   }
 
   bool SetOption(std::string_view name, std::string_view value) {
@@ -122,7 +120,7 @@ IpoptQpBackend::IpoptQpBackend(const IpoptQpSettings& settings, const Condensabl
 
 IpoptQpBackend::~IpoptQpBackend() = default;
 
-QpSolveOutcome IpoptQpBackend::Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept {
+SolveOutcome IpoptQpBackend::Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept {
   return impl_->Solve(start, warm, solution);
 }
 

@@ -4,10 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 
-#include "../ipopt_solver.hpp"
 #include "dgap/mpc/ipopt_qp_backend.hpp"
 
 namespace dgap::mpc {
@@ -157,14 +155,10 @@ MpcStatus MpcSolver::SolveWithIpopt(const State& x0, double dt_control) {
     start_.lambda.setZero();
   }
   result_.warm_started = warm;
-  QpSolveOutcome outcome;
-  try {
-    outcome = backend_->Solve(start_, warm, &solution_);
-  } catch (const std::exception&) {
-    outcome.status = QpSolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt/MUMPS
-  }
+  // Never throws: IpoptSolver turns an exception inside Ipopt or MUMPS into kFailed.
+  const SolveOutcome outcome = backend_->Solve(start_, warm, &solution_);
   result_.iterations = outcome.iterations;
-  return detail::ToStatus<MpcStatus>(outcome.status);
+  return outcome.status;
 }
 
 void MpcSolver::BuildWarmStart(const State& x0, double shift_time) {

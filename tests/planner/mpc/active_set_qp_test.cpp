@@ -134,20 +134,20 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   for (int t = 0; t < kProblems; ++t) {
     const Problem p = RandomProblem(rng, config);
     Update(&qp, p);
-    const QpSolveOutcome outcome = ipopt.Solve(start, false, &reference);
+    const SolveOutcome outcome = ipopt.Solve(start, false, &reference);
     shortcut.ClearWorkingSet();
     const bool ok = shortcut.Solve(&s);
     if (!ok) {
       if (shortcut.proved_infeasible()) {
         ++proved;
-        EXPECT_NE(outcome.status, QpSolveStatus::kSolved) << "problem " << t;
+        EXPECT_NE(outcome.status, SolveStatus::kSolved) << "problem " << t;
       }
       continue;
     }
     ++accepted;
     EXPECT_LT(KktResidual(qp, s), 1e-8) << "problem " << t;
     active_constraints += shortcut.working_set_size();
-    if (outcome.status != QpSolveStatus::kSolved) {
+    if (outcome.status != SolveStatus::kSolved) {
       ADD_FAILURE() << "problem " << t << ": the shortcut found a KKT point, Ipopt did not";
       continue;
     }
@@ -176,7 +176,7 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   for (int t = 0; t < 50; ++t) {
     const Problem p = RandomProblem(rng, config);
     Update(&qp, p);
-    if (ipopt.Solve(start, false, &reference).status != QpSolveStatus::kSolved) continue;
+    if (ipopt.Solve(start, false, &reference).status != SolveStatus::kSolved) continue;
     shortcut.SeedFrom(reference);
     if (shortcut.working_set_size() == 0) continue;
     ++seeded;
@@ -273,7 +273,7 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   EXPECT_TRUE(shortcut.proved_infeasible());
   EXPECT_EQ(s.z[0], 42.0) << "a rejected solve leaves the point untouched";
   QpPoint start = PointFor(qp), reference = PointFor(qp);
-  EXPECT_EQ(ipopt.Solve(start, false, &reference).status, QpSolveStatus::kInfeasible);
+  EXPECT_EQ(ipopt.Solve(start, false, &reference).status, SolveStatus::kInfeasible);
 }
 
 TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {

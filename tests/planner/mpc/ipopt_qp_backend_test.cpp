@@ -49,7 +49,7 @@ struct StraightLine {
     qp.Update(State::Zero(), p_des, nullptr, {});
   }
   /// A cold solve from z = 0.
-  QpSolveOutcome SolveCold(QpPoint* solution) {
+  SolveOutcome SolveCold(QpPoint* solution) {
     QpPoint start = PointFor(qp);
     start.z.setZero();
     *solution = PointFor(qp);
@@ -64,8 +64,8 @@ struct StraightLine {
 TEST(IpoptQpBackendTest, ColdSolveConvergesToAFeasiblePointThatMovesAlongThePath) {
   StraightLine line(TightConfig());
   QpPoint solution;
-  const QpSolveOutcome outcome = line.SolveCold(&solution);
-  ASSERT_EQ(outcome.status, QpSolveStatus::kSolved);
+  const SolveOutcome outcome = line.SolveCold(&solution);
+  ASSERT_EQ(outcome.status, SolveStatus::kSolved);
   EXPECT_GT(outcome.iterations, 0);
   EXPECT_LT(Infeasibility(line.qp, solution.z), 1e-6);
   // The first input accelerates towards +x, not sideways.
@@ -76,11 +76,11 @@ TEST(IpoptQpBackendTest, ColdSolveConvergesToAFeasiblePointThatMovesAlongThePath
 TEST(IpoptQpBackendTest, WarmSolveFromTheSolutionStaysThereInFewerIterations) {
   StraightLine line(TightConfig());
   QpPoint first;
-  const QpSolveOutcome a = line.SolveCold(&first);
+  const SolveOutcome a = line.SolveCold(&first);
   QpPoint second = PointFor(line.qp);
-  const QpSolveOutcome b = line.backend.Solve(first, true, &second);
-  ASSERT_EQ(a.status, QpSolveStatus::kSolved);
-  ASSERT_EQ(b.status, QpSolveStatus::kSolved);
+  const SolveOutcome b = line.backend.Solve(first, true, &second);
+  ASSERT_EQ(a.status, SolveStatus::kSolved);
+  ASSERT_EQ(b.status, SolveStatus::kSolved);
   EXPECT_LE(b.iterations, a.iterations);
   EXPECT_LT((second.z - first.z).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_NEAR(second.objective, first.objective, 1e-6);
@@ -91,7 +91,7 @@ TEST(IpoptQpBackendTest, TheIterationBudgetBinds) {
   config.max_iter = 1;
   StraightLine line(config);
   QpPoint solution;
-  EXPECT_EQ(line.SolveCold(&solution).status, QpSolveStatus::kMaxIter);
+  EXPECT_EQ(line.SolveCold(&solution).status, SolveStatus::kMaxIter);
 }
 
 TEST(IpoptQpBackendTest, UnknownOptionsAreRejected) {

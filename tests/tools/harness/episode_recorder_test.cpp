@@ -44,12 +44,12 @@ class TurningFakePlanner final : public Controller {
     scan_time_ = obs.time;
     scan_pose_ = {obs.robot->p_W, obs.robot->yaw};
   }
-  tools::PlanStatus Plan(const Observation& /*obs*/) override {
+  tools::PlanOutcome Plan(const Observation& /*obs*/) override {
     plan_.scan_time = scan_time_;
     plan_.status = dgap::PlanStatus::kGoToGoal;
     planned_pose_ = scan_pose_;
     has_plan_ = true;
-    return tools::PlanStatus::kOk;
+    return tools::PlanOutcome::kOk;
   }
   sim::VelocityCommand Control(const Observation& /*obs*/) override { return {{0.3, 0.2}, 0.8}; }
   std::string_view name() const override { return "fake"; }

@@ -200,7 +200,7 @@ TEST(LearnedControllerTest, PlanThenControlCommandsWhatControlAloneDoes) {
       planned.OnScan(obs);
       alone.OnScan(obs);
       // The network runs in Plan (the call the episode loop times as planner_time), once.
-      EXPECT_EQ(planned.Plan(obs), PlanStatus::kOk);
+      EXPECT_EQ(planned.Plan(obs), PlanOutcome::kOk);
       EXPECT_EQ(Calls(planned), 2 * step + 1) << name;
       const sim::VelocityCommand a = planned.Control(obs);
       EXPECT_EQ(Calls(planned), 2 * step + 1) << name;

@@ -103,22 +103,22 @@ ControllerRates DgapController::rates() const {
 
 void DgapController::OnScan(const Observation& obs) { navigator_.OnScan(ToInput(obs)); }
 
-PlanStatus DgapController::Plan(const Observation& obs) {
+PlanOutcome DgapController::Plan(const Observation& obs) {
   const NavigatorPlan plan = navigator_.Plan(ToInput(obs));
-  if (plan.goal_approach) return PlanStatus::kFallback;
+  if (plan.goal_approach) return PlanOutcome::kFallback;
   switch (plan.status) {
     case dgap::PlanStatus::kFollowingGap:
     case dgap::PlanStatus::kGoToGoal:
     case dgap::PlanStatus::kFollowingPath:
     case dgap::PlanStatus::kStandStill:
-      return PlanStatus::kOk;
+      return PlanOutcome::kOk;
     case dgap::PlanStatus::kNoTrajectory:
-      return PlanStatus::kNoTrajectory;
+      return PlanOutcome::kNoTrajectory;
     case dgap::PlanStatus::kNoScan:
     case dgap::PlanStatus::kNoGlobalPath:
-      return PlanStatus::kFallback;
+      return PlanOutcome::kFallback;
   }
-  return PlanStatus::kFallback;
+  return PlanOutcome::kFallback;
 }
 
 sim::VelocityCommand DgapController::Control(const Observation& obs) {

@@ -130,7 +130,7 @@ void DwaController::CutLocalPath(const Observation& obs) {
   }
 }
 
-PlanStatus DwaController::Plan(const Observation& obs) {
+PlanOutcome DwaController::Plan(const Observation& obs) {
   const sim::RobotState& robot = *obs.robot;
   points_F_.clear();
   for (const Eigen::Vector2d& q : points_W_) points_F_.push_back(q - robot.p_W);
@@ -152,11 +152,11 @@ PlanStatus DwaController::Plan(const Observation& obs) {
   switch (result.status) {
     case baselines::DwaStatus::kOk:
     case baselines::DwaStatus::kGoalReached:
-      return PlanStatus::kOk;
+      return PlanOutcome::kOk;
     case baselines::DwaStatus::kNoValidTrajectory:
-      return PlanStatus::kNoTrajectory;  // the planner's zero command is the fallback
+      return PlanOutcome::kNoTrajectory;  // the planner's zero command is the fallback
   }
-  return PlanStatus::kNoTrajectory;
+  return PlanOutcome::kNoTrajectory;
 }
 
 sim::VelocityCommand DwaController::Control(const Observation& /*obs*/) {

@@ -206,12 +206,12 @@ void EpisodeScheduler::Perceive() {
   }
   if (step_ % plan_every_ == 0) {
     const auto start = std::chrono::steady_clock::now();
-    const PlanStatus status = controller_.Plan(obs_);
+    const PlanOutcome status = controller_.Plan(obs_);
     plan_times_.push_back(SecondsSince(start));
     stage.planning += plan_times_.back();
     ++result_.plan_calls;
-    if (status == PlanStatus::kNoTrajectory) ++result_.plan_no_trajectory;
-    if (status == PlanStatus::kFallback) ++result_.plan_fallbacks;
+    if (status == PlanOutcome::kNoTrajectory) ++result_.plan_no_trajectory;
+    if (status == PlanOutcome::kFallback) ++result_.plan_fallbacks;
   }
 }
 

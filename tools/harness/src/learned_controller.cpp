@@ -179,10 +179,10 @@ void LearnedController::OnScan(const Observation& obs) {
   std::copy(r.begin(), r.end(), scans_.end() - static_cast<std::ptrdiff_t>(n));
 }
 
-PlanStatus LearnedController::Plan(const Observation& obs) {
+PlanOutcome LearnedController::Plan(const Observation& obs) {
   action_ = Act(obs);
   planned_ = true;
-  return PlanStatus::kOk;
+  return PlanOutcome::kOk;
 }
 
 Eigen::Vector2f LearnedController::Act(const Observation& obs) {

@@ -35,7 +35,7 @@ void MpcLocalController::OnScan(const Observation& obs) {
   ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
 }
 
-PlanStatus MpcLocalController::Plan(const Observation& obs) {
+PlanOutcome MpcLocalController::Plan(const Observation& obs) {
   const auto start = std::chrono::steady_clock::now();
   baselines::MpcLocalInputs in;
   in.p = obs.robot->p_W;
@@ -52,7 +52,7 @@ PlanStatus MpcLocalController::Plan(const Observation& obs) {
   total_ipopt_solves_ += result_->ipopt_solves;
   total_active_set_changes_ += result_->active_set_changes;
   prediction_W_.assign(result_->positions.begin(), result_->positions.end());
-  return baselines::HasSolution(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
+  return baselines::HasSolution(result_->status) ? PlanOutcome::kOk : PlanOutcome::kFallback;
 }
 
 sim::VelocityCommand MpcLocalController::Control(const Observation& obs) {

@@ -34,7 +34,7 @@ void TebController::OnScan(const Observation& obs) {
   ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
 }
 
-PlanStatus TebController::Plan(const Observation& obs) {
+PlanOutcome TebController::Plan(const Observation& obs) {
   const auto start = std::chrono::steady_clock::now();
   baselines::TebInputs in;
   in.p = obs.robot->p_W;
@@ -50,7 +50,7 @@ PlanStatus TebController::Plan(const Observation& obs) {
   if (result_->reinitialised) ++reinitialisations_;
   total_classes_ += result_->classes;
   if (result_->switched) ++switches_;
-  return baselines::TebBandUsable(result_->status) ? PlanStatus::kOk : PlanStatus::kFallback;
+  return baselines::TebBandUsable(result_->status) ? PlanOutcome::kOk : PlanOutcome::kFallback;
 }
 
 sim::VelocityCommand TebController::Control(const Observation& obs) {

@@ -16,13 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string_view StatusName(PlanStatus status) {
+std::string_view StatusName(PlanOutcome status) {
   switch (status) {
-    case PlanStatus::kOk:
+    case PlanOutcome::kOk:
       return "ok";
-    case PlanStatus::kNoTrajectory:
+    case PlanOutcome::kNoTrajectory:
       return "no_trajectory";
-    case PlanStatus::kFallback:
+    case PlanOutcome::kFallback:
       return "fallback";
   }
   return "?";
@@ -30,8 +30,8 @@ std::string_view StatusName(PlanStatus status) {
 
 }  // namespace
 
-PlanStatus CommandTap::Plan(const Observation& obs) {
-  const PlanStatus status = inner_.Plan(obs);
+PlanOutcome CommandTap::Plan(const Observation& obs) {
+  const PlanOutcome status = inner_.Plan(obs);
   status_ = StatusName(status);
   return status;
 }

@@ -13,6 +13,7 @@
 
 #include "dgap/mpc/condensable_qp.hpp"
 #include "dgap/mpc/mpc_qp.hpp"
+#include "dgap/solve_status.hpp"
 
 namespace dgap::mpc {
 
@@ -31,21 +32,6 @@ struct IpoptQpSettings {
   bool reoptimize{false};
 };
 
-/// Ipopt's verdict, reduced to what the MPCs distinguish.
-enum class QpSolveStatus {
-  kSolved,
-  kAcceptable,
-  kMaxIter,
-  kCpuTime,
-  kInfeasible,
-  kFailed,
-};
-
-struct QpSolveOutcome {
-  QpSolveStatus status{QpSolveStatus::kFailed};
-  int iterations{0};  ///< interior-point iterations of this solve
-};
-
 class IpoptQpBackend final {
  public:
   /// The views of `qp` must stay valid (its arrays not resized) for the backend's life; their
@@ -56,8 +42,9 @@ class IpoptQpBackend final {
   IpoptQpBackend& operator=(const IpoptQpBackend&) = delete;
 
   /// Solves the QP in its current state from `start` (primal only if !warm; primal and dual
-  /// if warm) and writes the final iterate to `solution`. Not thread-safe (MUMPS).
-  QpSolveOutcome Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept;
+  /// if warm) and writes the final iterate to `solution`; Ipopt's verdict (never
+  /// kInvalidInput) and its iterations. Not thread-safe (MUMPS).
+  SolveOutcome Solve(const QpPoint& start, bool warm, QpPoint* solution) noexcept;
 
   /// Sets one Ipopt option; numeric-looking values are set as numbers. False if rejected.
   bool SetOption(std::string_view name, std::string_view value);

@@ -50,8 +50,9 @@ int StepsPerPeriod(double rate, double dt);
 /// `errors` when StepsPerPeriod(rate, physics_dt) is 0.
 void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors);
 
-/// Expected runtime outcomes of a planning call, counted per episode.
-enum class PlanStatus { kOk, kNoTrajectory, kFallback };
+/// Expected runtime outcomes of a controller's planning call, counted per episode (the harness's
+/// view of any planner; dgap::PlanStatus is the dynamic gap planner's own mode).
+enum class PlanOutcome { kOk, kNoTrajectory, kFallback };
 
 class Controller {
  public:
@@ -61,7 +62,7 @@ class Controller {
   /// Perception at the scan rate (default: nothing).
   virtual void OnScan(const Observation& /*obs*/) {}
   /// Planning at the planning rate (default: nothing).
-  virtual PlanStatus Plan(const Observation& /*obs*/) { return PlanStatus::kOk; }
+  virtual PlanOutcome Plan(const Observation& /*obs*/) { return PlanOutcome::kOk; }
   /// The velocity command at the control rate.
   virtual sim::VelocityCommand Control(const Observation& obs) = 0;
   /// Adds the controller's own metrics and effective config to the episode result, once at

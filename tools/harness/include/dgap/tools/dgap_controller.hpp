@@ -38,7 +38,7 @@ class DgapController final : public Controller {
 
   ControllerRates rates() const override;
   void OnScan(const Observation& obs) override;
-  PlanStatus Plan(const Observation& obs) override;
+  PlanOutcome Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
   /// "dgap", or "pgap" for the potential gap baseline (planner.gap_model == kStatic).

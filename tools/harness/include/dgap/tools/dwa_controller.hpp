@@ -51,7 +51,7 @@ class DwaController final : public Controller {
   explicit DwaController(const DwaControllerConfig& config);
 
   void OnScan(const Observation& obs) override;
-  PlanStatus Plan(const Observation& obs) override;
+  PlanOutcome Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
   std::string_view name() const override { return "dwa"; }

@@ -50,7 +50,7 @@ class LearnedController final : public Controller {
   ControllerRates rates() const override { return {.scan = 10.0, .plan = 10.0, .control = 10.0}; }
   void OnScan(const Observation& obs) override;
   /// Encodes the observation and runs the network (timed by the episode loop as planner_time).
-  PlanStatus Plan(const Observation& obs) override;
+  PlanOutcome Plan(const Observation& obs) override;
   /// The command of the last Plan call, or of a forward pass on `obs` when none is pending.
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;

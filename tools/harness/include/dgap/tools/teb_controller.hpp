@@ -37,7 +37,7 @@ class TebController final : public Controller {
                 int max_timing_samples = 1 << 15);
 
   void OnScan(const Observation& obs) override;
-  PlanStatus Plan(const Observation& obs) override;
+  PlanOutcome Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override;
   std::string_view name() const override { return "teb"; }

@@ -25,7 +25,7 @@ class CommandTap final : public Controller {
  public:
   explicit CommandTap(Controller& inner) : inner_(inner) {}
   void OnScan(const Observation& obs) override { inner_.OnScan(obs); }
-  PlanStatus Plan(const Observation& obs) override;
+  PlanOutcome Plan(const Observation& obs) override;
   sim::VelocityCommand Control(const Observation& obs) override;
   void Report(EpisodeResult* result) const override { inner_.Report(result); }
   std::string_view name() const override { return inner_.name(); }
