@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "dgap/config.hpp"
 #include "dgap/mpc/mpc_solver.hpp"
 
 namespace {
@@ -126,7 +127,7 @@ void RunReplay(benchmark::State& state, bool cold, bool ipopt_only,
                const std::vector<std::pair<std::string, std::string>>& options) {
   dgap::mpc::MpcConfig config;
   if (ipopt_only) config.active_set_changes = 0;
-  MpcSolver solver(config);
+  MpcSolver solver(config, dgap::InflatedRadius(dgap::PlannerConfig{}));
   auto all = options;
   all.insert(all.begin(), CommandLineOptions().begin(), CommandLineOptions().end());
   for (const auto& [name, value] : all) {

@@ -51,7 +51,9 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
 }
 
 Navigator::Navigator(const NavigatorConfig& config)
-    : config_(config), planner_(config.planner), solver_(config.mpc) {
+    : config_(config),
+      planner_(config.planner),
+      solver_(config.mpc, InflatedRadius(config.planner)) {
   if (const auto errors = Validate(config_); !errors.empty()) {
     std::string all;
     for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
@@ -162,9 +164,9 @@ bool Navigator::GoalInSight(const NavigatorInput& in) const {
   const Eigen::Vector2d to_goal_R = Rotation(in.yaw).transpose() * (in.goal_W - in.p_W);
   const double d = to_goal_R.norm();
   if (d > config_.goal_approach_range || d > scan.range_max || scan.ranges.empty()) return false;
-  const double r_infl = config_.mpc.r_infl;
+  const double r_infl = solver_.qp().barrier_radius();
   const Eigen::Vector2d u = to_goal_R / std::max(d, 1e-9);
-  // Every return must keep r_infl from the segment robot → goal.
+  // Every return must keep the MPC's clearance from the segment robot → goal.
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     if (!std::isfinite(r) || r < scan.range_min) continue;

@@ -17,6 +17,9 @@
 #include "support/scan_fixtures.hpp"
 
 namespace {
+
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
 thread_local bool t_counting = false;
 thread_local long t_allocations = 0;
 
@@ -110,7 +113,7 @@ TEST(PlannerAllocTest, DwaPlanningCallsDoNotAllocate) {
 // binding: no allocation per solve.
 TEST(PlannerAllocTest, ActiveSetShortcutDoesNotAllocate) {
   const mpc::MpcConfig config;
-  mpc::MpcQp qp(config);
+  mpc::MpcQp qp(config, kRInfl);
   mpc::ActiveSetQp shortcut(&qp, config.active_set_changes);
   mpc::QpPoint point;
   point.Resize(qp.num_variables(), qp.num_constraints());

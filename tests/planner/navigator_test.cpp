@@ -22,6 +22,14 @@ NavigatorInput Input(double time, const ScanView& scan, const std::vector<Eigen:
   return in;
 }
 
+TEST(NavigatorTest, TheMpcBarriersFollowThePlannersInflation) {
+  NavigatorConfig config;
+  EXPECT_EQ(Navigator(config).mpc_barrier_radius(), 0.225 * 1.2);  // the tuned 0.27 m
+  config.planner.robot.inf_ratio = 1.5;
+  config.mpc.inflation_margin = 1.1;
+  EXPECT_DOUBLE_EQ(Navigator(config).mpc_barrier_radius(), 0.225 * 1.5 * 1.1);
+}
+
 TEST(NavigatorTest, DrivesTowardAGoalInFreeSpaceAndCountsWhatItDid) {
   NavigatorConfig config;
   const test::SyntheticScan synthetic(360, 5.0);

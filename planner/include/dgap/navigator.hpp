@@ -45,7 +45,8 @@ struct NavigatorConfig {
   /// success over the 75 committed scenarios at ≈ 30 % less wall time (README, Tuning).
   int mpc_every{1};
   /// Final approach: when the planner would stand still (or has no trajectory) but the goal is
-  /// at most this far and in clear line of sight in the scan (a corridor r_infl wide), track a
+  /// at most this far and in clear line of sight in the scan (a corridor as wide as the MPC's
+  /// barrier radius, mpc.inflation_margin · r_infl, on each side), track a
   /// straight line to it instead. The planner only offers go-to-goal inside a gap, and with
   /// walls within laser range behind the goal no gap contains it; 0 disables [m].
   double goal_approach_range{3.0};
@@ -132,6 +133,9 @@ class Navigator final {
   const PlanResult* last_plan() const { return last_plan_; }
   /// Positions the MPC predicted at its last solve [m]; valid until the next Control.
   std::span<const Eigen::Vector2d> mpc_prediction_W() const { return prediction_W_; }
+  /// The MPC's clearance from scan points: mpc.inflation_margin × the planner's inflated
+  /// radius (InflatedRadius) [m].
+  double mpc_barrier_radius() const { return solver_.qp().barrier_radius(); }
   CommandSource last_source() const { return last_source_; }
 
  private:

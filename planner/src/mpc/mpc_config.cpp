@@ -36,7 +36,8 @@ std::vector<std::string> Validate(const MpcConfig& c) {
   Require(c.num_barrier_points >= 0 && c.num_barrier_points <= 64, "num_barrier_points",
           "in [0, 64]", c.num_barrier_points, &errors);
   Require(NonNegativeFinite(c.barrier_range), "barrier_range", ">= 0", c.barrier_range, &errors);
-  Require(NonNegativeFinite(c.r_infl), "r_infl", ">= 0", c.r_infl, &errors);
+  Require(NonNegativeFinite(c.inflation_margin), "inflation_margin", ">= 0", c.inflation_margin,
+          &errors);
   Require(c.active_set_changes >= 0 && c.active_set_changes <= 1000, "active_set_changes",
           "in [0, 1000]", c.active_set_changes, &errors);
   Require(c.max_iter > 0, "max_iter", "> 0", c.max_iter, &errors);

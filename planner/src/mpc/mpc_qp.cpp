@@ -31,8 +31,11 @@ void QpPoint::Resize(int num_variables, int num_constraints) {
   objective = 0.0;
 }
 
-MpcQp::MpcQp(const MpcConfig& config)
-    : config_(config), n_(config.horizon_steps), m_(config.num_barrier_points) {
+MpcQp::MpcQp(const MpcConfig& config, double r_infl)
+    : config_(config),
+      n_(config.horizon_steps),
+      m_(config.num_barrier_points),
+      r_barrier_(r_infl * config.inflation_margin) {
   const int nv = num_variables();
   const int nc = num_constraints();
   const double dt = config_.dt;
@@ -225,7 +228,7 @@ void MpcQp::SelectBarrierPoints(const Eigen::Vector2d& p0,
 
 Eigen::Vector2d MpcQp::BarrierNormal(const Eigen::Vector2d& p0, const Eigen::Vector2d& o, double d0,
                                      std::span<const Eigen::Vector2d> p_des) const {
-  const double r = config_.r_infl;
+  const double r = r_barrier_;
   const Eigen::Vector2d radial = (p0 - o) / d0;
   if (d0 <= r) return radial;  // p_0 inside the margin: no tangent contains it
   // Tangents with h(p_0) > 0 turn less than acos(r/d_0) from the radial direction; sampled
@@ -255,7 +258,7 @@ void MpcQp::UpdateBarriers(const Eigen::Vector2d& p0) {
   for (int j = 0; j < m_; ++j) {
     const bool active = barrier_active_[j] != 0;
     const Eigen::Vector2d n = active ? barrier_normals_[j] : Eigen::Vector2d::Zero();
-    const double offset = active ? n.dot(barrier_points_[j]) + config_.r_infl : 0.0;
+    const double offset = active ? n.dot(barrier_points_[j]) + r_barrier_ : 0.0;
     for (int k = 0; k < n_; ++k) {
       const int nz = barrier_nz_[j * n_ + k];
       jac_values_[nz] = n.x();

@@ -39,6 +39,14 @@ const MpcConfig& Validated(const MpcConfig& config) {
   return config;
 }
 
+double ValidatedRadius(double r_infl) {
+  if (!(std::isfinite(r_infl) && r_infl >= 0.0)) {
+    throw std::invalid_argument("MpcSolver: the inflated radius must be >= 0 and finite (got " +
+                                std::to_string(r_infl) + ")");
+  }
+  return r_infl;
+}
+
 }  // namespace
 
 IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config) {
@@ -62,9 +70,9 @@ IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config) {
   return s;
 }
 
-MpcSolver::MpcSolver(const MpcConfig& config)
+MpcSolver::MpcSolver(const MpcConfig& config, double r_infl)
     : config_(Validated(config)),
-      qp_(config_),
+      qp_(config_, ValidatedRadius(r_infl)),
       active_set_(&qp_, config_.active_set_changes),
       backend_(std::make_unique<IpoptQpBackend>(IpoptQpSettingsOf(config_), qp_.Condensable())),
       model_(config_.dt) {

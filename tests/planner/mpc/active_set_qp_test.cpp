@@ -13,6 +13,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 MpcConfig TightConfig() {
   MpcConfig config;
   config.tol = 1e-10;  // Ipopt as the reference: converged far below the comparison tolerances
@@ -102,7 +105,7 @@ double KktResidual(const MpcQp& qp, const QpPoint& s) {
 
 TEST(ActiveSetQpTest, UnconstrainedMinimiserNeedsNoWorkingSet) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
   Problem p;
   p.x0 << 0.0, 0.0, 0.3, 0.1;
@@ -124,7 +127,7 @@ TEST(ActiveSetQpTest, UnconstrainedMinimiserNeedsNoWorkingSet) {
 // problems even from an empty working set.
 TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 100);
   IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(20261215);
@@ -167,7 +170,7 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
 
 TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
   IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(7);
@@ -192,7 +195,7 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
 // situation: the guessed set is wrong in places and must be repaired).
 TEST(ActiveSetQpTest, GivensUpdatesReachTheRefactoringSolversMinimiser) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp refactoring(qp.Condensable(), 200, WorkingSetFactor::kRefactor);
   ActiveSetQp givens_cold(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
   ActiveSetQp givens_warm(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
@@ -239,7 +242,7 @@ TEST(ActiveSetQpTest, GivensUpdatesReachTheRefactoringSolversMinimiser) {
 // factor rebuilt from that guess gives the same point.
 TEST(ActiveSetQpTest, GivensWarmStartOnTheSameProblemNeedsNoChange) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp givens(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
   std::mt19937 rng(5);
   QpPoint first = PointFor(qp), second = PointFor(qp);
@@ -259,7 +262,7 @@ TEST(ActiveSetQpTest, GivensWarmStartOnTheSameProblemNeedsNoChange) {
 // Both barriers inside r_infl on opposite sides: no feasible point, so no KKT point.
 TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
   IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   Problem p;
@@ -278,7 +281,7 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
 
 TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 0);
   Problem p;  // from rest toward a point 3 m/s away: the acceleration bounds must bind
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(3.0 * k * config.dt, 0.0);
@@ -295,7 +298,7 @@ TEST(ActiveSetQpTest, SolverWithShortcutTracksLikeIpoptAlone) {
   MpcConfig with = TightConfig();
   MpcConfig without = with;
   without.active_set_changes = 0;
-  MpcSolver fast(with), reference(without);
+  MpcSolver fast(with, kRInfl), reference(without, kRInfl);
   std::vector<Eigen::Vector2d> obstacles;
   for (double x = -1.0; x <= 8.0; x += 0.05) {
     obstacles.emplace_back(x, 1.0);

@@ -11,6 +11,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 MpcConfig TightConfig() {
   MpcConfig config;
   config.tol = 1e-9;
@@ -43,7 +46,7 @@ double Infeasibility(const MpcQp& qp, const Eigen::VectorXd& z) {
 /// with the tracking MPC's settings.
 struct StraightLine {
   explicit StraightLine(const MpcConfig& c)
-      : config(c), qp(c), backend(IpoptQpSettingsOf(c), qp.Condensable()) {
+      : config(c), qp(c, kRInfl), backend(IpoptQpSettingsOf(c), qp.Condensable()) {
     std::vector<Eigen::Vector2d> p_des;
     for (int k = 1; k <= config.horizon_steps; ++k) p_des.emplace_back(0.5 * k * config.dt, 0.0);
     qp.Update(State::Zero(), p_des, nullptr, {});

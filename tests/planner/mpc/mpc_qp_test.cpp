@@ -12,6 +12,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 // A random decision vector (deterministic seed).
 Eigen::VectorXd RandomZ(int size, std::mt19937_64* rng) {
   std::uniform_real_distribution<double> u(-2.0, 2.0);
@@ -22,7 +25,7 @@ Eigen::VectorXd RandomZ(int size, std::mt19937_64* rng) {
 
 struct Fixture {
   MpcConfig config;
-  MpcQp qp{config};
+  MpcQp qp{config, kRInfl};
   State x0{0.3, -0.1, 0.5, 0.2};
   std::vector<Eigen::Vector2d> p_des;
   std::vector<Eigen::Vector2d> obstacles{{1.0, 0.2}, {1.1, 0.25}, {-0.7, 0.4}, {0.1, -1.5}};
@@ -87,7 +90,7 @@ TEST(MpcQpTest, ConstraintRowsMatchTheirDefinitionsOnRandomPoints) {
       if (!f.qp.barrier_active(j)) continue;
       const Eigen::Vector2d o = f.qp.barrier_point(j);
       const Eigen::Vector2d nrm = f.qp.barrier_normal(j);
-      auto h = [&](int k) { return nrm.dot(x(k).head<2>() - o) - c.r_infl; };
+      auto h = [&](int k) { return nrm.dot(x(k).head<2>() - o) - kRInfl * c.inflation_margin; };
       for (int k = 0; k < n; ++k) {
         const int row = f.qp.BarrierRow(j, k);
         EXPECT_NEAR(g[row] - f.qp.g_lower()[row], h(k + 1) - (1 - c.barrier_gamma) * h(k), 1e-12);
@@ -108,14 +111,15 @@ TEST(MpcQpTest, BarrierPointsAreTheNearestPerBearingSector) {
     const Eigen::Vector2d n = f.qp.barrier_normal(j);
     const Eigen::Vector2d radial = (f.x0.head<2>() - o).normalized();
     EXPECT_NEAR(n.norm(), 1.0, 1e-12);
-    EXPECT_GT(n.dot(f.x0.head<2>() - o), f.config.r_infl) << "p_0 strictly inside";
+    EXPECT_GT(n.dot(f.x0.head<2>() - o), kRInfl * f.config.inflation_margin)
+        << "p_0 strictly inside";
     if (o == Eigen::Vector2d(1.0, 0.2)) {
       // The desired path passes 0.3 m below this point: the radial tangent cuts it off by
       // more than a metre; the turned one keeps it (nearly: sampled tangents) outside.
       auto worst = [&](const Eigen::Vector2d& normal) {
         double m = 1e9;
         for (const Eigen::Vector2d& d : f.p_des) m = std::min(m, normal.dot(d - o));
-        return m - f.config.r_infl;
+        return m - kRInfl * f.config.inflation_margin;
       };
       EXPECT_LT(worst(radial), -1.0);
       EXPECT_GT(worst(n), -0.02);

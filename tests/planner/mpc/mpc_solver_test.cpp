@@ -13,6 +13,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 constexpr double kConstraintTol = 1e-6;
 
 MpcConfig TestConfig() {
@@ -68,7 +71,7 @@ Eigen::VectorXd DenseLqInputs(const MpcConfig& c, const State& x0,
 
 TEST(MpcSolverTest, UnconstrainedSolutionMatchesClosedFormLq) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const State x0(0.1, -0.2, 0.3, 0.1);
   const auto p_des = StraightPath({0.1, -0.2}, {0.4, 0.2}, config);
   MpcInputs in;
@@ -95,7 +98,7 @@ TEST(MpcSolverTest, UnconstrainedSolutionMatchesClosedFormLq) {
 
 TEST(MpcSolverTest, ReturnedTrajectorySatisfiesDynamics) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const auto p_des = StraightPath({0, 0}, {2.0, 1.0}, config);
   MpcInputs in;
   in.x0 = State(0, 0, 0.5, -0.5);
@@ -110,7 +113,7 @@ TEST(MpcSolverTest, ReturnedTrajectorySatisfiesDynamics) {
 
 TEST(MpcSolverTest, DesiredSpeedBeyondLimitIsClipped) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const auto p_des = StraightPath({0, 0}, {3.0, -2.5}, config);  // 3 m/s, far beyond v_max
   MpcInputs in;
   in.p_des = p_des;
@@ -133,7 +136,7 @@ TEST(MpcSolverTest, DesiredSpeedBeyondLimitIsClipped) {
 
 TEST(MpcSolverTest, BarrierKeepsTrajectoryOutsideObstacleOnDesiredPath) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const auto p_des = StraightPath({0, 0}, {0.8, 0.0}, config);  // straight through o
   const std::vector<Eigen::Vector2d> obstacles = {{1.5, 0.0}, {1.5, 0.05}, {1.5, -0.05}};
   MpcInputs in;
@@ -151,7 +154,9 @@ TEST(MpcSolverTest, BarrierKeepsTrajectoryOutsideObstacleOnDesiredPath) {
     const Eigen::Vector2d o = solver.qp().barrier_point(j);
     const Eigen::Vector2d n = solver.qp().barrier_normal(j);
     EXPECT_NEAR(n.norm(), 1.0, 1e-12);
-    auto h = [&](int k) { return n.dot(r.states[k].head<2>() - o) - config.r_infl; };
+    auto h = [&](int k) {
+      return n.dot(r.states[k].head<2>() - o) - kRInfl * config.inflation_margin;
+    };
     for (int k = 0; k < config.horizon_steps; ++k) {
       EXPECT_GE(h(k + 1), (1.0 - gamma) * h(k) - kConstraintTol) << "j = " << j << " k = " << k;
       EXPECT_GE(h(k + 1), -kConstraintTol);  // h_0 > 0, so h stays ≥ 0
@@ -161,13 +166,14 @@ TEST(MpcSolverTest, BarrierKeepsTrajectoryOutsideObstacleOnDesiredPath) {
   EXPECT_TRUE(active) << "the desired path crosses the obstacle, so a barrier must bind";
   // And the robot never reaches the obstacle's inflated disc.
   for (const State& x : r.states) {
-    EXPECT_GT((x.head<2>() - obstacles[0]).norm(), config.r_infl - kConstraintTol);
+    EXPECT_GT((x.head<2>() - obstacles[0]).norm(),
+              kRInfl * config.inflation_margin - kConstraintTol);
   }
 }
 
 TEST(MpcSolverTest, GapConeHoldsUntilThePredictedCrossing) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   // Gap to the front-left; the desired path runs straight ahead, i.e. outside the cone.
   const GapCone gap{.p_left = {2.0, 1.5}, .p_right = {2.0, 0.5}};
   const auto p_des = StraightPath({0, 0}, {1.0, 0.0}, config);
@@ -194,7 +200,7 @@ TEST(MpcSolverTest, GapConeHoldsUntilThePredictedCrossing) {
 
 TEST(MpcSolverTest, GapConeIsDroppedOnceTheRobotIsPastTheGap) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const GapCone gap{.p_left = {-0.5, 1.0}, .p_right = {-0.5, -1.0}};  // behind the robot
   const auto p_des = StraightPath({0, 0}, {1.0, 0.0}, config);
   MpcInputs in;
@@ -215,7 +221,7 @@ TEST(MpcSolverTest, OdomFrameGivesTheTranslatedRobotFrameSolution) {
   for (const auto& p : p_des_r) p_des_o.push_back(p + offset);
   for (const auto& p : obstacles_r) obstacles_o.push_back(p + offset);
 
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   MpcInputs in;
   in.x0 = State(0, 0, 0.4, 0.1);
   in.p_des = p_des_r;
@@ -250,8 +256,8 @@ TEST(MpcSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
   const std::vector<Eigen::Vector2d> obstacles = {
       {2.0, 0.6}, {2.0, -0.7}, {0.5, 1.0}, {0.6, -1.1}, {-1.0, 0.0}};
   const GapCone gap{.p_left = {2.0, 0.6}, .p_right = {2.0, -0.7}};
-  MpcSolver warm(config);
-  MpcSolver cold(config);
+  MpcSolver warm(config, kRInfl);
+  MpcSolver cold(config, kRInfl);
   MpcInputs in;
   in.x0 = State(0, 0, 0.6, 0.1);
   in.obstacles = obstacles;
@@ -304,11 +310,11 @@ TEST(MpcSolverTest, ReSolveMatchesAFreshSolverBitForBit) {
   const auto p_second = StraightPath({0.1, 0.2}, {0.9, -0.2}, config);
   second.p_des = p_second;
 
-  MpcSolver reused(config);
+  MpcSolver reused(config, kRInfl);
   ASSERT_EQ(reused.Solve(first).status, MpcStatus::kSolved);
   reused.Reset();
   const MpcResult& r = reused.Solve(second);
-  MpcSolver fresh(config);
+  MpcSolver fresh(config, kRInfl);
   const MpcResult& f = fresh.Solve(second);
   ASSERT_EQ(r.status, MpcStatus::kSolved);
   ASSERT_EQ(f.status, MpcStatus::kSolved);
@@ -325,7 +331,7 @@ TEST(MpcSolverTest, ReSolveMatchesAFreshSolverBitForBit) {
 TEST(MpcSolverTest, CpuTimeBudgetAppliesToEachSolve) {
   MpcConfig config = IpoptOnlyConfig();
   config.max_cpu_time = 0.2;
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const std::vector<Eigen::Vector2d> obstacles = {{2.0, 0.6}, {2.0, -0.7}};
   MpcInputs in;
   in.x0 = State(0, 0, 0.5, 0);
@@ -344,7 +350,7 @@ TEST(MpcSolverTest, CpuTimeBudgetAppliesToEachSolve) {
 
 TEST(MpcSolverTest, SqueezedBetweenTwoObstaclesYieldsBrakingFallback) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   // Both obstacles are inside r_infl on opposite sides: h1 + h2 = −0.34 for every position,
   // but h_{k+1} ≥ (1 − γ) h_k summed over both needs −0.34 ≥ −0.238. Truly infeasible.
   const std::vector<Eigen::Vector2d> obstacles = {{0.1, 0.0}, {-0.1, 0.0}};
@@ -372,7 +378,7 @@ TEST(MpcSolverTest, SqueezedBetweenTwoObstaclesYieldsBrakingFallback) {
 
 TEST(MpcSolverTest, FastApproachToAWallIsInfeasibleAndBrakes) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   // 1 m/s toward a wall 0.45 m ahead: even full braking moves 0.25 m in the first step,
   // while h_1 ≥ (1 − γ) h_0 allows only 0.054 m, and the wall is too long to swerve past.
   std::vector<Eigen::Vector2d> obstacles;
@@ -393,7 +399,7 @@ TEST(MpcSolverTest, SwervesPastALonePointThatAFixedTangentWouldMakeAWall) {
   // The same 1 m/s approach toward a single point: tangents may turn away from the radial
   // direction, so the robot swerves past it instead of having to stop within 0.18 m.
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const std::vector<Eigen::Vector2d> obstacles = {{0.45, 0.0}};
   const auto p_des = StraightPath({0, 0}, {1.0, 0.0}, config);
   MpcInputs in;
@@ -404,7 +410,8 @@ TEST(MpcSolverTest, SwervesPastALonePointThatAFixedTangentWouldMakeAWall) {
   ASSERT_EQ(r.status, MpcStatus::kSolved);
   EXPECT_GT(r.states.back().x(), 2.0) << "past the point, not stopped in front of it";
   for (const State& x : r.states) {
-    EXPECT_GT((x.head<2>() - obstacles[0]).norm(), config.r_infl - kConstraintTol);
+    EXPECT_GT((x.head<2>() - obstacles[0]).norm(),
+              kRInfl * config.inflation_margin - kConstraintTol);
   }
 }
 
@@ -427,9 +434,10 @@ TEST(MpcSolverTest, RoundsDoorPostsIntoTheDoorway) {
   }
   for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, -0.5)}) {
     const Eigen::Vector2d radial = (p0 - corner).normalized();
-    EXPECT_LT(radial.dot(p_des.back() - corner), config.r_infl) << "the radial tangent blocks";
+    EXPECT_LT(radial.dot(p_des.back() - corner), kRInfl * config.inflation_margin)
+        << "the radial tangent blocks";
   }
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   MpcInputs in;
   in.x0 = State(p0.x(), p0.y(), 0.0, 0.0);
   in.p_des = p_des;
@@ -439,14 +447,16 @@ TEST(MpcSolverTest, RoundsDoorPostsIntoTheDoorway) {
   EXPECT_GT(r.states.back().x(), 1.5) << "through the door";
   for (int k = 0; k <= config.horizon_steps; ++k) {
     for (const Eigen::Vector2d& o : obstacles) {
-      EXPECT_GT((r.states[k].head<2>() - o).norm(), config.r_infl - kConstraintTol) << k;
+      EXPECT_GT((r.states[k].head<2>() - o).norm(),
+                kRInfl * config.inflation_margin - kConstraintTol)
+          << k;
     }
   }
 }
 
 TEST(MpcSolverTest, NonFiniteInputsYieldInvalidInputAndFiniteFallback) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto p_des = StraightPath({0, 0}, {0.5, 0.0}, config);
   MpcInputs good;
@@ -490,7 +500,7 @@ TEST(MpcSolverTest, NonFiniteInputsYieldInvalidInputAndFiniteFallback) {
 
 TEST(MpcSolverTest, ShortDesiredPathHoldsItsLastPoint) {
   const MpcConfig config = TestConfig();
-  MpcSolver solver(config);
+  MpcSolver solver(config, kRInfl);
   const std::vector<Eigen::Vector2d> one = {{0.5, 0.2}};
   std::vector<Eigen::Vector2d> full(config.horizon_steps, one[0]);
   MpcInputs in;
@@ -507,7 +517,9 @@ TEST(MpcSolverTest, ShortDesiredPathHoldsItsLastPoint) {
 TEST(MpcSolverTest, RejectsAnInvalidConfig) {
   MpcConfig config;
   config.horizon_steps = 0;
-  EXPECT_THROW(MpcSolver{config}, std::invalid_argument);
+  EXPECT_THROW((MpcSolver{config, kRInfl}), std::invalid_argument);
+  EXPECT_THROW((MpcSolver{MpcConfig{}, -1.0}), std::invalid_argument);
+  EXPECT_THROW((MpcSolver{MpcConfig{}, std::nan("")}), std::invalid_argument);
 }
 
 }  // namespace

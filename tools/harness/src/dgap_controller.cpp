@@ -65,8 +65,6 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config) {
   c.planner.robot.max_vel_x = robot.max_speed;
   c.planner.scan.max_beams = std::max(c.planner.scan.max_beams, sim_config.laser.beams);
   c.mpc.v_max = robot.max_speed;
-  // Same inflation as the MPC's default (1.2 × the robot radius), for the simulated robot.
-  c.mpc.r_infl = 1.2 * robot.radius;
   c.projection.v_max = robot.max_speed;
   c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
   return c;

@@ -41,8 +41,11 @@ struct MpcConfig {
   int num_barrier_points{8};
   /// Scan points farther than this from the robot get no barrier [m].
   double barrier_range{3.0};
-  /// Inflated robot radius r_infl = robot_radius · inf_ratio [m].
-  double r_infl{0.225 * 1.2};
+  /// Margin of the barriers over the robot's inflated radius r_infl, which the MPC is built
+  /// with (the planner's dgap.robot.robot_radius · dgap.robot.inf_ratio): each barrier keeps
+  /// inflation_margin · r_infl from its scan point. 1.2 keeps the clearance the MPC was tuned
+  /// with (0.27 m for the 0.225 m robot at inf_ratio 1) [-].
+  double inflation_margin{1.2};
 
   /// Working-set changes the exact active-set shortcut may make before the QP goes to Ipopt
   /// (ActiveSetQp: starts from the previous solve's active constraints, accepts only a KKT
@@ -75,7 +78,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("barrier_gamma", c.barrier_gamma);
   visit("num_barrier_points", c.num_barrier_points);
   visit("barrier_range", c.barrier_range);
-  visit("r_infl", c.r_infl);
+  visit("inflation_margin", c.inflation_margin);
   visit("active_set_changes", c.active_set_changes);
   visit("max_iter", c.max_iter);
   visit("max_cpu_time", c.max_cpu_time);

@@ -43,7 +43,9 @@ inline constexpr double kQpInfinity = 2e19;
 /// Builds and holds the QP. Construct from a validated config; Update() per solve.
 class MpcQp final {
  public:
-  explicit MpcQp(const MpcConfig& config);
+  /// `r_infl`: the robot's inflated radius (≥ 0, finite) [m]; the barriers keep
+  /// config.inflation_margin times it.
+  MpcQp(const MpcConfig& config, double r_infl);
 
   /// Rewrites costs, bounds and Jacobian values for one solve (structure unchanged).
   /// `p_des` has exactly N entries; `gap` may be null. Does not allocate.
@@ -55,8 +57,9 @@ class MpcQp final {
   /// past the gap line (p_r→p_l); it is dropped when p_0 is already past that line.
   /// Barriers: the nearest finite scan point within `barrier_range` in each of M bearing
   /// sectors around p_0 (nearest-overall would put every barrier on the closest wall), each
-  /// with the half-plane h(p) = n·(p − o) − r_infl ≥ 0 chained as h_{k+1} ≥ (1 − γ) h_k.
-  /// Every tangent normal n keeps ‖p − o‖ ≥ r_infl; of those with h(p_0) > 0 the one
+  /// with the half-plane h(p) = n·(p − o) − r_b ≥ 0 chained as h_{k+1} ≥ (1 − γ) h_k, r_b
+  /// being barrier_radius(). Every tangent normal n keeps ‖p − o‖ ≥ r_b; of those with
+  /// h(p_0) > 0 the one
   /// closest to the radial direction (p_0 − o)/‖p_0 − o‖ that also keeps every desired
   /// position outside, else the one with the largest worst-case desired margin. A tangent
   /// fixed radially at p_0 would wall off a doorway whose post corner the path rounds.
@@ -67,6 +70,8 @@ class MpcQp final {
   int num_variables() const { return 6 * n_; }
   int num_constraints() const { return (6 + m_) * n_; }
   int num_barrier_slots() const { return m_; }
+  /// r_b = config.inflation_margin · r_infl, the clearance every barrier keeps [m].
+  double barrier_radius() const { return r_barrier_; }
 
   /// Index of u_k (k = 0..N−1) and of x_k (k = 1..N) in z.
   int InputIndex(int k) const { return 2 * k; }
@@ -110,8 +115,9 @@ class MpcQp final {
                                 std::span<const Eigen::Vector2d> p_des) const;
 
   MpcConfig config_;
-  int n_;  ///< horizon N
-  int m_;  ///< barrier slots M
+  int n_;             ///< horizon N
+  int m_;             ///< barrier slots M
+  double r_barrier_;  ///< barrier_radius() [m]
 
   // Cost ½ zᵀ diag(h) z + cᵀz + c0.
   std::vector<double> hess_diag_;    ///< diagonal of H, size 6N

@@ -89,8 +89,9 @@ IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config);
 /// Receding-horizon tracking MPC. Construct once per process; call Solve every control step.
 class MpcSolver final {
  public:
-  /// @throws std::invalid_argument listing every violation of Validate(config).
-  explicit MpcSolver(const MpcConfig& config);
+  /// `r_infl`: the robot's inflated radius [m] (MpcQp). @throws std::invalid_argument listing
+  /// every violation of Validate(config), or for an r_infl that is negative or not finite.
+  MpcSolver(const MpcConfig& config, double r_infl);
   ~MpcSolver();
   MpcSolver(const MpcSolver&) = delete;
   MpcSolver& operator=(const MpcSolver&) = delete;
