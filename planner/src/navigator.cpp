@@ -51,7 +51,9 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
 }
 
 Navigator::Navigator(const NavigatorConfig& config)
-    : config_(config), planner_(config.planner), solver_(config.mpc) {
+    : config_(config),
+      planner_(config.planner),
+      solver_(config.mpc, InflatedRadius(config.planner)) {
   if (const auto errors = Validate(config_); !errors.empty()) {
     std::string all;
     for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
@@ -88,14 +90,7 @@ void Navigator::OnScan(const NavigatorInput& in) {
   // Returns in W, for the MPC barriers and the filter between scans.
   scan_p_W_ = in.p_W;
   scan_yaw_ = in.yaw;
-  points_W_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
-    const double r = scan.ranges[i];
-    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    points_W_.push_back(in.p_W +
-                        R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
-  }
+  ScanToWorldPoints(scan, in.p_W, in.yaw, &points_W_);
   scan_time_ = in.time;
   moving_W_.clear();
   for (const MovingReturn& m : planner_.moving_returns_R()) {
@@ -169,9 +164,9 @@ bool Navigator::GoalInSight(const NavigatorInput& in) const {
   const Eigen::Vector2d to_goal_R = Rotation(in.yaw).transpose() * (in.goal_W - in.p_W);
   const double d = to_goal_R.norm();
   if (d > config_.goal_approach_range || d > scan.range_max || scan.ranges.empty()) return false;
-  const double r_infl = config_.mpc.r_infl;
+  const double r_infl = solver_.qp().barrier_radius();
   const Eigen::Vector2d u = to_goal_R / std::max(d, 1e-9);
-  // Every return must keep r_infl from the segment robot → goal.
+  // Every return must keep the MPC's clearance from the segment robot → goal.
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     if (!std::isfinite(r) || r < scan.range_min) continue;

@@ -4,10 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 
-#include "../ipopt_solver.hpp"
 #include "dgap/mpc/ipopt_qp_backend.hpp"
 
 namespace dgap::mpc {
@@ -41,13 +39,42 @@ const MpcConfig& Validated(const MpcConfig& config) {
   return config;
 }
 
+double ValidatedRadius(double r_infl) {
+  if (!(std::isfinite(r_infl) && r_infl >= 0.0)) {
+    throw std::invalid_argument("MpcSolver: the inflated radius must be >= 0 and finite (got " +
+                                std::to_string(r_infl) + ")");
+  }
+  return r_infl;
+}
+
 }  // namespace
 
-MpcSolver::MpcSolver(const MpcConfig& config)
+IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config) {
+  IpoptQpSettings s;
+  s.tol = config.tol;
+  s.max_iter = config.max_iter;
+  s.max_cpu_time = config.max_cpu_time;
+  // Small: the shifted solution is already near-central. 1e-5 rather than smaller: fewer
+  // iterations on the bench replay (4.16 vs 4.43 at 1e-6; 1e-7 and 1e-4 both need more).
+  s.warm_mu_init = 1e-5;
+  // MUMPS dominates the solve (≈ 85 % of instructions), at a near-fixed cost per call: one
+  // back-solve costs a third of a factorisation on this 300-row KKT system. By default
+  // Ipopt always does one refinement solve per step; with 0 it still computes the residual
+  // and refines only if that is above residual_ratio_max, which a direct solve of this
+  // system never is. Same iteration counts on the replay, ≈ 20 % fewer instructions.
+  s.min_refinement_steps = 0;
+  // The QP's structure is fixed (MpcQp), so Ipopt's problem adapter is kept between solves.
+  // warm_start_same_structure would also skip re-reading the sparsity and MUMPS' setup, but
+  // saves under 1 % and freezes the NLP scaling at the first solve's.
+  s.reoptimize = true;
+  return s;
+}
+
+MpcSolver::MpcSolver(const MpcConfig& config, double r_infl)
     : config_(Validated(config)),
-      qp_(config_),
+      qp_(config_, ValidatedRadius(r_infl)),
       active_set_(&qp_, config_.active_set_changes),
-      backend_(std::make_unique<IpoptQpBackend>(config_, &qp_)),
+      backend_(std::make_unique<IpoptQpBackend>(IpoptQpSettingsOf(config_), qp_.Condensable())),
       model_(config_.dt) {
   const int n = config_.horizon_steps;
   start_.Resize(qp_.num_variables(), qp_.num_constraints());
@@ -136,14 +163,10 @@ MpcStatus MpcSolver::SolveWithIpopt(const State& x0, double dt_control) {
     start_.lambda.setZero();
   }
   result_.warm_started = warm;
-  QpSolveOutcome outcome;
-  try {
-    outcome = backend_->Solve(start_, warm, &solution_);
-  } catch (const std::exception&) {
-    outcome.status = QpSolveStatus::kFailed;  // e.g. bad_alloc inside Ipopt/MUMPS
-  }
+  // Never throws: IpoptSolver turns an exception inside Ipopt or MUMPS into kFailed.
+  const SolveOutcome outcome = backend_->Solve(start_, warm, &solution_);
   result_.iterations = outcome.iterations;
-  return detail::ToStatus<MpcStatus>(outcome.status);
+  return outcome.status;
 }
 
 void MpcSolver::BuildWarmStart(const State& x0, double shift_time) {

@@ -6,8 +6,13 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "dgap/mpc/mpc_solver.hpp"
+
 namespace dgap::mpc {
 namespace {
+
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
 
 MpcConfig TightConfig() {
   MpcConfig config;
@@ -26,7 +31,7 @@ QpPoint PointFor(const MpcQp& qp) {
 /// Largest violation of the QP's bounds and constraint rows at z.
 double Infeasibility(const MpcQp& qp, const Eigen::VectorXd& z) {
   Eigen::VectorXd g(qp.num_constraints());
-  qp.Constraints(z.data(), g.data());
+  qp.Condensable().Constraints(z.data(), g.data());
   double worst = 0.0;
   for (int i = 0; i < qp.num_variables(); ++i) {
     worst = std::max({worst, qp.z_lower()[i] - z[i], z[i] - qp.z_upper()[i]});
@@ -37,15 +42,17 @@ double Infeasibility(const MpcQp& qp, const Eigen::VectorXd& z) {
   return worst;
 }
 
-/// A robot at rest asked to follow a point moving along +x at 0.5 m/s, and Ipopt on its QP.
+/// A robot at rest asked to follow a point moving along +x at 0.5 m/s, and Ipopt on its QP
+/// with the tracking MPC's settings.
 struct StraightLine {
-  explicit StraightLine(const MpcConfig& c) : config(c), qp(c), backend(c, &qp) {
+  explicit StraightLine(const MpcConfig& c)
+      : config(c), qp(c, kRInfl), backend(IpoptQpSettingsOf(c), qp.Condensable()) {
     std::vector<Eigen::Vector2d> p_des;
     for (int k = 1; k <= config.horizon_steps; ++k) p_des.emplace_back(0.5 * k * config.dt, 0.0);
     qp.Update(State::Zero(), p_des, nullptr, {});
   }
   /// A cold solve from z = 0.
-  QpSolveOutcome SolveCold(QpPoint* solution) {
+  SolveOutcome SolveCold(QpPoint* solution) {
     QpPoint start = PointFor(qp);
     start.z.setZero();
     *solution = PointFor(qp);
@@ -60,8 +67,8 @@ struct StraightLine {
 TEST(IpoptQpBackendTest, ColdSolveConvergesToAFeasiblePointThatMovesAlongThePath) {
   StraightLine line(TightConfig());
   QpPoint solution;
-  const QpSolveOutcome outcome = line.SolveCold(&solution);
-  ASSERT_EQ(outcome.status, QpSolveStatus::kSolved);
+  const SolveOutcome outcome = line.SolveCold(&solution);
+  ASSERT_EQ(outcome.status, SolveStatus::kSolved);
   EXPECT_GT(outcome.iterations, 0);
   EXPECT_LT(Infeasibility(line.qp, solution.z), 1e-6);
   // The first input accelerates towards +x, not sideways.
@@ -72,11 +79,11 @@ TEST(IpoptQpBackendTest, ColdSolveConvergesToAFeasiblePointThatMovesAlongThePath
 TEST(IpoptQpBackendTest, WarmSolveFromTheSolutionStaysThereInFewerIterations) {
   StraightLine line(TightConfig());
   QpPoint first;
-  const QpSolveOutcome a = line.SolveCold(&first);
+  const SolveOutcome a = line.SolveCold(&first);
   QpPoint second = PointFor(line.qp);
-  const QpSolveOutcome b = line.backend.Solve(first, true, &second);
-  ASSERT_EQ(a.status, QpSolveStatus::kSolved);
-  ASSERT_EQ(b.status, QpSolveStatus::kSolved);
+  const SolveOutcome b = line.backend.Solve(first, true, &second);
+  ASSERT_EQ(a.status, SolveStatus::kSolved);
+  ASSERT_EQ(b.status, SolveStatus::kSolved);
   EXPECT_LE(b.iterations, a.iterations);
   EXPECT_LT((second.z - first.z).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_NEAR(second.objective, first.objective, 1e-6);
@@ -87,7 +94,7 @@ TEST(IpoptQpBackendTest, TheIterationBudgetBinds) {
   config.max_iter = 1;
   StraightLine line(config);
   QpPoint solution;
-  EXPECT_EQ(line.SolveCold(&solution).status, QpSolveStatus::kMaxIter);
+  EXPECT_EQ(line.SolveCold(&solution).status, SolveStatus::kMaxIter);
 }
 
 TEST(IpoptQpBackendTest, UnknownOptionsAreRejected) {

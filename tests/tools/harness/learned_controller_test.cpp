@@ -28,7 +28,7 @@ struct Vectors {
   std::vector<std::vector<float>> x, y;
 };
 
-/// tests/planner/data/NAME_vectors.txt, written by tools/train/export.py from torch.
+/// tests/planner/data/NAME_vectors.txt, written by python/train/export.py from torch.
 Vectors ReadVectors(const std::string& name) {
   std::ifstream in(test::SourcePath("tests/planner/data/" + name + "_vectors.txt"));
   EXPECT_TRUE(in) << name;
@@ -200,7 +200,7 @@ TEST(LearnedControllerTest, PlanThenControlCommandsWhatControlAloneDoes) {
       planned.OnScan(obs);
       alone.OnScan(obs);
       // The network runs in Plan (the call the episode loop times as planner_time), once.
-      EXPECT_EQ(planned.Plan(obs), PlanStatus::kOk);
+      EXPECT_EQ(planned.Plan(obs), PlanOutcome::kOk);
       EXPECT_EQ(Calls(planned), 2 * step + 1) << name;
       const sim::VelocityCommand a = planned.Control(obs);
       EXPECT_EQ(Calls(planned), 2 * step + 1) << name;

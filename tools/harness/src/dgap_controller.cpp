@@ -65,8 +65,6 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config) {
   c.planner.robot.max_vel_x = robot.max_speed;
   c.planner.scan.max_beams = std::max(c.planner.scan.max_beams, sim_config.laser.beams);
   c.mpc.v_max = robot.max_speed;
-  // Same inflation as the MPC's default (1.2 × the robot radius), for the simulated robot.
-  c.mpc.r_infl = 1.2 * robot.radius;
   c.projection.v_max = robot.max_speed;
   c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
   return c;
@@ -103,22 +101,22 @@ ControllerRates DgapController::rates() const {
 
 void DgapController::OnScan(const Observation& obs) { navigator_.OnScan(ToInput(obs)); }
 
-PlanStatus DgapController::Plan(const Observation& obs) {
+PlanOutcome DgapController::Plan(const Observation& obs) {
   const NavigatorPlan plan = navigator_.Plan(ToInput(obs));
-  if (plan.goal_approach) return PlanStatus::kFallback;
+  if (plan.goal_approach) return PlanOutcome::kFallback;
   switch (plan.status) {
     case dgap::PlanStatus::kFollowingGap:
     case dgap::PlanStatus::kGoToGoal:
     case dgap::PlanStatus::kFollowingPath:
     case dgap::PlanStatus::kStandStill:
-      return PlanStatus::kOk;
+      return PlanOutcome::kOk;
     case dgap::PlanStatus::kNoTrajectory:
-      return PlanStatus::kNoTrajectory;
+      return PlanOutcome::kNoTrajectory;
     case dgap::PlanStatus::kNoScan:
     case dgap::PlanStatus::kNoGlobalPath:
-      return PlanStatus::kFallback;
+      return PlanOutcome::kFallback;
   }
-  return PlanStatus::kFallback;
+  return PlanOutcome::kFallback;
 }
 
 sim::VelocityCommand DgapController::Control(const Observation& obs) {

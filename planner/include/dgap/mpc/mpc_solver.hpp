@@ -80,12 +80,18 @@ struct MpcResult {
 };
 
 class IpoptQpBackend;
+struct IpoptQpSettings;
+
+/// The tracking MPC's Ipopt settings: tolerance and budgets from `config`, the warm start,
+/// refinement and problem-adapter choices measured with bench/mpc_bench.cpp.
+IpoptQpSettings IpoptQpSettingsOf(const MpcConfig& config);
 
 /// Receding-horizon tracking MPC. Construct once per process; call Solve every control step.
 class MpcSolver final {
  public:
-  /// @throws std::invalid_argument listing every violation of Validate(config).
-  explicit MpcSolver(const MpcConfig& config);
+  /// `r_infl`: the robot's inflated radius [m] (MpcQp). @throws std::invalid_argument listing
+  /// every violation of Validate(config), or for an r_infl that is negative or not finite.
+  MpcSolver(const MpcConfig& config, double r_infl);
   ~MpcSolver();
   MpcSolver(const MpcSolver&) = delete;
   MpcSolver& operator=(const MpcSolver&) = delete;
