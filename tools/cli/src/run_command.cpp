@@ -15,8 +15,8 @@
 #include "dgap/tools/render_episode.hpp"
 #include "dgap/tools/trajectory_csv.hpp"
 #include "dgap/tools/viewer_capture.hpp"
-#include "dgap/viewer/viewer_page.hpp"
 #include "dgap/tools/world_cache.hpp"
+#include "dgap/viewer/viewer_page.hpp"
 
 namespace dgap::tools {
 
