@@ -31,8 +31,11 @@ void QpPoint::Resize(int num_variables, int num_constraints) {
   objective = 0.0;
 }
 
-MpcQp::MpcQp(const MpcConfig& config)
-    : config_(config), n_(config.horizon_steps), m_(config.num_barrier_points) {
+MpcQp::MpcQp(const MpcConfig& config, double r_infl)
+    : config_(config),
+      n_(config.horizon_steps),
+      m_(config.num_barrier_points),
+      r_barrier_(r_infl * config.inflation_margin) {
   const int nv = num_variables();
   const int nc = num_constraints();
   const double dt = config_.dt;
@@ -47,10 +50,7 @@ MpcQp::MpcQp(const MpcConfig& config)
     hess_diag_[StateIndex(k)] = hess_diag_[StateIndex(k) + 1] = 2.0 * w;
   }
   for (int i = 0; i < nv; ++i) {
-    if (hess_diag_[i] != 0.0) {
-      hess_index_.push_back(i);
-      hess_values_.push_back(hess_diag_[i]);
-    }
+    if (hess_diag_[i] != 0.0) hess_index_.push_back(i);
   }
   linear_cost_.assign(nv, 0.0);
 
@@ -228,7 +228,7 @@ void MpcQp::SelectBarrierPoints(const Eigen::Vector2d& p0,
 
 Eigen::Vector2d MpcQp::BarrierNormal(const Eigen::Vector2d& p0, const Eigen::Vector2d& o, double d0,
                                      std::span<const Eigen::Vector2d> p_des) const {
-  const double r = config_.r_infl;
+  const double r = r_barrier_;
   const Eigen::Vector2d radial = (p0 - o) / d0;
   if (d0 <= r) return radial;  // p_0 inside the margin: no tangent contains it
   // Tangents with h(p_0) > 0 turn less than acos(r/d_0) from the radial direction; sampled
@@ -258,7 +258,7 @@ void MpcQp::UpdateBarriers(const Eigen::Vector2d& p0) {
   for (int j = 0; j < m_; ++j) {
     const bool active = barrier_active_[j] != 0;
     const Eigen::Vector2d n = active ? barrier_normals_[j] : Eigen::Vector2d::Zero();
-    const double offset = active ? n.dot(barrier_points_[j]) + config_.r_infl : 0.0;
+    const double offset = active ? n.dot(barrier_points_[j]) + r_barrier_ : 0.0;
     for (int k = 0; k < n_; ++k) {
       const int nz = barrier_nz_[j * n_ + k];
       jac_values_[nz] = n.x();
@@ -274,19 +274,12 @@ void MpcQp::UpdateBarriers(const Eigen::Vector2d& p0) {
   }
 }
 
-double MpcQp::Objective(const double* z) const {
-  double f = constant_cost_;
-  for (int i = 0; i < num_variables(); ++i) {
-    f += (0.5 * hess_diag_[i] * z[i] + linear_cost_[i]) * z[i];
-  }
-  return f;
-}
-
 CondensableQp MpcQp::Condensable() const {
   return {.num_inputs = 2 * n_,
           .num_states = 4 * n_,
           .num_constraints = num_constraints(),
           .hess_diag = hess_diag_,
+          .hess_index = hess_index_,
           .linear = linear_cost_,
           .constant = &constant_cost_,
           .jac_rows = jac_rows_,
@@ -296,17 +289,6 @@ CondensableQp MpcQp::Condensable() const {
           .z_upper = z_upper_,
           .g_lower = g_lower_,
           .g_upper = g_upper_};
-}
-
-void MpcQp::Gradient(const double* z, double* grad) const {
-  for (int i = 0; i < num_variables(); ++i) grad[i] = hess_diag_[i] * z[i] + linear_cost_[i];
-}
-
-void MpcQp::Constraints(const double* z, double* g) const {
-  std::fill(g, g + num_constraints(), 0.0);
-  for (std::size_t e = 0; e < jac_values_.size(); ++e) {
-    g[jac_rows_[e]] += jac_values_[e] * z[jac_cols_[e]];
-  }
 }
 
 }  // namespace dgap::mpc

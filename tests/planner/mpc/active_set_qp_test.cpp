@@ -13,6 +13,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 MpcConfig TightConfig() {
   MpcConfig config;
   config.tol = 1e-10;  // Ipopt as the reference: converged far below the comparison tolerances
@@ -71,8 +74,8 @@ double KktResidual(const MpcQp& qp, const QpPoint& s) {
   const int nv = qp.num_variables();
   const int nc = qp.num_constraints();
   Eigen::VectorXd grad(nv), g(nc);
-  qp.Gradient(s.z.data(), grad.data());
-  qp.Constraints(s.z.data(), g.data());
+  qp.Condensable().Gradient(s.z.data(), grad.data());
+  qp.Condensable().Constraints(s.z.data(), g.data());
   Eigen::VectorXd stationarity = grad - s.z_lower + s.z_upper;
   for (std::size_t e = 0; e < qp.jac_values().size(); ++e) {
     stationarity[qp.jac_cols()[e]] += qp.jac_values()[e] * s.lambda[qp.jac_rows()[e]];
@@ -102,7 +105,7 @@ double KktResidual(const MpcQp& qp, const QpPoint& s) {
 
 TEST(ActiveSetQpTest, UnconstrainedMinimiserNeedsNoWorkingSet) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
   Problem p;
   p.x0 << 0.0, 0.0, 0.3, 0.1;
@@ -124,9 +127,9 @@ TEST(ActiveSetQpTest, UnconstrainedMinimiserNeedsNoWorkingSet) {
 // problems even from an empty working set.
 TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 100);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(20261215);
   QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int accepted = 0, active_constraints = 0, compared = 0, proved = 0;
@@ -134,20 +137,20 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
   for (int t = 0; t < kProblems; ++t) {
     const Problem p = RandomProblem(rng, config);
     Update(&qp, p);
-    const QpSolveOutcome outcome = ipopt.Solve(start, false, &reference);
+    const SolveOutcome outcome = ipopt.Solve(start, false, &reference);
     shortcut.ClearWorkingSet();
     const bool ok = shortcut.Solve(&s);
     if (!ok) {
       if (shortcut.proved_infeasible()) {
         ++proved;
-        EXPECT_NE(outcome.status, QpSolveStatus::kSolved) << "problem " << t;
+        EXPECT_NE(outcome.status, SolveStatus::kSolved) << "problem " << t;
       }
       continue;
     }
     ++accepted;
     EXPECT_LT(KktResidual(qp, s), 1e-8) << "problem " << t;
     active_constraints += shortcut.working_set_size();
-    if (outcome.status != QpSolveStatus::kSolved) {
+    if (outcome.status != SolveStatus::kSolved) {
       ADD_FAILURE() << "problem " << t << ": the shortcut found a KKT point, Ipopt did not";
       continue;
     }
@@ -167,16 +170,16 @@ TEST(ActiveSetQpTest, AcceptedPointsAreIpoptsSolution) {
 
 TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   std::mt19937 rng(7);
   QpPoint start = PointFor(qp), reference = PointFor(qp), s = PointFor(qp);
   int seeded = 0;
   for (int t = 0; t < 50; ++t) {
     const Problem p = RandomProblem(rng, config);
     Update(&qp, p);
-    if (ipopt.Solve(start, false, &reference).status != QpSolveStatus::kSolved) continue;
+    if (ipopt.Solve(start, false, &reference).status != SolveStatus::kSolved) continue;
     shortcut.SeedFrom(reference);
     if (shortcut.working_set_size() == 0) continue;
     ++seeded;
@@ -192,7 +195,7 @@ TEST(ActiveSetQpTest, WorkingSetSeededFromIpoptSettlesWithoutChanges) {
 // situation: the guessed set is wrong in places and must be repaired).
 TEST(ActiveSetQpTest, GivensUpdatesReachTheRefactoringSolversMinimiser) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp refactoring(qp.Condensable(), 200, WorkingSetFactor::kRefactor);
   ActiveSetQp givens_cold(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
   ActiveSetQp givens_warm(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
@@ -239,7 +242,7 @@ TEST(ActiveSetQpTest, GivensUpdatesReachTheRefactoringSolversMinimiser) {
 // factor rebuilt from that guess gives the same point.
 TEST(ActiveSetQpTest, GivensWarmStartOnTheSameProblemNeedsNoChange) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp givens(qp.Condensable(), 200, WorkingSetFactor::kGivensUpdate);
   std::mt19937 rng(5);
   QpPoint first = PointFor(qp), second = PointFor(qp);
@@ -259,9 +262,9 @@ TEST(ActiveSetQpTest, GivensWarmStartOnTheSameProblemNeedsNoChange) {
 // Both barriers inside r_infl on opposite sides: no feasible point, so no KKT point.
 TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 50);
-  IpoptQpBackend ipopt(config, &qp);
+  IpoptQpBackend ipopt(IpoptQpSettingsOf(config), qp.Condensable());
   Problem p;
   p.x0 << 0.0, 0.0, 0.5, 0.0;
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(0.5 * k * config.dt, 0.0);
@@ -273,12 +276,12 @@ TEST(ActiveSetQpTest, InfeasibleProblemIsProvedInfeasibleAsIpoptFinds) {
   EXPECT_TRUE(shortcut.proved_infeasible());
   EXPECT_EQ(s.z[0], 42.0) << "a rejected solve leaves the point untouched";
   QpPoint start = PointFor(qp), reference = PointFor(qp);
-  EXPECT_EQ(ipopt.Solve(start, false, &reference).status, QpSolveStatus::kInfeasible);
+  EXPECT_EQ(ipopt.Solve(start, false, &reference).status, SolveStatus::kInfeasible);
 }
 
 TEST(ActiveSetQpTest, ZeroBudgetAcceptsOnlyTheGuessedWorkingSet) {
   const MpcConfig config = TightConfig();
-  MpcQp qp(config);
+  MpcQp qp(config, kRInfl);
   ActiveSetQp shortcut(&qp, 0);
   Problem p;  // from rest toward a point 3 m/s away: the acceleration bounds must bind
   for (int k = 1; k <= config.horizon_steps; ++k) p.p_des.emplace_back(3.0 * k * config.dt, 0.0);
@@ -295,7 +298,7 @@ TEST(ActiveSetQpTest, SolverWithShortcutTracksLikeIpoptAlone) {
   MpcConfig with = TightConfig();
   MpcConfig without = with;
   without.active_set_changes = 0;
-  MpcSolver fast(with), reference(without);
+  MpcSolver fast(with, kRInfl), reference(without, kRInfl);
   std::vector<Eigen::Vector2d> obstacles;
   for (double x = -1.0; x <= 8.0; x += 0.05) {
     obstacles.emplace_back(x, 1.0);

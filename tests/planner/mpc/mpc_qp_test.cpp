@@ -12,6 +12,9 @@
 namespace dgap::mpc {
 namespace {
 
+/// The inflated radius of the default planner config (0.225 m · inf_ratio 1) [m].
+constexpr double kRInfl = 0.225;
+
 // A random decision vector (deterministic seed).
 Eigen::VectorXd RandomZ(int size, std::mt19937_64* rng) {
   std::uniform_real_distribution<double> u(-2.0, 2.0);
@@ -22,7 +25,7 @@ Eigen::VectorXd RandomZ(int size, std::mt19937_64* rng) {
 
 struct Fixture {
   MpcConfig config;
-  MpcQp qp{config};
+  MpcQp qp{config, kRInfl};
   State x0{0.3, -0.1, 0.5, 0.2};
   std::vector<Eigen::Vector2d> p_des;
   std::vector<Eigen::Vector2d> obstacles{{1.0, 0.2}, {1.1, 0.25}, {-0.7, 0.4}, {0.1, -1.5}};
@@ -52,7 +55,8 @@ TEST(MpcQpTest, StructureIsFixedAndFreeOfDuplicates) {
   EXPECT_EQ(f.qp.active_barriers(), 0);
   // Every inactive inequality is the trivially true 0 ≥ −1.
   Eigen::VectorXd g(f.qp.num_constraints());
-  f.qp.Constraints(Eigen::VectorXd::Ones(f.qp.num_variables()).eval().data(), g.data());
+  f.qp.Condensable().Constraints(Eigen::VectorXd::Ones(f.qp.num_variables()).eval().data(),
+                                 g.data());
   for (int row = 4 * f.config.horizon_steps; row < f.qp.num_constraints(); ++row) {
     EXPECT_EQ(g[row], 0.0);
     EXPECT_LT(f.qp.g_lower()[row], 0.0);
@@ -68,7 +72,7 @@ TEST(MpcQpTest, ConstraintRowsMatchTheirDefinitionsOnRandomPoints) {
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd z = RandomZ(f.qp.num_variables(), &rng);
     Eigen::VectorXd g(f.qp.num_constraints());
-    f.qp.Constraints(z.data(), g.data());
+    f.qp.Condensable().Constraints(z.data(), g.data());
     auto x = [&](int k) -> State {
       return k == 0 ? f.x0 : State(z.segment<4>(f.qp.StateIndex(k)));
     };
@@ -86,7 +90,7 @@ TEST(MpcQpTest, ConstraintRowsMatchTheirDefinitionsOnRandomPoints) {
       if (!f.qp.barrier_active(j)) continue;
       const Eigen::Vector2d o = f.qp.barrier_point(j);
       const Eigen::Vector2d nrm = f.qp.barrier_normal(j);
-      auto h = [&](int k) { return nrm.dot(x(k).head<2>() - o) - c.r_infl; };
+      auto h = [&](int k) { return nrm.dot(x(k).head<2>() - o) - kRInfl * c.inflation_margin; };
       for (int k = 0; k < n; ++k) {
         const int row = f.qp.BarrierRow(j, k);
         EXPECT_NEAR(g[row] - f.qp.g_lower()[row], h(k + 1) - (1 - c.barrier_gamma) * h(k), 1e-12);
@@ -107,14 +111,15 @@ TEST(MpcQpTest, BarrierPointsAreTheNearestPerBearingSector) {
     const Eigen::Vector2d n = f.qp.barrier_normal(j);
     const Eigen::Vector2d radial = (f.x0.head<2>() - o).normalized();
     EXPECT_NEAR(n.norm(), 1.0, 1e-12);
-    EXPECT_GT(n.dot(f.x0.head<2>() - o), f.config.r_infl) << "p_0 strictly inside";
+    EXPECT_GT(n.dot(f.x0.head<2>() - o), kRInfl * f.config.inflation_margin)
+        << "p_0 strictly inside";
     if (o == Eigen::Vector2d(1.0, 0.2)) {
       // The desired path passes 0.3 m below this point: the radial tangent cuts it off by
       // more than a metre; the turned one keeps it (nearly: sampled tangents) outside.
       auto worst = [&](const Eigen::Vector2d& normal) {
         double m = 1e9;
         for (const Eigen::Vector2d& d : f.p_des) m = std::min(m, normal.dot(d - o));
-        return m - f.config.r_infl;
+        return m - kRInfl * f.config.inflation_margin;
       };
       EXPECT_LT(worst(radial), -1.0);
       EXPECT_GT(worst(n), -0.02);
@@ -137,15 +142,18 @@ TEST(MpcQpTest, ObjectiveAndGradientMatchTheTrackingCost) {
     expected += w * (z.segment<2>(f.qp.StateIndex(k)) - f.p_des[k - 1]).squaredNorm();
     expected += c.r_acceleration * z.segment<2>(f.qp.InputIndex(k - 1)).squaredNorm();
   }
-  EXPECT_NEAR(f.qp.Objective(z.data()), expected, 1e-9);
+  EXPECT_NEAR(f.qp.Condensable().Objective(z.data()), expected, 1e-9);
   // Gradient against central differences (exact for a quadratic up to rounding).
   Eigen::VectorXd grad(z.size());
-  f.qp.Gradient(z.data(), grad.data());
+  f.qp.Condensable().Gradient(z.data(), grad.data());
   for (int i = 0; i < z.size(); ++i) {
     Eigen::VectorXd zp = z, zm = z;
     zp[i] += 1e-5;
     zm[i] -= 1e-5;
-    EXPECT_NEAR(grad[i], (f.qp.Objective(zp.data()) - f.qp.Objective(zm.data())) / 2e-5, 1e-6);
+    EXPECT_NEAR(
+        grad[i],
+        (f.qp.Condensable().Objective(zp.data()) - f.qp.Condensable().Objective(zm.data())) / 2e-5,
+        1e-6);
   }
 }
 

@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/dwa_controller.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/baseline_support.hpp"
 #include "dgap/tools/config_section.hpp"
 #include "dgap/tools/episode.hpp"
-#include "dgap/types.hpp"
 
 namespace dgap::tools {
 
@@ -94,17 +93,7 @@ DwaController::DwaController(const DwaControllerConfig& config)
 }
 
 void DwaController::OnScan(const Observation& obs) {
-  const sim::RobotState& robot = *obs.robot;
-  const sim::LaserScan& scan = *obs.scan;
-  const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(robot.yaw).toRotationMatrix();
-  points_W_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size() && points_W_.size() < points_W_.capacity(); ++i) {
-    const double r = scan.ranges[i];
-    if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    const Eigen::Vector2d p_R(r * std::cos(bearing), r * std::sin(bearing));
-    points_W_.push_back(robot.p_W + R_WR * p_R);
-  }
+  ScanToWorldPoints(*obs.scan, *obs.robot, &points_W_);
 }
 
 void DwaController::CutLocalPath(const Observation& obs) {
@@ -141,7 +130,7 @@ void DwaController::CutLocalPath(const Observation& obs) {
   }
 }
 
-PlanStatus DwaController::Plan(const Observation& obs) {
+PlanOutcome DwaController::Plan(const Observation& obs) {
   const sim::RobotState& robot = *obs.robot;
   points_F_.clear();
   for (const Eigen::Vector2d& q : points_W_) points_F_.push_back(q - robot.p_W);
@@ -163,11 +152,11 @@ PlanStatus DwaController::Plan(const Observation& obs) {
   switch (result.status) {
     case baselines::DwaStatus::kOk:
     case baselines::DwaStatus::kGoalReached:
-      return PlanStatus::kOk;
+      return PlanOutcome::kOk;
     case baselines::DwaStatus::kNoValidTrajectory:
-      return PlanStatus::kNoTrajectory;  // the planner's zero command is the fallback
+      return PlanOutcome::kNoTrajectory;  // the planner's zero command is the fallback
   }
-  return PlanStatus::kNoTrajectory;
+  return PlanOutcome::kNoTrajectory;
 }
 
 sim::VelocityCommand DwaController::Control(const Observation& /*obs*/) {
