@@ -21,10 +21,10 @@
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/adapters/mpc_local_controller.hpp"
+#include "dgap/tools/adapters/teb_controller.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
-#include "dgap/tools/mpc_local_controller.hpp"
-#include "dgap/tools/teb_controller.hpp"
 
 namespace {
 

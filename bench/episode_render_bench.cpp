@@ -12,7 +12,7 @@
 
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
-#include "dgap/tools/path_follower.hpp"
+#include "dgap/tools/adapters/path_follower.hpp"
 #include "dgap/tools/render_episode.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dgap/baselines/learned_policies.hpp"
-#include "dgap/tools/learned_controller.hpp"
+#include "dgap/tools/adapters/learned_controller.hpp"
 
 namespace {
 

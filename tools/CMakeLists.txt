@@ -1,7 +1,8 @@
 # The `dgap` command line, split by role. Each folder is one library whose name says what may
 # live there and what it may include (public headers keep the dgap/tools/ prefix):
 #   harness/      dgap_harness      episode loop (scheduler, metrics), records, provenance and the
-#                                   planner adapters (frames and statistics only); sim + planner
+#                                   planner adapters in src/adapters/ (frames and statistics
+#                                   only); sim + planner
 #   batch/        dgap_batch        bench, merge, check: worker processes and result files only
 #   experiments/  dgap_experiments  Experiment 1 and its figure; planner (+ render) only
 #   cli/          dgap_cli          command parsing and wiring only; links everything
@@ -10,9 +11,11 @@ if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src, headers in DIR/include.
+# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src and DIR/src/adapters, headers
+# in DIR/include.
 function(dgap_tools_library name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/adapters/*.cpp)
   add_library(${name} ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE dgap_warnings)

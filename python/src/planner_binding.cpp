@@ -13,7 +13,7 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/world.hpp"
 #include "dgap/sim/yaml_reader.hpp"
-#include "dgap/tools/dgap_controller.hpp"
+#include "dgap/tools/adapters/dgap_controller.hpp"
 
 namespace py = pybind11;
 

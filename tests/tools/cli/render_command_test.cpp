@@ -19,10 +19,10 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/adapters/path_follower.hpp"
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/episode_recorder.hpp"
-#include "dgap/tools/path_follower.hpp"
 #include "dgap/tools/render_episode.hpp"
 #include "support/test_paths.hpp"
 

@@ -8,8 +8,8 @@
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/tools/adapters/path_follower.hpp"
 #include "dgap/tools/controllers.hpp"
-#include "dgap/tools/path_follower.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/adapters/dgap_controller.hpp"
 #include "dgap/tools/controllers.hpp"
-#include "dgap/tools/dgap_controller.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "support/input_error_of.hpp"
 #include "support/test_paths.hpp"

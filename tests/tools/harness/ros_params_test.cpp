@@ -7,8 +7,8 @@
 
 #include <fstream>
 
+#include "dgap/tools/adapters/dgap_controller.hpp"
 #include "dgap/tools/controllers.hpp"
-#include "dgap/tools/dgap_controller.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::tools {

@@ -5,12 +5,12 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
-#include "dgap/tools/dgap_controller.hpp"
-#include "dgap/tools/dwa_controller.hpp"
-#include "dgap/tools/learned_controller.hpp"
-#include "dgap/tools/mpc_local_controller.hpp"
-#include "dgap/tools/path_follower.hpp"
-#include "dgap/tools/teb_controller.hpp"
+#include "dgap/tools/adapters/dgap_controller.hpp"
+#include "dgap/tools/adapters/dwa_controller.hpp"
+#include "dgap/tools/adapters/learned_controller.hpp"
+#include "dgap/tools/adapters/mpc_local_controller.hpp"
+#include "dgap/tools/adapters/path_follower.hpp"
+#include "dgap/tools/adapters/teb_controller.hpp"
 
 namespace dgap::tools {
 

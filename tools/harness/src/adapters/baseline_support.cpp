@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/baseline_support.hpp"
+#include "dgap/tools/adapters/baseline_support.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/mpc_local_controller.hpp"
+#include "dgap/tools/adapters/mpc_local_controller.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/dwa_controller.hpp"
+#include "dgap/tools/adapters/dwa_controller.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

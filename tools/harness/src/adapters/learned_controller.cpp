@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/learned_controller.hpp"
+#include "dgap/tools/adapters/learned_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/teb_controller.hpp"
+#include "dgap/tools/adapters/teb_controller.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/path_follower.hpp"
+#include "dgap/tools/adapters/path_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "dgap/tools/dgap_controller.hpp"
+#include "dgap/tools/adapters/dgap_controller.hpp"
 
 #include <gtest/gtest.h>
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dgap/baselines/teb_planner.hpp"
-#include "dgap/tools/baseline_support.hpp"
+#include "dgap/tools/adapters/baseline_support.hpp"
 #include "dgap/tools/controller.hpp"
 
 namespace dgap::tools {
