@@ -1,7 +1,7 @@
 # Install rules and the CMake / pkg-config packages (issue 19): `cmake --install build --prefix P`
-# gives P/bin/dgap, the dgap_sim and dgap_planner libraries with their headers, the package
-# dgapConfig.cmake exporting dgap::sim and dgap::planner, dgap.pc, and the data the commands read
-# (worlds, scenarios, the baseline results, the plot script) under P/share/dgap. The build tree
+# gives P/bin/dgap, the dgap_sim and dgap_planner libraries with their headers (and the
+# header-only dgap_common's), the package dgapConfig.cmake exporting dgap::sim and dgap::planner,
+# dgap.pc, and the data the commands read (worlds, scenarios, the baseline results, the plot script) under P/share/dgap. The build tree
 # gets the same data folder as links to the sources (build/share/dgap), so the binary finds its
 # data the same way in both: beside the executable, or $DGAP_DATA_DIR (tools/src/data_dir.cpp).
 include(GNUInstallDirs)
@@ -17,7 +17,7 @@ foreach(item IN LISTS DGAP_DATA_ITEMS)
 endforeach()
 
 # The headers are installed under include/; the build uses them in place.
-foreach(lib IN ITEMS sim planner)
+foreach(lib IN ITEMS common sim planner)
   set_target_properties(dgap_${lib} PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES
       "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/${lib}/include>;$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
@@ -36,7 +36,7 @@ endif()
 
 install(TARGETS dgap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # dgap_warnings is a private, compile-only dependency; the export needs it named all the same.
-install(TARGETS dgap_sim dgap_planner dgap_warnings EXPORT dgapTargets
+install(TARGETS dgap_common dgap_sim dgap_planner dgap_warnings EXPORT dgapTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 set(DGAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dgap)

@@ -3,7 +3,7 @@ file(GLOB_RECURSE DGAP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(dgap_planner ${DGAP_PLANNER_SOURCES})
 add_library(dgap::planner ALIAS dgap_planner)
 target_include_directories(dgap_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT Ceres::ceres dgap_warnings)
+target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen dgap_common PRIVATE PkgConfig::IPOPT Ceres::ceres dgap_warnings)
 
 # The learned baselines' layers are loops over independent outputs (axpy rows, convolution
 # rows); GCC's -O2 cost model ("very cheap") leaves loops of unknown length scalar. Vectorising

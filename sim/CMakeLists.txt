@@ -5,5 +5,5 @@ add_library(dgap_sim ${DGAP_SIM_SOURCES})
 add_library(dgap::sim ALIAS dgap_sim)
 target_include_directories(dgap_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dgap_sim
-  PUBLIC Eigen3::Eigen yaml-cpp
+  PUBLIC Eigen3::Eigen yaml-cpp dgap_common
   PRIVATE box2d::box2d nlohmann_json::nlohmann_json PNG::PNG dgap_warnings)

@@ -10,46 +10,39 @@ namespace {
 // Collects violations with the offending value.
 class Checker {
  public:
-  explicit Checker(std::vector<std::string>* out) : out_(out) {}
+  explicit Checker(Violations* out) : out_(out) {}
 
   template <class T>
   void Positive(const char* key, T value) {
-    if (!(value > T{0})) Fail(key, "must be > 0", value);
+    Require(value > T{0}, key, "must be > 0", value, out_);
   }
   template <class T>
   void NonNegative(const char* key, T value) {
-    if (!(value >= T{0})) Fail(key, "must be >= 0", value);
+    Require(value >= T{0}, key, "must be >= 0", value, out_);
   }
   void InRange(const char* key, double value, double lo, double hi) {
-    if (!(value >= lo && value <= hi)) {
-      std::ostringstream rule;
-      rule << "must be in [" << lo << ", " << hi << "]";
-      Fail(key, rule.str().c_str(), value);
-    }
+    std::ostringstream rule;
+    rule << "must be in [" << lo << ", " << hi << "]";
+    Require(value >= lo && value <= hi, key, rule.str(), value, out_);
   }
-  void Require(bool ok, const std::string& message) {
-    if (!ok) out_->push_back(message);
+  /// A rule relating two keys: no single value to show.
+  void Relation(bool ok, const char* key, const char* rule) {
+    if (!ok) out_->push_back({key, rule, ""});
   }
 
  private:
-  template <class T>
-  void Fail(const char* key, const char* rule, T value) {
-    std::ostringstream s;
-    s << key << ": " << rule << " (got " << value << ")";
-    out_->push_back(s.str());
-  }
-  std::vector<std::string>* out_;
+  Violations* out_;
 };
 
 }  // namespace
 
-std::vector<std::string> Validate(const PlannerConfig& c) {
-  std::vector<std::string> errors;
+Violations Validate(const PlannerConfig& c) {
+  Violations errors;
   Checker check(&errors);
   // Every field is finite; the per-field rules below add the ranges.
   VisitFields(c, [&](const char* key, const auto& value) {
     if constexpr (std::is_floating_point_v<std::remove_cvref_t<decltype(value)>>) {
-      check.Require(std::isfinite(value), std::string(key) + ": must be finite");
+      Require(std::isfinite(value), key, "must be finite", value, &errors);
     }
   });
   check.Positive("robot.robot_radius", c.robot.robot_radius);
@@ -79,12 +72,12 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   check.Positive("propagation.integrate_maxt", c.propagation.integrate_maxt);
   check.Positive("propagation.integrate_stept", c.propagation.integrate_stept);
   check.Positive("propagation.check_step", c.propagation.check_step);
-  check.Require(c.propagation.check_step <= c.propagation.integrate_stept,
-                "propagation.check_step: must be <= propagation.integrate_stept");
-  check.Require(c.propagation.integrate_stept <= c.propagation.integrate_maxt,
-                "propagation.integrate_stept: must be <= propagation.integrate_maxt");
-  check.Require(c.propagation.integrate_maxt / c.propagation.integrate_stept <= 1000.0,
-                "propagation.integrate_maxt: / integrate_stept must be <= 1000 steps");
+  check.Relation(c.propagation.check_step <= c.propagation.integrate_stept,
+                 "propagation.check_step", "must be <= propagation.integrate_stept");
+  check.Relation(c.propagation.integrate_stept <= c.propagation.integrate_maxt,
+                 "propagation.integrate_stept", "must be <= propagation.integrate_maxt");
+  check.Relation(c.propagation.integrate_maxt / c.propagation.integrate_stept <= 1000.0,
+                 "propagation.integrate_maxt", "/ integrate_stept must be <= 1000 steps");
   check.InRange("manipulation.rgc_angle", c.manipulation.rgc_angle, 0.0, 0.5 * std::numbers::pi);
   check.NonNegative("manipulation.rgc_max_pivot_speed", c.manipulation.rgc_max_pivot_speed);
   check.InRange("manipulation.goal_fraction", c.manipulation.goal_fraction, 0.0, 1.0);
@@ -107,12 +100,6 @@ std::vector<std::string> Validate(const PlannerConfig& c) {
   return errors;
 }
 
-void ValidateOrThrow(const PlannerConfig& config) {
-  const std::vector<std::string> errors = Validate(config);
-  if (errors.empty()) return;
-  std::string message = "invalid planner config:";
-  for (const std::string& e : errors) message += "\n  " + e;
-  throw std::invalid_argument(message);
-}
+void ValidateOrThrow(const PlannerConfig& config) { ThrowIfInvalid("planner", Validate(config)); }
 
 }  // namespace dgap

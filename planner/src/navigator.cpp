@@ -26,15 +26,15 @@ void PushSample(std::vector<double>* samples, double value) {
 
 }  // namespace
 
-std::vector<std::string> Validate(const NavigatorConfig& config) {
-  // Each section's messages already name their keys ("mpc.dt", "projection.r_zero"); the
-  // planner's are below the `dgap` section of the overrides.
-  std::vector<std::string> errors;
-  for (auto& e : dgap::Validate(config.planner)) errors.push_back("dgap." + e);
-  for (auto& e : mpc::Validate(config.mpc)) errors.push_back(std::move(e));
-  for (auto& e : dgap::Validate(config.projection)) errors.push_back(std::move(e));
+Violations Validate(const NavigatorConfig& config) {
+  // Keys below the overrides' sections, as ToJson and the readers name them: `dgap` (the
+  // planner), `mpc`, `projection` and `controller` (the navigator's own fields).
+  Violations errors = Prefixed("dgap", dgap::Validate(config.planner));
+  Append(Prefixed("mpc", mpc::Validate(config.mpc)), &errors);
+  Append(Prefixed("projection", dgap::Validate(config.projection)), &errors);
+  Violations own;
   auto require = [&](bool ok, const char* name, const char* rule, auto value) {
-    detail::RequireField("controller", ok, name, rule, value, &errors);
+    detail::Require(ok, name, rule, value, &own);
   };
   require(config.scan_rate > 0.0, "scan_rate", "> 0", config.scan_rate);
   require(config.plan_rate > 0.0, "plan_rate", "> 0", config.plan_rate);
@@ -47,16 +47,13 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
           config.goal_approach_range);
   require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
   require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
+  Append(Prefixed("controller", std::move(own)), &errors);
   return errors;
 }
 
 Navigator::Navigator(const NavigatorConfig& config)
     : config_(config), planner_(config.planner), solver_(config.mpc) {
-  if (const auto errors = Validate(config_); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument(all);
-  }
+  ThrowIfInvalid("navigator", Validate(config_));
   const auto points = static_cast<std::size_t>(config_.max_scan_points);
   points_W_.reserve(points);
   points_F_.reserve(points);

@@ -152,16 +152,12 @@ Eigen::Vector2d Repel(const Source& source, const ProjectionConfig& config) {
   return ClipSpeed(config.repulsion_gain * sum / count, config.v_max);
 }
 
-template <typename T>
-void Require(bool ok, const char* name, const char* rule, T value,
-             std::vector<std::string>* errors) {
-  detail::RequireField("projection", ok, name, rule, value, errors);
-}
+using detail::Require;
 
 }  // namespace
 
-std::vector<std::string> Validate(const ProjectionConfig& c) {
-  std::vector<std::string> errors;
+Violations Validate(const ProjectionConfig& c) {
+  Violations errors;
   Require(std::isfinite(c.r_unity) && c.r_unity > 0.0, "r_unity", "> 0", c.r_unity, &errors);
   Require(std::isfinite(c.r_zero) && c.r_zero > c.r_unity, "r_zero", "> r_unity", c.r_zero,
           &errors);

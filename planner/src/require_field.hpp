@@ -4,20 +4,17 @@
 // The one way the planner library's Validate() functions word a violated constraint.
 
 #include <cmath>
-#include <sstream>
 #include <string>
-#include <vector>
+
+#include "dgap/violation.hpp"
 
 namespace dgap::detail {
 
-/// Appends "<section>.<name>: must be <rule> (got <value>)" to `errors` when `ok` is false.
+/// Appends {name, "must be <rule>", value} to `out` when `ok` is false; `name` is the key below
+/// the validated config (whoever nests the config prefixes its section).
 template <typename T>
-void RequireField(const char* section, bool ok, const char* name, const char* rule, T value,
-                  std::vector<std::string>* errors) {
-  if (ok) return;
-  std::ostringstream message;
-  message << section << "." << name << ": must be " << rule << " (got " << value << ")";
-  errors->push_back(message.str());
+void Require(bool ok, const char* name, const char* rule, T value, Violations* out) {
+  dgap::Require(ok, name, std::string("must be ") + rule, value, out);
 }
 
 inline bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }

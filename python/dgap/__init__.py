@@ -6,6 +6,7 @@
 - ``run_episode``: one episode as ``dgap run`` runs it; its record as a dict.
 - ``load_results``: a ``results.jsonl`` file as records (a pandas DataFrame when available).
 - ``Planner``: the dynamic gap pipeline alone, fed NumPy scans.
+- ``planners()``: the built-in planners (name, override sections, description).
 
 Bad input raises ``ValueError`` with the C++ ``file:line: key: message`` text,
 ``FileNotFoundError`` for a missing file, ``TypeError``/``ValueError`` for a bad action.
@@ -34,10 +35,19 @@ def _find_data_dir():
 if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
     os.environ["DGAP_DATA_DIR"] = _find_data_dir()
 
-__all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "PLANNER_SECTIONS"]
+__all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "planners",
+           "PLANNER_SECTIONS"]
+
+
+def planners():
+    """The built-in planners, in display order, from the C++ registry (the one `dgap run
+    --planner` reads): a list of dicts with ``name``, ``sections`` (the ``planner:`` sections it
+    reads, as keyword overrides may name them) and ``description``."""
+    return _dgap._planners()
+
 
 #: The planner override sections a keyword override may name (as a scenario's ``planner:``).
-PLANNER_SECTIONS = ("dgap", "mpc", "projection", "controller", "dwa", "teb", "mpc_local")
+PLANNER_SECTIONS = tuple(dict.fromkeys(s for p in planners() for s in p["sections"]))
 
 
 def _existing(path, what):

@@ -61,10 +61,7 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const 
   sim::Scenario alone = scenario;
   alone.source = kOverridesName;
   alone.planner = overrides;
-  const sim::SimConfig sim_config;
-  for (const std::string& name : tools::ControllerNames()) {
-    tools::MakeController(name, alone, sim_config);
-  }
+  tools::CheckPlannerOverrides(alone, sim::SimConfig{});
   scenario.planner = Merged(scenario.planner, overrides);
   return scenario;
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/controllers.hpp"
 #include "env.hpp"
 #include "learned_binding.hpp"
 #include "planner_binding.hpp"
@@ -198,6 +199,21 @@ PYBIND11_MODULE(_dgap, m) {
       },
       py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"), py::arg("timeout"),
       py::arg("overrides_json"));
+
+  m.def(
+      "_planners",
+      [] {
+        py::list planners;
+        for (const dgap::tools::PlannerEntry& p : dgap::tools::Planners()) {
+          py::dict entry;
+          entry["name"] = p.name;
+          entry["sections"] = p.sections;
+          entry["description"] = p.description;
+          planners.append(entry);
+        }
+        return planners;
+      },
+      "The planner registry: one dict (name, sections, description) per planner.");
 
   AddPlanner(m);
   AddLearned(m);

@@ -14,6 +14,7 @@
 #include "dgap/sim/world.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/adapters/dgap_controller.hpp"
+#include "dgap/tools/config_section.hpp"
 
 namespace py = pybind11;
 
@@ -54,9 +55,8 @@ NavigatorConfig ConfigFrom(const std::string& json) {
   if (!json.empty()) {
     tools::ApplyOverrides(sim::LoadYamlString(json, "<config>"), "<config>", &config);
   }
-  std::string all;
-  for (const std::string& e : Validate(config)) all += (all.empty() ? "" : "; ") + ("planner." + e);
-  if (!all.empty()) throw sim::InputError("<config>", 0, "", all);
+  tools::ThrowIfViolated(Validate(config), "planner", "<config>",
+                         [](const std::string&) { return 0; });
   return config;
 }
 

@@ -8,6 +8,9 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 
 #include "box2d_backend.hpp"
 #include "dgap/sim/input_error.hpp"
@@ -31,49 +34,6 @@ std::string Point(const Eigen::Vector2d& p) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f)", p.x(), p.y());
   return buffer;
-}
-
-void Require(bool ok, const std::string& key, const std::string& what) {
-  if (!ok) throw InputError("", 0, key, what);
-}
-
-void ValidateConfig(const SimConfig& c) {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  const auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
-  Require(positive(c.physics_dt), "physics_dt", "must be a positive time step [s]");
-  Require(positive(c.robot.radius), "robot.radius", "must be positive [m]");
-  Require(positive(c.robot.max_speed), "robot.max_speed", "must be positive [m/s]");
-  Require(non_negative(c.robot.max_yaw_rate), "robot.max_yaw_rate", "must be >= 0 [rad/s]");
-  Require(positive(c.robot.velocity_gain), "robot.velocity_gain", "must be positive [1/s]");
-  Require(positive(c.robot.max_accel), "robot.max_accel", "must be positive [m/s^2]");
-  Require(non_negative(c.robot.max_yaw_accel), "robot.max_yaw_accel", "must be >= 0 [rad/s^2]");
-  Require(c.laser.beams > 0, "laser.beams", "must be at least 1");
-  Require(non_negative(c.laser.range_min), "laser.range_min", "must be >= 0 [m]");
-  Require(positive(c.laser.range_max) && c.laser.range_max > c.laser.range_min, "laser.range_max",
-          "must be positive and above range_min [m]");
-  Require(non_negative(c.laser.noise_stddev), "laser.noise_stddev", "must be >= 0 [m]");
-  const PedestrianConfig& p = c.pedestrians;
-  Require(non_negative(p.v0), "pedestrians.v0", "must be >= 0 [m/s]");
-  Require(positive(p.run_factor), "pedestrians.run_factor", "must be positive");
-  Require(p.run_toggle_probability >= 0.0 && p.run_toggle_probability <= 1.0,
-          "pedestrians.run_toggle_probability", "must be in [0, 1]");
-  Require(positive(p.run_toggle_period), "pedestrians.run_toggle_period", "must be positive [s]");
-  Require(positive(p.tau), "pedestrians.tau", "must be positive [s]");
-  Require(positive(p.arrival_radius), "pedestrians.arrival_radius", "must be positive [m]");
-  Require(positive(p.radius), "pedestrians.radius", "must be positive [m]");
-  Require(positive(p.leg_radius), "pedestrians.leg_radius", "must be positive [m]");
-  Require(non_negative(p.leg_offset), "pedestrians.leg_offset", "must be >= 0 [m]");
-  Require(positive(p.neighbour_range), "pedestrians.neighbour_range", "must be positive [m]");
-  Require(positive(p.stuck_period), "pedestrians.stuck_period", "must be positive [s]");
-  Require(p.stuck_window >= 0 && p.stuck_window <= PedestrianConfig::kMaxStuckWindow,
-          "pedestrians.stuck_window",
-          "must be an integer in [0, " + std::to_string(PedestrianConfig::kMaxStuckWindow) +
-              "] (0 = off)");
-  Require(non_negative(p.stuck_mean_speed_sq), "pedestrians.stuck_mean_speed_sq",
-          "must be >= 0 [m^2/s^2]");
-  Require(non_negative(p.stuck_backoff), "pedestrians.stuck_backoff", "must be >= 0 [s]");
-  Require(!p.plan_around_walls, "pedestrians.plan_around_walls",
-          "is not implemented yet: pedestrians walk straight at their waypoint; set it to false");
 }
 
 /// Throws unless p is inside the map extent, not inside a wall (an occupied grid cell, when the
@@ -250,8 +210,83 @@ struct World::Impl {
   bool new_contact{false};  // `event` began in the last step
 };
 
+namespace {
+
+enum class Rule { kPositive, kNonNegative, kUnitInterval };
+
+/// The rule of every real-valued field, by its VisitFields key (the others are checked below).
+constexpr std::pair<std::string_view, Rule> kRealRules[] = {
+    {"physics_dt", Rule::kPositive},
+    {"robot.radius", Rule::kPositive},
+    {"robot.max_speed", Rule::kPositive},
+    {"robot.max_yaw_rate", Rule::kNonNegative},
+    {"robot.velocity_gain", Rule::kPositive},
+    {"robot.max_accel", Rule::kPositive},
+    {"robot.max_yaw_accel", Rule::kNonNegative},
+    {"laser.range_min", Rule::kNonNegative},
+    {"laser.noise_stddev", Rule::kNonNegative},
+    {"pedestrians.v0", Rule::kNonNegative},
+    {"pedestrians.run_factor", Rule::kPositive},
+    {"pedestrians.run_toggle_probability", Rule::kUnitInterval},
+    {"pedestrians.run_toggle_period", Rule::kPositive},
+    {"pedestrians.tau", Rule::kPositive},
+    {"pedestrians.arrival_radius", Rule::kPositive},
+    {"pedestrians.radius", Rule::kPositive},
+    {"pedestrians.leg_radius", Rule::kPositive},
+    {"pedestrians.leg_offset", Rule::kNonNegative},
+    {"pedestrians.social_factor", Rule::kNonNegative},
+    {"pedestrians.obstacle_factor", Rule::kNonNegative},
+    {"pedestrians.random_factor", Rule::kNonNegative},
+    {"pedestrians.neighbour_range", Rule::kPositive},
+    {"pedestrians.stuck_period", Rule::kPositive},
+    {"pedestrians.stuck_mean_speed_sq", Rule::kNonNegative},
+    {"pedestrians.stuck_backoff", Rule::kNonNegative},
+};
+
+void CheckReal(std::string_view key, double x, Violations* v) {
+  for (const auto& [name, rule] : kRealRules) {
+    if (name != key) continue;
+    switch (rule) {
+      case Rule::kPositive:
+        return Require(std::isfinite(x) && x > 0.0, key, "must be > 0", x, v);
+      case Rule::kNonNegative:
+        return Require(std::isfinite(x) && x >= 0.0, key, "must be >= 0", x, v);
+      case Rule::kUnitInterval:
+        return Require(x >= 0.0 && x <= 1.0, key, "must be in [0, 1]", x, v);
+    }
+  }
+}
+
+}  // namespace
+
+Violations Validate(const SimConfig& c) {
+  Violations v;
+  VisitFields(c, [&](std::string_view key, const auto& value) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(value)>, double>) {
+      CheckReal(key, value, &v);
+    }
+  });
+  Require(c.laser.beams > 0, "laser.beams", "must be > 0", c.laser.beams, &v);
+  Require(std::isfinite(c.laser.range_max) && c.laser.range_max > c.laser.range_min,
+          "laser.range_max", "must be > laser.range_min", c.laser.range_max, &v);
+  const PedestrianConfig& p = c.pedestrians;
+  Require(p.stuck_window >= 0 && p.stuck_window <= PedestrianConfig::kMaxStuckWindow,
+          "pedestrians.stuck_window",
+          "must be in [0, " + std::to_string(PedestrianConfig::kMaxStuckWindow) + "] (0 = off)",
+          p.stuck_window, &v);
+  Require(!p.plan_around_walls, "pedestrians.plan_around_walls",
+          "must be false (not implemented yet: pedestrians walk straight at their waypoint)",
+          p.plan_around_walls, &v);
+  return v;
+}
+
 World::World(const StaticMap& map, const Scenario& scenario, const SimConfig& config) {
-  ValidateConfig(config);
+  if (const Violations violations = Validate(config); !violations.empty()) {
+    // The readers validate first and name the origin; this guards other callers.
+    std::string all;
+    for (const Violation& v : violations) all += (all.empty() ? "" : "; ") + ToString(v);
+    throw InputError("", 0, "", "invalid simulator config: " + all);
+  }
   auto walls = std::make_unique<WallIndex>(map.walls, map.min, map.max, kWallCellSize);
   ValidateGeometry(map, *walls, scenario, config);
   impl_ = std::make_unique<Impl>(map, scenario, config, std::move(walls));

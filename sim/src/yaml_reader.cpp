@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -129,6 +130,29 @@ InputError::InputError(const std::string& file, int line, const std::string& key
       line_(line),
       key_(key),
       message_(what) {}
+
+namespace {
+
+std::string Lines(const std::vector<InputError>& each) {
+  assert(!each.empty());
+  std::string all;
+  for (const InputError& e : each) all += (all.empty() ? "" : "\n") + std::string(e.what());
+  return all;
+}
+
+}  // namespace
+
+InputError::InputError(std::vector<InputError> each)
+    : std::runtime_error(Lines(each)),
+      file_(each.front().file()),
+      line_(each.front().line()),
+      key_(each.front().key()),
+      message_(each.front().message()),
+      each_(each.size() > 1 ? std::move(each) : std::vector<InputError>{}) {}
+
+std::vector<InputError> InputError::Each() const {
+  return each_.empty() ? std::vector<InputError>{*this} : each_;
+}
 
 int LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();

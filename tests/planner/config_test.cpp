@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
+
 namespace dgap {
 namespace {
 
@@ -40,11 +43,15 @@ TEST(ConfigTest, EveryViolationIsListedWithKeyRuleAndValue) {
   PlannerConfig config;
   config.robot.robot_radius = -1.0;
   config.propagation.check_step = 2.0 * config.propagation.integrate_stept;
-  const auto errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0], "robot.robot_radius: must be > 0 (got -1)");
   EXPECT_NE(errors[1].find("propagation.check_step: must be <="), std::string::npos) << errors[1];
   EXPECT_THROW(ValidateOrThrow(config), std::invalid_argument);
+}
+
+TEST(PlannerConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(PlannerConfig{}, [](const PlannerConfig& c) { return Validate(c); });
 }
 
 }  // namespace

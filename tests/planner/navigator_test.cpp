@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "support/scan_fixtures.hpp"
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
 
 namespace dgap {
 namespace {
@@ -66,7 +68,7 @@ TEST(NavigatorTest, ValidateNamesEveryViolationWithItsKeyPath) {
   config.projection.r_zero = -1.0;
   config.mpc_every = 0;
   config.planner.robot.robot_radius = -1.0;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   auto has = [&](const std::string& text) {
     for (const auto& e : errors) {
       if (e.find(text) != std::string::npos) return true;
@@ -77,6 +79,10 @@ TEST(NavigatorTest, ValidateNamesEveryViolationWithItsKeyPath) {
   EXPECT_TRUE(has("controller.mpc_every: must be >= 1 (got 0)"));
   EXPECT_TRUE(has("dgap.robot.robot_radius: must be > 0 (got -1)"));
   EXPECT_THROW(Navigator{config}, std::invalid_argument);
+}
+
+TEST(NavigatorConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(NavigatorConfig{}, [](const NavigatorConfig& c) { return Validate(c); }, "controller.");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/scan_fixtures.hpp"
+#include "support/violation_messages.hpp"
 
 namespace dgap {
 namespace {
@@ -337,7 +338,7 @@ TEST(PlannerTest, LocalWaypointKeepsItsSightLineClearOfADoorPost) {
 TEST(PlannerTest, SightLineFactorIsValidated) {
   PlannerConfig config;
   config.trajectory.sight_line_factor = -0.5;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("trajectory.sight_line_factor"), std::string::npos);
 }

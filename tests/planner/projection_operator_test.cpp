@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/projection_operator.hpp"
+#include "support/config_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -306,6 +307,10 @@ TEST(ProjectionConfigTest, ValidateReportsEveryViolation) {
   const ProjectionConfig bad{.r_unity = 1.0, .r_zero = 0.5, .v_max = 0.0};
   EXPECT_EQ(Validate(bad).size(), 2u);
   EXPECT_EQ(Validate(ProjectionConfig{.escape_horizon = -1.0}).size(), 1u);
+}
+
+TEST(ProjectionConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(ProjectionConfig{}, [](const ProjectionConfig& c) { return Validate(c); });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ import json
 import math
 import os
 import pathlib
+import subprocess
 import sys
 import types
 
@@ -316,3 +317,33 @@ def test_arena_scenario_with_map():
     env = dgap.Env(scenario, map=ARENA / "maps" / "factory" / "map.yaml")
     obs, _ = env.reset()
     assert obs["scan"].shape == (512,)
+
+
+def test_planners_are_the_registry_the_cli_help_and_the_override_sections_read():
+    listed = dgap.planners()
+    names = [p["name"] for p in listed]
+    assert names[:2] == ["dgap", "pgap"] and len(set(names)) == len(names)
+    assert all(p["description"] for p in listed)
+    sections = tuple(dict.fromkeys(s for p in listed for s in p["sections"]))
+    assert dgap.PLANNER_SECTIONS == sections
+    binary = pathlib.Path(dgap._dgap.__file__).resolve().parents[2] / "tools" / "dgap"
+    if not binary.exists():
+        pytest.skip("no dgap binary beside the package")
+    help_text = subprocess.run([str(binary), "run", "--help"], capture_output=True, text=True,
+                               check=True).stdout
+    help_names = [line.split()[0] for line in help_text.splitlines()
+                  if line.startswith("  ") and line.split()
+                  and line.split()[0] in names + ["x"] and len(line.split()) > 2]
+    assert help_names == names
+    bad = subprocess.run([str(binary), "run", str(ROOT / "scenarios/empty/empty_00.yaml"),
+                          "--planner", "x"], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert f"unknown planner 'x'; available: {', '.join(names)}" in bad.stderr
+
+
+def test_every_override_section_is_accepted_and_a_misspelt_one_named():
+    scenario = ROOT / "scenarios" / "empty" / "empty_00.yaml"
+    for section in dgap.PLANNER_SECTIONS:
+        dgap.Env(scenario, **{section: {}})
+    with pytest.raises(ValueError, match="planner.dgapp: unknown key"):
+        dgap.Env(scenario, dgapp={})

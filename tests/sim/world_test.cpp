@@ -15,6 +15,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/random.hpp"
+#include "support/config_checks.hpp"
 
 // Counts heap allocations so tests can check that the steady-state loop does not allocate.
 namespace {
@@ -447,6 +448,10 @@ TEST(WorldValidationTest, RejectsImpossibleGeometryNamingTheKey) {
     EXPECT_EQ(e.key(), "robot.start");
   }
   EXPECT_NO_THROW(World(with_grid, Robot({1.5, 1.5}), SimConfig{}));
+}
+
+TEST(SimConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(SimConfig{}, [](const SimConfig& c) { return Validate(c); });
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "dgap/violation.hpp"
+
 namespace dgap {
 
 /// How the planner models the motion of gaps.
@@ -180,9 +182,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("scoring.agent_min_speed", c.scoring.agent_min_speed);
 }
 
-/// Every violation of the config's constraints, as messages naming the key, the rule and the
-/// offending value ("robot.robot_radius must be > 0 (got -1)"). Empty when valid.
-std::vector<std::string> Validate(const PlannerConfig& config);
+/// Every violation of the config's constraints, keys as VisitFields names them
+/// ({"robot.robot_radius", "must be > 0", "-1"}). Empty when valid.
+Violations Validate(const PlannerConfig& config);
 
 /// Throws std::invalid_argument listing every violation, one per line, if any.
 void ValidateOrThrow(const PlannerConfig& config);

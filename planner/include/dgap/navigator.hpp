@@ -22,6 +22,7 @@
 #include "dgap/mpc/mpc_solver.hpp"
 #include "dgap/planner.hpp"
 #include "dgap/projection_operator.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap {
 
@@ -67,9 +68,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("max_timing_samples", c.max_timing_samples);
 }
 
-/// Every violated constraint of every section, each with its full key path below the
-/// planner overrides ("projection.r_zero: must be > r_unity (got -1)"); empty if valid.
-std::vector<std::string> Validate(const NavigatorConfig& config);
+/// Every violated constraint of every section, each with its key path below the planner
+/// overrides ({"projection.r_zero", "must be > r_unity", "-1"}); empty if valid.
+Violations Validate(const NavigatorConfig& config);
 
 /// What the navigator observes at one instant. Views only: the caller owns the data.
 struct NavigatorInput {

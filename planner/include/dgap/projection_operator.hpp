@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dgap/types.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap {
 
@@ -57,8 +58,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("escape_agent_width", c.escape_agent_width);
 }
 
-/// Every violated constraint on `config` (empty if valid).
-std::vector<std::string> Validate(const ProjectionConfig& config);
+/// Every violated constraint on `config`, keys as VisitFields names them (empty if valid).
+Violations Validate(const ProjectionConfig& config);
 
 // ScanView (a laser scan in R) is the planner-wide type of dgap/types.hpp.
 

@@ -5,8 +5,9 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "../require_field.hpp"
 
 namespace dgap::baselines {
 
@@ -52,59 +53,46 @@ double InflationCost(const DwaConfig& c, double d) {
   return kMaxInflatedCost * std::exp(-c.cost_scaling_factor * (d - c.robot_radius));
 }
 
-template <class T>
-std::string Violation(const char* key, const char* rule, T value) {
-  std::ostringstream os;
-  os << key << ": must be " << rule << " (got " << value << ")";
-  return os.str();
-}
+using detail::Require;
 
 }  // namespace
 
-std::vector<std::string> Validate(const DwaConfig& c) {
-  std::vector<std::string> e;
-  auto positive = [&](const char* key, double v) {
-    if (!(v > 0.0)) e.push_back(Violation(key, "> 0", v));
-  };
-  auto non_negative = [&](const char* key, double v) {
-    if (!(v >= 0.0)) e.push_back(Violation(key, ">= 0", v));
-  };
-  if (!(c.min_vel_x <= c.max_vel_x))
-    e.push_back(Violation("min_vel_x", "<= max_vel_x", c.min_vel_x));
-  if (!(c.min_vel_y <= c.max_vel_y))
-    e.push_back(Violation("min_vel_y", "<= max_vel_y", c.min_vel_y));
+Violations Validate(const DwaConfig& c) {
+  Violations e;
+  auto positive = [&](const char* key, double v) { Require(v > 0.0, key, "> 0", v, &e); };
+  auto non_negative = [&](const char* key, double v) { Require(v >= 0.0, key, ">= 0", v, &e); };
+  Require(c.min_vel_x <= c.max_vel_x, "min_vel_x", "<= max_vel_x", c.min_vel_x, &e);
+  Require(c.min_vel_y <= c.max_vel_y, "min_vel_y", "<= max_vel_y", c.min_vel_y, &e);
   positive("max_vel_trans", c.max_vel_trans);
   non_negative("min_vel_trans", c.min_vel_trans);
-  if (!(c.min_vel_trans < c.max_vel_trans)) {
-    e.push_back(Violation("min_vel_trans", "< max_vel_trans", c.min_vel_trans));
-  }
+  Require(c.min_vel_trans < c.max_vel_trans, "min_vel_trans", "< max_vel_trans", c.min_vel_trans,
+          &e);
   positive("acc_lim_x", c.acc_lim_x);
   positive("acc_lim_y", c.acc_lim_y);
   positive("controller_frequency", c.controller_frequency);
   positive("sim_time", c.sim_time);
   positive("sim_granularity", c.sim_granularity);
-  if (c.vx_samples < 1) e.push_back(Violation("vx_samples", ">= 1", c.vx_samples));
-  if (c.vy_samples < 1) e.push_back(Violation("vy_samples", ">= 1", c.vy_samples));
+  Require(c.vx_samples >= 1, "vx_samples", ">= 1", c.vx_samples, &e);
+  Require(c.vy_samples >= 1, "vy_samples", ">= 1", c.vy_samples, &e);
   non_negative("path_distance_bias", c.path_distance_bias);
   non_negative("goal_distance_bias", c.goal_distance_bias);
   non_negative("occdist_scale", c.occdist_scale);
   non_negative("oscillation_reset_dist", c.oscillation_reset_dist);
   non_negative("scaling_speed", c.scaling_speed);
-  if (!(c.scaling_speed < c.max_vel_trans)) {
-    e.push_back(Violation("scaling_speed", "< max_vel_trans", c.scaling_speed));
-  }
+  Require(c.scaling_speed < c.max_vel_trans, "scaling_speed", "< max_vel_trans", c.scaling_speed,
+          &e);
   non_negative("max_scaling_factor", c.max_scaling_factor);
   positive("robot_radius", c.robot_radius);
-  if (!(c.inflation_radius >= c.robot_radius)) {
-    e.push_back(Violation("inflation_radius", ">= robot_radius", c.inflation_radius));
-  }
+  Require(c.inflation_radius >= c.robot_radius, "inflation_radius", ">= robot_radius",
+          c.inflation_radius, &e);
   non_negative("cost_scaling_factor", c.cost_scaling_factor);
   non_negative("xy_goal_tolerance", c.xy_goal_tolerance);
   positive("local_costmap_resolution", c.local_costmap_resolution);
   if (!(c.local_costmap_size >= 2.0 * c.local_costmap_resolution)) {
-    e.push_back(Violation("local_costmap_size", ">= 2 cells", c.local_costmap_size));
-  } else if (LocalGridCells(c) > 2000) {
-    e.push_back(Violation("local_costmap_size", "<= 2000 cells per side", c.local_costmap_size));
+    Require(false, "local_costmap_size", ">= 2 cells", c.local_costmap_size, &e);
+  } else {
+    Require(LocalGridCells(c) <= 2000, "local_costmap_size", "<= 2000 cells per side",
+            c.local_costmap_size, &e);
   }
   return e;
 }
@@ -126,11 +114,7 @@ const char* ToString(DwaStatus status) {
 }
 
 DwaPlanner::DwaPlanner(const DwaConfig& config) : config_(config) {
-  if (const auto errors = Validate(config_); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument(all);
-  }
+  ThrowIfInvalid("DWA", Validate(config_));
   // Up to max(2, n) lattice values plus an inserted zero per axis.
   vx_.reserve(static_cast<std::size_t>(std::max(2, config_.vx_samples) + 1));
   vy_.reserve(static_cast<std::size_t>(std::max(2, config_.vy_samples) + 1));

@@ -18,11 +18,7 @@
 namespace dgap::baselines {
 namespace {
 
-template <typename T>
-void Require(bool ok, const char* name, const char* rule, T value,
-             std::vector<std::string>* errors) {
-  detail::RequireField("mpc_local", ok, name, rule, value, errors);
-}
+using detail::Require;
 
 constexpr auto Positive = detail::PositiveFinite;
 constexpr auto NonNegative = detail::NonNegativeFinite;
@@ -78,8 +74,8 @@ void AssignSlots(std::span<const Eigen::Vector2d> previous,
 
 }  // namespace
 
-std::vector<std::string> Validate(const MpcLocalConfig& c) {
-  std::vector<std::string> e;
+Violations Validate(const MpcLocalConfig& c) {
+  Violations e;
   Require(c.grid_size_ref >= 1 && c.grid_size_ref <= 100, "grid_size_ref", "in [1, 100]",
           c.grid_size_ref, &e);
   Require(Positive(c.dt_ref), "dt_ref", "> 0", c.dt_ref, &e);
@@ -195,12 +191,7 @@ struct MpcLocalPlanner::Problem {
 namespace {
 
 const MpcLocalConfig& Validated(const MpcLocalConfig& config) {
-  const std::vector<std::string> errors = Validate(config);
-  if (!errors.empty()) {
-    std::string message = "invalid MPC local planner config:";
-    for (const std::string& e : errors) message += "\n  " + e;
-    throw std::invalid_argument(message);
-  }
+  ThrowIfInvalid("MPC local planner", Validate(config));
   return config;
 }
 

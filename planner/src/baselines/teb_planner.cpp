@@ -15,11 +15,7 @@
 namespace dgap::baselines {
 namespace {
 
-template <typename T>
-void Require(bool ok, const char* name, const char* rule, T value,
-             std::vector<std::string>* errors) {
-  detail::RequireField("teb", ok, name, rule, value, errors);
-}
+using detail::Require;
 
 constexpr auto Positive = detail::PositiveFinite;
 constexpr auto NonNegative = detail::NonNegativeFinite;
@@ -29,12 +25,7 @@ Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
 }
 
 const TebConfig& Validated(const TebConfig& config) {
-  const std::vector<std::string> errors = Validate(config);
-  if (!errors.empty()) {
-    std::string message = "invalid TEB config:";
-    for (const std::string& e : errors) message += "\n  " + e;
-    throw std::invalid_argument(message);
-  }
+  ThrowIfInvalid("TEB", Validate(config));
   return config;
 }
 
@@ -51,8 +42,8 @@ constexpr int kResizePasses = 3;
 
 }  // namespace
 
-std::vector<std::string> Validate(const TebConfig& c) {
-  std::vector<std::string> e;
+Violations Validate(const TebConfig& c) {
+  Violations e;
   Require(Positive(c.dt_ref), "dt_ref", "> 0", c.dt_ref, &e);
   Require(NonNegative(c.dt_hysteresis) && c.dt_hysteresis < c.dt_ref, "dt_hysteresis",
           "in [0, dt_ref)", c.dt_hysteresis, &e);

@@ -9,19 +9,15 @@
 namespace dgap::mpc {
 namespace {
 
-template <typename T>
-void Require(bool ok, const char* name, const char* rule, T value,
-             std::vector<std::string>* errors) {
-  detail::RequireField("mpc", ok, name, rule, value, errors);
-}
+using detail::Require;
 
 using detail::NonNegativeFinite;
 using detail::PositiveFinite;
 
 }  // namespace
 
-std::vector<std::string> Validate(const MpcConfig& c) {
-  std::vector<std::string> errors;
+Violations Validate(const MpcConfig& c) {
+  Violations errors;
   Require(c.horizon_steps > 0 && c.horizon_steps <= 200, "horizon_steps", "in [1, 200]",
           c.horizon_steps, &errors);
   Require(PositiveFinite(c.dt), "dt", "> 0", c.dt, &errors);

@@ -32,12 +32,7 @@ Eigen::Vector2d ClipBox(const Eigen::Vector2d& v, double limit) {
 }
 
 const MpcConfig& Validated(const MpcConfig& config) {
-  const std::vector<std::string> errors = Validate(config);
-  if (!errors.empty()) {
-    std::string message = "invalid MPC config:";
-    for (const std::string& e : errors) message += "\n  " + e;
-    throw std::invalid_argument(message);
-  }
+  ThrowIfInvalid("MPC", Validate(config));
   return config;
 }
 

@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
+
 namespace dgap::baselines {
 namespace {
 
@@ -156,7 +159,7 @@ TEST(DwaPlannerTest, ValidateNamesEveryViolation) {
   config.sim_time = -1.0;
   config.vx_samples = 0;
   config.inflation_radius = 0.1;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 3u);
   std::string all;
   for (const std::string& e : errors) all += e + "\n";
@@ -165,6 +168,10 @@ TEST(DwaPlannerTest, ValidateNamesEveryViolation) {
   }
   EXPECT_THROW(DwaPlanner{config}, std::invalid_argument);
   EXPECT_TRUE(Validate(DwaConfig{}).empty());
+}
+
+TEST(DwaConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(DwaConfig{}, [](const DwaConfig& c) { return Validate(c); });
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "support/baseline_scenes.hpp"
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -227,11 +229,15 @@ TEST(MpcLocalPlannerTest, ValidateNamesEveryViolation) {
   config.dt_ref = -1.0;
   config.weight_velocity = 0.0;
   config.active_set_changes = -1;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   EXPECT_EQ(errors.size(), 4u);
-  EXPECT_NE(errors.front().find("mpc_local.grid_size_ref"), std::string::npos);
+  EXPECT_NE(errors.front().find("grid_size_ref"), std::string::npos);
   EXPECT_THROW(MpcLocalPlanner{config}, std::invalid_argument);
   EXPECT_TRUE(Validate(MpcLocalConfig{}).empty());
+}
+
+TEST(MpcLocalConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(MpcLocalConfig{}, [](const MpcLocalConfig& c) { return Validate(c); });
 }
 
 }  // namespace

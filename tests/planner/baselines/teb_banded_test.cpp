@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../../../planner/src/baselines/teb_band.hpp"
+#include "support/violation_messages.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -208,9 +209,9 @@ TEST(TebBandedSolverTest, AnEmptyBandIsAFailureAndTheConfigNamesTheSolver) {
   TebSolver solver(config, &band);
   EXPECT_EQ(solver.Solve().status, SolveStatus::kFailed);
   config.solver = "g2o";
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], "teb.solver: must be banded or ceres (got g2o)");
+  EXPECT_EQ(errors[0], "solver: must be banded or ceres (got g2o)");
 }
 
 // Σ over the free poses and their associated points of the two obstacle penalties, weights as
@@ -288,11 +289,11 @@ TEST(TebBandedSolverTest, TheNewObstacleOptionsAreValidated) {
   config.inflation_dist = -0.1;
   config.weight_inflation = -1.0;
   config.weight_adapt_factor = 0.5;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_EQ(errors[0], "teb.inflation_dist: must be >= 0 (got -0.1)");
-  EXPECT_EQ(errors[1], "teb.weight_inflation: must be >= 0 (got -1)");
-  EXPECT_EQ(errors[2], "teb.weight_adapt_factor: must be in [1, 100] (got 0.5)");
+  EXPECT_EQ(errors[0], "inflation_dist: must be >= 0 (got -0.1)");
+  EXPECT_EQ(errors[1], "weight_inflation: must be >= 0 (got -1)");
+  EXPECT_EQ(errors[2], "weight_adapt_factor: must be in [1, 100] (got 0.5)");
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include "../../../planner/src/baselines/teb_band.hpp"
 #include "support/baseline_scenes.hpp"
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -153,12 +155,12 @@ TEST(TebPlannerTest, ValidateNamesEveryViolation) {
   config.max_number_classes = 0;
   config.selection_cost_hysteresis = -1.0;
   config.roadmap_graph_no_samples = 100;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 6u);
-  EXPECT_NE(errors[3].find("teb.max_number_classes"), std::string::npos);
-  EXPECT_NE(errors[4].find("teb.selection_cost_hysteresis"), std::string::npos);
-  EXPECT_NE(errors[5].find("teb.roadmap_graph_no_samples"), std::string::npos);
-  EXPECT_NE(errors.front().find("teb.dt_hysteresis"), std::string::npos);
+  EXPECT_NE(errors[3].find("max_number_classes"), std::string::npos);
+  EXPECT_NE(errors[4].find("selection_cost_hysteresis"), std::string::npos);
+  EXPECT_NE(errors[5].find("roadmap_graph_no_samples"), std::string::npos);
+  EXPECT_NE(errors.front().find("dt_hysteresis"), std::string::npos);
   EXPECT_THROW(TebPlanner{config}, std::invalid_argument);
   EXPECT_TRUE(Validate(TebConfig{}).empty());
 }
@@ -351,6 +353,10 @@ TEST(TebPlannerTest, GridAssociationEqualsTheScanOfEveryPoint) {
     }
     EXPECT_GT(associated, 20);
   }
+}
+
+TEST(TebConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(TebConfig{}, [](const TebConfig& c) { return Validate(c); });
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "support/violation_messages.hpp"
+#include "support/config_checks.hpp"
+
 namespace dgap::mpc {
 namespace {
 
@@ -19,22 +22,22 @@ TEST(MpcConfigTest, ValidateReportsEveryViolation) {
   config.dt = -0.5;
   config.barrier_gamma = 1.5;
   config.r_acceleration = 0.0;
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 4u);
-  EXPECT_EQ(errors[0], "mpc.horizon_steps: must be in [1, 200] (got 0)");
-  EXPECT_EQ(errors[1].rfind("mpc.dt: must be > 0", 0), 0u) << errors[1];
-  EXPECT_EQ(errors[2].rfind("mpc.r_acceleration: must be > 0", 0), 0u) << errors[2];
-  EXPECT_EQ(errors[3].rfind("mpc.barrier_gamma: must be in (0, 1]", 0), 0u) << errors[3];
+  EXPECT_EQ(errors[0], "horizon_steps: must be in [1, 200] (got 0)");
+  EXPECT_EQ(errors[1].rfind("dt: must be > 0", 0), 0u) << errors[1];
+  EXPECT_EQ(errors[2].rfind("r_acceleration: must be > 0", 0), 0u) << errors[2];
+  EXPECT_EQ(errors[3].rfind("barrier_gamma: must be in (0, 1]", 0), 0u) << errors[3];
 }
 
 TEST(MpcConfigTest, NonFiniteValuesAreViolations) {
   MpcConfig config;
   config.v_max = std::numeric_limits<double>::infinity();
   config.tol = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<std::string> errors = Validate(config);
+  const std::vector<std::string> errors = dgap::test::Messages(Validate(config));
   ASSERT_EQ(errors.size(), 2u);
-  EXPECT_EQ(errors[0].rfind("mpc.v_max: ", 0), 0u) << errors[0];
-  EXPECT_EQ(errors[1].rfind("mpc.tol: ", 0), 0u) << errors[1];
+  EXPECT_EQ(errors[0].rfind("v_max: ", 0), 0u) << errors[0];
+  EXPECT_EQ(errors[1].rfind("tol: ", 0), 0u) << errors[1];
 }
 
 TEST(MpcConfigTest, VisitFieldsListsEveryFieldOnceAndReachesIt) {
@@ -52,6 +55,10 @@ TEST(MpcConfigTest, VisitFieldsListsEveryFieldOnceAndReachesIt) {
   EXPECT_EQ(config.horizon_steps, 0);
   EXPECT_EQ(config.tol, 0.0);
   EXPECT_FALSE(Validate(config).empty());
+}
+
+TEST(MpcConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(MpcConfig{}, [](const MpcConfig& c) { return Validate(c); });
 }
 
 }  // namespace

@@ -84,7 +84,7 @@ TEST(ListEpisodes, RejectsBadInputNamingIt) {
   EXPECT_THAT(InputErrorOf([&] {
                 ListEpisodes({{x, ""}}, {"path", "warp"}, 1);
               }),
-              HasSubstr("unknown planner 'warp' (known: dgap"));
+              HasSubstr("unknown planner 'warp'; available: dgap"));
   EXPECT_THAT(InputErrorOf([&] { ListEpisodes({{x, ""}}, {"path"}, 0); }), HasSubstr("--trials"));
 }
 

@@ -26,7 +26,7 @@ TEST(BenchCli, BadInputIsAClearErrorWithExitCode2) {
     std::string args;
     std::string message;
   } cases[] = {
-      {"--planners nope --out " + dir + "/o", "unknown planner 'nope' (known: "},
+      {"--planners nope --out " + dir + "/o", "unknown planner 'nope'; available: "},
       {"--shard 0/3 --out " + dir + "/o", "--shard: '0/3' is not K/N"},
       {"--shard 2 --out " + dir + "/o", "--shard"},
       {"--worlds atlantis --out " + dir + "/o", "unknown world 'atlantis'"},

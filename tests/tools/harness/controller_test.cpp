@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "support/violation_messages.hpp"
+
 namespace dgap::tools {
 namespace {
 
@@ -25,9 +27,10 @@ TEST(ControllerTest, DefaultRatesAreValidAtTheDefaultStep) {
 }
 
 TEST(ControllerTest, ValidateNamesEveryRateThatIsNotWholeSteps) {
-  const std::vector<std::string> errors = Validate(ControllerRates{30.0, 0.0, 7.0}, 0.005);
+  const std::vector<std::string> errors =
+      test::Messages(Validate(ControllerRates{30.0, 0.0, 7.0}, 0.005));
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_EQ(errors[0].rfind("scan_rate: must be positive", 0), 0u) << errors[0];
+  EXPECT_EQ(errors[0].rfind("scan_rate: must be > 0", 0), 0u) << errors[0];
   EXPECT_EQ(errors[1].rfind("plan_rate: ", 0), 0u) << errors[1];
   EXPECT_EQ(errors[2].rfind("control_rate: ", 0), 0u) << errors[2];
 }

@@ -11,6 +11,7 @@
 #include "dgap/tools/adapters/path_follower.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "support/test_paths.hpp"
+#include "support/config_checks.hpp"
 
 namespace dgap::tools {
 namespace {
@@ -191,6 +192,11 @@ TEST(EpisodeTest, SummariseGivesMeanP95Max) {
   EXPECT_DOUBLE_EQ(s.p95, 95.0);
   EXPECT_DOUBLE_EQ(s.max, 100.0);
   EXPECT_EQ(s.count, 100);
+}
+
+TEST(EpisodeConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
+  dgap::test::ExpectEveryFieldValidated(EpisodeConfig{},
+                                  [](const EpisodeConfig& c) { return Validate(c, 0.005); });
 }
 
 }  // namespace

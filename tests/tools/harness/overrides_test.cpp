@@ -40,7 +40,10 @@ std::string RunError(const Overrides& overrides, const std::string& planner = "d
     sim::SimConfig sim_config;
     EpisodeConfig config;
     overrides.Apply(&scenario, &sim_config, &config);
-    overrides.Guard([&] { MakeController(planner, scenario, sim_config); });
+    overrides.Guard([&] {
+      CheckPlannerOverrides(scenario, sim_config);
+      MakeController(planner, scenario, sim_config);
+    });
   });
 }
 
@@ -214,14 +217,44 @@ TEST(OverridesTest, SimulatorValidationIsLocatedAtTheOverride) {
   o.Set("sim.laser.beams=0");
   const std::string scenario = test::SourcePath("scenarios/empty/empty_00.yaml");
   EXPECT_THAT(InputErrorOf([&] { CheckOverrides(o, scenario, "", {"path"}); }),
-              StartsWith("--set sim.laser.beams=0: sim.laser.beams: must be at least 1"));
+              StartsWith("--set sim.laser.beams=0: sim.laser.beams: must be > 0 (got 0)"));
   Overrides e;
   e.Set("episode.goal_radius=0");
   EXPECT_THAT(InputErrorOf([&] { CheckOverrides(e, scenario, "", {"path"}); }),
-              StartsWith("--set episode.goal_radius=0: episode: goal_radius: must be > 0"));
+              StartsWith("--set episode.goal_radius=0: episode.goal_radius: must be > 0 (got 0)"));
   Overrides good;
   good.Set("dgap.robot.inf_ratio=1.5");
   EXPECT_NO_THROW(CheckOverrides(good, scenario, "", {"dgap", "path"}));
+}
+
+TEST(OverridesTest, EveryViolationIsListedAtItsOwnOverride) {
+  // The issue's examples: two bad keys, two lines, each at its --set with its full key path.
+  Overrides sim;
+  sim.Set("sim.robot.radius=-1");
+  sim.Set("sim.physics_dt=0");
+  EXPECT_EQ(RunError(sim, "path"),
+            "--set sim.physics_dt=0: sim.physics_dt: must be > 0 (got 0)\n"
+            "--set sim.robot.radius=-1: sim.robot.radius: must be > 0 (got -1)");
+  Overrides planner;
+  planner.Set("dgap.robot.inf_ratio=-1");
+  planner.Set("mpc.r_infl=-1");
+  EXPECT_EQ(RunError(planner, "dgap"),
+            "--set dgap.robot.inf_ratio=-1: dgap.robot.inf_ratio: must be > 0 (got -1)\n"
+            "--set mpc.r_infl=-1: mpc.r_infl: must be >= 0 (got -1)");
+  Overrides episode;
+  episode.Set("episode.goal_radius=0");
+  episode.Set("episode.personal_space=-2");
+  EXPECT_EQ(RunError(episode, "path"),
+            "--set episode.goal_radius=0: episode.goal_radius: must be > 0 (got 0)\n"
+            "--set episode.personal_space=-2: episode.personal_space: must be > 0 (got -2)");
+}
+
+TEST(OverridesTest, ViolationsOfTheScenariosOwnKeysStayAtTheirLinesBesideTheOverrides) {
+  Overrides o;
+  o.Set("dwa.sim_time=-1");
+  EXPECT_EQ(RunError(o, "path", "dgap:\n  robot:\n    inf_ratio: 0\n"),
+            "scenario.yaml:3: planner.dgap.robot.inf_ratio: must be > 0 (got 0)\n"
+            "--set dwa.sim_time=-1: dwa.sim_time: must be > 0 (got -1)");
 }
 
 TEST(OverridesTest, TheRecordShowsTheOverridesAndItsConfigHashChanges) {

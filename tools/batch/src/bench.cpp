@@ -24,14 +24,10 @@ std::string EpisodeSpec::Key() const { return Label() + "/" + world + "/" + scen
 namespace {
 
 void CheckPlanners(const std::vector<std::string>& planners) {
-  const std::vector<std::string> known = ControllerNames();
-  std::string known_list;
-  for (const auto& n : known) known_list += (known_list.empty() ? "" : ", ") + n;
   if (planners.empty()) throw sim::InputError("", 0, "--planners", "no planner given");
   for (const auto& p : planners) {
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
-      throw sim::InputError("", 0, "--planners",
-                            "unknown planner '" + p + "' (known: " + known_list + ")");
+    if (const std::string unknown = UnknownPlannerMessage(p); !unknown.empty()) {
+      throw sim::InputError("", 0, "--planners", unknown);
     }
   }
 }

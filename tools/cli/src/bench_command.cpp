@@ -293,7 +293,7 @@ void AddBenchCommand(CLI::App& app) {
   bench->add_option("--arena-dir", o->arena_dir,
                     "Arena-Rosnav data folder for --suite arena (default: $DGAP_ARENA_DIR, else "
                     "../shared/arena beside the source tree)");
-  bench->add_option("--planners", o->planners, "Planners, comma-separated")
+  bench->add_option("--planners", o->planners, PlannersOptionHelp("Planners, comma-separated"))
       ->delimiter(',')
       ->capture_default_str();
   bench->add_option("--trials", o->trials, "The first N scenarios of each folder (by file name)")

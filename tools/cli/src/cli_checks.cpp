@@ -12,6 +12,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/controllers.hpp"
 
 namespace dgap::tools {
 
@@ -44,6 +45,13 @@ CLI::Validator SeedText() {
       },
       "SEED");
 }
+
+CLI::Validator PlannerName() {
+  return CLI::Validator([](const std::string& name) { return UnknownPlannerMessage(name); },
+                        "PLANNER");
+}
+
+std::string PlannersOptionHelp(const std::string& what) { return what + ":" + PlannersHelp(); }
 
 CLI::Validator PositiveValue() {
   return CLI::Validator(

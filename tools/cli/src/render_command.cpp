@@ -165,8 +165,8 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("scenario", options->scenario,
                   "Scenario file (ours, .yaml; or an Arena-Rosnav .json together with --map)")
       ->required();
-  cmd->add_option("--planner", options->planner, "Local planner")
-      ->check(CLI::IsMember(ControllerNames()))
+  cmd->add_option("--planner", options->planner, PlannersOptionHelp("Local planner"))
+      ->check(PlannerName())
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Override the scenario's root seed")
       ->check(SeedText())

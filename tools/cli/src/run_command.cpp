@@ -51,6 +51,9 @@ void Run(const RunOptions& options) {
 void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim::StaticMap& map,
              const sim::SimConfig& sim_config, const EpisodeConfig& config,
              const Overrides& overrides) {
+  // One episode per process (bench's workers too): every planner's sections are checked once,
+  // so a scenario's overrides fail the same way whichever planner runs.
+  CheckPlannerOverrides(scenario, sim_config);
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
   EpisodeResult result;
   if (!options.trajectory.empty()) {
@@ -80,8 +83,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("scenario", options->scenario,
                   "Scenario file (ours, .yaml; or an Arena-Rosnav .json together with --map)")
       ->required();
-  run->add_option("--planner", options->planner, "Local planner")
-      ->check(CLI::IsMember(ControllerNames()))
+  run->add_option("--planner", options->planner, PlannersOptionHelp("Local planner"))
+      ->check(PlannerName())
       ->capture_default_str();
   run->add_option("--seed", options->seed, "Override the scenario's root seed")
       ->check(SeedText())

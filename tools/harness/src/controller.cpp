@@ -13,16 +13,15 @@ int StepsPerPeriod(double rate, double dt) {
                                                                         : 0;
 }
 
-void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors) {
-  if (StepsPerPeriod(rate, physics_dt) == 0) {
-    errors->push_back(std::string(name) + ": must be positive and its period a whole number of " +
-                      "physics steps of " + std::to_string(physics_dt) + " s (got " +
-                      std::to_string(rate) + " Hz)");
-  }
+void CheckRate(const char* name, double rate, double physics_dt, Violations* errors) {
+  Require(StepsPerPeriod(rate, physics_dt) > 0, name,
+          "must be > 0 with a period of a whole number of physics steps of " +
+              ValueText(physics_dt) + " s",
+          rate, errors);
 }
 
-std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt) {
-  std::vector<std::string> errors;
+Violations Validate(const ControllerRates& rates, double physics_dt) {
+  Violations errors;
   CheckRate("scan_rate", rates.scan, physics_dt, &errors);
   CheckRate("plan_rate", rates.plan, physics_dt, &errors);
   CheckRate("control_rate", rates.control, physics_dt, &errors);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/controllers.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "dgap/sim/input_error.hpp"
@@ -14,29 +15,50 @@
 
 namespace dgap::tools {
 
+const std::vector<PlannerEntry>& Planners() {
+  static const std::vector<PlannerEntry> planners = {
+      DgapPlannerEntry(), PgapPlannerEntry(), DwaPlannerEntry(),  TebPlannerEntry(),
+      MpcPlannerEntry(),  PathPlannerEntry(), RlcaPlannerEntry(), TrailPlannerEntry()};
+  return planners;
+}
+
 std::vector<std::string> ControllerNames() {
-  return {"dgap", "pgap", "dwa", "teb", "mpc", "path", "rlca", "trail"};
+  std::vector<std::string> names;
+  for (const PlannerEntry& p : Planners()) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> PlannerSections() {
+  std::vector<std::string> sections;
+  for (const PlannerEntry& p : Planners()) {
+    for (const std::string& s : p.sections) {
+      if (std::find(sections.begin(), sections.end(), s) == sections.end()) sections.push_back(s);
+    }
+  }
+  return sections;
+}
+
+std::string UnknownPlannerMessage(const std::string& name) {
+  std::string available;
+  for (const PlannerEntry& p : Planners()) {
+    if (p.name == name) return "";
+    available += (available.empty() ? "" : ", ") + p.name;
+  }
+  return "unknown planner '" + name + "'; available: " + available;
+}
+
+std::string PlannersHelp() {
+  std::string help;
+  for (const PlannerEntry& p : Planners()) {
+    help += "\n  " + p.name + std::string(7 - std::min<std::size_t>(p.name.size(), 6), ' ') +
+            p.description;
+  }
+  return help;
 }
 
 namespace {
 
-/// The top-level sections of a scenario's `planner:` overrides, whichever planner runs: a
-/// scenario may tune several planners, and a misspelt section is an error for all of them.
-constexpr const char* kPlannerSections[] = {"dgap", "mpc", "projection", "controller",
-                                            "dwa",  "teb", "mpc_local"};
-
-void CheckPlannerSections(const sim::Scenario& scenario) {
-  if (!scenario.planner || scenario.planner.IsNull()) return;
-  sim::YamlMap root(scenario.planner, scenario.source, "planner");
-  for (const char* section : kPlannerSections) {
-    if (root.Has(section)) root.Node(section);
-  }
-  root.Finish();
-}
-
-/// The line of the deepest key of `key_path` ("projection.r_zero") written below the scenario's
-/// `planner:` mapping: the key itself when the scenario sets it, else its section (a violation
-/// between an override and a default); `line` when neither is written.
+/// The line of the deepest key of `key_path` written below `map`; `line` when none is.
 int KeyPathLine(const YAML::Node& map, const std::string& key_path, int line) {
   const std::size_t dot = key_path.find('.');
   const std::string key = key_path.substr(0, dot);
@@ -48,85 +70,60 @@ int KeyPathLine(const YAML::Node& map, const std::string& key_path, int line) {
   return KeyPathLine(child, key_path.substr(dot + 1), key_line);
 }
 
-/// Every violated constraint of a planner's config in one InputError, each with its full key
-/// path below the scenario's `planner:` mapping ("planner.projection.r_zero: must be > …"), at
-/// the line of the first violation's key.
-void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario) {
-  if (errors.empty()) return;
-  std::string all;
-  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + ("planner." + e);
-  const std::string key_path = errors.front().substr(0, errors.front().find_first_of(":[ "));
-  const int line = scenario.planner && scenario.planner.IsMap()
-                       ? KeyPathLine(scenario.planner, key_path, sim::LineOf(scenario.planner))
-                       : 0;
-  throw sim::InputError(scenario.source, line, "", all);
+}  // namespace
+
+int PlannerKeyLine(const sim::Scenario& scenario, const std::string& key_path) {
+  const YAML::Node& planner = scenario.planner;
+  if (!planner || !planner.IsMap()) return 0;
+  return KeyPathLine(planner, key_path, sim::LineOf(planner));
 }
 
-/// Reads and validates every planner's sections, whichever planner runs, so a scenario's
-/// overrides are checked the same way by `run --planner path` and by `scenarios check`.
-void CheckAllPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
-  CheckPlannerSections(scenario);
+void ThrowIfPlannerViolated(const sim::Scenario& scenario, const Violations& violations) {
+  ThrowIfViolated(violations, "planner", scenario.source,
+                  [&](const std::string& key) { return PlannerKeyLine(scenario, key); });
+}
+
+namespace {
+
+/// Every top-level section of the scenario's `planner:` must be one some planner reads: a
+/// scenario may tune several planners, and a misspelt section is an error for all of them.
+void CheckPlannerSections(const sim::Scenario& scenario) {
   if (!scenario.planner || scenario.planner.IsNull()) return;
-  DgapControllerConfig dgap = DefaultDgapConfig(sim_config);
-  ApplyOverrides(scenario.planner, scenario.source, &dgap);
-  ThrowIfInvalid(Validate(dgap), scenario);
-  baselines::MpcLocalConfig mpc = DefaultMpcLocalConfig(sim_config);
-  ApplyMpcLocalOverrides(scenario.planner, scenario.source, &mpc);
-  ThrowIfInvalid(baselines::Validate(mpc), scenario);
-  baselines::TebConfig teb = DefaultTebConfig(sim_config);
-  ApplyTebOverrides(scenario.planner, scenario.source, &teb);
-  ThrowIfInvalid(baselines::Validate(teb), scenario);
-  DwaControllerConfig dwa = DefaultDwaConfig(sim_config);
-  ApplyDwaOverrides(scenario.planner, scenario.source, &dwa);
-  ThrowIfInvalid(Validate(dwa), scenario);
+  sim::YamlMap root(scenario.planner, scenario.source, "planner");
+  for (const std::string& section : PlannerSections()) {
+    if (root.Has(section)) root.Node(section);
+  }
+  root.Finish();
 }
 
 }  // namespace
 
 void CheckPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
-  CheckAllPlannerOverrides(scenario, sim_config);
+  CheckPlannerSections(scenario);
+  std::vector<PlannerEntry::Check> done;
+  std::vector<sim::InputError> problems;
+  for (const PlannerEntry& p : Planners()) {
+    if (!p.check || std::find(done.begin(), done.end(), p.check) != done.end()) continue;
+    done.push_back(p.check);  // pgap reads dgap's sections: checked once
+    try {
+      p.check(scenario, sim_config);
+    } catch (const sim::InputError& e) {
+      for (const sim::InputError& each : e.Each()) problems.push_back(each);
+    }
+  }
+  if (!problems.empty()) throw sim::InputError(std::move(problems));
 }
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config) {
-  CheckAllPlannerOverrides(scenario, sim_config);
-  if (name == "path") {
-    PathFollowerConfig config;
-    config.speed = sim_config.robot.max_speed;
-    return std::make_unique<PathFollower>(config);
+  const auto& planners = Planners();
+  const auto entry = std::find_if(planners.begin(), planners.end(),
+                                  [&](const PlannerEntry& p) { return p.name == name; });
+  if (entry == planners.end()) {
+    throw sim::InputError("", 0, "--planner", UnknownPlannerMessage(name));
   }
-  if (name == "dgap" || name == "pgap") {
-    // Potential gap is the same pipeline with static gaps; it reads the same override sections.
-    DgapControllerConfig config = DefaultDgapConfig(sim_config);
-    if (name == "pgap") config.planner.gap_model = GapModel::kStatic;
-    ApplyOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(Validate(config), scenario);
-    return std::make_unique<DgapController>(config);
-  }
-  if (name == "dwa") {
-    DwaControllerConfig config = DefaultDwaConfig(sim_config);
-    ApplyDwaOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(Validate(config), scenario);
-    return std::make_unique<DwaController>(config);
-  }
-  if (name == "mpc") {
-    baselines::MpcLocalConfig config = DefaultMpcLocalConfig(sim_config);
-    ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(baselines::Validate(config), scenario);
-    return std::make_unique<MpcLocalController>(config, sim_config.laser.beams);
-  }
-  if (name == "teb") {
-    baselines::TebConfig config = DefaultTebConfig(sim_config);
-    ApplyTebOverrides(scenario.planner, scenario.source, &config);
-    ThrowIfInvalid(baselines::Validate(config), scenario);
-    return std::make_unique<TebController>(config, sim_config.laser.beams);
-  }
-  if (name == "rlca") return MakeLearnedController(LearnedPolicy::kRlca, scenario, sim_config);
-  if (name == "trail") return MakeLearnedController(LearnedPolicy::kTrail, scenario, sim_config);
-  std::string known;
-  for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
-  throw sim::InputError(scenario.source, 0, "--planner",
-                        "unknown planner '" + name + "' (known: " + known + ")");
+  CheckPlannerSections(scenario);
+  return entry->make(scenario, sim_config);
 }
 
 }  // namespace dgap::tools

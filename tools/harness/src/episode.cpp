@@ -9,6 +9,7 @@
 #include "dgap/sim/global_path.hpp"
 #include "dgap/sim/input_error.hpp"
 #include "dgap/sim/random.hpp"
+#include "dgap/tools/config_section.hpp"
 
 namespace dgap::tools {
 
@@ -32,15 +33,15 @@ double MeanJerk(const std::vector<TrajectorySample>& samples, double dt) {
 
 }  // namespace
 
-std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt) {
-  std::vector<std::string> errors;
-  auto check_rate = [&](const char* name, double rate) {
-    CheckRate(name, rate, physics_dt, &errors);
-  };
-  check_rate("sample_rate", config.sample_rate);
-  if (!(config.goal_radius > 0.0)) errors.push_back("goal_radius: must be > 0");
-  if (!(config.personal_space > 0.0)) errors.push_back("personal_space: must be > 0");
-  return errors;
+Violations Validate(const EpisodeConfig& config, double physics_dt) {
+  Violations v;
+  Require(std::isfinite(config.goal_radius) && config.goal_radius > 0.0, "goal_radius",
+          "must be > 0", config.goal_radius, &v);
+  Require(std::isfinite(config.personal_space) && config.personal_space > 0.0, "personal_space",
+          "must be > 0", config.personal_space, &v);
+  // Against a bad physics step every rate would fail: that is the simulator's violation.
+  if (physics_dt > 0.0) CheckRate("sample_rate", config.sample_rate, physics_dt, &v);
+  return v;
 }
 
 const char* ToString(Outcome outcome) {
@@ -74,13 +75,10 @@ TimingStats Summarise(std::vector<double> samples) {
 
 namespace {
 
-/// The config's violations as one InputError naming the scenario file and `key`.
-void ThrowIfInvalid(const std::vector<std::string>& errors, const sim::Scenario& scenario,
-                    const char* key) {
-  if (errors.empty()) return;
-  std::string all;
-  for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-  throw sim::InputError(scenario.source, 0, key, all);
+/// The violations of a config the scenario file does not write, as one InputError naming it.
+void ThrowIfInvalid(const Violations& violations, const sim::Scenario& scenario,
+                    const char* section) {
+  ThrowIfViolated(violations, section, scenario.source, [](const std::string&) { return 0; });
 }
 
 /// Validates before anything is built; the global path the world will be driven along.

@@ -5,7 +5,6 @@
 #include <string>
 #include <type_traits>
 
-#include "config_fields.hpp"
 #include "dgap/tools/overrides.hpp"
 #include "dgap/tools/provenance.hpp"
 
@@ -33,14 +32,14 @@ struct JsonWriter {
 
 nlohmann::json ToJson(const sim::SimConfig& c) {
   nlohmann::json out = nlohmann::json::object();
-  VisitSimFields(c, JsonWriter{&out});
+  VisitFields(c, JsonWriter{&out});
   return out;
 }
 
 nlohmann::json ToJson(const EpisodeConfig& c, const ControllerRates& rates) {
   nlohmann::json out = {
       {"scan_rate", rates.scan}, {"plan_rate", rates.plan}, {"control_rate", rates.control}};
-  VisitEpisodeFields(c, JsonWriter{&out});
+  VisitFields(c, JsonWriter{&out});
   return out;
 }
 

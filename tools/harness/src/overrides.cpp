@@ -6,9 +6,9 @@
 #include <memory>
 #include <type_traits>
 
-#include "config_fields.hpp"
 #include "dgap/sim/static_map.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/tools/config_section.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
 #include "dgap/tools/ros_params.hpp"
@@ -52,11 +52,6 @@ bool StartsWith(const std::string& text, const std::string& prefix) {
   return text.size() >= prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
 }
 
-bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 /// Every leaf below `node` (scalars, sequences, empty mappings) as an entry of `path`.
 void Flatten(const YAML::Node& node, const std::string& path, const std::string& file, int line,
              std::vector<OverrideEntry>* out) {
@@ -93,63 +88,20 @@ YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch) {
   return out;
 }
 
-template <class T>
-T ReadField(sim::YamlMap& map, const std::string& key, const T& fallback) {
-  if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
-    if (!map.Has(key)) {
-      map.Get<std::string>(key, std::string());  // marks it read
-      return fallback;
-    }
-    const std::string name = map.Get<std::string>(key);
-    if (name == "disc") return sim::PedestrianBody::kDisc;
-    if (name == "legs") return sim::PedestrianBody::kLegs;
-    map.Fail(key, "expected disc or legs (got '" + name + "')");
-  } else {
-    return map.Get<T>(key, fallback);
-  }
+/// Reads the mapping `tree[section]`, when present, into `config` (the strict section reader).
+template <class Config>
+void ReadOverrideSection(const YAML::Node& tree, const char* section, Config* config) {
+  if (!tree[section].IsDefined()) return;
+  sim::YamlMap map(tree[section], "", section);
+  ReadFields(map, [config](auto&& visit) { VisitFields(*config, visit); });
+  map.Finish();
 }
 
-/// Reads a section whose visitor keys are "group.name" (one nested mapping per group) or
-/// plain names, strictly: every key must be a field, every value of the field's type.
-template <class Config, class VisitorFn>
-void ReadNestedSection(const YAML::Node& node, const std::string& path, Config* config,
-                       VisitorFn&& visit_fields) {
-  sim::YamlMap root(node, "", path);
-  std::vector<std::string> groups;
-  visit_fields(*config, [&](const char* key, auto& field) {
-    const std::string k = key;
-    const std::size_t dot = k.find('.');
-    if (dot == std::string::npos) {
-      field = ReadField(root, k, field);
-      return;
-    }
-    const std::string group = k.substr(0, dot);
-    if (std::find(groups.begin(), groups.end(), group) == groups.end()) groups.push_back(group);
-  });
-  for (const std::string& group : groups) {
-    if (!root.Has(group)) {
-      root.Get<std::string>(group, std::string());  // marks it read
-      continue;
-    }
-    sim::YamlMap map = root.Map(group);
-    visit_fields(*config, [&](const char* key, auto& field) {
-      const std::string k = key;
-      if (!StartsWith(k, group + ".")) return;
-      field = ReadField(map, k.substr(group.size() + 1), field);
-    });
-    map.Finish();
-  }
-  root.Finish();
-}
-
-/// Splits "planner.dgap.x: must be ..." (a validation message without a key) into its key
-/// path and the rest.
-bool SplitKeyedMessage(const std::string& message, std::string* key, std::string* rest) {
-  const std::size_t colon = message.find(": ");
-  if (colon == std::string::npos || !IsKeyPath(message.substr(0, colon))) return false;
-  *key = message.substr(0, colon);
-  *rest = message.substr(colon + 2);
-  return true;
+/// The override entry's path a key of an error is about: a key below the scenario's `planner:`
+/// ("planner.dgap.robot.inf_ratio") is a top-level section of the overrides ("dgap.…").
+std::string OverridePath(const std::string& key) {
+  const std::string planner = "planner.";
+  return StartsWith(key, planner) ? key.substr(planner.size()) : key;
 }
 
 }  // namespace
@@ -256,14 +208,11 @@ void Overrides::Apply(sim::Scenario* scenario, sim::SimConfig* sim_config,
       const std::string key = item.first.Scalar();
       if (IsPlannerSection(key)) planner[key] = item.second;
     }
-    if (tree[kSimSection].IsDefined()) {
-      ReadNestedSection(tree[kSimSection], kSimSection, sim_config,
-                        [](auto& c, auto&& v) { VisitSimFields(c, v); });
-    }
-    if (tree[kEpisodeSection].IsDefined()) {
-      ReadNestedSection(tree[kEpisodeSection], kEpisodeSection, config,
-                        [](auto& c, auto&& v) { VisitEpisodeFields(c, v); });
-    }
+    ReadOverrideSection(tree, kSimSection, sim_config);
+    ReadOverrideSection(tree, kEpisodeSection, config);
+    Violations violations = Prefixed(kSimSection, Validate(*sim_config));
+    Append(Prefixed(kEpisodeSection, Validate(*config, sim_config->physics_dt)), &violations);
+    ThrowIfViolated(violations, "", "", [](const std::string&) { return 0; });
     if (planner.size() > 0) {
       // reset() rebinds: operator= would write into the node the scenario file shares.
       scenario->planner.reset((scenario->planner && !scenario->planner.IsNull())
@@ -273,21 +222,19 @@ void Overrides::Apply(sim::Scenario* scenario, sim::SimConfig* sim_config,
   });
 }
 
-sim::InputError Overrides::Relocate(const sim::InputError& error) const {
-  std::string key = error.key();
-  std::string message = error.message();
-  if (key.empty()) SplitKeyedMessage(error.message(), &key, &message);
-  if (StartsWith(key, "planner.")) key = key.substr(8);
-  if (key.empty()) return error;
-  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-    const std::string& path = it->path;
-    // The simulator reports its keys without "sim." (they are its own config's).
-    const bool sim_key = StartsWith(path, "sim.") && EndsWith(path, "." + key);
-    if (path == key || StartsWith(key, path + ".") || StartsWith(path, key + ".") || sim_key) {
-      return sim::InputError(it->origin, it->line, sim_key ? path : key, message);
-    }
+sim::InputError Overrides::AtOrigin(const sim::InputError& error) const {
+  std::vector<sim::InputError> each;
+  for (const sim::InputError& e : error.Each()) {
+    const std::string path = OverridePath(e.key());
+    const auto entry = std::find_if(entries_.rbegin(), entries_.rend(), [&](const auto& o) {
+      return !path.empty() &&
+             (o.path == path || StartsWith(path, o.path + ".") || StartsWith(o.path, path + "."));
+    });
+    each.push_back(entry == entries_.rend()
+                       ? e
+                       : sim::InputError(entry->origin, entry->line, path, e.message()));
   }
-  return error;
+  return each.size() == 1 ? each.front() : sim::InputError(std::move(each));
 }
 
 void CheckOverrides(const Overrides& overrides, const std::string& scenario_file,
@@ -298,14 +245,10 @@ void CheckOverrides(const Overrides& overrides, const std::string& scenario_file
   EpisodeConfig config;
   overrides.Apply(&scenario, &sim_config, &config);
   overrides.Guard([&] {
+    CheckPlannerOverrides(scenario, sim_config);
     for (const std::string& planner : planners) MakeController(planner, scenario, sim_config);
     const sim::StaticMap map = sim::LoadWorld(scenario.world);
     const sim::World world(map, scenario, sim_config);
-    std::string errors;
-    for (const auto& e : Validate(config, sim_config.physics_dt)) {
-      errors += (errors.empty() ? "" : "; ") + e;
-    }
-    if (!errors.empty()) throw sim::InputError("", 0, "episode", errors);
   });
 }
 

@@ -45,6 +45,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "dgap/violation.hpp"
+
 namespace dgap::baselines {
 
 struct DwaConfig {
@@ -121,8 +123,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("local_costmap_resolution", c.local_costmap_resolution);
 }
 
-/// Every violated constraint, naming the key and the value (empty when valid).
-std::vector<std::string> Validate(const DwaConfig& config);
+/// Every violated constraint, keys as VisitFields names them (empty when valid).
+Violations Validate(const DwaConfig& config);
 
 /// One planning call's inputs; the spans must stay valid during the call only.
 struct DwaInputs {

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap::baselines {
 
@@ -102,9 +103,9 @@ void VisitFields(Config& c, Visitor&& visit) requires
   visit("active_set_changes", c.active_set_changes);
 }
 
-/// Every violated constraint, one message each (empty if valid), e.g.
-/// "mpc_local.grid_size_ref must be in [1, 100] (got 0)".
-std::vector<std::string> Validate(const MpcLocalConfig& config);
+/// Every violated constraint, keys as VisitFields names them (empty if valid), e.g.
+/// {"grid_size_ref", "must be in [1, 100]", "0"}.
+Violations Validate(const MpcLocalConfig& config);
 
 /// One solve's inputs; spans must stay valid during Solve only.
 struct MpcLocalInputs {

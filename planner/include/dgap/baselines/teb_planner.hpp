@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap::baselines {
 
@@ -170,8 +171,8 @@ void VisitFields(Config& c,
   visit("max_ratio_detours_duration_best_duration", c.max_ratio_detours_duration_best_duration);
 }
 
-/// Every violated constraint, one message each (empty if valid).
-std::vector<std::string> Validate(const TebConfig& config);
+/// Every violated constraint, keys as VisitFields names them (empty if valid).
+Violations Validate(const TebConfig& config);
 
 /// One call's inputs; spans must stay valid during Plan only.
 struct TebInputs {

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "dgap/violation.hpp"
+
 namespace dgap::mpc {
 
 /// Tracking-MPC parameters. Defaults are the values used by the reference runs.
@@ -82,6 +84,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("tol", c.tol);
 }
 
-std::vector<std::string> Validate(const MpcConfig& config);
+/// Every violated constraint, keys as VisitFields names them (empty when valid).
+Violations Validate(const MpcConfig& config);
 
 }  // namespace dgap::mpc

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dgap::sim {
 
@@ -16,6 +17,12 @@ class InputError : public std::runtime_error {
   /// @param line 1-based line, 0 when unknown
   /// @param key  dotted key path, e.g. "robot.start"; "" when not about one key
   InputError(const std::string& file, int line, const std::string& key, const std::string& what);
+  /// Several problems found at once (every violation of a config), one a line; the accessors
+  /// below give the first. @pre `each` is not empty.
+  explicit InputError(std::vector<InputError> each);
+
+  /// Every problem: `*this` alone unless constructed from several.
+  std::vector<InputError> Each() const;
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
@@ -28,6 +35,7 @@ class InputError : public std::runtime_error {
   int line_;
   std::string key_;
   std::string message_;
+  std::vector<InputError> each_;  // empty for a single problem
 };
 
 }  // namespace dgap::sim

@@ -9,10 +9,12 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "dgap/sim/scenario.hpp"
 #include "dgap/sim/static_map.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap::sim {
 
@@ -73,6 +75,47 @@ struct SimConfig {
   LaserConfig laser;
   PedestrianConfig pedestrians;
 };
+
+/// Every violated rule, keys as VisitFields names them (empty when valid).
+Violations Validate(const SimConfig& config);
+
+/// Calls visit(key, field) for every field of a (const or mutable) SimConfig, keys "group.name"
+/// as the record's "config.sim" and `--set sim.…` name them. Adding a field: one line here and
+/// its rule in Validate.
+template <ConfigOf<SimConfig> Config, class Visitor>
+void VisitFields(Config& c, Visitor&& visit) {
+  visit("physics_dt", c.physics_dt);
+  visit("robot.radius", c.robot.radius);
+  visit("robot.max_speed", c.robot.max_speed);
+  visit("robot.max_yaw_rate", c.robot.max_yaw_rate);
+  visit("robot.velocity_gain", c.robot.velocity_gain);
+  visit("robot.max_accel", c.robot.max_accel);
+  visit("robot.max_yaw_accel", c.robot.max_yaw_accel);
+  visit("laser.beams", c.laser.beams);
+  visit("laser.range_max", c.laser.range_max);
+  visit("laser.range_min", c.laser.range_min);
+  visit("laser.noise_stddev", c.laser.noise_stddev);
+  visit("pedestrians.v0", c.pedestrians.v0);
+  visit("pedestrians.run_factor", c.pedestrians.run_factor);
+  visit("pedestrians.run_toggle_probability", c.pedestrians.run_toggle_probability);
+  visit("pedestrians.run_toggle_period", c.pedestrians.run_toggle_period);
+  visit("pedestrians.tau", c.pedestrians.tau);
+  visit("pedestrians.arrival_radius", c.pedestrians.arrival_radius);
+  visit("pedestrians.radius", c.pedestrians.radius);
+  visit("pedestrians.body", c.pedestrians.body);
+  visit("pedestrians.leg_radius", c.pedestrians.leg_radius);
+  visit("pedestrians.leg_offset", c.pedestrians.leg_offset);
+  visit("pedestrians.social_factor", c.pedestrians.social_factor);
+  visit("pedestrians.obstacle_factor", c.pedestrians.obstacle_factor);
+  visit("pedestrians.random_factor", c.pedestrians.random_factor);
+  visit("pedestrians.neighbour_range", c.pedestrians.neighbour_range);
+  visit("pedestrians.react_to_robot", c.pedestrians.react_to_robot);
+  visit("pedestrians.plan_around_walls", c.pedestrians.plan_around_walls);
+  visit("pedestrians.stuck_period", c.pedestrians.stuck_period);
+  visit("pedestrians.stuck_window", c.pedestrians.stuck_window);
+  visit("pedestrians.stuck_mean_speed_sq", c.pedestrians.stuck_mean_speed_sq);
+  visit("pedestrians.stuck_backoff", c.pedestrians.stuck_backoff);
+}
 
 /// Robot state in the world frame W.
 struct RobotState {

@@ -2,38 +2,16 @@
 #include "dgap/tools/adapters/dgap_controller.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/config_section.hpp"
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
 
 namespace dgap::tools {
 
 namespace {
-
-/// PlannerConfig keys are "section.name": one nested mapping per section, each read by the one
-/// section reader.
-void ReadPlannerSection(sim::YamlMap& parent, PlannerConfig* planner) {
-  if (!parent.Has("dgap")) return;
-  sim::YamlMap dgap = parent.Map("dgap");
-  std::vector<std::string> sections;
-  VisitFields(*planner, [&](const char* key, auto&) {
-    const std::string k = key;
-    const std::string section = k.substr(0, k.find('.'));
-    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
-      sections.push_back(section);
-    }
-  });
-  for (const std::string& section : sections) {
-    ReadSectionFields(dgap, section, [&](auto&& visit) {
-      VisitFields(*planner, [&](const char* key, auto& field) {
-        const std::string k = key;
-        if (k.substr(0, k.find('.')) == section) visit(k.substr(k.find('.') + 1), field);
-      });
-    });
-  }
-  dgap.Finish();
-}
 
 /// The navigator's input from what the robot observes (views, no copies).
 NavigatorInput ToInput(const Observation& obs) {
@@ -74,13 +52,40 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config) {
 
 void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
                     DgapControllerConfig* config) {
-  if (!overrides || overrides.IsNull()) return;
-  sim::YamlMap root(overrides, file, "planner");
-  ReadPlannerSection(root, &config->planner);
-  ReadSection(root, "mpc", &config->mpc);
-  ReadSection(root, "projection", &config->projection);
-  ReadSection(root, "controller", config);
-  // Other top-level sections belong to other planners; MakeController checks them all.
+  // Other top-level sections belong to other planners; MakeController checks they are known.
+  ReadPlannerSections(overrides, file, [config](sim::YamlMap& root) {
+    ReadSection(root, "dgap", &config->planner);
+    ReadSection(root, "mpc", &config->mpc);
+    ReadSection(root, "projection", &config->projection);
+    ReadSection(root, "controller", config);
+  });
+}
+
+namespace {
+
+template <GapModel kModel>
+DgapControllerConfig ReadDgapConfig(const sim::Scenario& scenario,
+                                    const sim::SimConfig& sim_config) {
+  DgapControllerConfig config = DefaultDgapConfig(sim_config);
+  config.planner.gap_model = kModel;
+  return ReadPlannerConfig(scenario, config, [](const auto&... args) { ApplyOverrides(args...); });
+}
+
+const std::vector<std::string> kDgapSections = {"dgap", "mpc", "projection", "controller"};
+
+}  // namespace
+
+PlannerEntry DgapPlannerEntry() {
+  return {"dgap", kDgapSections, &MakeFrom<DgapController, ReadDgapConfig<GapModel::kDynamic>>,
+          &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>,
+          "dynamic gap: gap planner, MPC tracking and the projection-operator filter"};
+}
+
+PlannerEntry PgapPlannerEntry() {
+  // The same pipeline with static gaps: it reads the same sections (checked once, by dgap's).
+  return {"pgap", kDgapSections, &MakeFrom<DgapController, ReadDgapConfig<GapModel::kStatic>>,
+          &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>,
+          "potential gap: dgap's pipeline with every gap end taken as standing still"};
 }
 
 nlohmann::json ToJson(const DgapControllerConfig& config) {

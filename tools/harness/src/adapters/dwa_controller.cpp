@@ -8,6 +8,7 @@
 
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/config_section.hpp"
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
 #include "dgap/types.hpp"
 
@@ -46,12 +47,13 @@ double ExitParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 
 }  // namespace
 
-std::vector<std::string> Validate(const DwaControllerConfig& config) {
-  std::vector<std::string> errors;
-  for (const std::string& e : baselines::Validate(config.dwa)) errors.push_back("dwa." + e);
-  if (config.max_scan_points <= 0) errors.push_back("dwa.max_scan_points: must be > 0");
-  if (config.max_path_points < 2) errors.push_back("dwa.max_path_points: must be >= 2");
-  return errors;
+Violations Validate(const DwaControllerConfig& config) {
+  Violations errors = baselines::Validate(config.dwa);
+  Require(config.max_scan_points > 0, "max_scan_points", "must be > 0", config.max_scan_points,
+          &errors);
+  Require(config.max_path_points >= 2, "max_path_points", "must be >= 2", config.max_path_points,
+          &errors);
+  return Prefixed("dwa", std::move(errors));
 }
 
 DwaControllerConfig DefaultDwaConfig(const sim::SimConfig& sim_config) {
@@ -69,10 +71,9 @@ DwaControllerConfig DefaultDwaConfig(const sim::SimConfig& sim_config) {
 
 void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
                        DwaControllerConfig* config) {
-  if (!overrides || overrides.IsNull()) return;
-  sim::YamlMap root(overrides, file, "planner");
-  // Other top-level sections belong to other planners: no root.Finish().
-  ReadSectionFields(root, "dwa", [config](auto&& visit) { VisitDwaSection(*config, visit); });
+  ReadPlannerSections(overrides, file, [config](sim::YamlMap& root) {
+    ReadSectionFields(root, "dwa", [config](auto&& visit) { VisitDwaSection(*config, visit); });
+  });
 }
 
 nlohmann::json ToJson(const DwaControllerConfig& config) {
@@ -81,13 +82,26 @@ nlohmann::json ToJson(const DwaControllerConfig& config) {
   return j;
 }
 
+namespace {
+
+DwaControllerConfig ReadDwaConfig(const sim::Scenario& scenario, const sim::SimConfig& sim_config) {
+  return ReadPlannerConfig(scenario, DefaultDwaConfig(sim_config),
+                           [](const auto&... args) { ApplyDwaOverrides(args...); });
+}
+
+}  // namespace
+
+PlannerEntry DwaPlannerEntry() {
+  return {"dwa",
+          {"dwa"},
+          &MakeFrom<DwaController, ReadDwaConfig>,
+          &CheckByReading<ReadDwaConfig>,
+          "ROS dwa_local_planner scoring for the holonomic robot"};
+}
+
 DwaController::DwaController(const DwaControllerConfig& config)
     : config_(config), planner_(config.dwa) {
-  if (const auto errors = Validate(config_); !errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument(all);
-  }
+  ThrowIfInvalid("DWA controller", Validate(config_));
   points_W_.reserve(static_cast<std::size_t>(config_.max_scan_points));
   points_F_.reserve(static_cast<std::size_t>(config_.max_scan_points));
   path_F_.reserve(static_cast<std::size_t>(config_.max_path_points));

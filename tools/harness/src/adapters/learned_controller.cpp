@@ -237,4 +237,30 @@ std::unique_ptr<Controller> MakeLearnedController(LearnedPolicy policy,
   return std::make_unique<LearnedController>(policy, weights, sim_config, scenario.agents.size());
 }
 
+namespace {
+
+template <LearnedPolicy kPolicy>
+std::unique_ptr<Controller> MakeLearned(const sim::Scenario& scenario,
+                                        const sim::SimConfig& sim_config) {
+  return MakeLearnedController(kPolicy, scenario, sim_config);
+}
+
+}  // namespace
+
+PlannerEntry RlcaPlannerEntry() {
+  return {"rlca",
+          {},
+          &MakeLearned<LearnedPolicy::kRlca>,
+          nullptr,
+          "RLCA (Long et al. 2018), trained here: CNN over the last scans, heads for the goal"};
+}
+
+PlannerEntry TrailPlannerEntry() {
+  return {"trail",
+          {},
+          &MakeLearned<LearnedPolicy::kTrail>,
+          nullptr,
+          "DRL-VO-style policy (Xie & Dames 2023), trained here; reads pedestrian states"};
+}
+
 }  // namespace dgap::tools

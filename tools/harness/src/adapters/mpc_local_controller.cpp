@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
 
 namespace dgap::tools {
@@ -20,6 +22,23 @@ baselines::MpcLocalConfig DefaultMpcLocalConfig(const sim::SimConfig& sim_config
 void ApplyMpcLocalOverrides(const YAML::Node& planner, const std::string& file,
                             baselines::MpcLocalConfig* config) {
   ReadPlannerSection(planner, file, "mpc_local", config);
+}
+
+namespace {
+
+baselines::MpcLocalConfig ReadMpcConfig(const sim::Scenario& scenario,
+                                        const sim::SimConfig& sim_config) {
+  return ReadBaselineConfig(scenario, DefaultMpcLocalConfig(sim_config), "mpc_local");
+}
+
+}  // namespace
+
+PlannerEntry MpcPlannerEntry() {
+  return {"mpc",
+          {"mpc_local"},
+          &MakeFrom<MpcLocalController, ReadMpcConfig>,
+          &CheckByReading<ReadMpcConfig>,
+          "MPC local planner (mpc_local_planner style): path tracking QP"};
 }
 
 MpcLocalController::MpcLocalController(const baselines::MpcLocalConfig& config, int max_scan_points,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace dgap::tools {
 
@@ -18,6 +19,25 @@ double ClosestParameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 }
 
 }  // namespace
+
+namespace {
+
+std::unique_ptr<Controller> MakePath(const sim::Scenario& /*scenario*/,
+                                     const sim::SimConfig& sim_config) {
+  PathFollowerConfig config;
+  config.speed = sim_config.robot.max_speed;
+  return std::make_unique<PathFollower>(config);
+}
+
+}  // namespace
+
+PlannerEntry PathPlannerEntry() {
+  return {"path",
+          {},
+          &MakePath,
+          nullptr,
+          "lower bound: follows the A* global path at full speed, no obstacle avoidance"};
+}
 
 PathFollower::PathFollower(const PathFollowerConfig& config) : config_(config) {}
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
 
 namespace dgap::tools {
@@ -20,6 +22,23 @@ baselines::TebConfig DefaultTebConfig(const sim::SimConfig& sim_config) {
 void ApplyTebOverrides(const YAML::Node& planner, const std::string& file,
                        baselines::TebConfig* config) {
   ReadPlannerSection(planner, file, "teb", config);
+}
+
+namespace {
+
+baselines::TebConfig ReadTebConfig(const sim::Scenario& scenario,
+                                   const sim::SimConfig& sim_config) {
+  return ReadBaselineConfig(scenario, DefaultTebConfig(sim_config), "teb");
+}
+
+}  // namespace
+
+PlannerEntry TebPlannerEntry() {
+  return {"teb",
+          {"teb"},
+          &MakeFrom<TebController, ReadTebConfig>,
+          &CheckByReading<ReadTebConfig>,
+          "timed elastic band (teb_local_planner style), optional homotopy classes"};
 }
 
 TebController::TebController(const baselines::TebConfig& config, int max_scan_points,

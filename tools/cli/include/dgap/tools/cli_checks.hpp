@@ -14,6 +14,10 @@ namespace dgap::tools {
 
 /// A seed: decimal digits only, at most 2^64 - 1 (CLI11 would wrap `-1` to 2^64 - 1).
 CLI::Validator SeedText();
+/// A name of the planner registry ("unknown planner 'x'; available: dgap, …").
+CLI::Validator PlannerName();
+/// "`what`:" and one line per planner of the registry (name and description), for `--help`.
+std::string PlannersOptionHelp(const std::string& what);
 /// A finite number > 0.
 CLI::Validator PositiveValue();
 /// A finite number >= 0.

@@ -1,30 +1,75 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The one strict reader of a config section: every planner's `planner:` overrides (dgap, mpc,
-// projection, controller, dwa, teb, mpc_local) are read through it, so an unknown key or a wrong
-// type is worded the same way everywhere: file, the key's line and its full key path
-// ("planner.teb.dt_ref: expected a number").
+// The one strict reader of a config section and the one way its violations are reported. Every
+// config the harness reads (the scenario's `planner:` sections dgap, mpc, projection, controller,
+// dwa, teb, mpc_local, and the overrides' sim and episode) goes through ReadSectionFields, so an
+// unknown key or a wrong type is worded the same way everywhere; every Validate's violations go
+// through Located, which prefixes the section once and names the file and line.
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
+#include <vector>
 
+#include "dgap/sim/input_error.hpp"
+#include "dgap/sim/world.hpp"
 #include "dgap/sim/yaml_reader.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap::tools {
 
-/// Reads the mapping `parent[key]`, when present, field by field, then rejects its unknown keys.
-/// `visit_fields(visit)` must call `visit(name, field)` for every field of the section; a field
-/// the mapping does not set keeps its value. @throws sim::InputError.
+/// The value of `key` in `map` (or `fallback` when absent), read strictly as a T.
+template <class T>
+T ReadValue(sim::YamlMap& map, const std::string& key, const T& fallback) {
+  if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
+    const std::string name = map.Get<std::string>(
+        key, fallback == sim::PedestrianBody::kDisc ? std::string("disc") : std::string("legs"));
+    if (name == "disc") return sim::PedestrianBody::kDisc;
+    if (name == "legs") return sim::PedestrianBody::kLegs;
+    map.Fail(key, "expected disc or legs (got '" + name + "')");
+  } else {
+    return map.Get<T>(key, fallback);
+  }
+}
+
+/// Reads every field `visit_fields(visit)` lists (`visit(key, field)`) from `map`: a key
+/// "group.name" from the nested mapping `group`, a plain key from `map` itself, then rejects
+/// the unknown keys of every group. A field the mapping does not set keeps its value.
+template <class VisitFieldsFn>
+void ReadFields(sim::YamlMap& map, VisitFieldsFn&& visit_fields) {
+  std::vector<std::string> groups;
+  visit_fields([&](const auto& name, auto& field) {
+    const std::string key = name;
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) {
+      field = ReadValue(map, key, field);
+    } else if (std::find(groups.begin(), groups.end(), key.substr(0, dot)) == groups.end()) {
+      groups.push_back(key.substr(0, dot));
+    }
+  });
+  for (const std::string& group : groups) {
+    if (!map.Has(group)) continue;
+    sim::YamlMap nested = map.Map(group);
+    visit_fields([&](const auto& name, auto& field) {
+      const std::string key = name;
+      if (key.compare(0, group.size() + 1, group + ".") == 0) {
+        field = ReadValue(nested, key.substr(group.size() + 1), field);
+      }
+    });
+    nested.Finish();
+  }
+}
+
+/// Reads the mapping `parent[key]`, when present, with ReadFields, then rejects its unknown keys.
+/// @throws sim::InputError.
 template <class VisitFieldsFn>
 void ReadSectionFields(sim::YamlMap& parent, const std::string& key, VisitFieldsFn&& visit_fields) {
   if (!parent.Has(key)) return;
   sim::YamlMap map = parent.Map(key);
-  visit_fields([&map](const auto& name, auto& field) {
-    field = map.Get<std::remove_reference_t<decltype(field)>>(name, field);
-  });
+  ReadFields(map, visit_fields);
   map.Finish();
 }
 
@@ -34,15 +79,39 @@ void ReadSection(sim::YamlMap& parent, const std::string& key, Config* config) {
   ReadSectionFields(parent, key, [config](auto&& visit) { VisitFields(*config, visit); });
 }
 
+/// Calls read(root) with the scenario's `planner:` mapping `planner` (from `file`), unless it
+/// has none. Other top-level sections than `read` reads are left alone (no root.Finish()).
+template <class ReadFn>
+void ReadPlannerSections(const YAML::Node& planner, const std::string& file, ReadFn&& read) {
+  if (!planner || planner.IsNull()) return;
+  sim::YamlMap root(planner, file, "planner");
+  read(root);
+}
+
 /// Reads the top-level section `section` of a scenario's `planner:` mapping into `config`. Other
 /// top-level sections are left alone: they belong to other planners (MakeController checks that
 /// each is known). @throws sim::InputError.
 template <class Config>
 void ReadPlannerSection(const YAML::Node& planner, const std::string& file,
                         const std::string& section, Config* config) {
-  if (!planner || planner.IsNull()) return;
-  sim::YamlMap root(planner, file, "planner");
-  ReadSection(root, section, config);
+  ReadPlannerSections(planner, file,
+                      [&](sim::YamlMap& root) { ReadSection(root, section, config); });
+}
+
+/// Every violation as one InputError, each at `file`, line `line_of(key)`, with its key
+/// prefixed `section` once ("sim" + "robot.radius" → "sim.robot.radius"; none for "").
+/// Nothing when empty.
+/// @throws sim::InputError.
+template <class LineOf>
+void ThrowIfViolated(const Violations& violations, const std::string& section,
+                     const std::string& file, LineOf&& line_of) {
+  if (violations.empty()) return;
+  std::vector<sim::InputError> each;
+  for (const Violation& v : violations) {
+    const Violation full = Prefixed(section, {v}).front();
+    each.emplace_back(file, line_of(v.key), full.key, Described(full));
+  }
+  throw sim::InputError(std::move(each));
 }
 
 }  // namespace dgap::tools

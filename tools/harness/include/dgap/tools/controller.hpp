@@ -14,6 +14,7 @@
 
 #include "dgap/planner.hpp"
 #include "dgap/sim/world.hpp"
+#include "dgap/violation.hpp"
 
 namespace dgap::tools {
 
@@ -39,16 +40,16 @@ struct ControllerRates {
   double control{10.0};  ///< control rate, Control (MPC + safety filter) [Hz]
 };
 
-/// Every violation of `rates` against the physics step `physics_dt` [s] (empty when valid).
-std::vector<std::string> Validate(const ControllerRates& rates, double physics_dt);
+/// Every violation of `rates` against the physics step `physics_dt` [s] (empty when valid); keys
+/// scan_rate, plan_rate, control_rate.
+Violations Validate(const ControllerRates& rates, double physics_dt);
 
 /// Physics steps of `dt` [s] in one period of `rate` [Hz]; 0 when that is not a positive whole
 /// number.
 int StepsPerPeriod(double rate, double dt);
 
-/// Appends "`name`: must be positive and its period a whole number of physics steps …" to
-/// `errors` when StepsPerPeriod(rate, physics_dt) is 0.
-void CheckRate(const char* name, double rate, double physics_dt, std::vector<std::string>* errors);
+/// Appends a violation of `name` to `errors` when StepsPerPeriod(rate, physics_dt) is 0.
+void CheckRate(const char* name, double rate, double physics_dt, Violations* errors);
 
 /// Expected runtime outcomes of a planning call, counted per episode.
 enum class PlanStatus { kOk, kNoTrajectory, kFallback };

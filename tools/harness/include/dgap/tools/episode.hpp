@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dgap/sim/world.hpp"
@@ -26,8 +27,19 @@ struct EpisodeConfig {
   double sample_rate{10.0};    ///< rate of the recorded trajectory samples [Hz]
 };
 
-/// Every violation of `config` against `physics_dt` (empty when valid).
-std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt);
+/// Calls visit(key, field) for every field of a (const or mutable) EpisodeConfig, keys as the
+/// record's "config.episode" and `--set episode.…` name them. Adding a field: one line here and
+/// its rule in Validate.
+template <ConfigOf<EpisodeConfig> Config, class Visitor>
+void VisitFields(Config& c, Visitor&& visit) {
+  visit("goal_radius", c.goal_radius);
+  visit("personal_space", c.personal_space);
+  visit("sample_rate", c.sample_rate);
+}
+
+/// Every violation of `config` against `physics_dt` [s], keys as VisitFields names them (empty
+/// when valid).
+Violations Validate(const EpisodeConfig& config, double physics_dt);
 
 enum class Outcome { kSuccess, kCollision, kTimeout };
 const char* ToString(Outcome outcome);

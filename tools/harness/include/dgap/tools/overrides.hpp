@@ -56,22 +56,24 @@ class Overrides {
   /// Every distinct origin in order ("--set k=v", "overrides.yaml", ...), for provenance.
   std::vector<std::string> Origins() const;
 
-  /// Merges the planner sections into `scenario->planner` and reads the `sim` and `episode`
-  /// sections (strictly: unknown keys and wrong types are errors) into the configs. Does
-  /// nothing when empty. @throws InputError located at the origin (see Guard).
+  /// Merges the planner sections into `scenario->planner`, reads the `sim` and `episode`
+  /// sections (strictly: unknown keys and wrong types are errors) into the configs and
+  /// validates both (every violation). Does nothing when empty. @throws InputError located at
+  /// the origin (see Guard).
   void Apply(sim::Scenario* scenario, sim::SimConfig* sim_config, EpisodeConfig* config) const;
 
-  /// `error` relocated to the override it is about (its origin, line and key path), or a
-  /// copy of `error` when it is not about an override.
-  sim::InputError Relocate(const sim::InputError& error) const;
+  /// `error` with each of its problems whose key path an override set (the key itself, a
+  /// mapping above it or a key below it; the latest such override) located at that override's
+  /// origin and line; the others as they were.
+  sim::InputError AtOrigin(const sim::InputError& error) const;
 
-  /// Runs `f`, relocating the InputErrors it throws (see Relocate).
+  /// Runs `f`, locating the InputErrors it throws at their overrides (see AtOrigin).
   template <class F>
   auto Guard(F&& f) const -> decltype(f()) {
     try {
       return f();
     } catch (const sim::InputError& e) {
-      throw Relocate(e);
+      throw AtOrigin(e);
     }
   }
 

@@ -12,6 +12,7 @@
 
 #include "dgap/navigator.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -30,6 +31,10 @@ void ApplyOverrides(const YAML::Node& overrides, const std::string& file,
 
 /// The effective configuration, as written into the episode record.
 nlohmann::json ToJson(const DgapControllerConfig& config);
+
+/// The registry's entries for dgap and pgap (its static-gap variant).
+PlannerEntry DgapPlannerEntry();
+PlannerEntry PgapPlannerEntry();
 
 class DgapController final : public Controller {
  public:

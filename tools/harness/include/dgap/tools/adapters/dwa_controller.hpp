@@ -18,6 +18,7 @@
 #include "dgap/baselines/dwa_planner.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -29,8 +30,8 @@ struct DwaControllerConfig {
   int max_path_points{4096};  ///< local path points kept (buffer capacity) [-]
 };
 
-/// Every violated constraint, keys prefixed "dwa." (empty when valid).
-std::vector<std::string> Validate(const DwaControllerConfig& config);
+/// Every violated constraint, keys below `planner:` ("dwa.sim_time"; empty when valid).
+Violations Validate(const DwaControllerConfig& config);
 
 /// The defaults mapped to the simulated robot: per-axis speed and acceleration limits of both
 /// world axes, √2·max_speed as max_vel_trans, the robot radius as footprint.
@@ -44,6 +45,9 @@ void ApplyDwaOverrides(const YAML::Node& overrides, const std::string& file,
 
 /// The effective configuration, as written into the episode record ({"dwa": {...}}).
 nlohmann::json ToJson(const DwaControllerConfig& config);
+
+/// The registry's entry for dwa.
+PlannerEntry DwaPlannerEntry();
 
 class DwaController final : public Controller {
  public:

@@ -18,6 +18,7 @@
 #include "dgap/baselines/learned_policies.hpp"
 #include "dgap/sim/scenario.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -78,9 +79,13 @@ class LearnedController final : public Controller {
   nlohmann::json config_;
 };
 
-/// The registry's entry: the weights from the data folder. @throws sim::InputError.
+/// The learned controller with the weights from the data folder. @throws sim::InputError.
 std::unique_ptr<Controller> MakeLearnedController(LearnedPolicy policy,
                                                   const sim::Scenario& scenario,
                                                   const sim::SimConfig& sim_config);
+
+/// The registry's entries for rlca and trail (they read no `planner:` section).
+PlannerEntry RlcaPlannerEntry();
+PlannerEntry TrailPlannerEntry();
 
 }  // namespace dgap::tools

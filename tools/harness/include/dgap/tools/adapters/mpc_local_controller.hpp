@@ -16,6 +16,7 @@
 #include "dgap/baselines/mpc_local_planner.hpp"
 #include "dgap/tools/adapters/baseline_support.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -28,6 +29,9 @@ baselines::MpcLocalConfig DefaultMpcLocalConfig(const sim::SimConfig& sim_config
 /// @throws sim::InputError naming file, line and key.
 void ApplyMpcLocalOverrides(const YAML::Node& planner, const std::string& file,
                             baselines::MpcLocalConfig* config);
+
+/// The registry's entry for mpc.
+PlannerEntry MpcPlannerEntry();
 
 class MpcLocalController final : public Controller {
  public:

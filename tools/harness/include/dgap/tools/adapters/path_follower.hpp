@@ -4,6 +4,7 @@
 // The lower-bound baseline: drive along the global path at full speed, no obstacle avoidance.
 
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -23,5 +24,8 @@ class PathFollower final : public Controller {
   PathFollowerConfig config_;
   std::size_t segment_{0};  ///< index of the path segment the robot is on (never decreases)
 };
+
+/// The registry's entry for path (reads no `planner:` section; cruises at the robot's speed).
+PlannerEntry PathPlannerEntry();
 
 }  // namespace dgap::tools

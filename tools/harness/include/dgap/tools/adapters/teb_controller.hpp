@@ -16,6 +16,7 @@
 #include "dgap/baselines/teb_planner.hpp"
 #include "dgap/tools/adapters/baseline_support.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/planner_entry.hpp"
 
 namespace dgap::tools {
 
@@ -28,6 +29,9 @@ baselines::TebConfig DefaultTebConfig(const sim::SimConfig& sim_config);
 /// @throws sim::InputError naming file, line and key.
 void ApplyTebOverrides(const YAML::Node& planner, const std::string& file,
                        baselines::TebConfig* config);
+
+/// The registry's entry for teb.
+PlannerEntry TebPlannerEntry();
 
 class TebController final : public Controller {
  public:
