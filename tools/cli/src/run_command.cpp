@@ -52,8 +52,8 @@ void Run(const RunOptions& options) {
 void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim::StaticMap& map,
              const sim::SimConfig& sim_config, const EpisodeConfig& config,
              const Overrides& overrides) {
-  // One episode per process (bench's workers too): every planner's sections are checked once,
-  // so a scenario's overrides fail the same way whichever planner runs.
+  // Every planner's sections, whichever runs: a scenario's overrides fail the same way for each
+  // (each a config read, no controller built; bench's workers repeat it per episode).
   CheckPlannerOverrides(scenario, sim_config);
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
   EpisodeResult result;
