@@ -8,7 +8,7 @@ file(GLOB DGAP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(dgap_planner ${DGAP_PLANNER_SOURCES})
 add_library(dgap::planner ALIAS dgap_planner)
 target_include_directories(dgap_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT dgap_warnings)
+target_link_libraries(dgap_planner PUBLIC Eigen3::Eigen dgap_common PRIVATE PkgConfig::IPOPT dgap_warnings)
 
 file(GLOB DGAP_BASELINES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/baselines/*.cpp)
 add_library(dgap_baselines ${DGAP_BASELINES_SOURCES})
