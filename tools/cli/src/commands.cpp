@@ -18,6 +18,8 @@ void AddAllCommands(CLI::App& app) {
   AddMergeCommand(app);
   AddCheckCommand(app);
   AddWorldsCommand(app);
+  AddViewCommand(app);
+  AddReportCommand(app);
   AddWorkerCommand(app);
 }
 

@@ -18,6 +18,8 @@ void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
 void AddWorldsCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 /// `dgap worker` (hidden): the batch's long-lived episode runner, see WorkerPool.
 void AddWorkerCommand(CLI::App& app);
 
