@@ -237,10 +237,10 @@ TEST(OverridesTest, EveryViolationIsListedAtItsOwnOverride) {
             "--set sim.robot.radius=-1: sim.robot.radius: must be > 0 (got -1)");
   Overrides planner;
   planner.Set("dgap.robot.inf_ratio=-1");
-  planner.Set("mpc.r_infl=-1");
+  planner.Set("mpc.inflation_margin=-1");
   EXPECT_EQ(RunError(planner, "dgap"),
             "--set dgap.robot.inf_ratio=-1: dgap.robot.inf_ratio: must be > 0 (got -1)\n"
-            "--set mpc.r_infl=-1: mpc.r_infl: must be >= 0 (got -1)");
+            "--set mpc.inflation_margin=-1: mpc.inflation_margin: must be >= 0 (got -1)");
   Overrides episode;
   episode.Set("episode.goal_radius=0");
   episode.Set("episode.personal_space=-2");
