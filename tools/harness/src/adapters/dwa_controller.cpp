@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/yaml_reader.hpp"
-#include "dgap/tools/baseline_support.hpp"
+#include "dgap/tools/adapters/baseline_support.hpp"
 #include "dgap/tools/config_section.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode.hpp"
