@@ -57,6 +57,9 @@ void Run(const RunOptions& options) {
 void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim::StaticMap& map,
              const sim::SimConfig& sim_config, const EpisodeConfig& config,
              const Overrides& overrides) {
+  // Every planner's sections, whichever runs: a scenario's overrides fail the same way for each
+  // (each a config read, no controller built; bench's workers repeat it per episode).
+  CheckPlannerOverrides(scenario, sim_config);
   std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
   const bool viewed = !options.html.empty() || !options.viewer_data.empty();
   const bool observed = viewed || !options.trajectory.empty();
@@ -109,8 +112,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("scenario", options->scenario,
                   "Scenario file (ours, .yaml; or an Arena-Rosnav .json together with --map)")
       ->required();
-  run->add_option("--planner", options->planner, "Local planner")
-      ->check(CLI::IsMember(ControllerNames()))
+  run->add_option("--planner", options->planner, PlannersOptionHelp("Local planner"))
+      ->check(PlannerName())
       ->capture_default_str();
   run->add_option("--seed", options->seed, "Override the scenario's root seed")
       ->check(SeedText())
