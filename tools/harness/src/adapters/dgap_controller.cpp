@@ -76,16 +76,18 @@ const std::vector<std::string> kDgapSections = {"dgap", "mpc", "projection", "co
 }  // namespace
 
 PlannerEntry DgapPlannerEntry() {
-  return {"dgap", kDgapSections, &MakeFrom<DgapController, ReadDgapConfig<GapModel::kDynamic>>,
-          &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>,
-          "dynamic gap: gap planner, MPC tracking and the projection-operator filter"};
+  return EntryOf<DgapController, ReadDgapConfig<GapModel::kDynamic>>(
+      "dgap", kDgapSections,
+      "dynamic gap: gap planner, MPC tracking and the projection-operator filter");
 }
 
 PlannerEntry PgapPlannerEntry() {
   // The same pipeline with static gaps: it reads the same sections (checked once, by dgap's).
-  return {"pgap", kDgapSections, &MakeFrom<DgapController, ReadDgapConfig<GapModel::kStatic>>,
-          &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>,
-          "potential gap: dgap's pipeline with every gap end taken as standing still"};
+  PlannerEntry entry = EntryOf<DgapController, ReadDgapConfig<GapModel::kStatic>>(
+      "pgap", kDgapSections,
+      "potential gap: dgap's pipeline with every gap end taken as standing still");
+  entry.check = &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>;
+  return entry;
 }
 
 nlohmann::json ToJson(const DgapControllerConfig& config) {

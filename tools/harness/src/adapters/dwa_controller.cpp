@@ -92,11 +92,8 @@ DwaControllerConfig ReadDwaConfig(const sim::Scenario& scenario, const sim::SimC
 }  // namespace
 
 PlannerEntry DwaPlannerEntry() {
-  return {"dwa",
-          {"dwa"},
-          &MakeFrom<DwaController, ReadDwaConfig>,
-          &CheckByReading<ReadDwaConfig>,
-          "ROS dwa_local_planner scoring for the holonomic robot"};
+  return EntryOf<DwaController, ReadDwaConfig>(
+      "dwa", {"dwa"}, "ROS dwa_local_planner scoring for the holonomic robot");
 }
 
 DwaController::DwaController(const DwaControllerConfig& config)

@@ -34,11 +34,8 @@ baselines::MpcLocalConfig ReadMpcConfig(const sim::Scenario& scenario,
 }  // namespace
 
 PlannerEntry MpcPlannerEntry() {
-  return {"mpc",
-          {"mpc_local"},
-          &MakeFrom<MpcLocalController, ReadMpcConfig>,
-          &CheckByReading<ReadMpcConfig>,
-          "MPC local planner (mpc_local_planner style): path tracking QP"};
+  return EntryOf<MpcLocalController, ReadMpcConfig>(
+      "mpc", {"mpc_local"}, "MPC local planner (mpc_local_planner style): path tracking QP");
 }
 
 MpcLocalController::MpcLocalController(const baselines::MpcLocalConfig& config, int max_scan_points,

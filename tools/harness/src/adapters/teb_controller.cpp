@@ -34,11 +34,8 @@ baselines::TebConfig ReadTebConfig(const sim::Scenario& scenario,
 }  // namespace
 
 PlannerEntry TebPlannerEntry() {
-  return {"teb",
-          {"teb"},
-          &MakeFrom<TebController, ReadTebConfig>,
-          &CheckByReading<ReadTebConfig>,
-          "timed elastic band (teb_local_planner style), optional homotopy classes"};
+  return EntryOf<TebController, ReadTebConfig>(
+      "teb", {"teb"}, "timed elastic band (teb_local_planner style), optional homotopy classes");
 }
 
 TebController::TebController(const baselines::TebConfig& config, int max_scan_points,

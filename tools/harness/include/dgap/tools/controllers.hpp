@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dgap/sim/scenario.hpp"
@@ -81,6 +82,13 @@ std::unique_ptr<Controller> MakeFrom(const sim::Scenario& scenario,
   } else {
     return std::make_unique<ControllerT>(kRead(scenario, sim_config));
   }
+}
+
+/// The entry of a planner whose controller ControllerT is built from `kRead`'s config.
+template <class ControllerT, auto kRead>
+PlannerEntry EntryOf(std::string name, std::vector<std::string> sections, std::string what) {
+  return {std::move(name), std::move(sections), &MakeFrom<ControllerT, kRead>,
+          &CheckByReading<kRead>, std::move(what)};
 }
 
 }  // namespace dgap::tools
