@@ -19,12 +19,17 @@ foreach(item IN LISTS DGAP_DATA_ITEMS)
 endforeach()
 
 # The headers are installed under include/; the build uses them in place.
+# dgap_common's header sits in planner/common/include (sim/ uses it without the planner).
+set(DGAP_common_DIR planner/common)
+set(DGAP_sim_DIR sim)
+set(DGAP_planner_DIR planner)
 foreach(lib IN ITEMS common sim planner)
+  set(dir ${PROJECT_SOURCE_DIR}/${DGAP_${lib}_DIR}/include)
   set_target_properties(dgap_${lib} PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES
-      "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/${lib}/include>;$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
+      "$<BUILD_INTERFACE:${dir}>;$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
     EXPORT_NAME ${lib})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 # The baselines' headers sit beside the planner's (dgap/baselines/), installed with them.
 set_target_properties(dgap_baselines PROPERTIES EXPORT_NAME baselines)

@@ -3,6 +3,7 @@
 #                   Eigen and Ipopt only (no Box2D, no GL, no sim, no YAML)
 #   dgap_baselines  the classical and learned baselines (src/baselines/): on dgap_planner,
 #                   plus Ceres for TEB's reference backend, private to this library
+add_subdirectory(common)
 file(GLOB DGAP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/*.cpp)
 add_library(dgap_planner ${DGAP_PLANNER_SOURCES})
