@@ -282,10 +282,11 @@ Violations Validate(const SimConfig& c) {
 
 World::World(const StaticMap& map, const Scenario& scenario, const SimConfig& config) {
   if (const Violations violations = Validate(config); !violations.empty()) {
-    // The readers validate first and name the origin; this guards other callers.
-    std::string all;
-    for (const Violation& v : violations) all += (all.empty() ? "" : "; ") + ToString(v);
-    throw InputError("", 0, "", "invalid simulator config: " + all);
+    // The readers validate first and name the origin; this guards other callers. The error
+    // carries the first violation's key; its message lists the others too.
+    std::string what = Described(violations.front());
+    for (std::size_t i = 1; i < violations.size(); ++i) what += "; " + ToString(violations[i]);
+    throw InputError("", 0, violations.front().key, what);
   }
   auto walls = std::make_unique<WallIndex>(map.walls, map.min, map.max, kWallCellSize);
   ValidateGeometry(map, *walls, scenario, config);

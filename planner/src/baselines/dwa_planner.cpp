@@ -61,6 +61,9 @@ Violations Validate(const DwaConfig& c) {
   Violations e;
   auto positive = [&](const char* key, double v) { Require(v > 0.0, key, "> 0", v, &e); };
   auto non_negative = [&](const char* key, double v) { Require(v >= 0.0, key, ">= 0", v, &e); };
+  auto finite = [&](const char* key, double v) { Require(std::isfinite(v), key, "finite", v, &e); };
+  finite("max_vel_x", c.max_vel_x);
+  finite("max_vel_y", c.max_vel_y);
   Require(c.min_vel_x <= c.max_vel_x, "min_vel_x", "<= max_vel_x", c.min_vel_x, &e);
   Require(c.min_vel_y <= c.max_vel_y, "min_vel_y", "<= max_vel_y", c.min_vel_y, &e);
   positive("max_vel_trans", c.max_vel_trans);

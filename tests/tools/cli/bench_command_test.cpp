@@ -99,8 +99,15 @@ TEST(BenchCli, ViewerRecordsEveryEpisodeWithoutChangingIt) {
   const std::string batch = "bench --worlds empty --planners path --trials 2 -j 2 --out ";
   ASSERT_EQ(test::RunDgap(batch + plain).exit_code, 0);
   ASSERT_EQ(test::RunDgap(batch + viewed + " --viewer").exit_code, 0);
-  const std::vector<nlohmann::json> a = test::RecordsIn(plain);
-  const std::vector<nlohmann::json> b = test::RecordsIn(viewed);
+  // Two workers append their records in the order they finish: compare episode by episode.
+  const auto by_key = [](std::vector<nlohmann::json> records) {
+    std::sort(records.begin(), records.end(), [](const nlohmann::json& x, const nlohmann::json& y) {
+      return x["episode_key"].get<std::string>() < y["episode_key"].get<std::string>();
+    });
+    return records;
+  };
+  const std::vector<nlohmann::json> a = by_key(test::RecordsIn(plain));
+  const std::vector<nlohmann::json> b = by_key(test::RecordsIn(viewed));
   ASSERT_EQ(a.size(), 2u);
   ASSERT_EQ(b.size(), 2u);
   EXPECT_FALSE(fs::exists(plain + "/viewer"));

@@ -65,7 +65,7 @@ TEST(OverridesCli, BadOverridesExit2NamingTheirOriginOnEveryCommand) {
       {"run " + Scenario() + " --set dgap.robot.inf_ratio=abc",
        "--set dgap.robot.inf_ratio=abc: dgap.robot.inf_ratio: expected a number"},
       {"run " + Scenario() + " --planner path --config " + config,
-       config + ":3: sim.laser.beams: must be at least 1"},
+       config + ":3: sim.laser.beams: must be > 0 (got -3)"},
       {"render " + Scenario() + " --out " + dir + "/r --set teb.nope=1",
        "--set teb.nope=1: teb.nope: unknown key"},
       {"bench --worlds empty --trials 1 --planners path --set sim.pedestrians.v0=fast --out " +

@@ -181,6 +181,7 @@ void Render(const RenderCommandOptions& options) {
   EpisodeConfig config;
   overrides.Apply(&scenario, &sim_config, &config);
   overrides.Guard([&] {
+    CheckPlannerOverrides(scenario, sim_config);  // as `run`: every planner's sections
     std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
     RenderOptions render = options.render;
     render.view = options.follow ? RenderView::kFollowRobot : RenderView::kWholeMap;
