@@ -1,21 +1,28 @@
 # SPDX-License-Identifier: MIT
 """dgap: dynamic gap crowd navigation from Python.
 
-- ``Env``: a gymnasium-style environment over one scenario (``reset`` / ``step``).
+- ``Env``: a gymnasium environment over one scenario (``reset`` / ``step``, spaces, render).
 - ``VecEnv``: N episodes over a pool of scenarios stepped in one call, for the trainers.
 - ``run_episode``: one episode as ``dgap run`` runs it; its record as a dict.
 - ``load_results``: a ``results.jsonl`` file as records (a pandas DataFrame when available).
 - ``Planner``: the dynamic gap pipeline alone, fed NumPy scans.
 
-Bad input raises ``ValueError`` with the C++ ``file:line: key: message`` text,
-``FileNotFoundError`` for a missing file, ``TypeError``/``ValueError`` for a bad action.
+Every argument is checked first (``_contract.py``): a bad one raises ``ArgumentError`` (a
+``ValueError`` and a ``TypeError``) starting with its name; bad file contents raise
+``ValueError`` with the C++ ``file:line: key: message`` text, a missing file
+``FileNotFoundError``. ``LIMITS`` is the limits table every input path shares.
 """
 
 import json
 import math
 import os
 
+import numpy as np
+
 from . import _dgap
+from . import _contract as check
+from . import _spaces
+from ._contract import LIMITS, ArgumentError
 
 
 def _find_data_dir():
@@ -34,26 +41,34 @@ def _find_data_dir():
 if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
     os.environ["DGAP_DATA_DIR"] = _find_data_dir()
 
-__all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "PLANNER_SECTIONS"]
+__all__ = ["Env", "VecEnv", "Planner", "run_episode", "load_results", "rlca_reward",
+           "PLANNER_SECTIONS", "LIMITS", "ArgumentError"]
 
 #: The planner override sections a keyword override may name (as a scenario's ``planner:``).
 PLANNER_SECTIONS = ("dgap", "mpc", "projection", "controller", "dwa", "teb", "mpc_local")
 
 
-def _existing(path, what):
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise FileNotFoundError(2, f"{what} not found", path)
-    return path
-
-
 def _split_overrides(overrides):
-    """(timeout, planner-sections JSON) of an Env/run_episode keyword override dict."""
+    """(timeout, planner-sections JSON) of an Env/run_episode keyword override dict: only
+    ``timeout`` and the planner sections (dicts) are accepted."""
     overrides = dict(overrides)
     timeout = overrides.pop("timeout", None)
     if timeout is not None:
-        timeout = float(timeout)
-    return timeout, (json.dumps(overrides) if overrides else "")
+        timeout = check.real("timeout", timeout, low=0.0, low_open=True, high=LIMITS["timeout"])
+    for name, value in overrides.items():
+        if name not in PLANNER_SECTIONS:
+            check.fail(name, "unknown keyword (expected timeout or a planner section: "
+                       + ", ".join(PLANNER_SECTIONS) + ")")
+        check.section_dict(name, value)
+    return timeout, (json.dumps(overrides, allow_nan=False) if overrides else "")
+
+
+def _map_path(map):
+    return check.file("map", map) if map is not None else ""
+
+
+def _planner_name(planner):
+    return "" if planner is None else check.text("planner", planner)
 
 
 def rlca_reward(obs, action, info):
@@ -74,32 +89,51 @@ def rlca_reward(obs, action, info):
     return reward
 
 
-class Env:
-    """A gymnasium-style environment over one scenario.
+#: Width and height of ``Env.render()``'s frames [px].
+RENDER_SIZE = 400
 
-    ``Env(scenario, *, map=None, planner=None, seed=None, control_rate=10.0, **overrides)``
+try:  # Env is a gymnasium.Env where gymnasium is importable (check_env requires it)
+    from gymnasium import Env as _EnvBase
+except ImportError:
+    _EnvBase = object
+
+
+class Env(_EnvBase):
+    """A gymnasium environment over one scenario (``gymnasium.Env``'s API and attributes).
+
+    ``Env(scenario, *, map=None, planner=None, seed=None, control_rate=10.0, render_mode=None,
+    allow_long=False, **overrides)``
 
     - ``scenario``: one of our YAML scenario files, or an Arena JSON file together with ``map=``.
     - ``planner``: a built-in planner (``"dgap"``, ``"path"``, ...) whose command ``step(None)``
       applies; an action given to ``step`` replaces it for that step.
-    - ``control_rate``: steps per simulated second [Hz]; with a planner it must be the planner's.
-    - ``overrides``: ``timeout=`` [s] and planner sections as in a scenario's ``planner:``
-      (``dgap={...}``, ``mpc={...}``, ...); other environment options:
-      ``scan_stack=K`` (observation ``scans``, the last K scans, newest last),
-      ``pedestrians=True`` (observation ``pedestrians``, N × (x, y, v_x, v_y) in the robot
-      frame, ground truth), ``reward=callable(obs, action, info) -> float`` (default
+    - ``seed``: the root seed, an integer in [0, 2^64 − 1] (default: the scenario's).
+    - ``control_rate``: steps per simulated second, in (0, 200] [Hz]; with a planner it must be
+      the planner's.
+    - ``render_mode``: ``None`` or ``"rgb_array"`` (``render()`` returns our renderer's frame,
+      a (400, 400, 3) uint8 array of the whole map).
+    - ``allow_long``: run a scenario the cost guard refuses (``LIMITS["max_episode_cost"]``).
+    - ``overrides``: ``timeout=`` in (0, 86 400] [s] (the scenario limit) and planner sections
+      as in a scenario's ``planner:`` (``dgap={...}``, ``mpc={...}``, ...); other environment
+      options: ``scan_stack=K``, an integer in [1, 64] (observation ``scans``, the last K scans,
+      newest last), ``pedestrians=True`` (observation ``pedestrians``, N × (x, y, v_x, v_y) in
+      the robot frame, ground truth), ``reward=callable(obs, action, info) -> float`` (default
       ``rlca_reward``), ``terminate_on_collision=True`` (end at the first collision; False runs
       on to the goal or the timeout as ``dgap run`` does), ``copy_obs=True`` (False: ``scan``
       and ``scans`` are read-only views valid until the next step).
 
-    Observations (dict of float64 arrays): ``scan`` (512,) ranges [m], beam i at bearing
-    −π + i·2π/512 in the robot frame; ``goal`` (distance [m], bearing [rad]) in the robot
-    frame; ``velocity`` (v_x, v_y [m/s], yaw rate [rad/s]) in the robot frame; ``pose``
-    (x, y [m], yaw [rad]) in the world frame; ``subgoal`` (x, y [m]) in the robot frame, the
-    point 2 m along the global path.
+    Every argument is checked before anything is built: a wrong type, a non-finite number or a
+    value beyond its bound raises ``ArgumentError`` (a ``ValueError``) naming the argument.
 
-    Action: a robot-frame velocity command (v_x, v_y[, yaw_rate]) [m/s, rad/s], held for one
-    control period; the simulated robot limits it to its speed and acceleration limits.
+    Observations (dict of float64 arrays, ``observation_space``): ``scan`` (512,) ranges [m],
+    beam i at bearing −π + i·2π/512 in the robot frame; ``goal`` (distance [m], bearing [rad])
+    in the robot frame; ``velocity`` (v_x, v_y [m/s], yaw rate [rad/s]) in the robot frame;
+    ``pose`` (x, y [m], yaw [rad]) in the world frame; ``subgoal`` (x, y [m]) in the robot
+    frame, the point 2 m along the global path.
+
+    Action (``action_space``): a robot-frame velocity command (v_x, v_y, yaw_rate) [m/s, rad/s]
+    within the robot's limits (a 2-vector has yaw rate 0), held for one control period; the
+    simulated robot limits it to its speed and acceleration limits.
 
     ``terminated`` on success or collision, ``truncated`` on timeout, decided in the episode
     loop's order (timeout → collision → success). ``info`` holds ``time``, ``outcome``
@@ -107,34 +141,60 @@ class Env:
     ``new_collisions``, ``action`` (the command applied, robot frame) and with a planner
     ``planner_action`` (its own command at that step); at the end ``record``, the episode's
     record as ``dgap run`` writes it.
+
+    Seeding follows gymnasium: ``reset(seed=s)`` seeds ``np_random`` (for the caller's own
+    randomness, e.g. ``action_space.sample()``) and makes ``s`` the episode's root seed from
+    now on; ``reset()`` leaves both alone, so the same episode is simulated again.
     """
 
-    metadata = {"render_modes": []}
-    render_mode = None
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, scenario, *, map=None, planner=None, seed=None, control_rate=10.0,
-                 **overrides):
-        scan_stack = int(overrides.pop("scan_stack", 1))
-        pedestrians = bool(overrides.pop("pedestrians", False))
+                 render_mode=None, allow_long=False, **overrides):
+        scan_stack = check.integer("scan_stack", overrides.pop("scan_stack", 1), 1,
+                                   int(LIMITS["scan_stack"]))
+        pedestrians = check.flag("pedestrians", overrides.pop("pedestrians", False))
         self._reward = overrides.pop("reward", None) or rlca_reward
         if not callable(self._reward):
-            raise TypeError("reward must be callable(obs, action, info) -> float")
-        terminate = bool(overrides.pop("terminate_on_collision", True))
-        copy_obs = bool(overrides.pop("copy_obs", True))
+            check.fail("reward", "must be callable(obs, action, info) -> float")
+        terminate = check.flag("terminate_on_collision",
+                               overrides.pop("terminate_on_collision", True))
+        copy_obs = check.flag("copy_obs", overrides.pop("copy_obs", True))
+        if render_mode is not None:
+            check.text("render_mode", render_mode, self.metadata["render_modes"])
         timeout, overrides_json = _split_overrides(overrides)
-        scenario = _existing(scenario, "scenario")
-        map = _existing(map, "map") if map is not None else ""
-        self._env = _dgap._Env(scenario, map, planner or "", seed, float(control_rate),
+        self._env = _dgap._Env(check.file("scenario", scenario), _map_path(map),
+                               _planner_name(planner), check.seed("seed", seed),
+                               check.real("control_rate", control_rate, low=0.0, low_open=True,
+                                          high=200.0),
                                overrides_json, timeout, scan_stack, pedestrians, terminate,
-                               copy_obs)
+                               copy_obs, check.flag("allow_long", allow_long),
+                               RENDER_SIZE if render_mode == "rgb_array" else 0)
         self.planner = planner
         self.control_rate = float(control_rate)
+        self.render_mode = render_mode
+        self.observation_space = _observation_space(self._env, scan_stack, pedestrians)
+        self.action_space = _action_space(self._env)
+        self._np_random = None
         self._distance = None
         self._ended = False
+        self._renderer = None
 
     @property
     def unwrapped(self):
         return self
+
+    @property
+    def np_random(self):
+        """The environment's generator (gymnasium's): seeded by ``reset(seed=...)``, else from
+        fresh entropy at first use."""
+        if self._np_random is None:
+            self._np_random = np.random.Generator(np.random.PCG64())
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
 
     @property
     def time(self):
@@ -146,11 +206,17 @@ class Env:
         """The root seed of the current (or next) episode."""
         return self._env.seed
 
-    def reset(self, seed=None, options=None):
-        """Starts an episode; ``seed`` replaces the root seed from now on. ``(obs, info)``."""
+    def reset(self, *, seed=None, options=None):
+        """Starts an episode; ``seed`` (an integer in [0, 2^64 − 1]) seeds ``np_random`` and
+        replaces the root seed from now on. ``(obs, info)``."""
+        seed = check.seed("seed", seed)
+        if options is not None and not isinstance(options, dict):
+            check.fail("options", f"expected a dict or None, got {type(options).__name__}")
         if options:
-            raise ValueError(f"reset: unknown options {sorted(options)}")
-        obs = self._env.reset(None if seed is None else int(seed))
+            check.fail("options", f"unknown options {sorted(options)}")
+        if seed is not None:
+            self._np_random = np.random.Generator(np.random.PCG64(seed))
+        obs = self._env.reset(seed)
         info = self._env.info()
         self._distance = info["distance_to_goal"]
         info.update(outcome=None, progress=0.0, new_collisions=0)
@@ -158,9 +224,12 @@ class Env:
         return obs, info
 
     def step(self, action):
-        """One control period: ``(obs, reward, terminated, truncated, info)``."""
+        """One control period: ``(obs, reward, terminated, truncated, info)``. ``action``: a
+        finite (2,) or (3,) array, or ``None`` for the planner's command."""
         if self._ended:
             raise RuntimeError("step() after the episode ended; call reset()")
+        if action is not None:
+            action = check.action("action", action, (2, 3))
         obs, status, new_collisions = self._env.step(action)
         info = self._env.info()
         distance = info["distance_to_goal"]
@@ -176,24 +245,57 @@ class Env:
         reward = float(self._reward(obs, action, info))
         return obs, reward, terminated, truncated, info
 
+    def render(self):
+        """With ``render_mode="rgb_array"``: the current state drawn by our renderer (the frame
+        ``dgap render`` writes), an (H, W, 3) uint8 array; ``None`` without a render mode."""
+        if self.render_mode is None:
+            return None
+        if not self._env.started:
+            raise RuntimeError("render() before reset()")
+        return self._env.render_rgb()
+
     def record(self):
         """The finished episode's record (as ``dgap run``); RuntimeError before the end."""
         return json.loads(self._env.record_json())
 
     def close(self):
-        pass
+        """Nothing to release (no window, no files); here for gymnasium."""
 
 
-def run_episode(scenario, planner="dgap", seed=None, *, map=None, **overrides):
+def _observation_space(env, scan_stack, pedestrians):
+    inf, pi, range_max = math.inf, math.pi, env.range_max
+    spaces = {
+        "scan": _spaces.box(0.0, range_max, (env.beams,)),
+        "goal": _spaces.box(np.array([0.0, -pi]), np.array([inf, pi]), (2,)),
+        "velocity": _spaces.box(-inf, inf, (3,)),
+        "pose": _spaces.box(np.array([-inf, -inf, -pi]), np.array([inf, inf, pi]), (3,)),
+        "subgoal": _spaces.box(-inf, inf, (2,)),
+    }
+    if scan_stack > 1:
+        spaces["scans"] = _spaces.box(0.0, range_max, (scan_stack, env.beams))
+    if pedestrians:
+        spaces["pedestrians"] = _spaces.box(-inf, inf, (env.pedestrian_count, 4))
+    return _spaces.dict_space(spaces)
+
+
+def _action_space(env):
+    v, w = env.max_speed, env.max_yaw_rate
+    return _spaces.box(np.array([-v, -v, -w]), np.array([v, v, w]), (3,))
+
+
+def run_episode(scenario, planner="dgap", seed=None, *, map=None, allow_long=False,
+                **overrides):
     """One episode as ``dgap run SCENARIO --planner P [--seed S] [--map M]``; its record.
 
-    ``overrides``: ``timeout=`` [s] and planner sections (``dgap={...}``, ``mpc={...}``, ...).
+    ``seed``: an integer in [0, 2^64 − 1]; ``overrides``: ``timeout=`` in (0, 86 400] [s] and
+    planner sections (``dgap={...}``, ``mpc={...}``, ...); ``allow_long`` as ``--allow-long``.
+    Bad arguments raise ``ArgumentError`` (a ``ValueError``) naming the argument.
     """
     timeout, overrides_json = _split_overrides(overrides)
-    scenario = _existing(scenario, "scenario")
-    map = _existing(map, "map") if map is not None else ""
-    text = _dgap._run_episode_json(scenario, planner, map,
-                                   None if seed is None else int(seed), timeout, overrides_json)
+    text = _dgap._run_episode_json(check.file("scenario", scenario),
+                                   check.text("planner", planner), _map_path(map),
+                                   check.seed("seed", seed), timeout, overrides_json,
+                                   check.flag("allow_long", allow_long))
     return json.loads(text)
 
 
@@ -201,15 +303,21 @@ STATUS = ("running", "success", "collision", "timeout")
 
 
 class VecEnv:
-    """N episodes stepped in one call (the trainers' environment, tools/train/ppo.py).
+    """N episodes stepped in one call (the trainers' environment, python/train/ppo.py).
 
     ``VecEnv(scenarios, n, *, seed=1, control_rate=10.0, timeout=None, scan_stack=1,
     pedestrians=False, features=None, range_max=5.0, max_speed=1.0)``
 
+    Bounds (``ArgumentError``, a ``ValueError`` naming the argument, beyond them):
+    ``scenarios`` a non-empty list of scenario files; ``n`` an integer in [1, 256]; ``seed`` an
+    integer in [0, 2^64 − 1]; ``control_rate`` in (0, 200] [Hz]; ``timeout`` in (0, 86 400]
+    [s]; ``scan_stack`` an integer in [1, 64]; ``range_max`` in (0, 1000] [m]; ``max_speed`` in
+    (0, 100] [m/s].
+
     Each of the ``n`` slots runs an episode on a scenario drawn from ``scenarios`` (weights
     ``set_weights``, uniform at first) with a fresh root seed, both from a generator seeded by
     ``seed``; when the episode ends the slot starts the next one within the same ``step``.
-    ``step(actions)`` takes an (n, 2) array in [−1, 1] (clipped), times ``max_speed`` the
+    ``step(actions)`` takes a finite (n, 2) array in [−1, 1] (clipped), times ``max_speed`` the
     robot-frame command (v_x, v_y), yaw rate 0, as ``Env.step`` would apply it.
 
     The arrays below are views of C++ buffers, rewritten in place by every ``step``:
@@ -221,29 +329,58 @@ class VecEnv:
     ``distance`` (to the goal after the step) and ``scan_min`` (nearest return after it) (n,);
     ``new_collisions`` (n,); for a slot that ended, ``final_features`` (its terminal input)
     and ``ended_scenario`` (its pool index, −1 for slots still running).
+
+    gymnasium's vector attributes: ``num_envs``, ``single_action_space`` (Box [−1, 1]²),
+    ``action_space`` (n, 2), ``single_observation_space`` / ``observation_space`` (the
+    features, when ``features`` is given), ``metadata``, ``render_mode`` (None), ``close()``.
     """
+
+    metadata = {"render_modes": []}
+    render_mode = None
 
     def __init__(self, scenarios, n, *, seed=1, control_rate=10.0, timeout=None, scan_stack=1,
                  pedestrians=False, features=None, range_max=5.0, max_speed=1.0):
-        scenarios = [_existing(s, "scenario") for s in scenarios]
-        self._env = _dgap._VecEnv(scenarios, int(n), int(seed), float(control_rate),
-                                  None if timeout is None else float(timeout), int(scan_stack),
-                                  bool(pedestrians), features or "none", float(range_max),
-                                  float(max_speed))
+        if isinstance(scenarios, (str, bytes, os.PathLike)) or not hasattr(scenarios, "__iter__"):
+            check.fail("scenarios", "expected a list of scenario files")
+        scenarios = [check.file(f"scenarios[{i}]", s) for i, s in enumerate(scenarios)]
+        if not scenarios:
+            check.fail("scenarios", "expected at least one scenario file")
+        n = check.integer("n", n, 1, int(LIMITS["envs"]))
+        if features is not None:
+            check.text("features", features, ("none", "rlca", "trail"))
+        self._env = _dgap._VecEnv(
+            scenarios, n, check.integer("seed", seed, 0, check.MAX_SEED),
+            check.real("control_rate", control_rate, low=0.0, low_open=True, high=200.0),
+            None if timeout is None else check.real("timeout", timeout, low=0.0, low_open=True,
+                                                    high=LIMITS["timeout"]),
+            check.integer("scan_stack", scan_stack, 1, int(LIMITS["scan_stack"])),
+            check.flag("pedestrians", pedestrians), features or "none",
+            check.real("range_max", range_max, low=0.0, low_open=True, high=1000.0),
+            check.real("max_speed", max_speed, low=0.0, low_open=True, high=100.0))
         self.scenarios = scenarios
-        self.n = int(n)
+        self.n = self.num_envs = n
         self.feature_size = self._env.feature_size
         self.max_pedestrians = self._env.max_pedestrians
         for name, array in self._env.buffers().items():
             setattr(self, name, array)
+        self.single_action_space = _spaces.box(-1.0, 1.0, (2,))
+        self.action_space = _spaces.box(-1.0, 1.0, (n, 2))
+        self.single_observation_space = _spaces.box(-math.inf, math.inf, (self.feature_size,))
+        self.observation_space = _spaces.box(-math.inf, math.inf, (n, self.feature_size))
 
     def set_weights(self, weights):
-        """Sampling weights of ``scenarios`` for the episodes started from now on."""
+        """Sampling weights of ``scenarios`` for the episodes started from now on: finite,
+        >= 0, not all zero, one per scenario."""
+        weights = check.array("weights", weights, (len(self.scenarios),), low=0.0)
         self._env.set_weights([float(w) for w in weights])
 
     def step(self, actions):
-        """Steps every slot; the buffers then hold the new observations (see the class)."""
-        self._env.step(actions)
+        """Steps every slot; the buffers then hold the new observations (see the class).
+        ``actions``: a finite (n, 2) array; nothing is stepped when it is not one."""
+        self._env.step(check.array("actions", actions, (self.n, 2)))
+
+    def close(self):
+        """Nothing to release; here for gymnasium."""
 
 
 def _flatten(record, prefix="", out=None):
@@ -257,26 +394,58 @@ def _flatten(record, prefix="", out=None):
     return out
 
 
+def _no_constant(name):
+    raise ValueError(f"non-finite number {name} (JSON has none)")
+
+
+def _unique_keys(pairs):
+    seen = {}
+    for key, value in pairs:
+        if key in seen:
+            raise ValueError(f"{key}: duplicate key (the second value would silently win)")
+        seen[key] = value
+    return seen
+
+
+def _parse_record(line, where):
+    """One JSONL record, as strictly as the C++ reader parses it."""
+    try:
+        record = json.loads(line, parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{where}: {e.msg}") from None
+    except RecursionError:
+        raise ValueError(f"{where}: JSON nested too deeply") from None
+    except ValueError as e:
+        raise ValueError(f"{where}: {e}") from None
+    if not isinstance(record, dict):
+        raise ValueError(f"{where}: expected a JSON object (one episode record per line), got "
+                         f"{type(record).__name__}")
+    return record
+
+
 def load_results(path, *, frame=None):
     """The records of a ``results.jsonl`` file (or a folder holding one).
 
-    With pandas importable (or ``frame=True``) a DataFrame with one row per record and
-    flattened columns (``planner_time.mean``, ``provenance.build.git_revision``, ...);
-    ``frame=False`` (or without pandas) a list of dicts.
+    Read as strictly as ``dgap merge`` reads it: a line that is not JSON, holds ``NaN`` or
+    ``Infinity``, repeats a key or is not an object raises ``ValueError`` with
+    ``path:line:``. With pandas importable (or ``frame=True``) a DataFrame with one row per
+    record and flattened columns (``planner_time.mean``, ``provenance.build.git_revision``,
+    ...); ``frame=False`` (or without pandas) a list of dicts.
     """
+    if not isinstance(path, (str, os.PathLike)):
+        check.fail("path", f"expected a file or folder path, got {type(path).__name__}")
+    if frame is not None:
+        frame = check.flag("frame", frame)
     path = os.fspath(path)
     if os.path.isdir(path):
         path = os.path.join(path, "results.jsonl")
-    _existing(path, "results file")
+    check.file("path", path)
     records = []
     with open(path, encoding="utf-8") as f:
         for line_number, line in enumerate(f, 1):
             if not line.strip():
                 continue
-            try:
-                records.append(json.loads(line))
-            except json.JSONDecodeError as e:
-                raise ValueError(f"{path}:{line_number}: {e.msg}") from None
+            records.append(_parse_record(line, f"{path}:{line_number}"))
     if frame is None:
         try:
             import pandas  # noqa: F401
@@ -290,6 +459,10 @@ def load_results(path, *, frame=None):
     return pandas.DataFrame([_flatten(r) for r in records])
 
 
+#: The sections ``Planner(config)`` takes (dynamic gap's own, as in a scenario's ``planner:``).
+PLANNER_CONFIG_SECTIONS = ("dgap", "mpc", "projection", "controller")
+
+
 class Planner:
     """The dynamic gap pipeline alone (``dgap::Navigator``), for a user's own simulator.
 
@@ -299,20 +472,40 @@ class Planner:
     planning rate (5 Hz) and returns ``velocity`` (world frame) and ``velocity_robot``
     [m/s], ``status`` (the planner's), ``source`` (how the command was made), ``planned``
     and a ``debug`` dict (followed trajectory (M, 3) t, x, y in the world frame, gap and
-    candidate counts, ...).
+    candidate counts, ...). Every argument is checked before the planner is touched
+    (``ArgumentError``, a ``ValueError`` naming the argument).
     """
 
     def __init__(self, config=None):
-        self._planner = _dgap._Planner(json.dumps(config) if config else "")
+        if config is not None and not isinstance(config, dict):
+            check.fail("config", f"expected a dict of sections, got {type(config).__name__}")
+        for name, section in (config or {}).items():
+            check.text("config", name, PLANNER_CONFIG_SECTIONS)
+            check.section_dict(f"config.{name}", section)
+        self._planner = _dgap._Planner(json.dumps(config, allow_nan=False) if config else "")
 
     def step(self, time, scan, pose, velocity, goal, global_path=None, *, angle_min=-math.pi,
              range_max=5.0, yaw_rate=0.0):
-        """``scan``: ranges over 360° counter-clockwise from ``angle_min`` [m] (no return:
-        ``range_max``); ``pose`` (x, y, yaw) and ``velocity`` (v_x, v_y) in the world frame;
-        ``goal`` (x, y); ``global_path`` (N, 2) from start to goal (default: the straight
-        line to the goal)."""
-        return self._planner.step(float(time), scan, pose, velocity, goal, global_path,
-                                  float(angle_min), float(range_max), float(yaw_rate))
+        """``time`` [s]; ``scan``: ranges over 360° counter-clockwise from ``angle_min`` [m]
+        (no return: ``range_max``), finite and >= 0; ``pose`` (x, y, yaw) and ``velocity``
+        (v_x, v_y) in the world frame; ``goal`` (x, y); ``global_path`` (N, 2) from start to
+        goal (default: the straight line to the goal)."""
+        scan = check.array("scan", scan, (None,), low=0.0)
+        if not 3 <= scan.shape[0] <= 100_000:
+            check.fail("scan", f"expected 3 to 100000 ranges, got {scan.shape[0]}")
+        far = LIMITS["coordinate"]
+        path = None
+        if global_path is not None:
+            path = check.array("global_path", global_path, (None, 2), bound=far)
+            if not 1 <= path.shape[0] <= 1_000_000:
+                check.fail("global_path", f"expected 1 to 1000000 points, got {path.shape[0]}")
+        return self._planner.step(
+            check.real("time", time), scan, check.array("pose", pose, (3,), bound=far),
+            check.array("velocity", velocity, (2,)), check.array("goal", goal, (2,), bound=far),
+            path,
+            check.real("angle_min", angle_min),
+            check.real("range_max", range_max, low=0.0, low_open=True),
+            check.real("yaw_rate", yaw_rate))
 
 
 def _register_with_gymnasium():

@@ -10,6 +10,10 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#if DGAP_HAVE_RENDER
+#include "dgap/render/renderer.hpp"
+#include "dgap/tools/episode_recorder.hpp"
+#endif
 
 namespace dgap::python {
 
@@ -44,17 +48,19 @@ Eigen::Vector2d ToWorld(const Eigen::Vector2d& v_R, double yaw) {
 sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const std::string& map,
                                         std::optional<std::uint64_t> seed,
                                         std::optional<double> timeout,
-                                        const std::string& overrides_json) {
+                                        const std::string& overrides_json, bool allow_long) {
   sim::Scenario scenario = sim::LoadScenario(scenario_path, map);
   if (seed) scenario.seed = *seed;
   if (timeout) {
-    if (!(std::isfinite(*timeout) && *timeout > 0.0)) {
-      throw sim::InputError(
-          kOverridesName, 0, "timeout",
-          "must be a positive number of seconds (got " + std::to_string(*timeout) + ")");
+    if (!(std::isfinite(*timeout) && *timeout > 0.0 && *timeout <= sim::kMaxTimeout)) {
+      throw sim::InputError(kOverridesName, 0, "timeout",
+                            "must be a number of seconds in (0, " +
+                                std::to_string(static_cast<int>(sim::kMaxTimeout)) + "] (got " +
+                                std::to_string(*timeout) + ")");
     }
     scenario.timeout = *timeout;
   }
+  sim::CheckEpisodeCost(scenario, sim::SimConfig{}.physics_dt, allow_long);
   if (overrides_json.empty()) return scenario;
   const YAML::Node overrides = sim::LoadYamlString(overrides_json, kOverridesName);
   // Check the overrides alone, for every planner, so errors name them and not the scenario.
@@ -147,7 +153,8 @@ const char* ToString(EnvStatus status) {
 Env::Env(const EnvOptions& options)
     : options_(options),
       scenario_(LoadScenarioWithOverrides(options.scenario, options.map, options.seed,
-                                          options.timeout, options.overrides_json)),
+                                          options.timeout, options.overrides_json,
+                                          options.allow_long)),
       map_(sim::LoadWorld(scenario_.world)),
       beams_(sim_config_.laser.beams) {
   if (options_.scan_stack < 1) {
@@ -169,7 +176,46 @@ Env::Env(const EnvOptions& options)
   pedestrians_.assign(scenario_.agents.size() * 4, 0.0);
 }
 
+#if DGAP_HAVE_RENDER
+struct Env::Frames {
+  std::unique_ptr<tools::EpisodeRecorder> recorder;
+  std::unique_ptr<render::Renderer> renderer;
+  render::FrameRecord latest;
+  render::Image image;
+};
+#else
+struct Env::Frames {};
+#endif
+
 Env::~Env() = default;
+
+tools::StepObserver Env::FrameObserver() const {
+#if DGAP_HAVE_RENDER
+  if (frames_ && frames_->recorder) return frames_->recorder->Observer(*controller_);
+#endif
+  return {};
+}
+
+std::vector<std::uint8_t> Env::RenderRgb() {
+  if (options_.render_size <= 0) throw std::logic_error("render() needs render_mode='rgb_array'");
+  if (!scheduler_) throw std::logic_error("render() before reset()");
+#if DGAP_HAVE_RENDER
+  if (!frames_->renderer) {
+    render::RenderConfig config;
+    config.width = config.height = options_.render_size;
+    frames_->renderer = std::make_unique<render::Renderer>(config, tools::MakeMapRecord(map_));
+  }
+  frames_->renderer->DrawFrame(frames_->latest, &frames_->image);
+  const std::vector<std::uint8_t>& rgba = frames_->image.rgba;
+  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3);
+  for (std::size_t i = 0, j = 0; i < rgba.size(); i += 4, j += 3) {
+    std::copy(&rgba[i], &rgba[i + 3], &rgb[j]);
+  }
+  return rgb;
+#else
+  throw std::runtime_error("render(): this build has no renderer (DGAP_BUILD_RENDER=OFF)");
+#endif
+}
 
 void Env::Reset(std::optional<std::uint64_t> seed) {
   if (seed) scenario_.seed = *seed;
@@ -185,7 +231,16 @@ void Env::Reset(std::optional<std::uint64_t> seed) {
   collisions_before_ = 0;
   new_collisions_ = 0;
   record_ = nullptr;
-  scheduler_->AdvanceToControl();
+#if DGAP_HAVE_RENDER
+  if (options_.render_size > 0) {
+    if (!frames_) frames_ = std::make_unique<Frames>();
+    Frames& f = *frames_;
+    f.recorder = std::make_unique<tools::EpisodeRecorder>(
+        map_, scenario_, sim_config_, episode_config_, options_.control_rate,
+        [&f](const render::FrameRecord& frame, std::int64_t) { f.latest = frame; });
+  }
+#endif
+  scheduler_->AdvanceToControl(FrameObserver());
   Observe(true);
   EndIfOver();
 }
@@ -202,8 +257,9 @@ void Env::Step(const double* command) {
     throw std::invalid_argument("step(None) needs a planner: pass planner= to Env");
   }
   collisions_before_ = collisions();
-  scheduler_->Step();
-  scheduler_->AdvanceToControl();
+  const tools::StepObserver observer = FrameObserver();
+  scheduler_->Step(observer);
+  scheduler_->AdvanceToControl(observer);
   new_collisions_ = collisions() - collisions_before_;
   Observe(false);
   EndIfOver();
@@ -292,9 +348,10 @@ const nlohmann::json& Env::record() const {
 
 nlohmann::json RunEpisodeRecord(const std::string& scenario_path, const std::string& planner,
                                 const std::string& map, std::optional<std::uint64_t> seed,
-                                std::optional<double> timeout, const std::string& overrides_json) {
+                                std::optional<double> timeout, const std::string& overrides_json,
+                                bool allow_long) {
   const sim::Scenario scenario =
-      LoadScenarioWithOverrides(scenario_path, map, seed, timeout, overrides_json);
+      LoadScenarioWithOverrides(scenario_path, map, seed, timeout, overrides_json, allow_long);
   const sim::StaticMap static_map = sim::LoadWorld(scenario.world);
   const sim::SimConfig sim_config;
   const tools::EpisodeConfig config;

@@ -31,15 +31,18 @@ struct EnvOptions {
   int scan_stack{1};                  ///< scans kept in `scans` (newest last) [-]
   bool pedestrians{false};            ///< fill the pedestrian buffer
   bool terminate_on_collision{true};  ///< end the episode at the first collision
+  bool allow_long{false};             ///< run an episode the cost guard would refuse
+  int render_size{0};                 ///< frame width and height for RenderRgb [px]; 0: none
 };
 
 /// The scenario with the overrides applied: seed, timeout and planner sections (deep-merged
-/// over the scenario's own `planner:`). Overrides are checked on their own first, so an error
-/// names "<overrides>" rather than the scenario file. @throws sim::InputError.
+/// over the scenario's own `planner:`), then the cost guard (sim::CheckEpisodeCost). Overrides
+/// are checked on their own first, so an error names "<overrides>" rather than the scenario
+/// file. @throws sim::InputError.
 sim::Scenario LoadScenarioWithOverrides(const std::string& scenario, const std::string& map,
                                         std::optional<std::uint64_t> seed,
                                         std::optional<double> timeout,
-                                        const std::string& overrides_json);
+                                        const std::string& overrides_json, bool allow_long = false);
 
 /// A Controller whose command comes from the caller (robot frame, set before each control
 /// call) or, when none was set, from an optional built-in planner it wraps. With a planner it
@@ -106,6 +109,7 @@ class Env {
   double distance_to_goal() const { return goal_[0]; }
   const CommandController& controller() const { return *controller_; }
   const sim::Scenario& scenario() const { return scenario_; }
+  const sim::SimConfig& sim_config() const { return sim_config_; }
 
   // Observation buffers, valid until the next Reset or Step.
   const double* scan() const;                            ///< beams ranges [m]
@@ -117,6 +121,12 @@ class Env {
   const double* subgoal() const { return subgoal_; }
   const double* pedestrians() const { return pedestrians_.data(); }  ///< N × (x, y, vx, vy) in R
 
+  /// The current state drawn by the renderer (`dgap render`'s frame, the latest at the control
+  /// rate) as render_size² RGB bytes, rows from the top. @throws std::logic_error without
+  /// render_size or before Reset; std::runtime_error when built without the renderer.
+  std::vector<std::uint8_t> RenderRgb();
+  int render_size() const { return options_.render_size; }
+
   /// The episode's record as `dgap run` writes it (planner "external" without a planner);
   /// after the episode ended. @throws std::logic_error before.
   const nlohmann::json& record() const;
@@ -124,6 +134,9 @@ class Env {
  private:
   void Observe(bool first);
   void EndIfOver();
+  tools::StepObserver FrameObserver() const;
+
+  struct Frames;  // the recorder and renderer of RenderRgb (render builds only)
 
   EnvOptions options_;
   sim::Scenario scenario_;
@@ -143,12 +156,14 @@ class Env {
   double pose_[3]{0.0, 0.0, 0.0};
   double subgoal_[2]{0.0, 0.0};
   nlohmann::json record_;
+  std::unique_ptr<Frames> frames_;
 };
 
 /// One episode run to its end as `dgap run` runs it; its record.
 /// @throws sim::InputError on bad input.
 nlohmann::json RunEpisodeRecord(const std::string& scenario, const std::string& planner,
                                 const std::string& map, std::optional<std::uint64_t> seed,
-                                std::optional<double> timeout, const std::string& overrides_json);
+                                std::optional<double> timeout, const std::string& overrides_json,
+                                bool allow_long);
 
 }  // namespace dgap::python

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/input_limits.hpp"
 #include "env.hpp"
 #include "learned_binding.hpp"
 #include "planner_binding.hpp"
@@ -108,6 +109,7 @@ class PyEnv {
   std::string RecordJson() const { return env_.record().dump(); }
   std::int64_t StepZero(std::int64_t n) { return env_.StepZero(n); }
   const Env& env() const { return env_; }
+  Env& mutable_env() { return env_; }
 
  private:
   py::dict Observe(const py::object& self) {
@@ -146,7 +148,8 @@ PYBIND11_MODULE(_dgap, m) {
                        const std::string& planner, std::optional<std::uint64_t> seed,
                        double control_rate, const std::string& overrides_json,
                        std::optional<double> timeout, int scan_stack, bool pedestrians,
-                       bool terminate_on_collision, bool copy_obs) {
+                       bool terminate_on_collision, bool copy_obs, bool allow_long,
+                       int render_size) {
              EnvOptions o;
              o.scenario = scenario;
              o.map = map;
@@ -158,12 +161,14 @@ PYBIND11_MODULE(_dgap, m) {
              o.scan_stack = scan_stack;
              o.pedestrians = pedestrians;
              o.terminate_on_collision = terminate_on_collision;
+             o.allow_long = allow_long;
+             o.render_size = render_size;
              return std::make_unique<PyEnv>(o, copy_obs);
            }),
            py::arg("scenario"), py::arg("map"), py::arg("planner"), py::arg("seed"),
            py::arg("control_rate"), py::arg("overrides_json"), py::arg("timeout"),
            py::arg("scan_stack"), py::arg("pedestrians"), py::arg("terminate_on_collision"),
-           py::arg("copy_obs"))
+           py::arg("copy_obs"), py::arg("allow_long"), py::arg("render_size"))
       .def(
           "reset",
           [](py::object self, std::optional<std::uint64_t> seed) {
@@ -173,6 +178,12 @@ PYBIND11_MODULE(_dgap, m) {
       .def("step", [](py::object self,
                       py::handle action) { return self.cast<PyEnv&>().Step(self, action); })
       .def("info", &PyEnv::Info)
+      .def("render_rgb",
+           [](PyEnv& e) {
+             const int size = e.env().render_size();
+             std::vector<std::uint8_t> rgb = e.mutable_env().RenderRgb();
+             return py::array_t<std::uint8_t>({size, size, 3}, rgb.data());
+           })
       .def("record_json", &PyEnv::RecordJson)
       .def("step_zero", &PyEnv::StepZero, py::arg("max_steps"),
            "Zero commands stepped in C++ until the end or max_steps; the number taken")
@@ -185,6 +196,12 @@ PYBIND11_MODULE(_dgap, m) {
                              [](const PyEnv& e) { return e.env().pedestrian_count(); })
       .def_property_readonly("timeout", [](const PyEnv& e) { return e.env().scenario().timeout; })
       .def_property_readonly("seed", [](const PyEnv& e) { return e.env().scenario().seed; })
+      .def_property_readonly("range_max",
+                             [](const PyEnv& e) { return e.env().sim_config().laser.range_max; })
+      .def_property_readonly("max_speed",
+                             [](const PyEnv& e) { return e.env().sim_config().robot.max_speed; })
+      .def_property_readonly("max_yaw_rate",
+                             [](const PyEnv& e) { return e.env().sim_config().robot.max_yaw_rate; })
       .def_property_readonly("scenario_name",
                              [](const PyEnv& e) { return e.env().scenario().name; });
 
@@ -192,12 +209,24 @@ PYBIND11_MODULE(_dgap, m) {
       "_run_episode_json",
       [](const std::string& scenario, const std::string& planner, const std::string& map,
          std::optional<std::uint64_t> seed, std::optional<double> timeout,
-         const std::string& overrides_json) {
+         const std::string& overrides_json, bool allow_long) {
         py::gil_scoped_release release;
-        return RunEpisodeRecord(scenario, planner, map, seed, timeout, overrides_json).dump();
+        return RunEpisodeRecord(scenario, planner, map, seed, timeout, overrides_json, allow_long)
+            .dump();
       },
       py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"), py::arg("timeout"),
-      py::arg("overrides_json"));
+      py::arg("overrides_json"), py::arg("allow_long"));
+
+  m.def(
+      "_limits",
+      [] {
+        std::vector<std::pair<std::string, double>> rows;
+        for (const auto& limit : dgap::sim::limits::InputLimitTable()) {
+          rows.emplace_back(limit.name, limit.value);
+        }
+        return rows;
+      },
+      "The limits table of every input format (sim/input_limits.hpp), (name, value) rows");
 
   AddPlanner(m);
   AddLearned(m);

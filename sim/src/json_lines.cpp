@@ -7,12 +7,13 @@
 #include <vector>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/input_limits.hpp"
 
 namespace dgap::sim {
 
 namespace {
 
-constexpr int kMaxJsonDepth = 64;
+constexpr int kMaxJsonDepth = limits::kMaxNesting;
 
 struct Level {
   bool object{false};
@@ -25,6 +26,18 @@ struct Level {
 
 std::string Join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
+}
+
+/// The key as the parser reads it (escapes decoded: "\u0072obots" is "robots"), so duplicates
+/// are compared as the parser would store them; `raw` itself when it is not a valid string
+/// (the parse then fails anyway).
+std::string Unescape(const std::string& raw) {
+  if (raw.find('\\') == std::string::npos) return raw;
+  try {
+    return nlohmann::json::parse("\"" + raw + "\"").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return raw;
+  }
 }
 
 /// 1-based line of the 1-based byte position `byte`.
@@ -59,6 +72,7 @@ JsonLines IndexJsonLines(const std::string& text) {
     if (!stack.empty() && !stack.back().object) ++stack.back().index;
     std::string path = value_path();
     out.lines.emplace(path, line);
+    out.last_value = path;
     return path;
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -79,6 +93,7 @@ JsonLines IndexJsonLines(const std::string& text) {
       }
       if (!stack.empty() && stack.back().object && stack.back().expect_key) {
         Level& l = stack.back();
+        s = Unescape(s);
         l.key = s;
         l.expect_key = false;
         if (!l.keys.insert(s).second && out.duplicate.empty()) {
@@ -126,11 +141,15 @@ nlohmann::json ParseStrictJson(const std::string& text, const std::string& file,
     const std::size_t open = what.find('\'');
     const std::size_t close = what.find('\'', open + 1);
     int line = first_line;
+    std::string key;
     if (open != std::string::npos && close != std::string::npos) {
       const std::size_t at = text.find(what.substr(open + 1, close - open - 1));
-      if (at != std::string::npos) line = offset + LineAtByte(text, at + 1);
+      if (at != std::string::npos) {
+        line = offset + LineAtByte(text, at + 1);
+        key = IndexJsonLines(text.substr(0, at + close - open - 1)).last_value;
+      }
     }
-    throw InputError(file, line, "", "bad JSON number: " + what);
+    throw InputError(file, line, key, "bad JSON number: " + what);
   }
   if (!index.duplicate.empty()) {
     throw InputError(file, offset + index.duplicate_line, index.duplicate,

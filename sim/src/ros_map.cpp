@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/input_limits.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 #include "static_map_loaders.hpp"
 
@@ -29,10 +30,10 @@ namespace {
 
 /// Map images larger than this are rejected (5000 × 5000 px, e.g. 250 × 250 m at 5 cm; the
 /// Arena maps are far below it): bounded time and memory on hostile files.
-constexpr long long kMaxPixels = 25'000'000;
+using limits::kMaxPixels;
 /// Wall edges per map: the Arena maps have at most 3162; a noise image has one per pixel, and
 /// the global path's clearance field costs ~600 cell visits per edge.
-constexpr std::size_t kMaxWallEdges = 100'000;
+constexpr std::size_t kMaxWallEdges = limits::kMaxWallSegments;
 /// No image file is read beyond this: a 16-bit P5 at kMaxPixels plus its header. (An ASCII P2
 /// or a PNG of that size would be larger or much smaller; neither is a legitimate map.)
 constexpr std::uintmax_t kMaxImageBytes = 2 * kMaxPixels + 4096;
@@ -343,8 +344,12 @@ StaticMap LoadRosMap(const YAML::Node& root, const std::string& path) {
   const std::string mode = m.Get<std::string>("mode", "trinary");
   m.Get<std::string>("type", "");  // Arena's label ("indoor"); not used
   m.Finish();
-  if (!(res > 0.0)) m.Fail("resolution", "must be > 0 [m/pixel]");
-  if (res > 1000.0) m.Fail("resolution", "must be at most 1000 [m/pixel]");
+  if (!(res >= limits::kMinMapResolution && res <= limits::kMaxMapResolution)) {
+    char range[96];
+    std::snprintf(range, sizeof range, "must be in [%g, %g] [m/pixel], got %g",
+                  limits::kMinMapResolution, limits::kMaxMapResolution, res);
+    m.Fail("resolution", range);
+  }
   if (std::abs(origin[0]) > 1e6 || std::abs(origin[1]) > 1e6) {
     m.Fail("origin", "must be within ±1e6 m");
   }

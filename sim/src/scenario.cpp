@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/world.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 
 namespace dgap::sim {
@@ -42,6 +43,9 @@ std::string ResolveWorld(YamlMap& top, const std::string& scenario_path) {
   if (world.is_relative()) world = fs::path(scenario_path).parent_path() / world;
   world = world.lexically_normal();
   std::error_code error;
+  if (fs::exists(world, error) && !fs::is_regular_file(world, error)) {
+    top.Fail("world", "world file '" + world.string() + "' is not a regular file");
+  }
   if (!fs::is_regular_file(world, error)) {
     top.Fail("world", "world file '" + world.string() +
                           "' does not exist (paths are relative to the scenario file's folder)");
@@ -191,18 +195,35 @@ Scenario LoadScenario(const std::string& path, const std::string& arena_map_yaml
   return LoadScenario(path);
 }
 
-std::string CostWarning(const Scenario& scenario) {
-  // The committed scenarios: 15 agents for at most 300 s. The issue measured 500 agents at
-  // 3 s of wall time per simulated second; pairwise forces make it grow with agents².
-  const double agents = static_cast<double>(scenario.agents.size());
-  const double cost = (1.0 + agents / 15.0) * (1.0 + agents / 100.0) * scenario.timeout;
-  if (cost < 20.0 * 300.0) return "";
-  char buffer[256];
+double EpisodeCost(const Scenario& scenario, double physics_dt) {
+  // The issue measured 500 agents at 3 s of wall time per simulated second; pairwise forces
+  // make it grow with agents². A committed episode: 15 agents, 300 s, 0.005 s steps.
+  const auto work = [](double agents, double steps) {
+    return (1.0 + agents / 15.0) * (1.0 + agents / 100.0) * steps;
+  };
+  const double steps = scenario.timeout / physics_dt;
+  return work(static_cast<double>(scenario.agents.size()), steps) / work(15.0, 300.0 / 0.005);
+}
+
+std::string CheckEpisodeCost(const Scenario& scenario, double physics_dt, bool allow_long) {
+  const double cost = EpisodeCost(scenario, physics_dt);
+  if (!(cost > limits::kWarnEpisodeCost)) return "";
+  char buffer[320];
   std::snprintf(buffer, sizeof buffer,
-                "%s: %zu agents for up to %g s simulated: this episode may take minutes or more "
-                "(cost grows with agents² × time)",
-                scenario.source.c_str(), scenario.agents.size(), scenario.timeout);
-  return buffer;
+                "predicted work %.3g committed episodes (%zu agents for up to %g s simulated in "
+                "%.3g physics steps of %g s; the cost grows with agents² × steps)",
+                cost, scenario.agents.size(), scenario.timeout, scenario.timeout / physics_dt,
+                physics_dt);
+  if (cost > limits::kMaxEpisodeCost && !allow_long) {
+    // A non-default physics step came from an override: the key lets the caller's
+    // Overrides::Guard name the --set or --config that set it.
+    const bool own_dt = physics_dt == SimConfig{}.physics_dt;
+    throw InputError(
+        scenario.source, own_dt ? scenario.LineOf("timeout") : 0, own_dt ? "timeout" : "physics_dt",
+        std::string(buffer) + ": refused above " + FormatLimit(limits::kMaxEpisodeCost) +
+            "; pass --allow-long (Python: allow_long=True) to run it anyway");
+  }
+  return scenario.source + ": " + buffer + ": this episode may take minutes or more";
 }
 
 void WriteScenario(const Scenario& scenario, const std::string& path) {

@@ -24,12 +24,11 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-/// Arena scenarios are a few kilobytes; a file beyond this is not one.
-constexpr std::uintmax_t kMaxJsonBytes = 16u << 20;
+using limits::kMaxJsonBytes;  // Arena scenarios are a few kilobytes
 
 std::string ReadText(const std::string& path) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw InputError(path, 0, "", "cannot open file");
+  RequireRegularFile(path);
   if (fs::file_size(path, error) > kMaxJsonBytes) {
     throw InputError(path, 0, "",
                      "file larger than " + std::to_string(kMaxJsonBytes >> 20) + " MiB");
@@ -137,6 +136,8 @@ void ImportRobot(const JsonReader& reader, const Json& root, Scenario* scenario)
                                 &scenario->goal_yaw);
   scenario->lines["robot.start"] = reader.Line("robots[0].start");
   scenario->lines["robot.goal"] = reader.Line("robots[0].goal");
+  scenario->source_keys["robot.start"] = "robots[0].start";
+  scenario->source_keys["robot.goal"] = "robots[0].goal";
 }
 
 AgentSpec ImportAgent(const JsonReader& reader, const Json& entry, const std::string& key) {
@@ -180,12 +181,19 @@ void ImportObstacles(const JsonReader& reader, const Json& root, Scenario* scena
   }
   const Json& dynamic =
       reader.Array(reader.Member(obstacles, "obstacles", "dynamic"), "obstacles.dynamic");
+  if (dynamic.size() > kMaxAgents) {
+    reader.Fail("obstacles.dynamic", "at most " + std::to_string(kMaxAgents) +
+                                         " agents per scenario (got " +
+                                         std::to_string(dynamic.size()) + ")");
+  }
   for (std::size_t i = 0; i < dynamic.size(); ++i) {
     const std::string key = "obstacles.dynamic[" + std::to_string(i) + "]";
     scenario->agents.push_back(ImportAgent(reader, dynamic[i], key));
     for (std::size_t k = 0; k < 2; ++k) {
       const std::string suffix = ".waypoints[" + std::to_string(k) + "]";
-      scenario->lines["agents[" + std::to_string(i) + "]" + suffix] = reader.Line(key + suffix);
+      const std::string ours = "agents[" + std::to_string(i) + "]" + suffix;
+      scenario->lines[ours] = reader.Line(key + suffix);
+      scenario->source_keys[ours] = key + suffix;
     }
   }
 }

@@ -82,11 +82,12 @@ void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const Scenario
                     const std::string& key, const Eigen::Vector2d& p, double clearance) {
   const std::string& file = scenario.source;
   const int line = scenario.LineOf(key);
+  const std::string written = scenario.KeyOf(key);
   const bool inside = p.allFinite() && p.x() >= map.min.x() && p.y() >= map.min.y() &&
                       p.x() <= map.max.x() && p.y() <= map.max.y();
   if (!inside) {
     throw InputError(
-        file, line, key,
+        file, line, written,
         Point(p) + " is outside the map extent " + Point(map.min) + " to " + Point(map.max));
   }
   const OccupancyGrid& grid = map.grid;
@@ -96,7 +97,7 @@ void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const Scenario
     if (grid.Occupied(ix, iy)) {
       char at[96];
       std::snprintf(at, sizeof at, "inside a wall at (%.2f, %.2f)", p.x(), p.y());
-      throw InputError(file, line, key, at);
+      throw InputError(file, line, written, at);
     }
   }
   const double distance = walls.Nearest(p, nullptr);
@@ -106,7 +107,7 @@ void CheckFreePoint(const StaticMap& map, const WallIndex& walls, const Scenario
     char buffer[128];
     std::snprintf(buffer, sizeof buffer, " is %.3f m from a wall; it needs at least %.3f m",
                   distance, clearance);
-    throw InputError(file, line, key, Point(p) + buffer);
+    throw InputError(file, line, written, Point(p) + buffer);
   }
 }
 

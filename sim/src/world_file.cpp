@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/input_limits.hpp"
 #include "dgap/sim/yaml_reader.hpp"
 #include "segment_geometry.hpp"
 #include "static_map_loaders.hpp"
@@ -18,8 +19,9 @@ namespace dgap::sim {
 
 namespace {
 
-constexpr double kMinLength = 1e-9;              // [m]; shorter edges are degenerate
-constexpr long long kMaxGridCells = 25'000'000;  // 25 M cells, e.g. 250 × 250 m at 0.05 m
+constexpr double kMinLength = 1e-9;  // [m]; shorter edges are degenerate
+using limits::kMaxGridCells;         // 25 M cells, e.g. 250 × 250 m at 0.05 m
+using limits::kMaxWallSegments;
 
 enum class ShapeKind { kSegment, kPolyline, kRect, kPolygon };
 
@@ -81,6 +83,11 @@ std::vector<Eigen::Vector2d> WorldReader::ReadPoints(const YAML::Node& node, con
     throw InputError(path_, line, key,
                      what + " needs at least " + std::to_string(min_count) + " points, got " +
                          std::to_string(node.size()));
+  }
+  if (node.size() > kMaxWallSegments + 1) {
+    throw InputError(path_, line, key,
+                     "at most " + std::to_string(kMaxWallSegments) + " wall edges per world (got " +
+                         std::to_string(node.size()) + " points)");
   }
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(node.size());
@@ -263,12 +270,27 @@ StaticMap WorldReader::Read() {
   g.height = std::max(1, static_cast<int>(std::ceil(cells.y() - 1e-9)));
   g.cells.assign(static_cast<std::size_t>(g.width) * g.height, 0);
 
+  // Every top-level key is checked before any wall is built: a misspelt key in a large file
+  // costs the parse, not the geometry.
   const YAML::Node walls = top_.Node("walls");
   if (!walls.IsSequence()) top_.Fail("walls", "expected a list of shapes");
+  YAML::Node hints;
+  if (top_.Has("free_hints")) {
+    hints = top_.Node("free_hints");
+    if (!hints.IsSequence()) top_.Fail("free_hints", "expected a list of [x, y] points");
+  } else if (root_["free_hints"]) {
+    top_.Fail("free_hints", "expected a list of [x, y] points (omit the key for none)");
+  }
+  top_.Finish();
+
   for (std::size_t i = 0; i < walls.size(); ++i) {
     const Shape shape = ReadShape(walls[i], Indexed("walls", i));
     const std::size_t n = shape.points.size();
     const std::size_t edges = shape.closed ? n : n - 1;
+    if (map.walls.size() + edges > kMaxWallSegments) {
+      throw InputError(path_, LineOf(walls[i]), Indexed("walls", i),
+                       "at most " + std::to_string(kMaxWallSegments) + " wall edges per world");
+    }
     for (std::size_t e = 0; e < edges; ++e) {
       const Segment s{shape.points[e], shape.points[(e + 1) % n]};
       map.walls.push_back(s);
@@ -276,18 +298,9 @@ StaticMap WorldReader::Read() {
     }
     if (shape.filled) FillPolygonCells(g, shape.points);
   }
-
-  YAML::Node hints;
-  if (top_.Has("free_hints")) {
-    hints = top_.Node("free_hints");
-    if (!hints.IsSequence()) top_.Fail("free_hints", "expected a list of [x, y] points");
-    for (std::size_t i = 0; i < hints.size(); ++i) {
-      map.free_hints.push_back(ReadPoint(hints[i], Indexed("free_hints", i)));
-    }
-  } else if (root_["free_hints"]) {
-    top_.Fail("free_hints", "expected a list of [x, y] points (omit the key for none)");
+  for (std::size_t i = 0; hints && i < hints.size(); ++i) {
+    map.free_hints.push_back(ReadPoint(hints[i], Indexed("free_hints", i)));
   }
-  top_.Finish();
 
   map.BuildIndex();
   for (std::size_t i = 0; i < map.free_hints.size(); ++i) {

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "dgap/sim/input_limits.hpp"
+
 namespace dgap::sim {
 
 namespace {
@@ -23,14 +25,15 @@ std::string Locate(const std::string& file, int line, const std::string& key) {
 }
 
 /// Our YAML files are kilobytes; a scenario at every size limit is a few MiB.
-constexpr std::uintmax_t kMaxYamlBytes = 64u << 20;
+using limits::kMaxYamlBytes;
 
 /// Deeper nesting than any of our files has is hostile (yaml-cpp recurses per level).
-constexpr std::size_t kMaxDepth = 64;
+constexpr std::size_t kMaxDepth = limits::kMaxNesting;
 
 /// Walks the parser's events before a node is built and rejects what yaml-cpp would accept
 /// silently: duplicate keys (the first would win), aliases (an alias bomb expands
-/// exponentially; none of our formats needs them) and nesting deeper than kMaxDepth.
+/// exponentially; none of our formats needs them), nesting deeper than kMaxDepth and more
+/// nodes than limits::kMaxYamlNodes.
 class StrictEvents final : public YAML::EventHandler {
  public:
   explicit StrictEvents(const std::string& file) : file_(file) {}
@@ -84,6 +87,11 @@ class StrictEvents final : public YAML::EventHandler {
   /// Any node starting inside the current collection: a key or a value in a map, an element
   /// in a sequence.
   void Element(const YAML::Mark& mark, const std::string* scalar) {
+    if (++nodes_ > limits::kMaxYamlNodes) {
+      throw InputError(file_, mark.line + 1, ChildPath(),
+                       "more than " + std::to_string(limits::kMaxYamlNodes) +
+                           " YAML nodes (the reader's memory grows with them)");
+    }
     if (stack_.empty()) return;
     Frame& f = stack_.back();
     if (!f.map) {
@@ -114,6 +122,7 @@ class StrictEvents final : public YAML::EventHandler {
   const std::string& file_;
   std::vector<Frame> stack_;
   int document_line_{0};
+  std::size_t nodes_{0};
 };
 
 /// A plain (unquoted, untagged) scalar: only those are numbers or booleans, so `"300"` and
@@ -129,6 +138,18 @@ InputError::InputError(const std::string& file, int line, const std::string& key
       line_(line),
       key_(key),
       message_(what) {}
+
+void RequireRegularFile(const std::string& path, const std::string& key) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error)) return;
+  if (std::filesystem::exists(path, error)) {
+    throw InputError(path, 0, key,
+                     std::filesystem::is_directory(path, error)
+                         ? "cannot open file: a folder, not a regular file"
+                         : "cannot open file: not a regular file (a FIFO or device)");
+  }
+  throw InputError(path, 0, key, "cannot open file");
+}
 
 int LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -162,11 +183,8 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
 
 YAML::Node LoadYamlFile(const std::string& path) {
   std::error_code error;
-  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
-    throw InputError(path, 0, "", "cannot open file: not a regular file");
-  }
-  if (std::filesystem::is_regular_file(path, error) &&
-      std::filesystem::file_size(path, error) > kMaxYamlBytes) {
+  RequireRegularFile(path);
+  if (std::filesystem::file_size(path, error) > kMaxYamlBytes) {
     throw InputError(path, 0, "",
                      "file larger than " + std::to_string(kMaxYamlBytes >> 20) + " MiB");
   }

@@ -10,6 +10,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string map = dgap::fuzz::WriteFile("map.yaml", "image: map.pgm\n");
   const std::string path = dgap::fuzz::WriteFile("scenario.json", data, size);
-  dgap::fuzz::ExpectOnlyInputErrors([&] { dgap::sim::ImportArenaScenario(path, map); });
+  dgap::fuzz::ExpectOnlyInputErrors([&] {
+    const dgap::sim::Scenario s = dgap::sim::ImportArenaScenario(path, map);
+    dgap::fuzz::ExpectWithin(s.agents.size() <= dgap::sim::limits::kMaxAgents);
+  });
   return 0;
 }

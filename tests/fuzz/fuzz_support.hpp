@@ -14,6 +14,7 @@
 #include <string>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/input_limits.hpp"
 
 namespace dgap::fuzz {
 
@@ -49,6 +50,12 @@ void ExpectOnlyInputErrors(Load&& load) {
   } catch (const sim::InputError&) {
     // rejected with file:line: key: message, as it should be
   }
+}
+
+/// An accepted input must be within the limits table (sim/input_limits.hpp): the loaders'
+/// checks and the table may not drift apart. A violation aborts, which libFuzzer reports.
+inline void ExpectWithin(bool within_limits) {
+  if (!within_limits) std::abort();
 }
 
 }  // namespace dgap::fuzz

@@ -15,6 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t image_offset = std::min(size, yaml_size + 1);
   dgap::fuzz::WriteFile("map.img", data + image_offset, size - image_offset);
   const std::string path = dgap::fuzz::WriteFile("map.yaml", data, yaml_size);
-  dgap::fuzz::ExpectOnlyInputErrors([&] { dgap::sim::LoadWorld(path); });
+  dgap::fuzz::ExpectOnlyInputErrors([&] {
+    const dgap::sim::StaticMap map = dgap::sim::LoadWorld(path);
+    dgap::fuzz::ExpectWithin(map.walls.size() <= dgap::sim::limits::kMaxWallSegments);
+  });
   return 0;
 }

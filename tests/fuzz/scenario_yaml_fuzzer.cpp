@@ -20,6 +20,14 @@ constexpr const char* kWorld =
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string world = dgap::fuzz::WriteFile("w.yaml", kWorld);
   const std::string path = dgap::fuzz::WriteFile("scenario.yaml", data, size);
-  dgap::fuzz::ExpectOnlyInputErrors([&] { dgap::sim::LoadScenario(path); });
+  dgap::fuzz::ExpectOnlyInputErrors([&] {
+    namespace limits = dgap::sim::limits;
+    const dgap::sim::Scenario s = dgap::sim::LoadScenario(path);
+    dgap::fuzz::ExpectWithin(s.agents.size() <= limits::kMaxAgents &&
+                             s.timeout <= limits::kMaxTimeout);
+    for (const auto& agent : s.agents) {
+      dgap::fuzz::ExpectWithin(agent.waypoints.size() <= limits::kMaxWaypoints);
+    }
+  });
   return 0;
 }

@@ -9,6 +9,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = dgap::fuzz::WriteFile("world.yaml", data, size);
-  dgap::fuzz::ExpectOnlyInputErrors([&] { dgap::sim::LoadWorld(path); });
+  dgap::fuzz::ExpectOnlyInputErrors([&] {
+    const dgap::sim::StaticMap map = dgap::sim::LoadWorld(path);
+    dgap::fuzz::ExpectWithin(map.walls.size() <= dgap::sim::limits::kMaxWallSegments);
+  });
   return 0;
 }

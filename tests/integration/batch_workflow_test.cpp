@@ -2,9 +2,11 @@
 // Batch workflows across commands, as users run them through the built dgap binary
 // (../tools/dgap): real episodes independent of -j and shards, merged shards equal to one run,
 // a batch killed with SIGKILL and resumed, Slurm array shards merged against a --plan manifest.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -64,6 +66,29 @@ TEST(BenchCli, RealEpisodesAreIndependentOfJobsAndShardsMergeToTheSame) {
   EXPECT_EQ(CanonicalHash(test::RecordsIn(root + "/j2")), CanonicalHash(j1));
   EXPECT_EQ(CanonicalHash(test::RecordsIn(root + "/m")), CanonicalHash(j1));
   EXPECT_THAT(test::ReadText(root + "/m/summary.md"), HasSubstr("## empty"));
+}
+
+TEST(BenchCli, ASecondBatchIntoALockedFolderIsRefusedWithTheHoldersPid) {
+  REQUIRE_DGAP();
+  if (!HaveEmptyWorld()) GTEST_SKIP() << "no scenarios/empty yet";
+  const std::string out = test::TempDir("cli_lock");
+  // This test process holds the folder's lock as a running dgap bench would.
+  const std::string lock_path = out + "/.dgap.lock";
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string pid = std::to_string(::getpid());
+  ASSERT_EQ(::pwrite(fd, pid.data(), pid.size(), 0), static_cast<ssize_t>(pid.size()));
+  const Outcome refused = test::RunDgap(RealBatch(out, "-j 1"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("--out: '" + out +
+                                     "' is in use by another dgap process (pid " + pid + ")"));
+  EXPECT_FALSE(fs::exists(out + "/results.jsonl"));  // refused before any episode ran
+  ::close(fd);                                       // the holder ends: the folder is free again
+  const Outcome ran =
+      test::RunDgap("bench --worlds empty --planners path --trials 1 -j 1 --out " + out);
+  EXPECT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_EQ(test::RecordsIn(out).size(), 1u);
 }
 
 TEST(BenchCli, ARealBatchKilledWithSigkillAndResumedEqualsAnUninterruptedOne) {

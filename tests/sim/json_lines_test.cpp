@@ -28,6 +28,18 @@ TEST(JsonLinesTest, EveryValueHasTheLineOfItsKeyPath) {
   EXPECT_EQ(lines.max_depth, 4);
 }
 
+TEST(JsonLinesTest, DuplicateKeysAreComparedAfterUnescaping) {
+  try {
+    ParseStrictJson("{\"robots\": [],\n \"\\u0072obots\": [1]}", "f.json");
+    FAIL() << "an escaped duplicate was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "robots");
+  }
+  // Distinct keys stay distinct, escaped or not.
+  EXPECT_NO_THROW(ParseStrictJson("{\"a\\\"b\": 1, \"a\": 2, \"\\u00e9\": 3, \"e\": 4}", "f.json"));
+}
+
 TEST(JsonLinesTest, DuplicateKeysAndDeepNestingAreErrorsWithTheirLine) {
   try {
     ParseStrictJson("{\"a\": 1,\n \"b\": {\"c\": 1,\n \"c\": 2}}", "f.json");

@@ -268,7 +268,9 @@ TEST(RosMapTest, RejectsBadYaml) {
       {"thresholds", "image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nfree_thresh: 0.7\n", 4,
        "free_thresh", "occupied_thresh"},
       {"zero resolution", "image: map.pgm\nresolution: 0\norigin: [0, 0, 0]\n", 2, "resolution",
-       "> 0"},
+       "must be in [0.001, 1000]"},
+      {"denormal resolution", "image: map.pgm\nresolution: 1e-320\norigin: [0, 0, 0]\n", 2,
+       "resolution", "must be in [0.001, 1000]"},
       {"missing image", "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", 1, "image",
        "cannot open image"},
   };

@@ -4,10 +4,24 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/cli_checks.hpp"
 #include "dgap/tools/commands.hpp"
 #include "dgap/tools/version.hpp"
+
+namespace {
+
+/// The message for a command line naming no subcommand: what the user wrote instead.
+std::string NoSubcommandMessage(int argc, char** argv, const CLI::ParseError& e) {
+  if (argc < 2) return e.what();
+  const std::string first = argv[1];
+  if (!first.empty() && first[0] == '-') return "unknown option '" + first + "'";
+  return "unknown subcommand '" + first + "'";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"dgap: dynamic gap crowd navigation, simulated headless"};
@@ -15,6 +29,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", dgap::tools::VersionText(),
                        "Print the version and git revision");
   dgap::tools::AddAllCommands(app);
+  if (const std::string error = dgap::tools::EmptyListItemError(argc, argv); !error.empty()) {
+    std::fprintf(stderr, "dgap: error: %s\n", error.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -22,7 +40,10 @@ int main(int argc, char** argv) {
     // A validator's message already names the option and the value, worded as InputError's.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
     const bool validation = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr;
-    std::fprintf(stderr, "dgap: error: %s%s\n", e.what(), validation ? "" : " (see --help)");
+    const bool no_subcommand =
+        dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && app.get_subcommands().empty();
+    const std::string what = no_subcommand ? NoSubcommandMessage(argc, argv, e) : e.what();
+    std::fprintf(stderr, "dgap: error: %s%s\n", what.c_str(), validation ? "" : " (see --help)");
     return 2;
   } catch (const dgap::sim::InputError& e) {
     std::fprintf(stderr, "dgap: error: %s\n", e.what());

@@ -164,5 +164,17 @@ def main(argv):
     return 0
 
 
+def run(argv):
+    """main, with a failure to read the results or write a plot (a missing file, a full disk)
+    as one line naming the file and exit 1, not a traceback."""
+    try:
+        return main(argv)
+    except OSError as e:
+        print(f"bench_plots: {e.filename or argv[1:]}: {e.strerror or e}", file=sys.stderr)
+    except (ValueError, KeyError) as e:
+        print(f"bench_plots: {argv[1]}: not a results file dgap bench wrote ({e})", file=sys.stderr)
+    return 1
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(run(sys.argv))

@@ -62,6 +62,32 @@ TEST(ResultsFile, ACorruptCompleteLineIsAnErrorWithItsLine) {
   }
 }
 
+TEST(ResultsFile, ABaselineMustBeWholeAndEveryRecordComparable) {
+  const std::string dir = test::TempDir("results_baseline");
+  json whole = Record("a/w/1", "success");
+  whole.update({{"planner", "a"}, {"world", "w"}, {"scenario", "1"}, {"trajectory_hash", "0"}});
+  json error = whole;
+  error["outcome"] = "error";
+  error.erase("trajectory_hash");  // error records have none
+  std::ofstream(dir + "/good.jsonl") << whole.dump() << "\n" << error.dump() << "\n";
+  EXPECT_EQ(ReadBaseline(dir + "/good.jsonl").records.size(), 2u);
+
+  std::ofstream(dir + "/torn.jsonl") << whole.dump() << "\n{\"episode_key\": \"a/w";
+  json no_outcome = whole;
+  no_outcome.erase("outcome");
+  std::ofstream(dir + "/no_outcome.jsonl") << whole.dump() << "\n" << no_outcome.dump() << "\n";
+  for (const auto& [file, key] : {std::pair{"torn.jsonl", ""}, {"no_outcome.jsonl", "outcome"}}) {
+    try {
+      ReadBaseline(dir + "/" + file);
+      FAIL() << file << " accepted";
+    } catch (const sim::InputError& e) {
+      EXPECT_EQ(e.line(), 2) << e.what();
+      EXPECT_EQ(e.key(), key);
+    }
+  }
+  EXPECT_THROW(ReadBaseline(dir + "/none.jsonl"), sim::InputError);
+}
+
 TEST(ResultsFile, MissingReadsAsEmpty) {
   EXPECT_TRUE(ReadResults(test::TempDir("results_missing") + "/none.jsonl").records.empty());
 }

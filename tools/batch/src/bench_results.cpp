@@ -113,6 +113,7 @@ void CheckRecordFields(const json& record, const std::string& path, int line) {
 ResultsFile ReadResults(const std::string& path) {
   ResultsFile file;
   if (!fs::exists(path)) return file;
+  sim::RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw sim::InputError(path, 0, "", "cannot read the results file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -122,6 +123,7 @@ ResultsFile ReadResults(const std::string& path) {
     const std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) {
       file.partial_tail = true;
+      file.partial_line = line + 1;
       break;
     }
     ++line;
@@ -137,6 +139,27 @@ ResultsFile ReadResults(const std::string& path) {
     }
     CheckRecordFields(record, path, line);
     file.records.push_back(std::move(record));
+    file.lines.push_back(line);
+  }
+  return file;
+}
+
+ResultsFile ReadBaseline(const std::string& path) {
+  sim::RequireRegularFile(path);
+  ResultsFile file = ReadResults(path);
+  if (file.partial_tail) {
+    throw sim::InputError(path, file.partial_line, "",
+                          "torn last line (no newline): the baseline is damaged; restore it "
+                          "(git checkout) or remove the line");
+  }
+  for (std::size_t i = 0; i < file.records.size(); ++i) {
+    const json& record = file.records[i];
+    for (const char* key : {"planner", "world", "scenario", "outcome", "trajectory_hash"}) {
+      if (record.contains(key)) continue;
+      if (std::string(key) == "trajectory_hash" && record.value("outcome", "") == "error") continue;
+      throw sim::InputError(path, file.lines[i], key,
+                            "missing required key: the baseline record cannot be compared");
+    }
   }
   return file;
 }

@@ -217,8 +217,8 @@ std::string RenderPlots(const std::string& results_path, const std::string& dir)
            script + " " + results_path + " " + dir;
   }
   if (!Succeeded(RunProgram({python, script, results_path, dir}, false))) {
-    return "plots failed (see the messages above); retry with: " + python + " " + script + " " +
-           results_path + " " + dir;
+    throw std::runtime_error("plots failed (see the message above); retry with: " + python + " " +
+                             script + " " + results_path + " " + dir);
   }
   return "plots written to " + dir +
          " (benchmark.png, outcomes.png, collisions.png, "
@@ -227,6 +227,8 @@ std::string RenderPlots(const std::string& results_path, const std::string& dir)
 
 std::vector<json> SummariseResults(const std::string& dir) {
   const std::string path = (fs::path(dir) / kResultsFileName).string();
+  if (!fs::is_regular_file(path))
+    throw sim::InputError(path, 0, "", "no results file to summarise");
   const ResultsFile file = ReadResults(path);
   if (file.partial_tail)
     std::fprintf(stderr, "dgap: %s: ignored a partial last line\n", path.c_str());

@@ -89,15 +89,18 @@ std::string WriteManifest(const std::string& dir, const json& manifest) {
   if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
     throw sim::InputError(dir, 0, "--plan", "exists and is not a folder");
   }
-  fs::create_directories(dir);
+  fs::create_directories(dir, error);
+  if (error)
+    throw sim::InputError(dir, 0, "--plan", "cannot create the folder: " + error.message());
   const fs::path path = fs::path(dir) / kManifestFileName;
   const fs::path temporary = fs::path(dir) / (std::string(kManifestFileName) + ".tmp");
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << manifest.dump(2) << "\n";
-    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out.flush()) throw sim::InputError(temporary.string(), 0, "--plan", "cannot write");
   }
-  fs::rename(temporary, path);
+  fs::rename(temporary, path, error);
+  if (error) throw sim::InputError(path.string(), 0, "--plan", "cannot write: " + error.message());
   return path.string();
 }
 

@@ -219,6 +219,15 @@ void Bench(const BenchOptions& o) {
                    o.planners);
     cell_configs[cell.label] = RunConfigWith(cell_overrides);
   }
+  {
+    std::vector<std::pair<std::string, std::string>> scenario_maps;
+    for (const EpisodeSpec& e : list.episodes) scenario_maps.emplace_back(e.scenario_file, e.map);
+    for (const SweepCell& cell : cells) {
+      Overrides cell_overrides = overrides;
+      for (const auto& set : cell.sets) cell_overrides.Set(set);
+      GuardBatchCost(scenario_maps, cell_overrides, o.overrides);
+    }
+  }
   if (!axes.empty()) list.episodes = ExpandSweep(list.episodes, cells);
   if (!o.plan.empty()) {
     const std::string path = WriteManifest(o.plan, MakeManifest(list.episodes));
@@ -233,6 +242,7 @@ void Bench(const BenchOptions& o) {
   spec.shard = shard;
   spec.jobs = o.jobs > 0 ? o.jobs : UsableCpus();
   PrepareOutputFolder(o.out, "--out");  // after every option is known good: nothing half-written
+  const OutputFolderLock lock(o.out, "--out");
   spec.out_dir = o.out;
   spec.resume = o.resume;
   spec.expected_config = DefaultRunConfig();

@@ -96,7 +96,11 @@ std::vector<json> RunEpisodes(const CheckOptions& o, const std::string& out,
                               std::vector<EpisodeSpec> episodes) {
   const Overrides overrides = ResolveOverrides(o.overrides);  // checked before --out is touched
   CheckOverrides(overrides, episodes.front().scenario_file, episodes.front().map, {o.planner});
+  std::vector<std::pair<std::string, std::string>> scenario_maps;
+  for (const EpisodeSpec& e : episodes) scenario_maps.emplace_back(e.scenario_file, e.map);
+  GuardBatchCost(scenario_maps, overrides, o.overrides);
   PrepareOutputFolder(out, "--out");
+  const OutputFolderLock lock(out, "--out");
   const fs::path results = fs::path(out) / kResultsFileName;
   fs::remove(results);  // a check is always a fresh run
   BatchSpec spec;
@@ -148,7 +152,7 @@ bool CheckArena(const CheckOptions& o) {
                  baseline_path.c_str());
     return true;
   }
-  const std::vector<json> baseline = ReadResults(baseline_path).records;
+  const std::vector<json> baseline = ReadBaseline(baseline_path).records;
   const bool any = std::any_of(baseline.begin(), baseline.end(), [&](const json& r) {
     return r.value("planner", std::string()) == o.planner;
   });
@@ -187,7 +191,7 @@ void Check(const CheckOptions& o) {
   if (!fs::is_regular_file(baseline_path)) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
-  const std::vector<json> baseline = ReadResults(baseline_path).records;
+  const std::vector<json> baseline = ReadBaseline(baseline_path).records;
   const std::vector<json> current =
       RunEpisodes(o, o.out, EpisodesOf(baseline, o.planner, baseline_path));
   bool passed = true;

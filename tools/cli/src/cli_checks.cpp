@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "dgap/tools/cli_checks.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -73,6 +78,28 @@ CLI::Validator IntegerValue(long long lo, long long hi) {
       "INT");
 }
 
+std::string EmptyListItemError(int argc, const char* const* argv) {
+  static const char* const kListOptions[] = {"--planners", "--worlds", "--scenarios"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    for (const std::string option : kListOptions) {
+      std::string value;
+      if (word == option && i + 1 < argc) {
+        value = argv[i + 1];
+      } else if (word.rfind(option + "=", 0) == 0) {
+        value = word.substr(option.size() + 1);
+      } else {
+        continue;
+      }
+      if (value.empty() || value.front() == ',' || value.back() == ',' ||
+          value.find(",,") != std::string::npos) {
+        return option + ": empty item in the comma-separated list '" + value + "'";
+      }
+    }
+  }
+  return "";
+}
+
 void PrepareOutputFolder(const std::string& dir, const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code error;
@@ -86,6 +113,35 @@ void PrepareOutputFolder(const std::string& dir, const std::string& option) {
                           "cannot create the folder '" + dir +
                               "': " + (error ? error.message() : std::string("not a folder")));
   }
+}
+
+OutputFolderLock::OutputFolderLock(const std::string& dir, const std::string& option) {
+  const std::string path = (std::filesystem::path(dir) / ".dgap.lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw sim::InputError("", 0, option,
+                          "cannot write into '" + dir + "': " + std::strerror(errno));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    const std::string holder = n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "unknown";
+    throw sim::InputError("", 0, option,
+                          "'" + dir + "' is in use by another dgap process (pid " + holder +
+                              "); wait for it to finish or choose another folder");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    ::close(fd_);
+    throw sim::InputError("", 0, option,
+                          "cannot write into '" + dir + "': " + std::strerror(errno));
+  }
+}
+
+OutputFolderLock::~OutputFolderLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 std::string DescribeErrorRecords(const std::vector<nlohmann::json>& records) {

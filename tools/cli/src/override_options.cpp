@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 namespace dgap::tools {
 
@@ -23,6 +24,9 @@ void AddOverrideOptions(CLI::App* command, OverrideOptions* options) {
                    "DynamicGap ROS parameter YAML (the original package's names, mapped onto "
                    "ours; the others are warned about); --config and --set win over it")
       ->allow_extra_args(false);
+  command->add_flag("--allow-long", options->allow_long,
+                    "Run episodes whose predicted work exceeds the cost guard (see the README's "
+                    "input contract)");
 }
 
 Overrides ResolveOverrides(const OverrideOptions& options) {
@@ -33,6 +37,35 @@ Overrides ResolveOverrides(const OverrideOptions& options) {
   for (const auto& file : options.configs) overrides.AddFile(file);
   for (const auto& set : options.sets) overrides.Set(set);
   return overrides;
+}
+
+void GuardEpisodeCost(const sim::Scenario& scenario, const sim::SimConfig& sim_config,
+                      const OverrideOptions& options) {
+  const std::string warning =
+      sim::CheckEpisodeCost(scenario, sim_config.physics_dt, options.allow_long);
+  if (!warning.empty()) std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
+}
+
+void GuardBatchCost(const std::vector<std::pair<std::string, std::string>>& scenario_maps,
+                    const Overrides& overrides, const OverrideOptions& options) {
+  std::set<std::pair<std::string, std::string>> seen;
+  std::string first_warning;
+  int warned = 0;
+  for (const auto& [file, map] : scenario_maps) {
+    if (!seen.insert({file, map}).second) continue;
+    sim::Scenario scenario = sim::LoadScenario(file, map);
+    sim::SimConfig sim_config;
+    EpisodeConfig config;
+    overrides.Apply(&scenario, &sim_config, &config);
+    const std::string warning = overrides.Guard(
+        [&] { return sim::CheckEpisodeCost(scenario, sim_config.physics_dt, options.allow_long); });
+    if (warning.empty()) continue;
+    if (warned++ == 0) first_warning = warning;
+  }
+  if (warned == 0) return;
+  const std::string more =
+      warned > 1 ? " (and " + std::to_string(warned - 1) + " more scenarios)" : "";
+  std::fprintf(stderr, "dgap: warning: %s%s\n", first_warning.c_str(), more.c_str());
 }
 
 std::vector<std::string> WorkerOverrideArgs(const OverrideOptions& options) {
@@ -49,6 +82,7 @@ std::vector<std::string> WorkerOverrideArgs(const OverrideOptions& options) {
     args.push_back("--set");
     args.push_back(set);
   }
+  if (options.allow_long) args.push_back("--allow-long");
   return args;
 }
 

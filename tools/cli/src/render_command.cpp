@@ -144,6 +144,7 @@ void Render(const RenderCommandOptions& options) {
   sim::SimConfig sim_config;
   EpisodeConfig config;
   overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] { GuardEpisodeCost(scenario, sim_config, options.overrides); });
   overrides.Guard([&] {
     std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);
     RenderOptions render = options.render;
@@ -181,8 +182,9 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_flag("--video", options->render.video, "Also encode episode.mp4 (needs ffmpeg)");
   cmd->add_flag("--legend", options->render.legend, "Draw a legend in every frame");
   cmd->add_flag("--follow", options->follow, "Follow the robot instead of showing the whole map");
-  cmd->add_option("--size", options->render.size, "Image width and height [px]")
-      ->check(IntegerValue(16, 8192))
+  // The smallest picture the default margins, status line and legend fit into.
+  cmd->add_option("--size", options->render.size, "Image width and height, 24 to 8192 [px]")
+      ->check(IntegerValue(24, 8192))
       ->capture_default_str();
   AddOverrideOptions(cmd, &options->overrides);
   cmd->callback([options] { Render(*options); });

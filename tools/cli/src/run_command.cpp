@@ -37,14 +37,12 @@ void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim
 void Run(const RunOptions& options) {
   sim::Scenario scenario = sim::LoadScenario(options.scenario, options.map);
   if (options.seed_given) scenario.seed = options.seed;
-  if (const std::string warning = sim::CostWarning(scenario); !warning.empty()) {
-    std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
-  }
   const sim::StaticMap map = sim::LoadWorld(scenario.world);
   const Overrides overrides = ResolveOverrides(options.overrides);
   sim::SimConfig sim_config;
   EpisodeConfig config;
   overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] { GuardEpisodeCost(scenario, sim_config, options.overrides); });
   overrides.Guard([&] { RunWith(options, scenario, map, sim_config, config, overrides); });
 }
 

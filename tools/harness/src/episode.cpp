@@ -94,7 +94,8 @@ std::vector<Eigen::Vector2d> ValidatedGlobalPath(const sim::StaticMap& map,
   std::vector<Eigen::Vector2d> path =
       sim::PlanGlobalPath(map, scenario.start, scenario.goal, sim_config.robot.radius);
   if (path.empty()) {
-    throw sim::InputError(scenario.source, scenario.LineOf("robot.goal"), "robot.goal",
+    throw sim::InputError(scenario.source, scenario.LineOf("robot.goal"),
+                          scenario.KeyOf("robot.goal"),
                           "no collision-free global path from the start to the goal");
   }
   return path;

@@ -41,8 +41,14 @@ sim::VelocityCommand CommandTap::Control(const Observation& obs) {
   return command_;
 }
 
-TrajectoryCsv::TrajectoryCsv(const std::string& path)
-    : path_(path), temporary_(path + ".tmp"), out_(temporary_, std::ios::binary | std::ios::trunc) {
+TrajectoryCsv::TrajectoryCsv(const std::string& path) : path_(path), temporary_(path + ".tmp") {
+  std::error_code error;
+  if (fs::exists(path, error) && !fs::is_regular_file(path, error)) {
+    throw sim::InputError(
+        path, 0, "--trajectory",
+        fs::is_directory(path, error) ? "is a folder, not a file" : "not a regular file");
+  }
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw sim::InputError(path, 0, "--trajectory", "cannot create this file");
   out_ << kTrajectoryCsvHeader << '\n';
 }

@@ -30,4 +30,9 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// The one rule for an input file: `path` must name an existing regular file. A FIFO, device
+/// or folder is "not a regular file" (a FIFO would block the reader); `key` names the option
+/// or key that gave the path ("" for a positional argument). @throws InputError.
+void RequireRegularFile(const std::string& path, const std::string& key = "");
+
 }  // namespace dgap::sim

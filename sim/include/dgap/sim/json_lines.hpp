@@ -17,6 +17,8 @@ struct JsonLines {
   std::string duplicate;             ///< key path of the first repeated key ("" when none)
   int duplicate_line{0};
   int max_depth{0};  ///< deepest nesting of objects and arrays
+  /// Key path of the last value the scan began: for a text cut after a value, that value's.
+  std::string last_value;
 
   /// The line of `path`, else of its closest enclosing value that has one; 0 when none.
   int Line(std::string path) const;

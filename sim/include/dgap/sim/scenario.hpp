@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "dgap/sim/input_limits.hpp"
+
 namespace dgap::sim {
 
 /// One pedestrian: starts at waypoints[0] and shuttles between its waypoints.
@@ -37,23 +39,37 @@ struct Scenario {
   /// for geometry errors found once the world is loaded; absent when unknown.
   std::map<std::string, int> lines;
 
+  /// The source file's own key path of each of our key paths where they differ (an Arena
+  /// JSON's "robots[0].start" for "robot.start"), so errors name what the user wrote.
+  std::map<std::string, std::string> source_keys;
+
   /// The line of `key` in the source file, 0 when unknown.
   int LineOf(const std::string& key) const {
     const auto it = lines.find(key);
     return it == lines.end() ? 0 : it->second;
   }
+  /// `key` as the source file spells it (see source_keys).
+  std::string KeyOf(const std::string& key) const {
+    const auto it = source_keys.find(key);
+    return it == source_keys.end() ? key : it->second;
+  }
 };
 
-/// Limits on a scenario's size (bounded cost on hostile files); exceeding one is an InputError.
-inline constexpr std::size_t kMaxAgents = 1000;      ///< pedestrians per scenario
-inline constexpr std::size_t kMaxWaypoints = 10000;  ///< waypoints per pedestrian
-inline constexpr double kMaxTimeout = 86400.0;       ///< episode time limit [s] (one day)
-inline constexpr double kMaxCoordinate = 1e6;        ///< |x|, |y| of any point [m]
+// Limits on a scenario's size (bounded cost on hostile files), one table for every format.
+using limits::kMaxAgents;
+using limits::kMaxCoordinate;
+using limits::kMaxTimeout;
+using limits::kMaxWaypoints;
 
-/// A one-line warning when the scenario is expensive to simulate (agents × simulated time, the
-/// pedestrian interactions growing with agents²), e.g. "500 agents for 300 s: expect about
-/// ..."; "" for ordinary scenarios.
-std::string CostWarning(const Scenario& scenario);
+/// The predicted work of one episode in committed episodes (15 agents for 300 s at a 0.005 s
+/// physics step): physics steps × (1 + agents/15) × (1 + agents/100), the pedestrian
+/// interactions growing with agents².
+double EpisodeCost(const Scenario& scenario, double physics_dt);
+
+/// The cost guard, one rule for every way an episode is started: above
+/// limits::kMaxEpisodeCost an InputError naming the estimate (unless `allow_long`), above
+/// limits::kWarnEpisodeCost a one-line warning; "" for ordinary scenarios.
+std::string CheckEpisodeCost(const Scenario& scenario, double physics_dt, bool allow_long);
 
 /// Loads our YAML scenario. @throws InputError (file, line, key) on bad input, also when `path`
 /// ends in `.json` (an Arena scenario needs a map: use the two-argument overload).

@@ -15,13 +15,21 @@ inline constexpr const char* kResultsFileName = "results.jsonl";
 
 struct ResultsFile {
   std::vector<nlohmann::json> records;  ///< the complete lines, in file order
+  std::vector<int> lines;               ///< 1-based line of each record
   bool partial_tail{false};             ///< a last line without its newline was ignored
+  int partial_line{0};                  ///< its line number when partial_tail
 };
 
 /// Reads a results file (a missing file reads as empty). A last line without its newline is an
 /// interrupted write and ignored. @throws InputError (file, line) for a complete line that is
 /// not a JSON object with an `episode_key`.
 ResultsFile ReadResults(const std::string& path);
+
+/// Reads a results file that serves as a reference (`dgap check`'s baselines): like ReadResults,
+/// but a torn last line and a record without `planner`, `world`, `scenario`, `outcome` or (but
+/// for error records) `trajectory_hash` are InputErrors naming the file and line, as nothing
+/// can be compared against them. A missing file is an InputError too.
+ResultsFile ReadBaseline(const std::string& path);
 
 /// `path` itself when it is a file, else `path`/results.jsonl.
 std::string ResultsPathOf(const std::string& file_or_dir);

@@ -28,11 +28,15 @@ std::string SummaryMarkdown(const nlohmann::json& summary);
 void WriteSummary(const std::string& dir, const std::vector<nlohmann::json>& records);
 
 /// Runs `python3 tools/plots/bench_plots.py RESULTS DIR` when python3 with matplotlib is
-/// available. Returns a one-line message for the user (what was written, or why not).
+/// available. Returns a one-line message for the user (what was written, or why it was
+/// skipped). Plots are part of the output: @throws std::runtime_error when the script fails
+/// (its one-line reason is on stderr), so the command exits 1.
 std::string RenderPlots(const std::string& results_path, const std::string& dir);
 
 /// Reads DIR/results.jsonl (deduplicated), writes the summary and the plots; returns the
 /// records. Used by `dgap bench` at its end, `--summary-only` and `dgap merge`.
+/// @throws InputError when DIR holds no results file; std::runtime_error when the summary
+/// or the plots cannot be written.
 std::vector<nlohmann::json> SummariseResults(const std::string& dir);
 
 }  // namespace dgap::tools

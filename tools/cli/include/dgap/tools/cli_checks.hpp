@@ -21,9 +21,32 @@ CLI::Validator NonNegativeValue();
 /// A decimal integer in [lo, hi] (for an `int` option: CLI11 would report "Could not convert").
 CLI::Validator IntegerValue(long long lo, long long hi = std::numeric_limits<int>::max());
 
+/// The error for an empty item in a comma-separated list option (`--planners a,`, `--worlds
+/// ,hospital`) anywhere in the command line, "" when there is none. CLI11 drops empty items
+/// while it splits, so this looks at the words as the user wrote them.
+std::string EmptyListItemError(int argc, const char* const* argv);
+
 /// Creates the output folder `dir` given by `option` (with parents) unless it exists.
-/// @throws InputError naming the option when it exists as something else or cannot be made.
+/// @throws InputError naming the option when it exists as something else, cannot be made or
+/// cannot be written.
 void PrepareOutputFolder(const std::string& dir, const std::string& option);
+
+/// An advisory lock (flock) on an output folder for as long as it lives, so that two batches
+/// never write into one folder: the second is refused with the holder's pid. The lock file
+/// `dir/.dgap.lock` holds that pid; the kernel drops the lock when the holder exits, however it
+/// exits, and worker processes do not inherit it.
+class OutputFolderLock {
+ public:
+  /// @throws InputError naming `option` when another process holds the lock or the lock file
+  /// cannot be made.
+  OutputFolderLock(const std::string& dir, const std::string& option);
+  ~OutputFolderLock();
+  OutputFolderLock(const OutputFolderLock&) = delete;
+  OutputFolderLock& operator=(const OutputFolderLock&) = delete;
+
+ private:
+  int fd_{-1};
+};
 
 /// "N episodes ended in an error:" and one line per error record (its key and reason); "" when
 /// there are none. `bench` and `check` exit 1 when it is not empty.

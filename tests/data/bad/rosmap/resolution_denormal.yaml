@@ -1,0 +1,6 @@
+image: images/room.pgm
+resolution: 1e-320
+origin: [0.0, 0.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
