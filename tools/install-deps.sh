@@ -13,5 +13,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev \
   libpng-dev libfmt-dev python3 python3-matplotlib ccache clang libclang-rt-14-dev slurm-wlm munge \
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas \
-  chromium chromium-driver python3-selenium >/dev/null
+  python3-hypothesis chromium chromium-driver python3-selenium >/dev/null
 echo "install-deps: all packages present"

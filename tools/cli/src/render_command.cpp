@@ -70,7 +70,7 @@ render::RenderConfig MakeRenderConfig(const RenderOptions& options, const sim::S
 
 }  // namespace
 
-constexpr int kMinImageSide = 16;    // [px]
+constexpr int kMinImageSide = 24;    // [px]: the default margins, status line and legend fit
 constexpr int kMaxImageSide = 8192;  // [px]
 
 void ParseImageSize(const std::string& text, RenderOptions* options) {
@@ -85,7 +85,9 @@ void ParseImageSize(const std::string& text, RenderOptions* options) {
     }
     if (part.empty() || used != part.size() || value < kMinImageSide || value > kMaxImageSide) {
       throw sim::InputError("", 0, "--size",
-                            "must be W or WxH, whole numbers of pixels in [16, 8192], got " + text);
+                            "must be W or WxH, whole numbers of pixels in [" +
+                                std::to_string(kMinImageSide) + ", " +
+                                std::to_string(kMaxImageSide) + "], got " + text);
     }
     return value;
   };
@@ -180,6 +182,7 @@ void Render(const RenderCommandOptions& options) {
   sim::SimConfig sim_config;
   EpisodeConfig config;
   overrides.Apply(&scenario, &sim_config, &config);
+  overrides.Guard([&] { GuardEpisodeCost(scenario, sim_config, options.overrides); });
   overrides.Guard([&] {
     CheckPlannerOverrides(scenario, sim_config);  // as `run`: every planner's sections
     std::unique_ptr<Controller> controller = MakeController(options.planner, scenario, sim_config);

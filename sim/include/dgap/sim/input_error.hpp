@@ -38,4 +38,9 @@ class InputError : public std::runtime_error {
   std::vector<InputError> each_;  // empty for a single problem
 };
 
+/// The one rule for an input file: `path` must name an existing regular file. A FIFO, device
+/// or folder is "not a regular file" (a FIFO would block the reader); `key` names the option
+/// or key that gave the path ("" for a positional argument). @throws InputError.
+void RequireRegularFile(const std::string& path, const std::string& key = "");
+
 }  // namespace dgap::sim
