@@ -345,5 +345,5 @@ def test_every_override_section_is_accepted_and_a_misspelt_one_named():
     scenario = ROOT / "scenarios" / "empty" / "empty_00.yaml"
     for section in dgap.PLANNER_SECTIONS:
         dgap.Env(scenario, **{section: {}})
-    with pytest.raises(ValueError, match="planner.dgapp: unknown key"):
+    with pytest.raises(ValueError, match="dgapp: unknown keyword"):
         dgap.Env(scenario, dgapp={})

@@ -22,7 +22,8 @@ bool HaveEmptyWorld() {
 }
 
 /// A one-episode baseline of the path follower in each of `dir`/ours.jsonl (empty_00) and
-/// `dir`/arena.jsonl (map_empty/0), both recorded as collisions so no re-run can lose one.
+/// `dir`/arena.jsonl (map_empty/0), both recorded as collisions so no re-run can lose one (a
+/// baseline record needs a trajectory_hash; these match no run).
 void WriteTinyBaselines(const std::string& dir) {
   const auto record = [](const std::string& world, const std::string& scenario) {
     const std::string stem = fs::path(scenario).filename().string();
@@ -30,7 +31,8 @@ void WriteTinyBaselines(const std::string& dir) {
                           {"planner", "path"},
                           {"world", world},
                           {"scenario", scenario},
-                          {"outcome", "collision"}};
+                          {"outcome", "collision"},
+                          {"trajectory_hash", "0000000000000000"}};
   };
   WriteResultsAtomically(dir + "/ours.jsonl", {record("empty", "empty_00")});
   // Arena records name the scenario "map/N", as the JSON loader does.

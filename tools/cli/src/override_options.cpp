@@ -39,10 +39,24 @@ Overrides ResolveOverrides(const OverrideOptions& options) {
   return overrides;
 }
 
+namespace {
+
+/// sim::CheckEpisodeCost with its refusal keyed as the overrides name the field
+/// ("sim.physics_dt"), so that Overrides::Guard names the `--set`/`--config` that set it.
+std::string CheckCost(const sim::Scenario& scenario, const sim::SimConfig& sim_config,
+                      bool allow_long) {
+  try {
+    return sim::CheckEpisodeCost(scenario, sim_config.physics_dt, allow_long);
+  } catch (const sim::InputError& e) {
+    throw sim::InputError(e.file(), e.line(), "sim." + e.key(), e.message());
+  }
+}
+
+}  // namespace
+
 void GuardEpisodeCost(const sim::Scenario& scenario, const sim::SimConfig& sim_config,
                       const OverrideOptions& options) {
-  const std::string warning =
-      sim::CheckEpisodeCost(scenario, sim_config.physics_dt, options.allow_long);
+  const std::string warning = CheckCost(scenario, sim_config, options.allow_long);
   if (!warning.empty()) std::fprintf(stderr, "dgap: warning: %s\n", warning.c_str());
 }
 
@@ -57,8 +71,8 @@ void GuardBatchCost(const std::vector<std::pair<std::string, std::string>>& scen
     sim::SimConfig sim_config;
     EpisodeConfig config;
     overrides.Apply(&scenario, &sim_config, &config);
-    const std::string warning = overrides.Guard(
-        [&] { return sim::CheckEpisodeCost(scenario, sim_config.physics_dt, options.allow_long); });
+    const std::string warning =
+        overrides.Guard([&] { return CheckCost(scenario, sim_config, options.allow_long); });
     if (warning.empty()) continue;
     if (warned++ == 0) first_warning = warning;
   }
