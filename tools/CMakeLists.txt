@@ -10,9 +10,10 @@ if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src, headers in DIR/include.
+# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src (subfolders included, e.g.
+# harness/src/metrics/), headers in DIR/include.
 function(dgap_tools_library name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp)
   add_library(${name} ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE dgap_warnings)

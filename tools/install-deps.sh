@@ -11,5 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev coinor-libipopt-dev libceres-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev \
   libpng-dev libfmt-dev python3 python3-matplotlib ccache clang libclang-rt-14-dev slurm-wlm munge \
-  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas >/dev/null
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas python3-scipy >/dev/null
 echo "install-deps: all packages present"

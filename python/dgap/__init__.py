@@ -5,6 +5,7 @@
 - ``VecEnv``: N episodes over a pool of scenarios stepped in one call, for the trainers.
 - ``run_episode``: one episode as ``dgap run`` runs it; its record as a dict.
 - ``load_results``: a ``results.jsonl`` file as records (a pandas DataFrame when available).
+- ``metrics``: the per-episode metrics of a record (name, unit, definition), as the C++ list.
 - ``Planner``: the dynamic gap pipeline alone, fed NumPy scans.
 
 Bad input raises ``ValueError`` with the C++ ``file:line: key: message`` text,
@@ -34,7 +35,8 @@ def _find_data_dir():
 if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
     os.environ["DGAP_DATA_DIR"] = _find_data_dir()
 
-__all__ = ["Env", "Planner", "run_episode", "load_results", "rlca_reward", "PLANNER_SECTIONS"]
+__all__ = ["Env", "Planner", "run_episode", "load_results", "metrics", "rlca_reward",
+           "PLANNER_SECTIONS"]
 
 #: The planner override sections a keyword override may name (as a scenario's ``planner:``).
 PLANNER_SECTIONS = ("dgap", "mpc", "projection", "controller", "dwa", "teb", "mpc_local")
@@ -257,12 +259,21 @@ def _flatten(record, prefix="", out=None):
     return out
 
 
+def metrics():
+    """The per-episode metrics every record holds, in order: a list of dicts with ``name``
+    (the record key), ``unit``, ``definition`` and ``over`` ("all" episodes or "successes",
+    the episodes its summary is taken over). Details: docs/metrics.md."""
+    return _dgap._metric_list()
+
+
 def load_results(path, *, frame=None):
     """The records of a ``results.jsonl`` file (or a folder holding one).
 
     With pandas importable (or ``frame=True``) a DataFrame with one row per record and
-    flattened columns (``planner_time.mean``, ``provenance.build.git_revision``, ...);
-    ``frame=False`` (or without pandas) a list of dicts.
+    flattened columns (``planner_time.mean``, ``provenance.build.git_revision``, ...): the
+    identity and outcome columns first, then one column per metric of ``metrics()`` in its
+    order (NaN where a record lacks it, e.g. one written before the metric existed), then the
+    rest; ``frame=False`` (or without pandas) a list of dicts.
     """
     path = os.fspath(path)
     if os.path.isdir(path):
@@ -287,7 +298,15 @@ def load_results(path, *, frame=None):
     if not frame:
         return records
     import pandas
-    return pandas.DataFrame([_flatten(r) for r in records])
+    table = pandas.DataFrame([_flatten(r) for r in records])
+    leading = ["episode_key", "planner", "world", "scenario", "seed", "outcome", "reached_goal",
+               "duration", "collisions"]
+    metric_names = [m["name"] for m in metrics()]
+    for name in metric_names:
+        if name not in table.columns:
+            table[name] = float("nan")
+    first = [c for c in leading if c in table.columns] + metric_names
+    return table[first + [c for c in table.columns if c not in first]]
 
 
 class Planner:

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/tools/metrics.hpp"
 #include "env.hpp"
 #include "learned_binding.hpp"
 #include "planner_binding.hpp"
@@ -198,6 +199,22 @@ PYBIND11_MODULE(_dgap, m) {
       },
       py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"), py::arg("timeout"),
       py::arg("overrides_json"));
+
+  m.def(
+      "_metric_list",
+      [] {
+        py::list out;
+        for (const dgap::tools::MetricField& f : dgap::tools::MetricList()) {
+          py::dict d;
+          d["name"] = std::string(f.name);
+          d["unit"] = std::string(f.unit);
+          d["definition"] = std::string(f.definition);
+          d["over"] = f.scope == dgap::tools::MetricScope::kSuccessful ? "successes" : "all";
+          out.append(d);
+        }
+        return out;
+      },
+      "The per-episode metrics of a record, in order: name, unit, definition, over");
 
   AddPlanner(m);
   AddLearned(m);

@@ -29,6 +29,7 @@
 
 #include "dgap/sim/random.hpp"
 #include "dgap/sim/scenario.hpp"
+#include "dgap/sim/social_force.hpp"
 #include "dgap/sim/world.hpp"
 #include "laser.hpp"
 
@@ -43,11 +44,6 @@ struct SocialForceConstants {
   static constexpr double kMaxWallForce = 10.0;  ///< wall force cap [m/s²]
   static constexpr double kRandomPeriod = 1.0;   ///< random force key-frame period [s]
 };
-
-/// Moussaïd social force on an agent at p_i with velocity v_i from a neighbour at p_j, v_j
-/// (unweighted; the caller multiplies by the social factor). Zero at coincident positions.
-Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
-                            const Eigen::Vector2d& p_j, const Eigen::Vector2d& v_j);
 
 class Crowd {
  public:

@@ -81,7 +81,10 @@ def test_dgap_acting_reproduces_the_committed_hospital_00_record():
     assert got["outcome"] == record["outcome"]
     assert got["duration"] == record["duration"]
     assert got["path_length"] == record["path_length"]
-    assert got["config"] == record["config"]
+    config = record["config"]
+    if "metrics" not in config["episode"]:  # recorded before the metric thresholds existed
+        config = dict(config, episode=dict(config["episode"], metrics=got["config"]["episode"]["metrics"]))
+    assert got["config"] == config
     assert steps == math.ceil(record["duration"] * 10 - 1e-9)
     assert "planner_action" in info
 

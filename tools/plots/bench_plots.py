@@ -5,9 +5,16 @@ column per world; rows: outcome shares per planner (stacked bars), collisions pe
 (box + points) and planning time per trial (box of the episodes' mean per-call time, on a log
 scale: the planners' times span four orders of magnitude).
 
+With OUTDIR/summary.json (written by dgap bench before the plots) also pareto.png, success
+against time to goal (one point per planner x world, with the Wilson interval of the success
+share and the bootstrap interval of the mean time to goal; the Pareto front of each world
+dashed), and metrics.png, the distribution of every metric by planner (all worlds pooled, over
+the episodes the metric's definition covers).
+
 usage: bench_plots.py RESULTS.jsonl OUTDIR
 writes OUTDIR/benchmark.png (all three rows) and outcomes.png, collisions.png,
-planning_time.png (one row each). Planner order follows OUTDIR/summary.json when present.
+planning_time.png (one row each), pareto.png and metrics.png. Planner order follows
+OUTDIR/summary.json when present.
 """
 import json
 import os
@@ -145,6 +152,82 @@ def figure(records, worlds, planners, rows):
     return fig
 
 
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
+
+
+def pareto_front(points):
+    """The points no other point beats on both success (higher) and time (lower), by time."""
+    front = [p for p in points
+             if not any(q[1] >= p[1] and q[0] <= p[0] and q != p for q in points)]
+    return sorted(front)
+
+
+def pareto_figure(summary, planners):
+    fig, ax = plt.subplots(figsize=(7.0, 5.0))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for w, world in enumerate(summary.get("worlds", [])):
+        points = []
+        for row in world.get("planners", []):
+            cell = row.get("metrics", {}).get("time_to_goal")
+            if not cell or row["planner"] not in planners:
+                continue
+            x, y = cell["mean"], row["success_percent"]
+            low, high = row["success_ci95_percent"]
+            colour = colours[planners.index(row["planner"]) % len(colours)]
+            ax.errorbar(x, y, xerr=[[x - cell["ci95"][0]], [cell["ci95"][1] - x]],
+                        yerr=[[y - low], [high - y]], fmt=MARKERS[w % len(MARKERS)],
+                        color=colour, capsize=2, alpha=0.85)
+            points.append((x, y))
+        front = pareto_front(points)
+        if len(front) > 1:
+            ax.plot([p[0] for p in front], [p[1] for p in front], "--", color="#888888",
+                    linewidth=0.8)
+    handles = [plt.Line2D([], [], color=colours[i % len(colours)], marker="o", linestyle="",
+                          label=p) for i, p in enumerate(planners)]
+    handles += [plt.Line2D([], [], color="#444444", marker=MARKERS[w % len(MARKERS)],
+                           linestyle="", label=world["world"])
+                for w, world in enumerate(summary.get("worlds", []))]
+    ax.legend(handles=handles, loc="lower left", fontsize=8, ncol=2, framealpha=0.8)
+    ax.set_xlabel("time to goal [s] (mean over successes, 95 % bootstrap interval)")
+    ax.set_ylabel("success [%] (95 % Wilson interval)")
+    ax.set_ylim(-2, 102)
+    fig.tight_layout()
+    return fig
+
+
+def metric_values(records, planner, name, over):
+    values = []
+    for r in records:
+        if r.get("planner") != planner or r.get("outcome") in (None, "error"):
+            continue
+        if over == "successes" and r.get("outcome") != "success":
+            continue
+        value = r.get(name)
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            values.append(value)
+    return values
+
+
+def metrics_figure(records, summary, planners):
+    metrics = [m for m in summary.get("metric_list", [])
+               if any(metric_values(records, p, m["name"], m["over"]) for p in planners)]
+    if not metrics:
+        return None
+    columns = 5
+    rows = -(-len(metrics) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 2.6 * rows), squeeze=False)
+    for k, metric in enumerate(metrics):
+        ax = axes[k // columns][k % columns]
+        values = [metric_values(records, p, metric["name"], metric["over"]) for p in planners]
+        draw_distribution(ax, values, planners, f"[{metric['unit']}]")
+        ax.set_title(metric["name"], fontsize=9)
+        ax.tick_params(axis="x", labelsize=7, labelrotation=45)
+    for k in range(len(metrics), rows * columns):
+        axes[k // columns][k % columns].axis("off")
+    fig.tight_layout()
+    return fig
+
+
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -161,6 +244,15 @@ def main(argv):
         fig = figure(records, worlds, planners, rows)
         fig.savefig(os.path.join(outdir, name + ".png"), dpi=120)
         plt.close(fig)
+    summary_path = os.path.join(outdir, "summary.json")
+    if os.path.exists(summary_path):
+        with open(summary_path) as f:
+            summary = json.load(f)
+        for name, fig in (("pareto", pareto_figure(summary, planners)),
+                          ("metrics", metrics_figure(records, summary, planners))):
+            if fig is not None:
+                fig.savefig(os.path.join(outdir, name + ".png"), dpi=120)
+                plt.close(fig)
     return 0
 
 

@@ -53,6 +53,22 @@ TEST(Summarise, ComputesRatesMeansAndCallWeightedPlanningTime) {
   EXPECT_NEAR(row["planning_time_p95_ms"].get<double>(), 2000.0 * (0.1 + 1.2 + 0.1) / 500, 1e-9);
 }
 
+TEST(Summarise, EveryMetricTheRecordsHoldGetsMeanMedianAndABootstrapInterval) {
+  const json s = Summarise(Records());
+  const json metrics = s["worlds"][1]["planners"][0]["metrics"];
+  // time_to_goal and path_length are summarised over the successes (one: 30 s, 60 m).
+  EXPECT_EQ(metrics["time_to_goal"]["n"], 1);
+  EXPECT_DOUBLE_EQ(metrics["time_to_goal"]["mean"].get<double>(), 30.0);
+  EXPECT_DOUBLE_EQ(metrics["path_length"]["ci95"][0].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(metrics["path_length"]["ci95"][1].get<double>(), 60.0);
+  EXPECT_FALSE(metrics.contains("min_ttc"));  // not in these records
+  // Seeded: the same records give the same intervals.
+  EXPECT_EQ(Summarise(Records()), s);
+  const std::string md = SummaryMarkdown(s);
+  EXPECT_THAT(md, HasSubstr("| metric | unit | path |"));
+  EXPECT_THAT(md, HasSubstr("| `time_to_goal` | s | 30 (30–30), 30 |"));
+}
+
 TEST(Summarise, MissingQuantitiesAreNull) {
   const json s = Summarise({Episode("w", "path", "timeout", 0, 0.0, 0.0, 0)});
   const json row = s["worlds"][0]["planners"][0];

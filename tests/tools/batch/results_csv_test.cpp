@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "dgap/tools/metrics.hpp"
 #include "support/bench_test_support.hpp"
 #include "support/test_paths.hpp"
 
@@ -47,8 +48,18 @@ TEST(ResultsCsv, OneHeaderAndOneRowPerRecordWithNestedMetricsFlattened) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_THAT(lines[0], StartsWith("episode_key,planner,world,scenario,seed,outcome,"));
   EXPECT_THAT(lines[0], HasSubstr(",planner_time_mean,planner_time_p95,"));
-  EXPECT_THAT(lines[1], StartsWith("path/empty/empty_00,path,empty,empty_00,7,success,true,12.5,"));
+  EXPECT_THAT(lines[0], StartsWith("episode_key,planner,world,scenario,seed,outcome,reached_goal,"
+                                   "duration,collisions,time_to_goal,path_length,"));
+  EXPECT_THAT(lines[1],
+              StartsWith("path/empty/empty_00,path,empty,empty_00,7,success,true,,0,12.5,"));
   EXPECT_THAT(lines[1], HasSubstr(",0.25,0.5,"));
+}
+
+TEST(ResultsCsv, AColumnPerMetricOfTheList) {
+  const std::string header = Lines(ResultsCsv(Records()))[0];
+  for (const MetricField& f : MetricList()) {
+    EXPECT_THAT(header, HasSubstr("," + std::string(f.name) + ",")) << f.name;
+  }
 }
 
 TEST(ResultsCsv, NullsAreEmptyAndTextWithCommasOrQuotesIsQuoted) {

@@ -26,8 +26,8 @@ TEST(VersionCli, PrintsTheVersionAndGitRevision) {
 TEST(CommandsCli, EverySubcommandIsListedAndOneIsRequired) {
   REQUIRE_DGAP();
   const std::string help = test::RunDgap("--help").out;
-  for (const char* name :
-       {"run", "render", "bench", "merge", "check", "scenarios", "worlds", "exp1"}) {
+  for (const char* name : {"run", "render", "bench", "merge", "check", "compare", "metrics",
+                           "scenarios", "worlds", "exp1"}) {
     EXPECT_THAT(help, HasSubstr(std::string("\n  ") + name + " ")) << name << " in\n" << help;
   }
   EXPECT_EQ(test::RunDgap("").exit_code, 2);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "dgap/sim/input_error.hpp"
@@ -76,6 +77,26 @@ TEST(EpisodeTest, RecordsWhoHitWhom) {
   EXPECT_DOUBLE_EQ(j.at("collision_events")[0].at("time").get<double>(), first.time);
 }
 
+TEST(EpisodeTest, TheRecordHoldsEveryMetricOfTheListAsANumberOrNull) {
+  const sim::Scenario s = ShortScenario("scenarios/factory/factory_03.yaml", 30.0);
+  const EpisodeResult r = RunPath(s);
+  const nlohmann::json j = ToJson(r);
+  for (const MetricField& f : MetricList()) {
+    const std::string name(f.name);
+    ASSERT_TRUE(j.contains(name)) << name;
+    EXPECT_TRUE(j[name].is_number() || j[name].is_null()) << name;
+    if (j[name].is_number()) EXPECT_TRUE(std::isfinite(j[name].get<double>())) << name;
+  }
+  EXPECT_DOUBLE_EQ(j["path_length"].get<double>(), r.path_length);
+  EXPECT_GT(j["min_pedestrian_distance"].get<double>(), 0.0);
+  EXPECT_GT(j["min_wall_clearance"].get<double>(), 0.0);  // the path follower keeps off walls
+  EXPECT_LE(j["min_ttc"].get<double>(), EpisodeConfig{}.metrics.ttc_cap);
+  // The pedestrian tracks: every pedestrian at every sample.
+  ASSERT_FALSE(r.samples.empty());
+  EXPECT_EQ(r.pedestrian_tracks.size(), r.samples.size() * s.agents.size());
+  EXPECT_LT((r.pedestrian_tracks[0].p_W - s.agents[0].waypoints[0]).norm(), 1e-6);
+}
+
 TEST(EpisodeTest, TimeoutComesFirst) {
   const EpisodeResult r = RunPath(ShortScenario("scenarios/hospital/hospital_00.yaml", 5.0));
   EXPECT_FALSE(r.reached_goal);
@@ -91,7 +112,7 @@ TEST(EpisodeTest, TwoRunsInOneProcessAgreeBitForBit) {
   EXPECT_EQ(a.trajectory_hash, b.trajectory_hash);
   EXPECT_EQ(a.collisions, b.collisions);
   EXPECT_EQ(a.path_length, b.path_length);
-  EXPECT_EQ(a.min_pedestrian_distance, b.min_pedestrian_distance);
+  EXPECT_EQ(a.metrics, b.metrics);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     ASSERT_EQ(a.samples[i].robot.x(), b.samples[i].robot.x()) << i;

@@ -166,6 +166,10 @@ TEST(OverridesTest, BadValuesAreRejectedByThePlannersReadersNamingTheSetOption) 
        "--set sim.pedestrians.body=tripod: sim.pedestrians.body: expected disc or legs"},
       {"sim.robots.radius=1", "path", "--set sim.robots.radius=1: sim.robots: unknown key"},
       {"episode.goal=1", "path", "--set episode.goal=1: episode.goal: unknown key"},
+      {"episode.metrics.ttc_cap=soon", "path",
+       "--set episode.metrics.ttc_cap=soon: episode.metrics.ttc_cap: expected a number"},
+      {"episode.metrics.ttc=1", "path",
+       "--set episode.metrics.ttc=1: episode.metrics.ttc: unknown key"},
   };
   for (const auto& c : cases) {
     Overrides o;
@@ -219,6 +223,11 @@ TEST(OverridesTest, SimulatorValidationIsLocatedAtTheOverride) {
   e.Set("episode.goal_radius=0");
   EXPECT_THAT(InputErrorOf([&] { CheckOverrides(e, scenario, "", {"path"}); }),
               StartsWith("--set episode.goal_radius=0: episode: goal_radius: must be > 0"));
+  Overrides m;
+  m.Set("episode.metrics.ttc_cap=-1");
+  EXPECT_THAT(InputErrorOf([&] { CheckOverrides(m, scenario, "", {"path"}); }),
+              StartsWith("--set episode.metrics.ttc_cap=-1: episode: metrics.ttc_cap: must be a "
+                         "positive number"));
   Overrides good;
   good.Set("dgap.robot.inf_ratio=1.5");
   EXPECT_NO_THROW(CheckOverrides(good, scenario, "", {"dgap", "path"}));

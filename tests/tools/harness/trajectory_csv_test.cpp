@@ -83,6 +83,25 @@ TEST(TrajectoryCsv, ARowPerPhysicsStepWithEveryColumnAndTheSameEpisode) {
             run.result.trajectory_hash);
 }
 
+TEST(TrajectoryCsv, PedestrianTracksHaveARowPerPedestrianPerSample) {
+  const std::string dir = test::TempDir("trajectory_csv_tracks");
+  const CsvRun run = RunWithCsv("path", dir + "/t.csv");
+  EXPECT_EQ(PedestrianTracksPath(dir + "/t.csv"), dir + "/t_pedestrians.csv");
+  WritePedestrianTracksCsv(PedestrianTracksPath(dir + "/t.csv"), run.result);
+  const std::vector<std::string> lines = Lines(test::ReadText(dir + "/t_pedestrians.csv"));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], kPedestrianTracksCsvHeader);
+  const std::size_t pedestrians = run.result.pedestrian_tracks.size() / run.result.samples.size();
+  EXPECT_EQ(pedestrians, 15u);  // empty_00's agents
+  EXPECT_EQ(lines.size(), 1 + run.result.samples.size() * pedestrians);
+  const std::vector<std::string> last = Cells(lines.back());
+  ASSERT_EQ(last.size(), 6u);
+  EXPECT_EQ(last[1], std::to_string(pedestrians - 1));
+  const sim::PedestrianState& p = run.result.pedestrian_tracks.back();
+  EXPECT_NEAR(std::stod(last[2]), p.p_W.x(), 1e-4);
+  EXPECT_NEAR(std::stod(last[5]), p.v_W.y(), 1e-4);
+}
+
 TEST(TrajectoryCsv, AFileThatCannotBeCreatedIsAnInputError) {
   const std::string dir = test::TempDir("trajectory_csv_bad");
   try {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,8 @@
 #include "dgap/tools/bench_results.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/data_dir.hpp"
+#include "dgap/tools/metrics.hpp"
+#include "dgap/tools/statistics.hpp"
 #include "dgap/tools/wilson.hpp"
 
 extern char** environ;
@@ -63,7 +66,46 @@ json PlanningTimeMs(const std::vector<const json*>& records, const char* stat) {
   return calls > 0.0 ? json(1000.0 * weighted / calls) : json(nullptr);
 }
 
-json PlannerRow(const std::string& planner, const std::vector<const json*>& records) {
+/// A seed for the bootstrap of one cell, from its names (FNV-1a): the same cell always gets the
+/// same interval, whatever else the results hold.
+std::uint64_t CellSeed(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+/// The values of `field` over the episodes of its scope that have it (numbers only).
+std::vector<double> FieldValues(const std::vector<const json*>& records, const MetricField& f) {
+  std::vector<double> values;
+  for (const json* r : records) {
+    const std::string outcome = r->value("outcome", "?");
+    if (outcome == "error") continue;
+    if (f.scope == MetricScope::kSuccessful && outcome != "success") continue;
+    const auto it = r->find(std::string(f.name));
+    if (it != r->end() && it->is_number()) values.push_back(it->get<double>());
+  }
+  return values;
+}
+
+/// Per metric of MetricList() that the records hold: n, mean, median and the 95 % bootstrap
+/// interval of the mean.
+json MetricCells(const std::string& key, const std::vector<const json*>& records) {
+  json cells = json::object();
+  for (const MetricField& f : MetricList()) {
+    const std::vector<double> values = FieldValues(records, f);
+    if (values.empty()) continue;
+    const MeanInterval ci =
+        BootstrapMeanInterval95(values, CellSeed(key + "/" + std::string(f.name)));
+    cells[std::string(f.name)] = {{"n", values.size()},
+                                  {"mean", Mean(values)},
+                                  {"median", Median(values)},
+                                  {"ci95", {ci.low, ci.high}}};
+  }
+  return cells;
+}
+
+json PlannerRow(const std::string& planner, const std::vector<const json*>& records,
+                const std::string& world) {
   std::map<std::string, int> counts;
   double collisions = 0.0;
   int with_collisions = 0;
@@ -94,6 +136,7 @@ json PlannerRow(const std::string& planner, const std::vector<const json*>& reco
   row["mean_path_length"] = MeanOrNull(path_length, successes);
   row["planning_time_mean_ms"] = PlanningTimeMs(records, "mean");
   row["planning_time_p95_ms"] = PlanningTimeMs(records, "p95");
+  row["metrics"] = MetricCells(world + "/" + planner, records);
   return row;
 }
 
@@ -161,19 +204,67 @@ json Summarise(const std::vector<json>& records) {
     for (const auto& entry : by_planner) planners.push_back(entry.first);
     std::sort(planners.begin(), planners.end(), PlannerLess);
     json rows = json::array();
-    for (const auto& p : planners) rows.push_back(PlannerRow(p, by_planner.at(p)));
+    for (const auto& p : planners) rows.push_back(PlannerRow(p, by_planner.at(p), world));
     worlds.push_back({{"world", world}, {"planners", rows}});
   }
-  return {
-      {"episodes", records.size()}, {"canonical_hash", CanonicalHash(records)}, {"worlds", worlds}};
+  json metric_list = json::array();
+  for (const MetricField& f : MetricList()) {
+    metric_list.push_back({{"name", f.name},
+                           {"unit", f.unit},
+                           {"over", f.scope == MetricScope::kSuccessful ? "successes" : "all"}});
+  }
+  return {{"episodes", records.size()},
+          {"canonical_hash", CanonicalHash(records)},
+          {"metric_list", metric_list},
+          {"worlds", worlds}};
 }
+
+namespace {
+
+/// "mean (low–high), median" with three significant digits; "—" when absent.
+std::string MetricCell(const json& cell) {
+  if (!cell.is_object()) return "—";
+  const auto g = [](const json& v) {
+    return v.is_number() ? fmt::format("{:.3g}", v.get<double>()) : std::string("—");
+  };
+  return fmt::format("{} ({}–{}), {}", g(cell["mean"]), g(cell["ci95"][0]), g(cell["ci95"][1]),
+                     g(cell["median"]));
+}
+
+/// A metric table of one world: a row per metric the records hold, a column per planner.
+std::string MetricTable(const json& world) {
+  const json& rows = world.at("planners");
+  std::string md = "\n| metric | unit |";
+  std::string rule = "\n|---|---|";
+  for (const auto& row : rows) {
+    md += " " + row.value("planner", std::string("?")) + " |";
+    rule += ":-:|";
+  }
+  std::string body;
+  for (const MetricField& f : MetricList()) {
+    const std::string name(f.name);
+    bool any = false;
+    std::string line = fmt::format("| `{}` | {} |", name, f.unit);
+    for (const auto& row : rows) {
+      const json& cell = row.contains("metrics") ? row["metrics"].value(name, json()) : json();
+      any = any || cell.is_object();
+      line += " " + MetricCell(cell) + " |";
+    }
+    if (any) body += line + "\n";
+  }
+  return body.empty() ? "" : md + rule + "\n" + body;
+}
+
+}  // namespace
 
 std::string SummaryMarkdown(const json& summary) {
   std::string md = fmt::format(
       "# Benchmark summary\n\n{} episodes (canonical hash `{}`). Outcome shares are of all "
       "episodes of a row, with the 95 % Wilson interval of the success share; time to goal and "
       "path length are means over its successful "
-      "episodes; planning time is per planner call.\n",
+      "episodes; planning time is per planner call. Below each world's outcome table, every "
+      "metric (docs/metrics.md) as mean (95 % seeded bootstrap interval of the mean), median, "
+      "over the episodes its definition covers.\n",
       summary.value("episodes", 0), summary.value("canonical_hash", std::string("?")));
   for (const auto& world : summary.at("worlds")) {
     md += fmt::format(
@@ -192,6 +283,7 @@ std::string SummaryMarkdown(const json& summary) {
                       Cell(row["mean_time_to_goal"], 1), Cell(row["mean_path_length"], 1),
                       Cell(row["planning_time_mean_ms"], 2), Cell(row["planning_time_p95_ms"], 2));
     }
+    md += MetricTable(world);
   }
   return md;
 }
@@ -222,7 +314,7 @@ std::string RenderPlots(const std::string& results_path, const std::string& dir)
   }
   return "plots written to " + dir +
          " (benchmark.png, outcomes.png, collisions.png, "
-         "planning_time.png)";
+         "planning_time.png, pareto.png, metrics.png)";
 }
 
 std::vector<json> SummariseResults(const std::string& dir) {

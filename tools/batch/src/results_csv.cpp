@@ -3,11 +3,12 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <string_view>
+#include <utility>
+
+#include "dgap/tools/metrics.hpp"
 
 namespace dgap::tools {
 
@@ -17,35 +18,37 @@ using nlohmann::json;
 namespace {
 
 struct Column {
-  std::string_view name;     ///< header
-  std::string_view pointer;  ///< JSON pointer into the record
+  std::string name;     ///< header
+  std::string pointer;  ///< JSON pointer into the record
 };
 
-constexpr std::array kColumns{
-    Column{"episode_key", "/episode_key"},
-    Column{"planner", "/planner"},
-    Column{"world", "/world"},
-    Column{"scenario", "/scenario"},
-    Column{"seed", "/seed"},
-    Column{"outcome", "/outcome"},
-    Column{"reached_goal", "/reached_goal"},
-    Column{"time_to_goal", "/time_to_goal"},
-    Column{"duration", "/duration"},
-    Column{"collisions", "/collisions"},
-    Column{"path_length", "/path_length"},
-    Column{"mean_speed", "/mean_speed"},
-    Column{"min_pedestrian_distance", "/min_pedestrian_distance"},
-    Column{"time_near_pedestrians", "/time_near_pedestrians"},
-    Column{"mean_jerk", "/mean_jerk"},
-    Column{"planner_time_mean", "/planner_time/mean"},
-    Column{"planner_time_p95", "/planner_time/p95"},
-    Column{"control_time_mean", "/control_time/mean"},
-    Column{"control_time_p95", "/control_time/p95"},
-    Column{"worker_wall_time", "/worker_wall_time"},
-    Column{"trajectory_hash", "/trajectory_hash"},
-    Column{"git_revision", "/provenance/build/git_revision"},
-    Column{"error", "/error"},
-};
+/// The identity and outcome columns, then one per MetricList() field, then timing and
+/// provenance.
+const std::vector<Column>& Columns() {
+  static const std::vector<Column> columns = [] {
+    std::vector<Column> c;
+    for (const char* key : {"episode_key", "planner", "world", "scenario", "seed", "outcome",
+                            "reached_goal", "duration", "collisions"}) {
+      c.push_back({key, std::string("/") + key});
+    }
+    for (const MetricField& f : MetricList()) {
+      c.push_back({std::string(f.name), "/" + std::string(f.name)});
+    }
+    const std::pair<const char*, const char*> rest[] = {
+        {"planner_time_mean", "/planner_time/mean"},
+        {"planner_time_p95", "/planner_time/p95"},
+        {"control_time_mean", "/control_time/mean"},
+        {"control_time_p95", "/control_time/p95"},
+        {"worker_wall_time", "/worker_wall_time"},
+        {"trajectory_hash", "/trajectory_hash"},
+        {"git_revision", "/provenance/build/git_revision"},
+        {"error", "/error"},
+    };
+    for (const auto& [name, pointer] : rest) c.push_back({name, pointer});
+    return c;
+  }();
+  return columns;
+}
 
 std::string Quoted(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
@@ -73,14 +76,15 @@ std::string CellOf(const json& record, std::string_view pointer) {
 
 std::string ResultsCsv(const std::vector<json>& records) {
   std::string csv;
-  for (std::size_t i = 0; i < kColumns.size(); ++i) {
-    csv += (i == 0 ? "" : ",") + std::string(kColumns[i].name);
+  const std::vector<Column>& columns = Columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    csv += (i == 0 ? "" : ",") + columns[i].name;
   }
   csv += '\n';
   for (const auto& record : records) {
-    for (std::size_t i = 0; i < kColumns.size(); ++i) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
       if (i > 0) csv += ',';
-      csv += CellOf(record, kColumns[i].pointer);
+      csv += CellOf(record, columns[i].pointer);
     }
     csv += '\n';
   }

@@ -11,6 +11,8 @@ void AddAllCommands(CLI::App& app) {
   AddBenchCommand(app);
   AddMergeCommand(app);
   AddCheckCommand(app);
+  AddCompareCommand(app);
+  AddMetricsCommand(app);
   AddWorldsCommand(app);
 }
 

@@ -61,6 +61,7 @@ void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim
     CommandTap tap(*controller);
     result = RunEpisode(map, scenario, sim_config, config, tap, csv.Observer(tap));
     csv.Finish();
+    WritePedestrianTracksCsv(PedestrianTracksPath(options.trajectory), result);
   } else if (options.render.out_dir.empty()) {
     result = RunEpisode(map, scenario, sim_config, config, *controller);
   } else {
@@ -94,7 +95,8 @@ void AddRunCommand(CLI::App& app) {
       ->check(PositiveValue())
       ->capture_default_str();
   run->add_option("--trajectory", options->trajectory,
-                  "Also write the robot's state at every physics step to this CSV file");
+                  "Also write the robot's state at every physics step to this CSV file, and the "
+                  "pedestrians' at every sample to FILE_pedestrians.csv");
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
   AddOverrideOptions(run, &options->overrides);
   run->callback([options] { Run(*options); });

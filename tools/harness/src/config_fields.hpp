@@ -5,6 +5,7 @@
 // fields, with their keys. Overrides (`--set sim.…`, `--config`) read through it and episode
 // records write "config.sim" / "config.episode" through it, so the two cannot drift apart.
 
+#include <string>
 #include <type_traits>
 
 #include "dgap/sim/world.hpp"
@@ -56,6 +57,9 @@ void VisitEpisodeFields(Config& c, Visitor&& visit) {
   visit("goal_radius", c.goal_radius);
   visit("personal_space", c.personal_space);
   visit("sample_rate", c.sample_rate);
+  VisitMetricsFields(c.metrics, [&visit](const char* name, auto& field) {
+    visit((std::string("metrics.") + name).c_str(), field);
+  });
 }
 
 }  // namespace dgap::tools

@@ -18,18 +18,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double MeanJerk(const std::vector<TrajectorySample>& samples, double dt) {
-  if (samples.size() < 3) return 0.0;
-  double sum = 0.0;
-  for (std::size_t k = 2; k < samples.size(); ++k) {
-    const Eigen::Vector2d j = (samples[k].robot_velocity - 2.0 * samples[k - 1].robot_velocity +
-                               samples[k - 2].robot_velocity) /
-                              (dt * dt);
-    sum += j.norm();
-  }
-  return sum / static_cast<double>(samples.size() - 2);
-}
-
 }  // namespace
 
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt) {
@@ -40,6 +28,7 @@ std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt
   check_rate("sample_rate", config.sample_rate);
   if (!(config.goal_radius > 0.0)) errors.push_back("goal_radius: must be > 0");
   if (!(config.personal_space > 0.0)) errors.push_back("personal_space: must be > 0");
+  for (std::string& e : Validate(config.metrics, physics_dt)) errors.push_back(std::move(e));
   return errors;
 }
 
@@ -118,31 +107,64 @@ CollisionEvent ToCollisionEvent(const sim::ContactEvent& c) {
 }  // namespace
 
 EpisodeMetrics::EpisodeMetrics(const sim::World& world, const EpisodeConfig& config,
-                               std::uint64_t seed, std::int64_t max_samples, EpisodeResult* result)
+                               std::uint64_t seed, const Eigen::Vector2d& goal,
+                               std::int64_t max_samples, EpisodeResult* result)
     : config_(config),
       result_(result),
-      min_pedestrian_(std::numeric_limits<double>::infinity()),
-      hash_(sim::Mix64(seed)),
-      last_p_(world.robot().p_W) {
+      metrics_(MakeMetrics(config)),
+      goal_(goal),
+      sample_every_(StepsPerPeriod(config.sample_rate, world.config().physics_dt)),
+      hash_(sim::Mix64(seed)) {
   result_->samples.reserve(static_cast<std::size_t>(max_samples));
+  result_->pedestrian_tracks.reserve(static_cast<std::size_t>(max_samples) *
+                                     world.pedestrians().size());
+  StepState initial = StateOf(world);
+  initial.sample = true;
+  for (const auto& m : metrics_) m->Begin(initial);
+}
+
+StepState EpisodeMetrics::StateOf(const sim::World& world) const {
+  const sim::SimConfig& sim = world.config();
+  return {.time = world.time(),
+          .dt = sim.physics_dt,
+          .robot = &world.robot(),
+          .pedestrians = world.pedestrians(),
+          .nearest_pedestrian = world.NearestPedestrianDistance(),
+          .robot_radius = sim.robot.radius,
+          .pedestrian_radius = sim.pedestrians.radius,
+          .map = &world.map(),
+          .contacts = world.contact_events(),
+          .goal = goal_,
+          .sample = world.step_count() % sample_every_ == 0,
+          .social_factor = sim.pedestrians.social_factor,
+          .neighbour_range = sim.pedestrians.neighbour_range};
 }
 
 void EpisodeMetrics::Sample(const sim::World& world) {
   result_->samples.push_back({world.time(), world.robot().p_W, world.robot().v_W});
+  const auto pedestrians = world.pedestrians();
+  result_->pedestrian_tracks.insert(result_->pedestrian_tracks.end(), pedestrians.begin(),
+                                    pedestrians.end());
   hash_ = sim::Mix64(hash_ ^ world.StateHash());
 }
 
 void EpisodeMetrics::AfterStep(const sim::World& world) {
-  const sim::RobotState& robot = world.robot();
-  result_->path_length += (robot.p_W - last_p_).norm();
-  last_p_ = robot.p_W;
   for (const sim::ContactEvent& c : world.contact_events()) {
     result_->collision_events.push_back(ToCollisionEvent(c));
   }
-  const double ped = world.NearestPedestrianDistance();
-  min_pedestrian_ = std::min(min_pedestrian_, ped);
-  if (ped < config_.personal_space) result_->time_near_pedestrians += world.config().physics_dt;
+  const StepState state = StateOf(world);
+  for (const auto& m : metrics_) m->AfterStep(state);
 }
+
+namespace {
+
+double Length(const std::vector<Eigen::Vector2d>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+}  // namespace
 
 void EpisodeMetrics::Finish(const sim::World& world) {
   EpisodeResult& r = *result_;
@@ -151,9 +173,18 @@ void EpisodeMetrics::Finish(const sim::World& world) {
   r.outcome = !r.reached_goal    ? Outcome::kTimeout
               : r.collisions > 0 ? Outcome::kCollision
                                  : Outcome::kSuccess;
-  r.mean_speed = r.duration > 0.0 ? r.path_length / r.duration : 0.0;
-  r.min_pedestrian_distance = min_pedestrian_;
-  r.mean_jerk = MeanJerk(r.samples, 1.0 / config_.sample_rate);
+  const EpisodeEnd end{.reached_goal = r.reached_goal,
+                       .success = r.outcome == Outcome::kSuccess,
+                       .time_to_goal = r.time_to_goal,
+                       .duration = r.duration,
+                       .global_path_length = Length(r.global_path),
+                       .max_speed = world.config().robot.max_speed};
+  for (const auto& m : metrics_) {
+    m->Finish(end);
+    m->Write(&r.metrics);
+  }
+  r.path_length = r.metrics.at("path_length").get<double>();
+  r.mean_speed = r.metrics.at("mean_speed").get<double>();
   r.trajectory_hash = sim::Mix64(hash_ ^ world.StateHash());
 }
 
@@ -168,7 +199,7 @@ EpisodeScheduler::EpisodeScheduler(const sim::StaticMap& map, const sim::Scenari
       result_{.rates = controller.rates(),
               .global_path =
                   ValidatedGlobalPath(map, scenario, sim_config, config, controller.rates())},
-      metrics_(world_, config, scenario.seed,
+      metrics_(world_, config, scenario.seed, scenario.goal,
                MaxSteps(scenario, sim_config.physics_dt) /
                        StepsPerPeriod(config.sample_rate, sim_config.physics_dt) +
                    2,
@@ -302,11 +333,6 @@ nlohmann::json ToJson(const CollisionEvent& e) {
           {"pedestrian_closing", e.pedestrian_closing}};
 }
 
-/// JSON has no infinity: a missing quantity is null.
-nlohmann::json FiniteOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 }  // namespace
 
 nlohmann::json ToJson(const EpisodeResult& r) {
@@ -316,18 +342,12 @@ nlohmann::json ToJson(const EpisodeResult& r) {
   for (const auto& [name, stats] : r.controller_timings) timings[name] = ToJson(stats);
   nlohmann::json events = nlohmann::json::array();
   for (const CollisionEvent& e : r.collision_events) events.push_back(ToJson(e));
-  return {
+  nlohmann::json record = {
       {"outcome", ToString(r.outcome)},
       {"reached_goal", r.reached_goal},
-      {"time_to_goal", r.reached_goal ? nlohmann::json(r.time_to_goal) : nlohmann::json(nullptr)},
       {"duration", r.duration},
       {"collisions", r.collisions},
       {"collision_events", events},
-      {"path_length", r.path_length},
-      {"mean_speed", r.mean_speed},
-      {"min_pedestrian_distance", FiniteOrNull(r.min_pedestrian_distance)},
-      {"time_near_pedestrians", r.time_near_pedestrians},
-      {"mean_jerk", r.mean_jerk},
       {"planner_time", ToJson(r.planner_time)},
       {"control_time", ToJson(r.control_time)},
       {"stage_seconds", ToJson(r.stage_seconds)},
@@ -339,6 +359,8 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"controller_timings", timings},
       {"trajectory_hash", hash},
   };
+  record.update(r.metrics);
+  return record;
 }
 
 }  // namespace dgap::tools

@@ -72,4 +72,26 @@ void TrajectoryCsv::Finish() {
   finished_ = true;
 }
 
+std::string PedestrianTracksPath(const std::string& trajectory_path) {
+  fs::path path(trajectory_path);
+  const std::string stem = path.stem().string() + "_pedestrians.csv";
+  return (path.parent_path() / stem).string();
+}
+
+void WritePedestrianTracksCsv(const std::string& path, const EpisodeResult& result) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw sim::InputError(path, 0, "--trajectory", "cannot create this file");
+  out << kPedestrianTracksCsvHeader << '\n';
+  const std::size_t n =
+      result.samples.empty() ? 0 : result.pedestrian_tracks.size() / result.samples.size();
+  for (std::size_t k = 0; k < result.samples.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const sim::PedestrianState& p = result.pedestrian_tracks[k * n + i];
+      out << fmt::format("{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f}\n", result.samples[k].time, i,
+                         p.p_W.x(), p.p_W.y(), p.v_W.x(), p.v_W.y());
+    }
+  }
+  if (!out.flush()) throw sim::InputError(path, 0, "--trajectory", "cannot write this file");
+}
+
 }  // namespace dgap::tools

@@ -15,6 +15,8 @@ void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
+void AddMetricsCommand(CLI::App& app);
 void AddWorldsCommand(CLI::App& app);
 
 /// Registers every subcommand above.

@@ -14,6 +14,7 @@
 
 #include "dgap/sim/world.hpp"
 #include "dgap/tools/controller.hpp"
+#include "dgap/tools/metrics.hpp"
 
 namespace dgap::tools {
 
@@ -24,6 +25,7 @@ struct EpisodeConfig {
   double goal_radius{1.0};     ///< success radius around the goal [m]
   double personal_space{1.0};  ///< "within 1 m of a pedestrian" radius [m]
   double sample_rate{10.0};    ///< rate of the recorded trajectory samples [Hz]
+  MetricsConfig metrics{};     ///< thresholds of the metrics (`episode.metrics.*`)
 };
 
 /// Every violation of `config` against `physics_dt` (empty when valid).
@@ -42,7 +44,8 @@ struct TimingStats {
 };
 TimingStats Summarise(std::vector<double> samples);
 
-/// Robot and pedestrian positions at one recorded instant.
+/// The robot's state at one recorded instant; the pedestrians' states at sample k are
+/// EpisodeResult::pedestrian_tracks[k·n, (k+1)·n) for n pedestrians.
 struct TrajectorySample {
   double time{0.0};
   Eigen::Vector2d robot{0.0, 0.0};
@@ -84,11 +87,10 @@ struct EpisodeResult {
   double duration{0.0};                            ///< simulated time of the episode [s]
   int collisions{0};                               ///< rising edges of robot contact
   std::vector<CollisionEvent> collision_events{};  ///< one per collision, in time order
-  double path_length{0.0};                         ///< [m], integrated every physics step
-  double mean_speed{0.0};                          ///< path_length / duration [m/s]
-  double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
-  double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
-  double mean_jerk{0.0};       ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  /// The metrics' values by MetricList() name (a number or null), as the record has them.
+  nlohmann::json metrics = nlohmann::json::object();
+  double path_length{0.0};     ///< metrics["path_length"], for C++ callers [m]
+  double mean_speed{0.0};      ///< metrics["mean_speed"], for C++ callers [m/s]
   TimingStats planner_time{};  ///< wall time per Plan call [s]
   TimingStats control_time{};  ///< wall time per Control call [s]
   StageSeconds stage_seconds{};
@@ -104,32 +106,39 @@ struct EpisodeResult {
   nlohmann::json controller_config{};
   std::uint64_t trajectory_hash{0};  ///< hash of the world state at every sample (determinism)
   std::vector<TrajectorySample> samples{};  ///< at sample_rate
+  /// Every pedestrian's state at every sample, sample-major (see TrajectorySample).
+  std::vector<sim::PedestrianState> pedestrian_tracks{};
   std::vector<Eigen::Vector2d> global_path{};
 };
 
 /// Called once per physics step after the world advanced; for recorders (renderer).
 using StepObserver = std::function<void(const sim::World&, const Observation&)>;
 
-/// Accumulates an episode's metrics from the world, step by step: path length, collisions
-/// (from the world's contact events), pedestrian distances, trajectory samples and the
-/// trajectory hash. Knows nothing of the controller.
+/// Accumulates an episode's record from the world, step by step: the metrics of MakeMetrics
+/// (each reads a StepState of the world, never the world itself), the collision events,
+/// trajectory samples, pedestrian tracks and the trajectory hash. Knows nothing of the
+/// controller.
 class EpisodeMetrics {
  public:
+  /// `result` must hold the global path already.
   EpisodeMetrics(const sim::World& world, const EpisodeConfig& config, std::uint64_t seed,
-                 std::int64_t max_samples, EpisodeResult* result);
+                 const Eigen::Vector2d& goal, std::int64_t max_samples, EpisodeResult* result);
   /// A recorded instant (at sample_rate), before the step.
   void Sample(const sim::World& world);
   /// After every physics step.
   void AfterStep(const sim::World& world);
-  /// Outcome and the derived metrics, at the end of the episode.
+  /// Outcome and the metrics' values, at the end of the episode.
   void Finish(const sim::World& world);
 
  private:
+  StepState StateOf(const sim::World& world) const;
+
   EpisodeConfig config_;
   EpisodeResult* result_;
-  double min_pedestrian_{0.0};
+  std::vector<std::unique_ptr<Metric>> metrics_;
+  Eigen::Vector2d goal_;
+  int sample_every_{1};
   std::uint64_t hash_{0};
-  Eigen::Vector2d last_p_{0.0, 0.0};
 };
 
 /// The fixed-rate loop between a World and a Controller, steppable: OnScan, Plan and Control

@@ -2,7 +2,8 @@
 #pragma once
 
 // `dgap run --trajectory FILE.csv`: the robot's state at every physics step, as Arena-Rosnav's
-// recorder writes it, for analysis in pandas or a spreadsheet.
+// recorder writes it, and the pedestrians' tracks at every recorded sample
+// (FILE_pedestrians.csv), for analysis in pandas or a spreadsheet.
 
 #include <fstream>
 #include <memory>
@@ -65,5 +66,16 @@ class TrajectoryCsv {
   std::ofstream out_;
   bool finished_{false};
 };
+
+/// The header of the pedestrian tracks: one row per pedestrian per recorded sample
+/// (sample_rate), its index, position and velocity in the world frame.
+inline constexpr std::string_view kPedestrianTracksCsvHeader = "t,pedestrian,x,y,vx,vy";
+
+/// Where `dgap run --trajectory FILE.csv` writes the pedestrian tracks: FILE_pedestrians.csv.
+std::string PedestrianTracksPath(const std::string& trajectory_path);
+
+/// Writes the pedestrian tracks of `result` (its samples and pedestrian_tracks) to `path`.
+/// @throws InputError (key "--trajectory") when the file cannot be written.
+void WritePedestrianTracksCsv(const std::string& path, const EpisodeResult& result);
 
 }  // namespace dgap::tools

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// The list of metrics, in the order records, tables and docs show them.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "metric_factories.hpp"
+
+namespace dgap::tools {
+
+namespace metrics {
+
+int StepsIn(double period, double dt) {
+  return std::max(1, static_cast<int>(std::lround(period / dt)));
+}
+
+nlohmann::json ShareOrNull(double value, double total) {
+  return total > 0.0 ? nlohmann::json(value / total) : nlohmann::json(nullptr);
+}
+
+}  // namespace metrics
+
+nlohmann::json FiniteOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::vector<std::string> Validate(const MetricsConfig& c, double physics_dt) {
+  std::vector<std::string> errors;
+  const auto positive = [&errors](const char* key, double value) {
+    if (!(value > 0.0 && std::isfinite(value))) {
+      errors.push_back(fmt::format("metrics.{}: must be a positive number (got {})", key, value));
+    }
+  };
+  VisitMetricsFields(c, positive);
+  CheckRate("metrics.curvature_rate", c.curvature_rate, physics_dt, &errors);
+  if (c.progress_window > 0.0 && StepsPerPeriod(1.0 / c.progress_window, physics_dt) == 0) {
+    errors.push_back(fmt::format(
+        "metrics.progress_window: must be a whole number of physics steps ({} s)", physics_dt));
+  }
+  if (!(c.intimate_zone < c.personal_zone && c.personal_zone < c.social_zone)) {
+    errors.push_back(
+        "metrics.personal_zone: the zones must grow: intimate_zone < personal_zone < "
+        "social_zone");
+  }
+  return errors;
+}
+
+std::vector<std::unique_ptr<Metric>> MakeMetrics(const EpisodeConfig& config) {
+  using namespace metrics;
+  const MetricsConfig& m = config.metrics;
+  std::vector<std::unique_ptr<Metric>> list;
+  list.push_back(MakeTimeToGoal());
+  list.push_back(MakePathLength());
+  list.push_back(MakeSpl());
+  list.push_back(MakeBarnScore());
+  list.push_back(MakeStalledTime(m));
+  list.push_back(MakeProgressFailures(m));
+  list.push_back(MakeAccelerationJerk(config.sample_rate));
+  list.push_back(MakeHeadingChange(m));
+  list.push_back(MakeCurvature(m));
+  list.push_back(MakeCollisionSplit());
+  list.push_back(MakePedestrianDistance(config.personal_space));
+  list.push_back(MakeMinTtc(m));
+  list.push_back(MakeWallClearance());
+  list.push_back(MakeHallZones(m));
+  list.push_back(MakeSpaceCompliance(m));
+  list.push_back(MakeSocialImpulse());
+  return list;
+}
+
+const std::vector<MetricField>& MetricList() {
+  static const std::vector<MetricField> list = [] {
+    std::vector<MetricField> fields;
+    for (const auto& metric : MakeMetrics(EpisodeConfig{})) {
+      for (const MetricField& f : metric->fields()) fields.push_back(f);
+    }
+    return fields;
+  }();
+  return list;
+}
+
+const MetricField* FindMetric(std::string_view name) {
+  for (const MetricField& f : MetricList()) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+namespace {
+
+/// `text` with its '|' escaped, for a Markdown table cell.
+std::string CellText(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string MetricTableMarkdown() {
+  std::string md = "| metric | unit | over | definition |\n|---|---|---|---|\n";
+  for (const MetricField& f : MetricList()) {
+    md += fmt::format("| `{}` | {} | {} | {} |\n", f.name, f.unit,
+                      f.scope == MetricScope::kSuccessful ? "successes" : "all",
+                      CellText(f.definition));
+  }
+  return md;
+}
+
+}  // namespace dgap::tools
