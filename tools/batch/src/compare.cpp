@@ -103,22 +103,25 @@ json ComparePlanners(const std::vector<json>& a_records, const std::string& a,
                                       a, left.size(), b, right.size()));
   }
   json metrics = json::array();
-  std::vector<double> p_values;
+  std::vector<double> p_values;  // of the metrics with a difference: the family Holm corrects
   for (const MetricField& f : MetricList()) {
     json test = MetricTest(f, pairs);
     if (test.is_null()) continue;
-    p_values.push_back(test["p_value"].get<double>());
+    if (test["nonzero_differences"].get<int>() > 0) p_values.push_back(test["p_value"]);
     metrics.push_back(std::move(test));
   }
   const std::vector<double> holm = HolmAdjust(p_values);
-  for (std::size_t i = 0; i < metrics.size(); ++i) metrics[i]["p_holm"] = holm[i];
+  std::size_t next = 0;
+  for (json& m : metrics) {
+    m["p_holm"] = m["nonzero_differences"].get<int>() > 0 ? holm[next++] : 1.0;
+  }
   return {{"a", a},
           {"b", b},
           {"pairs", pairs.size()},
           {"success", SuccessTest(pairs)},
           {"metric_test",
            "Wilcoxon signed-rank (two-sided) of b − a over the pairs where both "
-           "reached the goal; Holm-corrected across the metrics"},
+           "reached the goal; Holm-corrected across the metrics that differ in some pair"},
           {"metrics", metrics}};
 }
 
@@ -132,11 +135,11 @@ std::string CompareTable(const json& c) {
       s["b_successes"].get<int>(), c["a"].get<std::string>(), s["a_only"].get<int>(),
       c["b"].get<std::string>(), s["b_only"].get<int>(), PValue(s["p_value"]));
   out +=
-      fmt::format("{:<32} {:>6} {:>11} {:>11} {:>12} {:>10} {:>10}\n", "metric (both reached goal)",
+      fmt::format("{:<38} {:>6} {:>11} {:>11} {:>12} {:>10} {:>10}\n", "metric (both reached goal)",
                   "pairs", "mean " + c["a"].get<std::string>().substr(0, 6),
                   "mean " + c["b"].get<std::string>().substr(0, 6), "median b−a", "p", "p (Holm)");
   for (const json& m : c.at("metrics")) {
-    out += fmt::format("{:<32} {:>6} {:>11} {:>11} {:>12} {:>10} {:>10}\n",
+    out += fmt::format("{:<38} {:>6} {:>11} {:>11} {:>12} {:>10} {:>10}\n",
                        m["metric"].get<std::string>() + " [" + m["unit"].get<std::string>() + "]",
                        m["pairs"].get<int>(), Number(m["mean_a"]), Number(m["mean_b"]),
                        Number(m["median_difference"]), PValue(m["p_value"]), PValue(m["p_holm"]));
