@@ -15,11 +15,10 @@ if(DGAP_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src and DIR/src/adapters, headers
-# in DIR/include.
+# dgap_tools_library(NAME DIR DEPS...): every .cpp under DIR/src (subfolders included, e.g.
+# harness/src/metrics/), headers in DIR/include.
 function(dgap_tools_library name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/adapters/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/src/*.cpp)
   add_library(${name} ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE dgap_warnings)

@@ -5,6 +5,7 @@
 - ``VecEnv``: N episodes over a pool of scenarios stepped in one call, for the trainers.
 - ``run_episode``: one episode as ``dgap run`` runs it; its record as a dict.
 - ``load_results``: a ``results.jsonl`` file as records (a pandas DataFrame when available).
+- ``metrics``: the per-episode metrics of a record (name, unit, definition), as the C++ list.
 - ``Planner``: the dynamic gap pipeline alone, fed NumPy scans.
 - ``planners()``: the built-in planners (name, override sections, description).
 
@@ -42,8 +43,8 @@ def _find_data_dir():
 if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
     os.environ["DGAP_DATA_DIR"] = _find_data_dir()
 
-__all__ = ["Env", "VecEnv", "Planner", "run_episode", "load_results", "rlca_reward", "planners",
-           "PLANNER_SECTIONS", "LIMITS", "ArgumentError"]
+__all__ = ["Env", "VecEnv", "Planner", "run_episode", "load_results", "metrics", "rlca_reward",
+           "planners", "PLANNER_SECTIONS", "LIMITS", "ArgumentError"]
 
 
 def planners():
@@ -432,6 +433,13 @@ def _parse_record(line, where):
     return record
 
 
+def metrics():
+    """The per-episode metrics every record holds, in order: a list of dicts with ``name``
+    (the record key), ``unit``, ``definition`` and ``over`` ("all" episodes or "successes",
+    the episodes its summary is taken over). Details: docs/metrics.md."""
+    return _dgap._metric_list()
+
+
 def load_results(path, *, frame=None):
     """The records of a ``results.jsonl`` file (or a folder holding one).
 
@@ -439,7 +447,9 @@ def load_results(path, *, frame=None):
     ``Infinity``, repeats a key or is not an object raises ``ValueError`` with
     ``path:line:``. With pandas importable (or ``frame=True``) a DataFrame with one row per
     record and flattened columns (``planner_time.mean``, ``provenance.build.git_revision``,
-    ...); ``frame=False`` (or without pandas) a list of dicts.
+    ...): the identity and outcome columns first, then one column per metric of ``metrics()``
+    in its order (NaN where a record lacks it, e.g. one written before the metric existed),
+    then the rest; ``frame=False`` (or without pandas) a list of dicts.
     """
     if not isinstance(path, (str, os.PathLike)):
         check.fail("path", f"expected a file or folder path, got {type(path).__name__}")
@@ -465,7 +475,15 @@ def load_results(path, *, frame=None):
     if not frame:
         return records
     import pandas
-    return pandas.DataFrame([_flatten(r) for r in records])
+    table = pandas.DataFrame([_flatten(r) for r in records])
+    leading = ["episode_key", "planner", "world", "scenario", "seed", "outcome", "reached_goal",
+               "duration", "collisions"]
+    metric_names = [m["name"] for m in metrics()]
+    for name in metric_names:
+        if name not in table.columns:
+            table[name] = float("nan")
+    first = [c for c in leading if c in table.columns] + metric_names
+    return table[first + [c for c in table.columns if c not in first]]
 
 
 #: The sections ``Planner(config)`` takes (dynamic gap's own, as in a scenario's ``planner:``).

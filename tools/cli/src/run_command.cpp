@@ -92,6 +92,7 @@ void RunWith(const RunOptions& options, const sim::Scenario& scenario, const sim
                           if (to_viewer) to_viewer(world, obs);
                         });
     csv.Finish();
+    WritePedestrianTracksCsv(PedestrianTracksPath(options.trajectory), result);
     if (capture) viewer_data = capture->Finish(result, record_of(result));
   }
   if (!options.viewer_data.empty()) viewer::WriteFile(options.viewer_data, viewer_data);
@@ -125,7 +126,8 @@ void AddRunCommand(CLI::App& app) {
       ->check(PositiveValue())
       ->capture_default_str();
   run->add_option("--trajectory", options->trajectory,
-                  "Also write the robot's state at every physics step to this CSV file");
+                  "Also write the robot's state at every physics step to this CSV file, and the "
+                  "pedestrians' at every sample to FILE_pedestrians.csv");
   run->add_flag("--video", options->render.video, "With --render, also encode episode.mp4");
   run->add_option(
       "--html", options->html,

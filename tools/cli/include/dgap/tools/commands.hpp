@@ -17,6 +17,8 @@ void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
+void AddMetricsCommand(CLI::App& app);
 void AddWorldsCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
