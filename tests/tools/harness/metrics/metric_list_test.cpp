@@ -39,14 +39,16 @@ TEST(MetricsConfig, ValidateNamesEveryBadThreshold) {
   c.ttc_cap = -1.0;
   c.curvature_rate = 3.0;  // 1/3 s is not a whole number of 5 ms steps
   c.personal_zone = 0.3;   // below the intimate zone
-  const std::vector<std::string> errors = Validate(c, 0.005);
+  const Violations errors = Validate(c, 0.005);
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_THAT(errors[0], HasSubstr("metrics.ttc_cap: must be a positive number"));
-  EXPECT_THAT(errors[1], HasSubstr("metrics.curvature_rate"));
-  EXPECT_THAT(errors[2], HasSubstr("metrics.personal_zone"));
+  EXPECT_EQ(ToString(errors[0]), "ttc_cap: must be > 0 (got -1)");
+  EXPECT_EQ(errors[1].key, "curvature_rate");
+  EXPECT_EQ(errors[2].key, "personal_zone");
   EpisodeConfig episode;
   episode.metrics.progress_window = 0.0012;
-  EXPECT_THAT(Validate(episode, 0.005), ::testing::Contains(HasSubstr("metrics.progress_window")));
+  const Violations of_episode = Validate(episode, 0.005);
+  ASSERT_EQ(of_episode.size(), 1u);
+  EXPECT_EQ(of_episode[0].key, "metrics.progress_window");
 }
 
 }  // namespace
