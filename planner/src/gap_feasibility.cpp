@@ -9,8 +9,15 @@
 
 namespace dgap {
 
+double SpeedLimit::Along(double heading) const {
+  if (shape == SpeedLimitShape::kNorm) return v_max;
+  const double a = heading - axes_yaw;
+  return v_max / std::max(std::abs(std::cos(a)), std::abs(std::sin(a)));
+}
+
 Intercept ParallelNavigation(const Eigen::Vector2d& p, const Eigen::Vector2d& v, double speed) {
   Intercept out;
+  out.speed = speed;
   const double lambda = std::atan2(p.y(), p.x());
   const double target_speed = v.norm();
   if (target_speed < 1e-9) {
@@ -32,14 +39,39 @@ Intercept ParallelNavigation(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
   return out;
 }
 
+namespace {
+
+// Parallel navigation at the fastest speed the limit allows along the resulting heading: one
+// fixed-point step from v_max (heading h0 → speed s1 = limit along h0 → heading h1); kept when
+// the limit still allows s1 along h1, else the pursuit at v_max, allowed along any heading.
+Intercept FastestIntercept(const Eigen::Vector2d& p, const Eigen::Vector2d& v,
+                           const SpeedLimit& limit) {
+  const Intercept base = ParallelNavigation(p, v, limit.v_max);
+  if (limit.shape == SpeedLimitShape::kNorm) return base;
+  const double heading = base.feasible ? base.heading : std::atan2(p.y(), p.x());
+  const double speed = limit.Along(heading);
+  const Intercept fast = ParallelNavigation(p, v, speed);
+  if (fast.feasible && limit.Along(fast.heading) >= speed - 1e-9) return fast;
+  return base;
+}
+
+}  // namespace
+
 GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGap& gap,
                                 const GapLifespan& life, const ScanData* scan) {
+  return CheckFeasibility(config, gap, life, scan,
+                          SpeedLimit{SpeedLimitShape::kNorm, config.robot.max_vel_x, 0.0});
+}
+
+GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGap& gap,
+                                const GapLifespan& life, const ScanData* scan,
+                                const SpeedLimit& limit) {
   GapFeasibility f;
   if (gap.reject != RejectReason::kNone) {
     f.reject = gap.reject;
     return f;
   }
-  f.intercept = ParallelNavigation(gap.p_goal, gap.v_goal, config.robot.max_vel_x);
+  f.intercept = FastestIntercept(gap.p_goal, gap.v_goal, limit);
   if (!f.intercept.feasible) {
     f.reject = RejectReason::kKinematicallyInfeasible;
     return f;
@@ -50,7 +82,7 @@ GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGa
   }
   const double heading = f.intercept.heading;
   const Eigen::Vector2d u =
-      config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      f.intercept.speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
   // Up to the intercept, not the lifespan: an overlapped gap stops being one before t* (its ends
   // wrap behind the robot) while the ends keep moving and the robot keeps going.
   const double t_end = std::min(f.intercept.time, config.propagation.integrate_maxt);

@@ -45,6 +45,8 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
           "<= mpc.dt / control_period", config.mpc_every);
   require(config.goal_approach_range >= 0.0, "goal_approach_range", ">= 0",
           config.goal_approach_range);
+  require(config.trajectory_extension >= 0.0, "trajectory_extension", ">= 0",
+          config.trajectory_extension);
   require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
   require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
   return errors;
@@ -112,10 +114,14 @@ NavigatorPlan Navigator::Plan(const NavigatorInput& in) {
   TrackGap(plan);
   const bool stopped =
       plan.status == PlanStatus::kStandStill || plan.status == PlanStatus::kNoTrajectory;
+  tail_v_W_.setZero();
   if (stopped && GoalInSight(in)) {
     FillGoalApproach(in);
     ++stats_.goal_approaches;
     return NavigatorPlan{plan.status, true};
+  }
+  if (plan.status == PlanStatus::kFollowingGap || plan.status == PlanStatus::kFollowingPath) {
+    tail_v_W_ = TailVelocity(in.goal_W);
   }
   return NavigatorPlan{plan.status, false};
 }
@@ -181,7 +187,9 @@ bool Navigator::GoalInSight(const NavigatorInput& in) const {
 void Navigator::FillGoalApproach(const NavigatorInput& in) {
   const Eigen::Vector2d start = in.p_W;
   const Eigen::Vector2d delta = in.goal_W - start;
-  const double duration = delta.norm() / config_.mpc.v_max;
+  // At the fastest speed the per-axis limit (the MPC's, the robot's) allows along the line.
+  const double along = delta.cwiseAbs().maxCoeff();
+  const double duration = along / config_.mpc.v_max;
   const double step = config_.planner.propagation.integrate_stept;
   const double yaw = std::atan2(delta.y(), delta.x());
   trajectory_W_.clear();
@@ -193,8 +201,25 @@ void Navigator::FillGoalApproach(const NavigatorInput& in) {
   gap_ = FollowedGap{};
 }
 
+Eigen::Vector2d Navigator::TailVelocity(const Eigen::Vector2d& goal_W) const {
+  const auto& traj = trajectory_W_;
+  if (traj.size() < 2) return Eigen::Vector2d::Zero();
+  const TrajectoryPose& a = traj[traj.size() - 2];
+  const TrajectoryPose& b = traj.back();
+  const double span = b.time - a.time;
+  if (!(span > 1e-6)) return Eigen::Vector2d::Zero();
+  if ((b.p - goal_W).norm() <= config_.planner.trajectory.goal_stop_radius) {
+    return Eigen::Vector2d::Zero();
+  }
+  return (b.p - a.p) / span;
+}
+
 Eigen::Vector2d Navigator::TrajectoryPositionAt(double time) const {
   const auto& traj = trajectory_W_;
+  if (time > traj.back().time) {
+    const double beyond = std::min(time - traj.back().time, config_.trajectory_extension);
+    return traj.back().p + beyond * tail_v_W_;
+  }
   if (time <= traj.front().time) return traj.front().p;
   for (std::size_t i = 1; i < traj.size(); ++i) {
     if (time <= traj[i].time) {

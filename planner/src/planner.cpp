@@ -265,6 +265,11 @@ void Planner::GeneratePathFollowing(std::span<const Eigen::Vector2d> path_O, con
   if (!done && s_last > 0.0 && out->back().p != last) push(last, s_last);
 }
 
+SpeedLimit Planner::BoxLimit() const {
+  // The robot's limit is per axis of the odometry frame (W), whose x axis lies at −yaw in R.
+  return SpeedLimit{SpeedLimitShape::kBox, config_.robot.max_vel_x, -ego_.yaw_OR};
+}
+
 Candidate& Planner::NextCandidate(CandidateKind kind, int gap) {
   Candidate& c = candidates_[static_cast<std::size_t>(num_candidates_++)];
   c.kind = kind;
@@ -299,9 +304,10 @@ void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
   }
   lap(&timings_.manipulate);
   feasible_ids_.clear();
+  const SpeedLimit limit = BoxLimit();
   for (std::size_t i = 0; i < n; ++i) {
     GapPlan& gp = gap_plans_[i];
-    gp.feasibility = CheckFeasibility(config_, gp.manipulated, gp.life, &scan_);
+    gp.feasibility = CheckFeasibility(config_, gp.manipulated, gp.life, &scan_, limit);
     if (gp.feasibility.reject == RejectReason::kNone) {
       feasible_ids_.push_back(
           GapId{simplified_gaps_[i].left.model_id, simplified_gaps_[i].right.model_id});
@@ -317,7 +323,7 @@ void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
     const ManipulatedGap& m = gp.manipulated;
     const double b_r = std::atan2(m.p_right.y(), m.p_right.x());
     if (goal_visible && CcwAngle(b_r, goal_bearing) <= GapSpan(m.p_left, m.p_right)) {
-      GenerateGoToGoal(config_, goal_R,
+      GenerateGoToGoal(config_, goal_R, limit.Along(goal_bearing),
                        &NextCandidate(CandidateKind::kGoToGoal, static_cast<int>(i)).poses_R);
     }
   }

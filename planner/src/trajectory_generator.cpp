@@ -46,7 +46,7 @@ void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
                      std::vector<TrajectoryPose>* out) {
   const double heading = feasibility.intercept.heading;
   const Eigen::Vector2d u =
-      config.robot.max_vel_x * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      feasibility.intercept.speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
   const double t_max = std::min(lifespan, config.propagation.integrate_maxt);
   const double t_stop =
       TimeWithin(u, feasibility.terminal_goal, config.trajectory.goal_stop_radius);
@@ -59,8 +59,12 @@ void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
 
 void GenerateGoToGoal(const PlannerConfig& config, const Eigen::Vector2d& goal_R,
                       std::vector<TrajectoryPose>* out) {
+  GenerateGoToGoal(config, goal_R, config.robot.max_vel_x, out);
+}
+
+void GenerateGoToGoal(const PlannerConfig& config, const Eigen::Vector2d& goal_R, double v,
+                      std::vector<TrajectoryPose>* out) {
   const double d = goal_R.norm();
-  const double v = config.robot.max_vel_x;
   const Eigen::Vector2d u = d > 1e-12 ? Eigen::Vector2d(goal_R * (v / d)) : Eigen::Vector2d::Zero();
   const double reach = std::max(0.0, d - config.trajectory.go_to_goal_stop_radius) / v;
   SampleLine(

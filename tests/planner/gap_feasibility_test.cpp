@@ -57,6 +57,46 @@ TEST(ParallelNavigationTest, FasterTargetRunningAwayIsInfeasible) {
   EXPECT_TRUE(ParallelNavigation({1.0, 0.0}, {-1.5, 0.0}, 1.0).feasible);
 }
 
+TEST(SpeedLimitTest, BoxAllowsMoreAlongItsDiagonalsThanTheNorm) {
+  const SpeedLimit norm{SpeedLimitShape::kNorm, 1.0, 0.0};
+  const SpeedLimit box{SpeedLimitShape::kBox, 1.0, 0.0};
+  EXPECT_DOUBLE_EQ(norm.Along(0.7), 1.0);
+  EXPECT_NEAR(box.Along(0.0), 1.0, 1e-12);
+  EXPECT_NEAR(box.Along(std::atan2(1.0, 1.0)), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(box.Along(std::atan2(-1.0, 2.0)), std::hypot(1.0, 0.5), 1e-12);
+  // The box's axes turned by 45°: its diagonal is the planning frame's x axis.
+  const SpeedLimit turned{SpeedLimitShape::kBox, 1.0, -std::atan2(1.0, 1.0)};
+  EXPECT_NEAR(turned.Along(0.0), std::sqrt(2.0), 1e-12);
+}
+
+TEST(GapFeasibilityTest, BoxLimitedPursuitRunsAtTheSpeedItsHeadingAllows) {
+  PlannerConfig c;
+  ManipulatedGap m;
+  m.p_goal = {3.0, 3.0};  // static, on the box's diagonal
+  m.p_left_end = {2.0, 4.0};
+  m.p_right_end = {4.0, 2.0};
+  const GapLifespan open{5.0, GapEnd::kTimedOut};
+  const GapFeasibility norm = CheckFeasibility(c, m, open, nullptr);
+  EXPECT_DOUBLE_EQ(norm.intercept.speed, 1.0);
+  const GapFeasibility box =
+      CheckFeasibility(c, m, open, nullptr, SpeedLimit{SpeedLimitShape::kBox, 1.0, 0.0});
+  ASSERT_EQ(box.reject, RejectReason::kNone);
+  EXPECT_NEAR(box.intercept.speed, std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(box.intercept.time, 3.0, 1e-9);  // 3√2 m at √2 m/s
+  // A moving goal: the pursuit at the faster speed still meets it, and its velocity stays
+  // inside the box.
+  m.v_goal = m.v_left = m.v_right = {0.0, 0.5};
+  const GapFeasibility moving =
+      CheckFeasibility(c, m, open, nullptr, SpeedLimit{SpeedLimitShape::kBox, 1.0, 0.0});
+  ASSERT_EQ(moving.reject, RejectReason::kNone);
+  const Eigen::Vector2d u = moving.intercept.speed * Eigen::Vector2d(std::cos(moving.intercept.heading),
+                                                                     std::sin(moving.intercept.heading));
+  EXPECT_LE(u.cwiseAbs().maxCoeff(), 1.0 + 1e-9);
+  EXPECT_GT(moving.intercept.speed, 1.0);
+  const Eigen::Vector2d meet = m.p_goal + m.v_goal * moving.intercept.time;
+  EXPECT_NEAR((u * moving.intercept.time - meet).norm(), 0.0, 1e-9);
+}
+
 TEST(GapFeasibilityTest, GapClosingBeforeTheInterceptIsRejected) {
   PlannerConfig c;
   ManipulatedGap m;

@@ -26,7 +26,9 @@ struct PlannerConfig {
   struct Robot {
     double robot_radius{0.225};  ///< inscribed robot radius r_inscr [m]
     double inf_ratio{1.0};       ///< inflation ratio: r_infl = robot_radius·inf_ratio [-]
-    double max_vel_x{1.0};       ///< planning speed v_e of the holonomic robot [m/s]
+    /// Speed limit v_e of the holonomic robot, per axis of the odometry frame as the robot and
+    /// the original clip (notes §9.4): trajectories run up to √2·max_vel_x diagonally [m/s].
+    double max_vel_x{1.0};
   } robot;
 
   struct Scan {

@@ -50,6 +50,12 @@ struct NavigatorConfig {
   /// straight line to it instead. The planner only offers go-to-goal inside a gap, and with
   /// walls within laser range behind the goal no gap contains it; 0 disables [m].
   double goal_approach_range{3.0};
+  /// How long the MPC's reference runs on past the followed trajectory's end at the velocity of
+  /// its last segment [s]. The original tracks a point ahead at constant speed and never brakes
+  /// for a trajectory's end; stopping there (0) makes the 5 s horizon brake for an end the next
+  /// plan, 0.2 s later, moves on. Trajectories ending at the goal (go-to-goal, goal approach)
+  /// and stand-still are never extended.
+  double trajectory_extension{0.0};
   /// Scan points kept per scan (buffer capacity); extra returns are dropped [-].
   int max_scan_points{2048};
   /// Control and solve-time samples kept for the episode statistics (buffer capacity) [-].
@@ -64,6 +70,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("control_period", c.control_period);
   visit("mpc_every", c.mpc_every);
   visit("goal_approach_range", c.goal_approach_range);
+  visit("trajectory_extension", c.trajectory_extension);
   visit("max_scan_points", c.max_scan_points);
   visit("max_timing_samples", c.max_timing_samples);
 }
@@ -150,6 +157,8 @@ class Navigator final {
 
   void TrackGap(const PlanResult& plan);
   Eigen::Vector2d TrajectoryPositionAt(double time) const;
+  /// Velocity of the trajectory's last segment; zero when it ends at the goal.
+  Eigen::Vector2d TailVelocity(const Eigen::Vector2d& goal_W) const;
   bool GoalInSight(const NavigatorInput& in) const;
   void FillGoalApproach(const NavigatorInput& in);
   Eigen::Vector2d TrackTrajectory(const NavigatorInput& in, double dt_control);
@@ -170,6 +179,7 @@ class Navigator final {
   std::vector<MovingReturn> moving_F_;  // predicted to now, relative to the robot
 
   std::vector<TrajectoryPose> trajectory_W_;  // followed trajectory, absolute times
+  Eigen::Vector2d tail_v_W_{Eigen::Vector2d::Zero()};  // reference velocity past its end
   FollowedGap gap_;
   const PlanResult* last_plan_{nullptr};  // owned by planner_
   std::vector<Eigen::Vector2d> p_des_F_;

@@ -18,7 +18,7 @@ namespace dgap {
 /// Poses a trajectory of `config` can have: ⌊T/dt⌋ + 2 (grid plus one exact stop pose).
 int MaxTrajectoryPoses(const PlannerConfig& config);
 
-/// Pursuit of a feasible gap at v_e along the intercept heading, up to min(lifespan, T);
+/// Pursuit of a feasible gap at the intercept's speed along the intercept heading, up to min(lifespan, T);
 /// stops within goal_stop_radius of the terminal goal or once farther than both (moving)
 /// inflated ends, i.e. past the gap.
 void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
@@ -27,6 +27,9 @@ void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
 
 /// Straight to `goal_R` at v_e, stopping within go_to_goal_stop_radius of it, up to T.
 void GenerateGoToGoal(const PlannerConfig& config, const Eigen::Vector2d& goal_R,
+                      std::vector<TrajectoryPose>* out);
+/// The same at `speed` [m/s].
+void GenerateGoToGoal(const PlannerConfig& config, const Eigen::Vector2d& goal_R, double speed,
                       std::vector<TrajectoryPose>* out);
 
 /// Stays at the origin for the horizon.
