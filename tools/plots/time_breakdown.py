@@ -177,7 +177,7 @@ def main():
               " | ".join(cells) + " |")
 
     print(f"\n### {args.planner}: where the time goes (sums over each world's episodes)\n")
-    cols = ["planning: gap", "path", "go-to-goal", "stand-still", "goal approach calls",
+    cols = ["standing s / ep (record)", "reversals / ep (record)", "planning: gap", "path", "go-to-goal", "stand-still", "goal approach calls",
             "filter active", "filter moving", "filter escape", "MPC barrier active"]
     if args.trajectories:
         if args.make:
@@ -193,7 +193,11 @@ def main():
         plans = sum(r["plan_calls"] for r in rs)
         controls = sum(r["control_time"]["count"] for r in rs)
         solves = sum(v for r in rs for k, v in r["counters"].items() if k.startswith("mpc_status."))
-        row = [pct(ps("following_gap"), plans), pct(ps("following_path"), plans),
+        motion = [r for r in rs if "stand_still_time" in r]
+        row = [f"{statistics.mean(r['stand_still_time'] for r in motion):.1f}" if motion else "–",
+               f"{statistics.mean(r['direction_reversals'] for r in motion):.1f}" if motion
+               else "–",
+               pct(ps("following_gap"), plans), pct(ps("following_path"), plans),
                pct(ps("go_to_goal"), plans), pct(ps("stand_still"), plans),
                pct(c("goal_approaches"), plans), pct(c("safety_filter_active"), controls),
                pct(c("safety_filter_moving_active"), controls),

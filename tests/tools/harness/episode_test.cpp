@@ -55,6 +55,30 @@ TEST(EpisodeTest, PathFollowerReachesGoalInEmptyRoomWithoutAgents) {
   EXPECT_LE(t.setup + t.scan + t.perception + t.planning + t.control + t.physics, t.total);
 }
 
+TEST(EpisodeTest, CountsStandingTimeAndDirectionReversals) {
+  // 10 Hz samples: 1 s standing, 2 s east, 1.5 s west (a reversal), 2 s north (a 90° turn is
+  // none), then 0.5 s creeping east at 0.1 m/s (too slow to count).
+  std::vector<TrajectorySample> samples;
+  auto add = [&](int n, const Eigen::Vector2d& v) {
+    for (int k = 0; k < n; ++k) {
+      samples.push_back({0.1 * static_cast<double>(samples.size()), {0.0, 0.0}, v});
+    }
+  };
+  add(10, {0.0, 0.0});
+  add(20, {1.0, 0.0});
+  add(15, {-0.8, 0.1});
+  add(20, {0.0, 1.0});
+  add(5, {0.1, 0.0});
+  const MotionCounts counts = CountMotion(samples, 0.1);
+  EXPECT_NEAR(counts.stand_still_time, 1.0, 1e-9);
+  EXPECT_EQ(counts.direction_reversals, 1);
+  // Dithering: east and west every 0.5 s for 4 s is a reversal every half second.
+  samples.clear();
+  for (int k = 0; k < 8; ++k) add(5, k % 2 == 0 ? Eigen::Vector2d(0.6, 0.0) : Eigen::Vector2d(-0.6, 0.0));
+  EXPECT_EQ(CountMotion(samples, 0.1).direction_reversals, 7);
+  EXPECT_EQ(CountMotion(samples, 0.1).stand_still_time, 0.0);
+}
+
 TEST(EpisodeTest, RecordsWhoHitWhom) {
   // The path follower drives east along y = 11 m; a pedestrian walks west along the same line.
   sim::Scenario s = ShortScenario("scenarios/empty/empty_00.yaml", 40.0);

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <numbers>
+#include <utility>
 
 #include "dgap/sim/global_path.hpp"
 #include "dgap/sim/input_error.hpp"
@@ -31,6 +34,30 @@ double MeanJerk(const std::vector<TrajectorySample>& samples, double dt) {
 }
 
 }  // namespace
+
+MotionCounts CountMotion(const std::vector<TrajectorySample>& samples, double dt) {
+  MotionCounts out;
+  // Headings of the last kReversalWindow of moving samples: a heading more than
+  // kReversalAngle from any of them is a reversal, and the window starts afresh.
+  std::deque<std::pair<double, double>> recent;  // (time, heading)
+  for (const TrajectorySample& s : samples) {
+    const double speed = s.robot_velocity.norm();
+    if (speed < kStandSpeed) out.stand_still_time += dt;
+    if (speed <= kReversalSpeed) continue;
+    const double heading = std::atan2(s.robot_velocity.y(), s.robot_velocity.x());
+    while (!recent.empty() && s.time - recent.front().first > kReversalWindow) recent.pop_front();
+    const bool reversed = std::any_of(recent.begin(), recent.end(), [&](const auto& r) {
+      return std::abs(std::remainder(heading - r.second, 2.0 * std::numbers::pi)) >
+             kReversalAngle;
+    });
+    if (reversed) {
+      ++out.direction_reversals;
+      recent.clear();
+    }
+    recent.emplace_back(s.time, heading);
+  }
+  return out;
+}
 
 std::vector<std::string> Validate(const EpisodeConfig& config, double physics_dt) {
   std::vector<std::string> errors;
@@ -154,6 +181,9 @@ void EpisodeMetrics::Finish(const sim::World& world) {
   r.mean_speed = r.duration > 0.0 ? r.path_length / r.duration : 0.0;
   r.min_pedestrian_distance = min_pedestrian_;
   r.mean_jerk = MeanJerk(r.samples, 1.0 / config_.sample_rate);
+  const MotionCounts motion = CountMotion(r.samples, 1.0 / config_.sample_rate);
+  r.stand_still_time = motion.stand_still_time;
+  r.direction_reversals = motion.direction_reversals;
   r.trajectory_hash = sim::Mix64(hash_ ^ world.StateHash());
 }
 
@@ -325,6 +355,8 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"collision_events", events},
       {"path_length", r.path_length},
       {"mean_speed", r.mean_speed},
+      {"stand_still_time", r.stand_still_time},
+      {"direction_reversals", r.direction_reversals},
       {"min_pedestrian_distance", FiniteOrNull(r.min_pedestrian_distance)},
       {"time_near_pedestrians", r.time_near_pedestrians},
       {"mean_jerk", r.mean_jerk},

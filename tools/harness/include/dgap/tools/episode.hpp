@@ -76,6 +76,19 @@ struct StageSeconds {
   double total{0.0};       ///< the whole RunEpisode call; the rest is bookkeeping
 };
 
+/// Thresholds of EpisodeResult's motion counts.
+inline constexpr double kStandSpeed = 0.05;       ///< [m/s]
+inline constexpr double kReversalSpeed = 0.2;     ///< [m/s]
+inline constexpr double kReversalAngle = 2.0944;  ///< 120° [rad]
+inline constexpr double kReversalWindow = 1.0;    ///< [s]
+
+/// Stand-still time [s] and direction reversals over velocity samples `dt` apart.
+struct MotionCounts {
+  double stand_still_time{0.0};
+  int direction_reversals{0};
+};
+MotionCounts CountMotion(const std::vector<TrajectorySample>& samples, double dt);
+
 struct EpisodeResult {
   ControllerRates rates;  ///< the rates the controller was driven at
   Outcome outcome{Outcome::kTimeout};
@@ -89,6 +102,11 @@ struct EpisodeResult {
   double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
   double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
   double mean_jerk{0.0};       ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  /// Time the robot stood (sampled speed below kStandSpeed) [s].
+  double stand_still_time{0.0};
+  /// Direction reversals: the sampled heading (while faster than kReversalSpeed) turned by more
+  /// than kReversalAngle within kReversalWindow — back-and-forth dithering [-].
+  int direction_reversals{0};
   TimingStats planner_time{};  ///< wall time per Plan call [s]
   TimingStats control_time{};  ///< wall time per Control call [s]
   StageSeconds stage_seconds{};
