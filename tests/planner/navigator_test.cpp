@@ -56,6 +56,38 @@ TEST(NavigatorTest, DrivesTowardAGoalInFreeSpaceAndCountsWhatItDid) {
   EXPECT_FALSE(navigator.mpc_prediction_W().empty());
 }
 
+// A doorway 1.6 m wide 3 m ahead: the pursuit ends just past it; the goal lies 8 m beyond. Without the extension the MPC's reference stops at the trajectory's end, so its
+// predicted speed at the horizon's end is zero; with it the reference runs on.
+TEST(NavigatorTest, TrajectoryExtensionKeepsTheReferenceMovingPastTheTrajectorysEnd) {
+  test::SyntheticScan synthetic(360, 5.0);
+  synthetic.Segment({3.0, -4.0}, {3.0, -0.8}).Segment({3.0, 0.8}, {3.0, 4.0});
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {11.0, 0.0}};
+  auto horizon_end_speed = [&](double extension) {
+    NavigatorConfig config;
+    config.trajectory_extension = extension;
+    Navigator navigator(config);
+    const NavigatorInput in = Input(0.0, synthetic.View(ranges), path);
+    navigator.OnScan(in);
+    const NavigatorPlan plan = navigator.Plan(in);
+    EXPECT_TRUE(plan.status == PlanStatus::kFollowingGap) << ToString(plan.status);
+    navigator.Control(in);
+    const auto& p = navigator.mpc_prediction_W();
+    EXPECT_GE(p.size(), 3u);
+    return (p[p.size() - 1] - p[p.size() - 2]).norm() / config.mpc.dt;
+  };
+  EXPECT_LT(horizon_end_speed(0.0), 0.05);
+  EXPECT_GT(horizon_end_speed(5.0), 0.5);
+}
+
+TEST(NavigatorTest, NegativeTrajectoryExtensionIsRejectedByName) {
+  NavigatorConfig config;
+  config.trajectory_extension = -1.0;
+  const std::vector<std::string> errors = Validate(config);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("controller.trajectory_extension"), std::string::npos) << errors[0];
+}
+
 TEST(NavigatorTest, RepelsWhenItHasNoTrajectory) {
   NavigatorConfig config;
   const test::SyntheticScan synthetic(360, 5.0);

@@ -150,7 +150,7 @@ def main():
     ap.add_argument("--arena-dir", default="../shared/arena")
     ap.add_argument("--set", action="append", help="override passed to dgap run with --make")
     ap.add_argument("-j", "--jobs", type=int, default=2)
-    ap.add_argument("--goal-approach-range", type=float, default=3.0)
+    ap.add_argument("--goal-approach-range", type=float, default=5.0)
     args = ap.parse_args()
 
     records = [r for f in args.results for r in load(f)]

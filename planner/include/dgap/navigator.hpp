@@ -49,13 +49,13 @@ struct NavigatorConfig {
   /// barrier radius, mpc.inflation_margin · r_infl, on each side), track a
   /// straight line to it instead. The planner only offers go-to-goal inside a gap, and with
   /// walls within laser range behind the goal no gap contains it; 0 disables [m].
-  double goal_approach_range{3.0};
+  double goal_approach_range{5.0};
   /// How long the MPC's reference runs on past the followed trajectory's end at the velocity of
   /// its last segment [s]. The original tracks a point ahead at constant speed and never brakes
   /// for a trajectory's end; stopping there (0) makes the 5 s horizon brake for an end the next
   /// plan, 0.2 s later, moves on. Trajectories ending at the goal (go-to-goal, goal approach)
-  /// and stand-still are never extended.
-  double trajectory_extension{0.0};
+  /// and stand-still are never extended. 1 s: see docs/tuning.md (issue 30).
+  double trajectory_extension{1.0};
   /// Scan points kept per scan (buffer capacity); extra returns are dropped [-].
   int max_scan_points{2048};
   /// Control and solve-time samples kept for the episode statistics (buffer capacity) [-].
