@@ -47,6 +47,12 @@ std::vector<std::string> Validate(const NavigatorConfig& config) {
           config.goal_approach_range);
   require(config.trajectory_extension >= 0.0, "trajectory_extension", ">= 0",
           config.trajectory_extension);
+  require(config.recovery_stuck_time >= 0.0, "recovery_stuck_time", ">= 0",
+          config.recovery_stuck_time);
+  require(config.recovery_stuck_radius > 0.0, "recovery_stuck_radius", "> 0",
+          config.recovery_stuck_radius);
+  require(config.recovery_backout_time > 0.0, "recovery_backout_time", "> 0",
+          config.recovery_backout_time);
   require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
   require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
   return errors;
@@ -115,6 +121,10 @@ NavigatorPlan Navigator::Plan(const NavigatorInput& in) {
   const bool stopped =
       plan.status == PlanStatus::kStandStill || plan.status == PlanStatus::kNoTrajectory;
   tail_v_W_.setZero();
+  if (Recovering(in)) {
+    FillBackOut();
+    return NavigatorPlan{plan.status, false};
+  }
   if (stopped && GoalInSight(in)) {
     FillGoalApproach(in);
     ++stats_.goal_approaches;
@@ -197,6 +207,69 @@ void Navigator::FillGoalApproach(const NavigatorInput& in) {
     const double s = std::min(1.0, duration > 0.0 ? t / duration : 1.0);
     trajectory_W_.push_back(TrajectoryPose{in.time + t, start + s * delta, yaw});
     if (s >= 1.0) break;
+  }
+  gap_ = FollowedGap{};
+}
+
+bool Navigator::Recovering(const NavigatorInput& in) {
+  if (!(config_.recovery_stuck_time > 0.0)) return false;
+  if (in.time < backout_until_) return true;
+  const double radius = config_.recovery_stuck_radius;
+  if (anchor_time_ < 0.0 || (in.p_W - anchor_p_W_).norm() > radius) {
+    anchor_p_W_ = in.p_W;
+    anchor_time_ = in.time;
+    return false;
+  }
+  if (in.time - anchor_time_ < config_.recovery_stuck_time) return false;
+  if ((in.goal_W - in.p_W).norm() <= radius || in.scan.ranges.empty()) return false;
+  // Stuck: back out along one line, then give the planner a whole stuck_time again.
+  ++stats_.recoveries;
+  StartBackOut(in);
+  backout_until_ = in.time + config_.recovery_backout_time;
+  anchor_p_W_ = in.p_W;
+  anchor_time_ = backout_until_;
+  return true;
+}
+
+void Navigator::StartBackOut(const NavigatorInput& in) {
+  // The most open direction: the bearing whose smallest range over a ±20° window is largest
+  // (no return counts as range_max); the first such bearing on a tie.
+  const ScanView& scan = in.scan;
+  const int n = static_cast<int>(scan.ranges.size());
+  const int half = std::max(1, static_cast<int>(std::ceil(0.35 / scan.angle_increment)));
+  auto range = [&](int i) {
+    const double r = scan.ranges[static_cast<std::size_t>(((i % n) + n) % n)];
+    return std::isfinite(r) && IsReturn(r, scan.range_max) ? r : scan.range_max;
+  };
+  int best = 0;
+  double best_clearance = -1.0;
+  for (int i = 0; i < n; ++i) {
+    double clearance = scan.range_max;
+    for (int k = -half; k <= half; ++k) clearance = std::min(clearance, range(i + k));
+    if (clearance > best_clearance) {
+      best_clearance = clearance;
+      best = i;
+    }
+  }
+  const double bearing_W = in.yaw + scan.angle_min + scan.angle_increment * best;
+  // Never past half the open space, at most what the back-out time covers.
+  const double speed = config_.planner.trajectory.stall_speed;
+  const double length = std::min(0.5 * best_clearance, speed * config_.recovery_backout_time);
+  backout_start_p_W_ = in.p_W;
+  backout_start_time_ = in.time;
+  backout_v_W_ = speed * Eigen::Vector2d(std::cos(bearing_W), std::sin(bearing_W));
+  backout_duration_ = length / speed;
+}
+
+void Navigator::FillBackOut() {
+  const double step = config_.planner.propagation.integrate_stept;
+  const double yaw = std::atan2(backout_v_W_.y(), backout_v_W_.x());
+  trajectory_W_.clear();
+  for (double t = 0.0; trajectory_W_.size() < trajectory_W_.capacity(); t += step) {
+    const double s = std::min(t, backout_duration_);
+    trajectory_W_.push_back(
+        TrajectoryPose{backout_start_time_ + s, backout_start_p_W_ + s * backout_v_W_, yaw});
+    if (s >= backout_duration_) break;
   }
   gap_ = FollowedGap{};
 }

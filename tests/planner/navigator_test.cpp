@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "support/scan_fixtures.hpp"
@@ -86,6 +87,56 @@ TEST(NavigatorTest, NegativeTrajectoryExtensionIsRejectedByName) {
   const std::vector<std::string> errors = Validate(config);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("controller.trajectory_extension"), std::string::npos) << errors[0];
+}
+
+// A pocket closed ahead and on both sides, open behind; the goal lies beyond its far wall.
+// The robot does not move (nothing integrates its commands), so after recovery_stuck_time the
+// recovery backs out: once, toward the open side.
+TEST(NavigatorTest, BacksOutOfAPocketAfterStayingStuck) {
+  test::SyntheticScan synthetic(360, 5.0);
+  synthetic.Segment({0.6, -0.6}, {0.6, 0.6})
+      .Segment({-0.5, 0.6}, {0.6, 0.6})
+      .Segment({-0.5, -0.6}, {0.6, -0.6});
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {5.0, 0.0}};
+  NavigatorConfig config;
+  Navigator navigator(config);
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  double t = 0.0;
+  auto step_until = [&](double end) {
+    for (; t < end - 1e-9; t += 0.2) {
+      const NavigatorInput in = Input(t, synthetic.View(ranges), path);
+      navigator.OnScan(in);
+      navigator.Plan(in);
+      v = navigator.Control(in);
+    }
+  };
+  step_until(config.recovery_stuck_time - 0.2);
+  EXPECT_EQ(navigator.stats().recoveries, 0);
+  step_until(config.recovery_stuck_time + 1.0);
+  EXPECT_EQ(navigator.stats().recoveries, 1);
+  EXPECT_LT(v.x(), -0.1);                   // out through the open side
+  EXPECT_LT(std::abs(v.y()), 0.5 * -v.x());  // not into a side wall
+  // The back-out runs for recovery_backout_time; the next one waits a whole stuck_time.
+  step_until(2.0 * config.recovery_stuck_time);
+  EXPECT_EQ(navigator.stats().recoveries, 1);
+}
+
+TEST(NavigatorTest, NoRecoveryWhenDisabled) {
+  test::SyntheticScan synthetic(360, 5.0);
+  synthetic.Segment({0.6, -0.6}, {0.6, 0.6});
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {5.0, 0.0}};
+  NavigatorConfig config;
+  config.recovery_stuck_time = 0.0;
+  Navigator navigator(config);
+  for (double t = 0.0; t < 30.0; t += 0.2) {
+    const NavigatorInput in = Input(t, synthetic.View(ranges), path);
+    navigator.OnScan(in);
+    navigator.Plan(in);
+    navigator.Control(in);
+  }
+  EXPECT_EQ(navigator.stats().recoveries, 0);
 }
 
 TEST(NavigatorTest, RepelsWhenItHasNoTrajectory) {

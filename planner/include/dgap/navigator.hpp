@@ -56,6 +56,14 @@ struct NavigatorConfig {
   /// plan, 0.2 s later, moves on. Trajectories ending at the goal (go-to-goal, goal approach)
   /// and stand-still are never extended. 1 s: see docs/tuning.md (issue 30).
   double trajectory_extension{1.0};
+  /// Recovery from a freeze: when the robot has stayed within recovery_stuck_radius of one
+  /// point for recovery_stuck_time (and the goal is not within that radius), it backs out for
+  /// recovery_backout_time along the most open direction of the scan at
+  /// dgap.trajectory.stall_speed, then plans afresh — the move_base recovery the original left
+  /// to move_base_flex. recovery_stuck_time 0 disables [s].
+  double recovery_stuck_time{20.0};
+  double recovery_stuck_radius{0.5};  ///< [m]
+  double recovery_backout_time{3.0};  ///< [s]
   /// Scan points kept per scan (buffer capacity); extra returns are dropped [-].
   int max_scan_points{2048};
   /// Control and solve-time samples kept for the episode statistics (buffer capacity) [-].
@@ -71,6 +79,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("mpc_every", c.mpc_every);
   visit("goal_approach_range", c.goal_approach_range);
   visit("trajectory_extension", c.trajectory_extension);
+  visit("recovery_stuck_time", c.recovery_stuck_time);
+  visit("recovery_stuck_radius", c.recovery_stuck_radius);
+  visit("recovery_backout_time", c.recovery_backout_time);
   visit("max_scan_points", c.max_scan_points);
   visit("max_timing_samples", c.max_timing_samples);
 }
@@ -109,6 +120,7 @@ struct NavigatorStats {
   int nonfinite_commands{0};
   int scans_rejected{0};
   int goal_approaches{0};
+  int recoveries{0};  ///< back-outs started by the freeze recovery
   std::vector<double> mpc_times;         ///< wall time per MPC solve [s]
   std::vector<double> perception_times;  ///< wall time per OnScan [s]
 };
@@ -159,6 +171,12 @@ class Navigator final {
   Eigen::Vector2d TrajectoryPositionAt(double time) const;
   /// Velocity of the trajectory's last segment; zero when it ends at the goal.
   Eigen::Vector2d TailVelocity(const Eigen::Vector2d& goal_W) const;
+  /// Whether the freeze recovery backs out now (starting a back-out when stuck).
+  bool Recovering(const NavigatorInput& in);
+  /// Picks the back-out line in W: along the scan's most open direction.
+  void StartBackOut(const NavigatorInput& in);
+  /// The followed trajectory is the back-out line.
+  void FillBackOut();
   bool GoalInSight(const NavigatorInput& in) const;
   void FillGoalApproach(const NavigatorInput& in);
   Eigen::Vector2d TrackTrajectory(const NavigatorInput& in, double dt_control);
@@ -180,6 +198,13 @@ class Navigator final {
 
   std::vector<TrajectoryPose> trajectory_W_;  // followed trajectory, absolute times
   Eigen::Vector2d tail_v_W_{Eigen::Vector2d::Zero()};  // reference velocity past its end
+  Eigen::Vector2d anchor_p_W_{Eigen::Vector2d::Zero()};  // freeze recovery: where it stayed
+  double anchor_time_{-1.0};                             // ... since then [s]
+  double backout_until_{-1.0};                           // back-out ends at [s]
+  Eigen::Vector2d backout_start_p_W_{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d backout_v_W_{Eigen::Vector2d::Zero()};
+  double backout_start_time_{0.0};
+  double backout_duration_{0.0};
   FollowedGap gap_;
   const PlanResult* last_plan_{nullptr};  // owned by planner_
   std::vector<Eigen::Vector2d> p_des_F_;

@@ -144,6 +144,7 @@ void DgapController::Report(EpisodeResult* result) const {
   counters["nonfinite_commands"] = stats.nonfinite_commands;
   counters["scans_rejected"] = stats.scans_rejected;
   counters["goal_approaches"] = stats.goal_approaches;
+  counters["recoveries"] = stats.recoveries;
   result->controller_timings["mpc_solve"] = Summarise(stats.mpc_times);
   result->controller_timings["perception"] = Summarise(stats.perception_times);
   result->controller_config = ToJson(navigator_.config());
