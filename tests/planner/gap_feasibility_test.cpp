@@ -89,8 +89,9 @@ TEST(GapFeasibilityTest, BoxLimitedPursuitRunsAtTheSpeedItsHeadingAllows) {
   const GapFeasibility moving =
       CheckFeasibility(c, m, open, nullptr, SpeedLimit{SpeedLimitShape::kBox, 1.0, 0.0});
   ASSERT_EQ(moving.reject, RejectReason::kNone);
-  const Eigen::Vector2d u = moving.intercept.speed * Eigen::Vector2d(std::cos(moving.intercept.heading),
-                                                                     std::sin(moving.intercept.heading));
+  const Eigen::Vector2d u =
+      moving.intercept.speed *
+      Eigen::Vector2d(std::cos(moving.intercept.heading), std::sin(moving.intercept.heading));
   EXPECT_LE(u.cwiseAbs().maxCoeff(), 1.0 + 1e-9);
   EXPECT_GT(moving.intercept.speed, 1.0);
   const Eigen::Vector2d meet = m.p_goal + m.v_goal * moving.intercept.time;

@@ -57,8 +57,9 @@ TEST(NavigatorTest, DrivesTowardAGoalInFreeSpaceAndCountsWhatItDid) {
   EXPECT_FALSE(navigator.mpc_prediction_W().empty());
 }
 
-// A doorway 1.6 m wide 3 m ahead: the pursuit ends just past it; the goal lies 8 m beyond. Without the extension the MPC's reference stops at the trajectory's end, so its
-// predicted speed at the horizon's end is zero; with it the reference runs on.
+// A doorway 1.6 m wide 3 m ahead: the pursuit ends just past it; the goal lies 8 m beyond. Without
+// the extension the MPC's reference stops at the trajectory's end, so its predicted speed at the
+// horizon's end is zero; with it the reference runs on.
 TEST(NavigatorTest, TrajectoryExtensionKeepsTheReferenceMovingPastTheTrajectorysEnd) {
   test::SyntheticScan synthetic(360, 5.0);
   synthetic.Segment({3.0, -4.0}, {3.0, -0.8}).Segment({3.0, 0.8}, {3.0, 4.0});
@@ -115,7 +116,7 @@ TEST(NavigatorTest, BacksOutOfAPocketAfterStayingStuck) {
   EXPECT_EQ(navigator.stats().recoveries, 0);
   step_until(config.recovery_stuck_time + 1.0);
   EXPECT_EQ(navigator.stats().recoveries, 1);
-  EXPECT_LT(v.x(), -0.1);                   // out through the open side
+  EXPECT_LT(v.x(), -0.1);                    // out through the open side
   EXPECT_LT(std::abs(v.y()), 0.5 * -v.x());  // not into a side wall
   // The back-out runs for recovery_backout_time; the next one waits a whole stuck_time.
   step_until(2.0 * config.recovery_stuck_time);

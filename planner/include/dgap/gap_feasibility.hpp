@@ -31,7 +31,7 @@ enum class SpeedLimitShape {
 /// The robot's speed limit as the planning frame sees it.
 struct SpeedLimit {
   SpeedLimitShape shape{SpeedLimitShape::kNorm};
-  double v_max{1.0};    ///< [m/s]
+  double v_max{1.0};     ///< [m/s]
   double axes_yaw{0.0};  ///< kBox: bearing of the box's x axis in the planning frame [rad]
 
   /// The fastest speed along `heading` (planning frame) [m/s]: v_max for kNorm, up to √2·v_max

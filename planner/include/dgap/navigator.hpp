@@ -120,7 +120,7 @@ struct NavigatorStats {
   int nonfinite_commands{0};
   int scans_rejected{0};
   int goal_approaches{0};
-  int recoveries{0};  ///< back-outs started by the freeze recovery
+  int recoveries{0};                     ///< back-outs started by the freeze recovery
   std::vector<double> mpc_times;         ///< wall time per MPC solve [s]
   std::vector<double> perception_times;  ///< wall time per OnScan [s]
 };
@@ -196,8 +196,8 @@ class Navigator final {
   std::vector<MovingReturn> moving_W_;  // its moving returns (positions, velocities) in W
   std::vector<MovingReturn> moving_F_;  // predicted to now, relative to the robot
 
-  std::vector<TrajectoryPose> trajectory_W_;  // followed trajectory, absolute times
-  Eigen::Vector2d tail_v_W_{Eigen::Vector2d::Zero()};  // reference velocity past its end
+  std::vector<TrajectoryPose> trajectory_W_;             // followed trajectory, absolute times
+  Eigen::Vector2d tail_v_W_{Eigen::Vector2d::Zero()};    // reference velocity past its end
   Eigen::Vector2d anchor_p_W_{Eigen::Vector2d::Zero()};  // freeze recovery: where it stayed
   double anchor_time_{-1.0};                             // ... since then [s]
   double backout_until_{-1.0};                           // back-out ends at [s]

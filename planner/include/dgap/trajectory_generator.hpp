@@ -18,9 +18,9 @@ namespace dgap {
 /// Poses a trajectory of `config` can have: ⌊T/dt⌋ + 2 (grid plus one exact stop pose).
 int MaxTrajectoryPoses(const PlannerConfig& config);
 
-/// Pursuit of a feasible gap at the intercept's speed along the intercept heading, up to min(lifespan, T);
-/// stops within goal_stop_radius of the terminal goal or once farther than both (moving)
-/// inflated ends, i.e. past the gap.
+/// Pursuit of a feasible gap at the intercept's speed along the intercept heading, up to
+/// min(lifespan, T); stops within goal_stop_radius of the terminal goal or once farther than both
+/// (moving) inflated ends, i.e. past the gap.
 void GeneratePursuit(const PlannerConfig& config, const ManipulatedGap& gap,
                      const GapFeasibility& feasibility, double lifespan,
                      std::vector<TrajectoryPose>* out);

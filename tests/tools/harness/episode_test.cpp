@@ -74,7 +74,8 @@ TEST(EpisodeTest, CountsStandingTimeAndDirectionReversals) {
   EXPECT_EQ(counts.direction_reversals, 1);
   // Dithering: east and west every 0.5 s for 4 s is a reversal every half second.
   samples.clear();
-  for (int k = 0; k < 8; ++k) add(5, k % 2 == 0 ? Eigen::Vector2d(0.6, 0.0) : Eigen::Vector2d(-0.6, 0.0));
+  for (int k = 0; k < 8; ++k)
+    add(5, k % 2 == 0 ? Eigen::Vector2d(0.6, 0.0) : Eigen::Vector2d(-0.6, 0.0));
   EXPECT_EQ(CountMotion(samples, 0.1).direction_reversals, 7);
   EXPECT_EQ(CountMotion(samples, 0.1).stand_still_time, 0.0);
 }

@@ -47,8 +47,7 @@ MotionCounts CountMotion(const std::vector<TrajectorySample>& samples, double dt
     const double heading = std::atan2(s.robot_velocity.y(), s.robot_velocity.x());
     while (!recent.empty() && s.time - recent.front().first > kReversalWindow) recent.pop_front();
     const bool reversed = std::any_of(recent.begin(), recent.end(), [&](const auto& r) {
-      return std::abs(std::remainder(heading - r.second, 2.0 * std::numbers::pi)) >
-             kReversalAngle;
+      return std::abs(std::remainder(heading - r.second, 2.0 * std::numbers::pi)) > kReversalAngle;
     });
     if (reversed) {
       ++out.direction_reversals;

@@ -101,7 +101,7 @@ struct EpisodeResult {
   double mean_speed{0.0};                          ///< path_length / duration [m/s]
   double min_pedestrian_distance{0.0};  ///< min centre-to-centre distance robot↔pedestrian [m]
   double time_near_pedestrians{0.0};    ///< time with a pedestrian centre within personal_space [s]
-  double mean_jerk{0.0};       ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
+  double mean_jerk{0.0};  ///< mean |d³p/dt³| from velocity samples at sample_rate [m/s³]
   /// Time the robot stood (sampled speed below kStandSpeed) [s].
   double stand_still_time{0.0};
   /// Direction reversals: the sampled heading (while faster than kReversalSpeed) turned by more
