@@ -45,6 +45,14 @@ Violations Validate(const NavigatorConfig& config) {
           "<= mpc.dt / control_period", config.mpc_every);
   require(config.goal_approach_range >= 0.0, "goal_approach_range", ">= 0",
           config.goal_approach_range);
+  require(config.trajectory_extension >= 0.0, "trajectory_extension", ">= 0",
+          config.trajectory_extension);
+  require(config.recovery_stuck_time >= 0.0, "recovery_stuck_time", ">= 0",
+          config.recovery_stuck_time);
+  require(config.recovery_stuck_radius > 0.0, "recovery_stuck_radius", "> 0",
+          config.recovery_stuck_radius);
+  require(config.recovery_backout_time > 0.0, "recovery_backout_time", "> 0",
+          config.recovery_backout_time);
   require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
   require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
   Append(Prefixed("controller", std::move(own)), &errors);
@@ -109,10 +117,18 @@ NavigatorPlan Navigator::Plan(const NavigatorInput& in) {
   TrackGap(plan);
   const bool stopped =
       plan.status == PlanStatus::kStandStill || plan.status == PlanStatus::kNoTrajectory;
+  tail_v_W_.setZero();
+  if (Recovering(in)) {
+    FillBackOut();
+    return NavigatorPlan{plan.status, false};
+  }
   if (stopped && GoalInSight(in)) {
     FillGoalApproach(in);
     ++stats_.goal_approaches;
     return NavigatorPlan{plan.status, true};
+  }
+  if (plan.status == PlanStatus::kFollowingGap || plan.status == PlanStatus::kFollowingPath) {
+    tail_v_W_ = TailVelocity(in.goal_W);
   }
   return NavigatorPlan{plan.status, false};
 }
@@ -178,7 +194,9 @@ bool Navigator::GoalInSight(const NavigatorInput& in) const {
 void Navigator::FillGoalApproach(const NavigatorInput& in) {
   const Eigen::Vector2d start = in.p_W;
   const Eigen::Vector2d delta = in.goal_W - start;
-  const double duration = delta.norm() / config_.mpc.v_max;
+  // At the fastest speed the per-axis limit (the MPC's, the robot's) allows along the line.
+  const double along = delta.cwiseAbs().maxCoeff();
+  const double duration = along / config_.mpc.v_max;
   const double step = config_.planner.propagation.integrate_stept;
   const double yaw = std::atan2(delta.y(), delta.x());
   trajectory_W_.clear();
@@ -190,8 +208,88 @@ void Navigator::FillGoalApproach(const NavigatorInput& in) {
   gap_ = FollowedGap{};
 }
 
+bool Navigator::Recovering(const NavigatorInput& in) {
+  if (!(config_.recovery_stuck_time > 0.0)) return false;
+  if (in.time < backout_until_) return true;
+  const double radius = config_.recovery_stuck_radius;
+  if (anchor_time_ < 0.0 || (in.p_W - anchor_p_W_).norm() > radius) {
+    anchor_p_W_ = in.p_W;
+    anchor_time_ = in.time;
+    return false;
+  }
+  if (in.time - anchor_time_ < config_.recovery_stuck_time) return false;
+  if ((in.goal_W - in.p_W).norm() <= radius || in.scan.ranges.empty()) return false;
+  // Stuck: back out along one line, then give the planner a whole stuck_time again.
+  ++stats_.recoveries;
+  StartBackOut(in);
+  backout_until_ = in.time + config_.recovery_backout_time;
+  anchor_p_W_ = in.p_W;
+  anchor_time_ = backout_until_;
+  return true;
+}
+
+void Navigator::StartBackOut(const NavigatorInput& in) {
+  // The most open direction: the bearing whose smallest range over a ±20° window is largest
+  // (no return counts as range_max); the first such bearing on a tie.
+  const ScanView& scan = in.scan;
+  const int n = static_cast<int>(scan.ranges.size());
+  const int half = std::max(1, static_cast<int>(std::ceil(0.35 / scan.angle_increment)));
+  auto range = [&](int i) {
+    const double r = scan.ranges[static_cast<std::size_t>(((i % n) + n) % n)];
+    return std::isfinite(r) && IsReturn(r, scan.range_max) ? r : scan.range_max;
+  };
+  int best = 0;
+  double best_clearance = -1.0;
+  for (int i = 0; i < n; ++i) {
+    double clearance = scan.range_max;
+    for (int k = -half; k <= half; ++k) clearance = std::min(clearance, range(i + k));
+    if (clearance > best_clearance) {
+      best_clearance = clearance;
+      best = i;
+    }
+  }
+  const double bearing_W = in.yaw + scan.angle_min + scan.angle_increment * best;
+  // Never past half the open space, at most what the back-out time covers.
+  const double speed = config_.planner.trajectory.stall_speed;
+  const double length = std::min(0.5 * best_clearance, speed * config_.recovery_backout_time);
+  backout_start_p_W_ = in.p_W;
+  backout_start_time_ = in.time;
+  backout_v_W_ = speed * Eigen::Vector2d(std::cos(bearing_W), std::sin(bearing_W));
+  backout_duration_ = length / speed;
+}
+
+void Navigator::FillBackOut() {
+  const double step = config_.planner.propagation.integrate_stept;
+  const double yaw = std::atan2(backout_v_W_.y(), backout_v_W_.x());
+  trajectory_W_.clear();
+  for (double t = 0.0; trajectory_W_.size() < trajectory_W_.capacity(); t += step) {
+    const double s = std::min(t, backout_duration_);
+    trajectory_W_.push_back(
+        TrajectoryPose{backout_start_time_ + s, backout_start_p_W_ + s * backout_v_W_, yaw});
+    if (s >= backout_duration_) break;
+  }
+  gap_ = FollowedGap{};
+}
+
+Eigen::Vector2d Navigator::TailVelocity(const Eigen::Vector2d& goal_W) const {
+  const auto& traj = trajectory_W_;
+  if (traj.size() < 2) return Eigen::Vector2d::Zero();
+  const TrajectoryPose& a = traj[traj.size() - 2];
+  const TrajectoryPose& b = traj.back();
+  const double span = b.time - a.time;
+  if (!(span > 1e-6)) return Eigen::Vector2d::Zero();
+  if ((b.p - goal_W).norm() <= config_.planner.trajectory.goal_stop_radius) {
+    return Eigen::Vector2d::Zero();
+  }
+  return (b.p - a.p) / span;
+}
+
 Eigen::Vector2d Navigator::TrajectoryPositionAt(double time) const {
   const auto& traj = trajectory_W_;
+  if (time > traj.back().time) {
+    const double beyond = std::min(time - traj.back().time, config_.trajectory_extension);
+    return traj.back().p + beyond * tail_v_W_;
+  }
   if (time <= traj.front().time) return traj.front().p;
   for (std::size_t i = 1; i < traj.size(); ++i) {
     if (time <= traj[i].time) {

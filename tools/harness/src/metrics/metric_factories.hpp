@@ -21,6 +21,7 @@ std::unique_ptr<Metric> MakeProgressFailures(const MetricsConfig& config);
 std::unique_ptr<Metric> MakeAccelerationJerk(double sample_rate);
 std::unique_ptr<Metric> MakeHeadingChange(const MetricsConfig& config);
 std::unique_ptr<Metric> MakeCurvature(const MetricsConfig& config);
+std::unique_ptr<Metric> MakeDirectionReversals();
 // Safety.
 std::unique_ptr<Metric> MakeCollisionSplit();
 std::unique_ptr<Metric> MakePedestrianDistance(double personal_space);

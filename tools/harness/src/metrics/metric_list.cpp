@@ -55,6 +55,7 @@ std::vector<std::unique_ptr<Metric>> MakeMetrics(const EpisodeConfig& config) {
   list.push_back(MakeAccelerationJerk(config.sample_rate));
   list.push_back(MakeHeadingChange(m));
   list.push_back(MakeCurvature(m));
+  list.push_back(MakeDirectionReversals());
   list.push_back(MakeCollisionSplit());
   list.push_back(MakePedestrianDistance(config.personal_space));
   list.push_back(MakeMinTtc(m));
