@@ -87,9 +87,9 @@ TEST(NavigatorTest, TrajectoryExtensionKeepsTheReferenceMovingPastTheTrajectorys
 TEST(NavigatorTest, NegativeTrajectoryExtensionIsRejectedByName) {
   NavigatorConfig config;
   config.trajectory_extension = -1.0;
-  const std::vector<std::string> errors = Validate(config);
+  const Violations errors = Validate(config);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].find("controller.trajectory_extension"), std::string::npos) << errors[0];
+  EXPECT_EQ(errors[0].key, "controller.trajectory_extension") << ToString(errors[0]);
 }
 
 // A pocket closed ahead and on both sides, open behind; the goal lies beyond its far wall.
