@@ -65,6 +65,7 @@ Planner::Planner(const PlannerConfig& config)
   const auto gaps = static_cast<std::size_t>(config.detection.max_gaps);
   const auto stride = static_cast<std::size_t>(HorizonSteps(config) + 1);
   ranges_.reserve(beams);
+  directions_.reserve(beams);
   raw_gaps_.reserve(gaps);
   simplified_gaps_.reserve(gaps);
   gap_plans_.resize(gaps);
@@ -76,6 +77,21 @@ Planner::Planner(const PlannerConfig& config)
     c.poses_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
   result_.trajectory_R.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
   result_.trajectory_O.reserve(static_cast<std::size_t>(MaxTrajectoryPoses(config)));
+}
+
+void Planner::UpdateDirections() {
+  const int n = scan_.size();
+  const bool same = static_cast<int>(directions_.size()) == n &&
+                    directions_angle_min_ == scan_.angle_min &&
+                    directions_increment_ == scan_.angle_increment;
+  if (!same) {
+    directions_.clear();
+    scan_.directions = {};
+    for (int i = 0; i < n; ++i) directions_.push_back(scan_.Direction(i));
+    directions_angle_min_ = scan_.angle_min;
+    directions_increment_ = scan_.angle_increment;
+  }
+  scan_.directions = directions_;
 }
 
 void Planner::Reset() {
@@ -139,6 +155,7 @@ ScanStatus Planner::UpdateScan(const ScanView& view, const EgoState& ego, double
   scan_.full_circle =
       std::abs(view.angle_increment * n - kTwoPi) < config_.scan.full_circle_tolerance;
   scan_.ranges = ranges_;
+  UpdateDirections();
   const Clock::time_point t1 = Clock::now();
 
   truncated_ = !DetectGaps(config_, scan_, &raw_gaps_);

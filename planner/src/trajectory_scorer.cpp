@@ -9,14 +9,16 @@ namespace dgap {
 
 TrajectoryScorer::TrajectoryScorer(const PlannerConfig& config) : config_(config) {
   const auto beams = static_cast<std::size_t>(config.scan.max_beams);
-  static_.reserve(beams);
+  static_x_.reserve(beams);
+  static_y_.reserve(beams);
   moving_.reserve(beams);
   keys_.reserve(static_cast<std::size_t>(2 * config.detection.max_gaps));
   owner_.resize(beams);
 }
 
 void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_gaps) {
-  static_.clear();
+  static_x_.clear();
+  static_y_.clear();
   moving_.clear();
   keys_.clear();
   const int n = scan.size();
@@ -63,7 +65,9 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
     if (scan.Free(i)) continue;
     const int o = owner_[static_cast<std::size_t>(i)];
     if (o < 0) {
-      static_.push_back(scan.Point(i));
+      const Eigen::Vector2d p = scan.Point(i);
+      static_x_.push_back(p.x());
+      static_y_.push_back(p.y());
     } else {
       moving_.push_back(MovingReturn{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
     }
@@ -100,8 +104,27 @@ void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_wid
 }
 
 double TrajectoryScorer::Clearance(const Eigen::Vector2d& p_R, double t) const {
-  double d2 = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& s : static_) d2 = std::min(d2, (s - p_R).squaredNorm());
+  // Four independent minima over the static returns (the minimum does not depend on the order).
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double m[4] = {kInf, kInf, kInf, kInf};
+  const double px = p_R.x(), py = p_R.y();
+  const std::size_t n = static_x_.size();
+  const double* xs = static_x_.data();
+  const double* ys = static_y_.data();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double dx = xs[i + k] - px;
+      const double dy = ys[i + k] - py;
+      m[k] = std::min(m[k], dx * dx + dy * dy);
+    }
+  }
+  for (; i < n; ++i) {
+    const double dx = xs[i] - px;
+    const double dy = ys[i] - py;
+    m[0] = std::min(m[0], dx * dx + dy * dy);
+  }
+  double d2 = std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
   for (const MovingReturn& mv : moving_) {
     d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
   }

@@ -21,9 +21,10 @@ void ScanToWorldPoints(const ScanView& scan, const Eigen::Vector2d& p_W, double 
   }
 }
 
-Eigen::Vector2d ScanData::Point(int i) const {
+Eigen::Vector2d ScanData::Direction(int i) const {
+  if (!directions.empty()) return directions[static_cast<std::size_t>(i)];
   const double b = Bearing(i);
-  return Range(i) * Eigen::Vector2d(std::cos(b), std::sin(b));
+  return {std::cos(b), std::sin(b)};
 }
 
 int ScanData::Neighbour(int i, int offset) const {

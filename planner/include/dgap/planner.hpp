@@ -155,10 +155,16 @@ class Planner final {
   /// The lowest-cost usable candidate, or −1.
   int PickCandidate() const;
   void Emit(PlanStatus status);
+  /// Points scan_.directions at the beam directions of its geometry (recomputed on a change).
+  void UpdateDirections();
 
   PlannerConfig config_;
   // Perception state.
   std::vector<double> ranges_;  // cleaned ranges of the last scan
+  // Beam directions of scans with this geometry, computed once (scan_.directions views them).
+  std::vector<Eigen::Vector2d> directions_;
+  double directions_angle_min_{0.0};
+  double directions_increment_{0.0};
   ScanData scan_;
   bool has_scan_{false};
   double scan_time_{0.0};

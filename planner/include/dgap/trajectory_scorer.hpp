@@ -62,7 +62,8 @@ class TrajectoryScorer final {
   // Moves, with a moving near-side key, the unowned surface continuing from its beam.
   void ExtendAgent(const ScanData& scan, int key, double max_width, bool moving);
   PlannerConfig config_;
-  std::vector<Eigen::Vector2d> static_;
+  // The static returns' coordinates, x and y apart so that Clearance's scan over them is dense.
+  std::vector<double> static_x_, static_y_;
   std::vector<MovingReturn> moving_;
   std::vector<Keyed> keys_;  // raw gap points sorted by scan index
   std::vector<int> owner_;   // per beam: key of the agent it moves with, or −1

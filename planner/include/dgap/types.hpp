@@ -59,13 +59,19 @@ struct ScanData {
   double range_max{0.0};
   bool full_circle{false};  ///< beams cover 2π, so index N−1 neighbours index 0
   std::span<const double> ranges;
+  /// (cos, sin) of each beam's Bearing(i), precomputed by the owner of the scan; empty: Point
+  /// evaluates them per call (the same values either way).
+  std::span<const Eigen::Vector2d> directions;
 
   int size() const { return static_cast<int>(ranges.size()); }
   double Bearing(int i) const { return angle_min + angle_increment * i; }
   /// No return on beam i (IsReturn).
   bool Free(int i) const { return !IsReturn(ranges[static_cast<std::size_t>(i)], range_max); }
   double Range(int i) const { return ranges[static_cast<std::size_t>(i)]; }
-  Eigen::Vector2d Point(int i) const;
+  /// The unit vector of Bearing(i): (cos, sin).
+  Eigen::Vector2d Direction(int i) const;
+  /// Range(i)·Direction(i), the return in the scan's frame.
+  Eigen::Vector2d Point(int i) const { return Range(i) * Direction(i); }
   /// Index i + offset, wrapped on full-circle scans; −1 past either end of a partial scan.
   int Neighbour(int i, int offset) const;
   /// Nearest beam index of a bearing (wrapped on full-circle scans, clamped otherwise).
