@@ -104,27 +104,30 @@ void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_wid
 }
 
 double TrajectoryScorer::Clearance(const Eigen::Vector2d& p_R, double t) const {
-  // Four independent minima over the static returns (the minimum does not depend on the order).
+  // Minima over the static returns in two-wide lanes (the minimum does not depend on the order,
+  // and no distance is NaN).
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  double m[4] = {kInf, kInf, kInf, kInf};
+  using Lanes = Eigen::Array2d;
   const double px = p_R.x(), py = p_R.y();
   const std::size_t n = static_x_.size();
   const double* xs = static_x_.data();
   const double* ys = static_y_.data();
+  Lanes m0 = Lanes::Constant(kInf), m1 = Lanes::Constant(kInf);
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    for (std::size_t k = 0; k < 4; ++k) {
-      const double dx = xs[i + k] - px;
-      const double dy = ys[i + k] - py;
-      m[k] = std::min(m[k], dx * dx + dy * dy);
-    }
+    const Lanes dx0 = Eigen::Map<const Lanes>(xs + i) - px;
+    const Lanes dy0 = Eigen::Map<const Lanes>(ys + i) - py;
+    const Lanes dx1 = Eigen::Map<const Lanes>(xs + i + 2) - px;
+    const Lanes dy1 = Eigen::Map<const Lanes>(ys + i + 2) - py;
+    m0 = m0.min(dx0 * dx0 + dy0 * dy0);
+    m1 = m1.min(dx1 * dx1 + dy1 * dy1);
   }
+  double d2 = m0.min(m1).minCoeff();
   for (; i < n; ++i) {
     const double dx = xs[i] - px;
     const double dy = ys[i] - py;
-    m[0] = std::min(m[0], dx * dx + dy * dy);
+    d2 = std::min(d2, dx * dx + dy * dy);
   }
-  double d2 = std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
   for (const MovingReturn& mv : moving_) {
     d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
   }

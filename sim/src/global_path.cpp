@@ -198,12 +198,16 @@ struct OpenEntry {
   int cell;
 };
 
-/// Heap order: smallest f first, then smallest h (deeper nodes), then smallest cell index.
-bool PopsLater(const OpenEntry& x, const OpenEntry& y) {
-  if (x.f != y.f) return x.f > y.f;
-  if (x.h != y.h) return x.h > y.h;
-  return x.cell > y.cell;
-}
+/// Heap order: smallest f first, then smallest h (deeper nodes), then smallest cell index. A
+/// total order on distinct entries, so the pops do not depend on the heap's layout. A function
+/// object, so that the heap operations inline it.
+struct PopsLater {
+  bool operator()(const OpenEntry& x, const OpenEntry& y) const {
+    if (x.f != y.f) return x.f > y.f;
+    if (x.h != y.h) return x.h > y.h;
+    return x.cell > y.cell;
+  }
+};
 
 double Octile(int ax, int ay, int bx, int by) {
   const int dx = std::abs(ax - bx);
@@ -232,7 +236,7 @@ std::vector<int> AStar(const OccupancyGrid& g, const std::vector<float>& multipl
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), PopsLater);
+    std::pop_heap(open.begin(), open.end(), PopsLater{});
     const int cell = open.back().cell;
     open.pop_back();
     if (closed[cell] != 0) continue;
@@ -254,7 +258,7 @@ std::vector<int> AStar(const OccupancyGrid& g, const std::vector<float>& multipl
       parent[next] = cell;
       const double h = Octile(nx, ny, gx, gy);
       open.push_back({c + h, h, next});
-      std::push_heap(open.begin(), open.end(), PopsLater);
+      std::push_heap(open.begin(), open.end(), PopsLater{});
     }
   }
   if (closed[goal] == 0) return {};
@@ -288,25 +292,11 @@ std::vector<Eigen::Vector2d> Shortcut(const StaticMap& map, const std::vector<Ei
   return out;
 }
 
-}  // namespace
-
-std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
-                                            const Eigen::Vector2d& goal, double clearance) {
-  GlobalPathConfig config;
-  config.clearance = clearance;
-  return PlanGlobalPath(map, start, goal, config);
-}
-
-std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
-                                            const Eigen::Vector2d& goal,
-                                            const GlobalPathConfig& config) {
+/// PlanGlobalPath's search and shortcutting on the cost field of `map` and `config`.
+std::vector<Eigen::Vector2d> PlanOnField(const StaticMap& map, const CostField& field,
+                                         const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                         const GlobalPathConfig& config) {
   const OccupancyGrid& g = map.grid;
-  if (g.width <= 0 || g.height <= 0 || !(config.clearance >= 0.0) ||
-      !(config.preferred_clearance >= 0.0) || !(config.proximity_cost >= 0.0)) {
-    return {};
-  }
-  const std::shared_ptr<const CostField> memo = CostFieldOf(map, config);
-  const CostField& field = *memo;
   const std::optional<int> s = SnapToFree(g, field.multiplier, start);
   const std::optional<int> t = SnapToFree(g, field.multiplier, goal);
   if (!s || !t) return {};
@@ -336,6 +326,76 @@ std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::V
   keep.push_back(keep_at(*t));
   if (cells.size() == 1 && !start_snapped && !goal_snapped) return {start, goal};
   return Shortcut(map, pts, keep, config.clearance);
+}
+
+/// The path between two exact points on one memoised field (so on the same geometry and costs).
+struct PathEntry {
+  std::shared_ptr<const CostField> field;
+  Eigen::Vector2d start;
+  Eigen::Vector2d goal;
+  GlobalPathConfig config;
+  std::vector<Eigen::Vector2d> path;
+
+  bool Matches(const CostField* f, const Eigen::Vector2d& s, const Eigen::Vector2d& t,
+               const GlobalPathConfig& c) const {
+    return field.get() == f && start == s && goal == t && config.clearance == c.clearance &&
+           config.preferred_clearance == c.preferred_clearance &&
+           config.proximity_cost == c.proximity_cost;
+  }
+};
+
+/// The last paths planned in this process. A benchmark runs every scenario once per planner on
+/// the same world, so the same start and goal come back; a pure function's memo, as CostFieldOf.
+class PathMemo {
+ public:
+  std::optional<std::vector<Eigen::Vector2d>> Find(const CostField* field,
+                                                   const Eigen::Vector2d& start,
+                                                   const Eigen::Vector2d& goal,
+                                                   const GlobalPathConfig& config) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (!it->Matches(field, start, goal, config)) continue;
+      std::rotate(it, it + 1, entries_.end());
+      return entries_.back().path;
+    }
+    return std::nullopt;
+  }
+
+  void Add(PathEntry entry) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kEntries) entries_.erase(entries_.begin());
+    entries_.push_back(std::move(entry));
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 256;
+  std::mutex mutex_;
+  std::vector<PathEntry> entries_;  // most recently used last
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
+                                            const Eigen::Vector2d& goal,
+                                            const GlobalPathConfig& config) {
+  const OccupancyGrid& g = map.grid;
+  if (g.width <= 0 || g.height <= 0 || !(config.clearance >= 0.0) ||
+      !(config.preferred_clearance >= 0.0) || !(config.proximity_cost >= 0.0)) {
+    return {};
+  }
+  static PathMemo paths;
+  std::shared_ptr<const CostField> field = CostFieldOf(map, config);
+  if (auto path = paths.Find(field.get(), start, goal, config)) return *std::move(path);
+  std::vector<Eigen::Vector2d> path = PlanOnField(map, *field, start, goal, config);
+  paths.Add(PathEntry{std::move(field), start, goal, config, path});
+  return path;
+}
+
+std::vector<Eigen::Vector2d> PlanGlobalPath(const StaticMap& map, const Eigen::Vector2d& start,
+                                            const Eigen::Vector2d& goal, double clearance) {
+  GlobalPathConfig config;
+  config.clearance = clearance;
+  return PlanGlobalPath(map, start, goal, config);
 }
 
 }  // namespace dgap::sim

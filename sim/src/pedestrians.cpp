@@ -68,6 +68,7 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     states_.push_back(state);
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
+  pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
   stuck_ring_.assign(agents.size() * stuck_window_, 0.0);
 }
 
@@ -134,11 +135,12 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   const Eigen::Vector2d desired = (MaxSpeed(i) * e_hat - self.v_W) / config_.tau;
 
   Eigen::Vector2d social = Eigen::Vector2d::Zero();
-  const double range2 = config_.neighbour_range * config_.neighbour_range;
-  for (std::size_t j = 0; j < states_.size(); ++j) {
-    if (j == i || (states_[j].p_W - self.p_W).squaredNorm() > range2) continue;
-    social += SocialForce(self.p_W, self.v_W, states_[j].p_W, states_[j].v_W);
+  const std::size_t n = states_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j == i || !InRange(i, j)) continue;
+    social += j > i ? pair_force_[i * n + j] : Eigen::Vector2d(-pair_force_[j * n + i]);
   }
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
   if (config_.react_to_robot && (robot_p - self.p_W).squaredNorm() <= range2) {
     social += SocialForce(self.p_W, self.v_W, robot_p, robot_v);
   }
@@ -162,8 +164,25 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
          config_.random_factor * random;
 }
 
+bool Crowd::InRange(std::size_t i, std::size_t j) const {
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
+  return !((states_[j].p_W - states_[i].p_W).squaredNorm() > range2);
+}
+
+void Crowd::ComputePairForces() {
+  const std::size_t n = states_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!InRange(i, j)) continue;
+      pair_force_[i * n + j] =
+          SocialForce(states_[i].p_W, states_[i].v_W, states_[j].p_W, states_[j].v_W);
+    }
+  }
+}
+
 void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v) {
   for (std::size_t i = 0; i < states_.size(); ++i) UpdateDiscreteState(i);
+  ComputePairForces();
   for (std::size_t i = 0; i < states_.size(); ++i) accel_[i] = Acceleration(i, robot_p, robot_v);
   for (std::size_t i = 0; i < states_.size(); ++i) {
     PedestrianState& state = states_[i];

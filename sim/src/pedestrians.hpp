@@ -85,6 +85,10 @@ class Crowd {
   };
 
   void UpdateDiscreteState(std::size_t i);
+  /// Whether agents i and j are neighbours (centre distance within neighbour_range; symmetric).
+  bool InRange(std::size_t i, std::size_t j) const;
+  /// Fills pair_force_ from the current snapshot.
+  void ComputePairForces();
   /// pedsim's stuck rule for agent i at this step (both of its timers).
   void ApplyStuckRule(std::size_t i);
   Eigen::Vector2d Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
@@ -103,6 +107,11 @@ class Crowd {
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;
   std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
+  /// SocialForce on i from j at [i·n + j] for i < j within range, n × n, sized once. The force
+  /// on j from i is its exact negation (every operation of SocialForce is odd in the swap: the
+  /// differences and quotients change sign, the angle and the exponents do not), so each pair is
+  /// evaluated once.
+  std::vector<Eigen::Vector2d> pair_force_;
   std::vector<double> stuck_ring_;      ///< agent i's |v|² ring at [i·window, (i+1)·window)
 };
 

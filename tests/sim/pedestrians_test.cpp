@@ -55,6 +55,22 @@ TEST(SocialForceTest, SidestepsAwayFromNeighbourOnTheLeft) {
   EXPECT_LT(f.x(), 0.0);
 }
 
+TEST(SocialForceTest, SwappingTheAgentsNegatesTheForceExactly) {
+  // The crowd evaluates each pair once and gives the other agent the negation: that must be
+  // bit-identical to evaluating the swapped call (zeros may differ in sign only).
+  Rng rng(7);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector2d p_i(rng.Uniform(-5, 5), rng.Uniform(-5, 5));
+    const Eigen::Vector2d p_j(rng.Uniform(-5, 5), rng.Uniform(-5, 5));
+    const Eigen::Vector2d v_i(rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    const Eigen::Vector2d v_j(rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    const Eigen::Vector2d f = SocialForce(p_i, v_i, p_j, v_j);
+    const Eigen::Vector2d g = SocialForce(p_j, v_j, p_i, v_i);
+    ASSERT_EQ(f.x(), -g.x()) << k;
+    ASSERT_EQ(f.y(), -g.y()) << k;
+  }
+}
+
 TEST(CrowdTest, ShuttlesBetweenTwoWaypoints) {
   const auto walls = Box(20, 20);
   const WallIndex index(walls, {0, 0}, {20, 20}, 0.5);
