@@ -69,6 +69,7 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
   pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
+  neighbours_.assign(agents.size() * agents.size(), 0);
   stuck_ring_.assign(agents.size() * stuck_window_, 0.0);
 }
 
@@ -137,8 +138,7 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   Eigen::Vector2d social = Eigen::Vector2d::Zero();
   const std::size_t n = states_.size();
   for (std::size_t j = 0; j < n; ++j) {
-    if (j == i || !InRange(i, j)) continue;
-    social += j > i ? pair_force_[i * n + j] : Eigen::Vector2d(-pair_force_[j * n + i]);
+    if (neighbours_[i * n + j] != 0) social += pair_force_[i * n + j];
   }
   const double range2 = config_.neighbour_range * config_.neighbour_range;
   if (config_.react_to_robot && (robot_p - self.p_W).squaredNorm() <= range2) {
@@ -164,18 +164,19 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
          config_.random_factor * random;
 }
 
-bool Crowd::InRange(std::size_t i, std::size_t j) const {
-  const double range2 = config_.neighbour_range * config_.neighbour_range;
-  return !((states_[j].p_W - states_[i].p_W).squaredNorm() > range2);
-}
-
 void Crowd::ComputePairForces() {
   const std::size_t n = states_.size();
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
   for (std::size_t i = 0; i < n; ++i) {
+    neighbours_[i * n + i] = 0;
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (!InRange(i, j)) continue;
-      pair_force_[i * n + j] =
-          SocialForce(states_[i].p_W, states_[i].v_W, states_[j].p_W, states_[j].v_W);
+      const PedestrianState& a = states_[i];
+      const PedestrianState& b = states_[j];
+      const bool near = !((b.p_W - a.p_W).squaredNorm() > range2);
+      neighbours_[i * n + j] = neighbours_[j * n + i] = near ? 1 : 0;
+      if (!near) continue;
+      pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
+      pair_force_[j * n + i] = -pair_force_[i * n + j];
     }
   }
 }

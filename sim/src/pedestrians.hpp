@@ -85,9 +85,7 @@ class Crowd {
   };
 
   void UpdateDiscreteState(std::size_t i);
-  /// Whether agents i and j are neighbours (centre distance within neighbour_range; symmetric).
-  bool InRange(std::size_t i, std::size_t j) const;
-  /// Fills pair_force_ from the current snapshot.
+  /// Fills neighbours_ and pair_force_ from the current snapshot.
   void ComputePairForces();
   /// pedsim's stuck rule for agent i at this step (both of its timers).
   void ApplyStuckRule(std::size_t i);
@@ -107,11 +105,14 @@ class Crowd {
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;
   std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
-  /// SocialForce on i from j at [i·n + j] for i < j within range, n × n, sized once. The force
-  /// on j from i is its exact negation (every operation of SocialForce is odd in the swap: the
-  /// differences and quotients change sign, the angle and the exponents do not), so each pair is
-  /// evaluated once.
+  /// SocialForce on i from j at [i·n + j] where neighbours_ is set, n × n, sized once. Each pair
+  /// is evaluated once: the force on j from i is the exact negation of the force on i from j
+  /// (every operation of SocialForce is odd in the swap: the differences and quotients change
+  /// sign, the angle and the exponentials do not; zeros may differ in sign only, which no sum
+  /// from +0 sees).
   std::vector<Eigen::Vector2d> pair_force_;
+  /// 1 where i and j are distinct and within neighbour_range of each other (symmetric).
+  std::vector<std::uint8_t> neighbours_;
   std::vector<double> stuck_ring_;      ///< agent i's |v|² ring at [i·window, (i+1)·window)
 };
 
