@@ -3,12 +3,15 @@
 """Steps per second of dgap.Env in the hospital at 10 Hz control, against the C++ loop.
 
     PYTHONPATH=build/python python3 bench/python_env_bench.py [--steps 3000] [--repeat 3]
+        [--vec 16] [--only vec]
 
 Rows: zero action from Python (Env.step), the same zero commands stepped in C++
 (the C++ loop's per-step cost, no Python in between), the path follower acting
-(step(None)), dynamic gap acting (step(None)), and a random external action. Each row
-reports the best of --repeat runs, in CPU time (time.process_time, fair on a shared
-machine) and wall time.
+(step(None)), dynamic gap acting (step(None)), a random external action, and
+dgap.VecEnv with --vec environments and zero actions (one VecEnv.step is --vec
+environment steps; the row counts environment steps). Each row reports the best of
+--repeat runs, in CPU time (time.process_time, fair on a shared machine; one thread,
+so CPU time is one core's) and wall time. --only vec runs the VecEnv row alone.
 """
 
 import argparse
@@ -55,10 +58,23 @@ def cpp_steps(env, budget):
     return env._env.step_zero(budget)
 
 
+def measure_vec(n_envs, steps):
+    """Environment steps, CPU and wall seconds of VecEnv stepping zero actions."""
+    vec = dgap.VecEnv([str(SCENARIO)], n_envs, seed=1)
+    actions = np.zeros((n_envs, 2))
+    calls = max(1, steps // n_envs)
+    c0, w0 = time.process_time(), time.perf_counter()
+    for _ in range(calls):
+        vec.step(actions)
+    return calls * n_envs, time.process_time() - c0, time.perf_counter() - w0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--vec", type=int, default=16, help="environments of the VecEnv row")
+    parser.add_argument("--only", choices=["all", "vec"], default="all")
     args = parser.parse_args()
     zero = np.zeros(3)
     rng = np.random.default_rng(1)
@@ -78,6 +94,8 @@ def main():
     ]
     print(f"| what | steps | CPU µs/step | steps/s (CPU) | steps/s (wall) |")
     print("|---|---|---|---|---|")
+    if args.only == "vec":
+        rows = []
     results = {}
     for name, make_env, fn in rows:
         best = None
@@ -89,6 +107,16 @@ def main():
         results[name] = cpu / n
         print(f"| {name} | {n} | {1e6 * cpu / n:.1f} | {n / cpu:.0f} | {n / wall:.0f} |",
               flush=True)
+    best = None
+    for _ in range(args.repeat):
+        n, cpu, wall = measure_vec(args.vec, args.steps)
+        if best is None or cpu < best[1]:
+            best = (n, cpu, wall)
+    n, cpu, wall = best
+    print(f"| VecEnv, {args.vec} environments, zero actions | {n} | {1e6 * cpu / n:.1f} | "
+          f"{n / cpu:.0f} | {n / wall:.0f} |", flush=True)
+    if args.only == "vec":
+        return
     py = results["zero action (Python Env.step)"]
     cpp = results["zero action (C++ loop, same env)"]
     print(f"\nPython overhead over the C++ loop (zero action, CPU): {100 * (py / cpp - 1):.1f} %")

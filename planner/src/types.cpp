@@ -9,15 +9,45 @@
 
 namespace dgap {
 
+namespace {
+
+/// (cos, sin) of every beam's bearing for one scan geometry, kept per thread: the scans of an
+/// episode share their geometry, so the table is computed once (a pure function's memo).
+class BeamDirections {
+ public:
+  std::span<const Eigen::Vector2d> Of(double angle_min, double angle_increment, std::size_t n) {
+    if (n != cos_sin_.size() || angle_min != angle_min_ || angle_increment != angle_increment_) {
+      cos_sin_.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double bearing = angle_min + angle_increment * static_cast<double>(i);
+        cos_sin_.emplace_back(std::cos(bearing), std::sin(bearing));
+      }
+      angle_min_ = angle_min;
+      angle_increment_ = angle_increment;
+    }
+    return cos_sin_;
+  }
+
+ private:
+  double angle_min_{0.0};
+  double angle_increment_{0.0};
+  std::vector<Eigen::Vector2d> cos_sin_;
+};
+
+}  // namespace
+
 void ScanToWorldPoints(const ScanView& scan, const Eigen::Vector2d& p_W, double yaw,
                        std::vector<Eigen::Vector2d>* points_W) {
   points_W->clear();
+  thread_local BeamDirections directions;
+  const std::span<const Eigen::Vector2d> cos_sin =
+      directions.Of(scan.angle_min, scan.angle_increment, scan.ranges.size());
   const Eigen::Matrix2d R_WR = Eigen::Rotation2Dd(yaw).toRotationMatrix();
   for (std::size_t i = 0; i < scan.ranges.size() && points_W->size() < points_W->capacity(); ++i) {
     const double r = scan.ranges[i];
     if (r < scan.range_min || !IsReturn(r, scan.range_max)) continue;
-    const double bearing = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    points_W->push_back(p_W + R_WR * Eigen::Vector2d(r * std::cos(bearing), r * std::sin(bearing)));
+    const Eigen::Vector2d& d = cos_sin[i];
+    points_W->push_back(p_W + R_WR * Eigen::Vector2d(r * d.x(), r * d.y()));
   }
 }
 
