@@ -14,10 +14,18 @@ Eigen::Vector2d Unit(const Eigen::Vector2d& p) {
   return n > 1e-12 ? Eigen::Vector2d(p / n) : Eigen::Vector2d(1.0, 0.0);
 }
 
-// Unit vector of the bisector β_l − α/2 of the gap with ends l, r.
-Eigen::Vector2d Centre(const Eigen::Vector2d& l, const Eigen::Vector2d& r) {
-  const double c = std::atan2(l.y(), l.x()) - 0.5 * GapSpan(l, r);
-  return {std::cos(c), std::sin(c)};
+// The span α of the gap with ends l, r (GapSpan) and the unit vector of its bisector β_l − α/2,
+// from one bearing per end.
+struct Opening {
+  double span;
+  Eigen::Vector2d centre;
+};
+
+Opening OpeningOf(const Eigen::Vector2d& l, const Eigen::Vector2d& r) {
+  const double b_l = std::atan2(l.y(), l.x());
+  const double span = CcwAngle(std::atan2(r.y(), r.x()), b_l);
+  const double c = b_l - 0.5 * span;
+  return {span, {std::cos(c), std::sin(c)}};
 }
 
 struct Ends {
@@ -44,11 +52,12 @@ GapLifespan PropagateGap(const PlannerConfig& config, const Gap& gap,
   // check's centre bearing.
   const double h = config.propagation.check_step;
   const int checks = static_cast<int>(std::floor(steps * dt / h + 1e-9));
-  Eigen::Vector2d centre_prev = Centre(gap.left.p_R, gap.right.p_R);
+  Eigen::Vector2d centre_prev = OpeningOf(gap.left.p_R, gap.right.p_R).centre;
   for (int k = 1; k <= checks; ++k) {
     const double t = h * k;
     const Ends e = at(t);
-    const double span = GapSpan(e.l, e.r);
+    const Opening opening = OpeningOf(e.l, e.r);
+    const double span = opening.span;
     const double dl = Unit(e.l).dot(centre_prev);
     const double dr = Unit(e.r).dot(centre_prev);
     if (span > kPi && dl > 0.0 && dr > 0.0) {
@@ -64,7 +73,7 @@ GapLifespan PropagateGap(const PlannerConfig& config, const Gap& gap,
       return {0.0, GapEnd::kClosed};
     }
     if (span < kPi && dl < 0.0 && dr < 0.0) return {t - h, GapEnd::kOverlapped};
-    centre_prev = Centre(e.l, e.r);
+    centre_prev = opening.centre;
   }
   return {horizon, GapEnd::kTimedOut};
 }
