@@ -9,14 +9,16 @@ namespace dgap {
 
 TrajectoryScorer::TrajectoryScorer(const PlannerConfig& config) : config_(config) {
   const auto beams = static_cast<std::size_t>(config.scan.max_beams);
-  static_.reserve(beams);
+  static_x_.reserve(beams);
+  static_y_.reserve(beams);
   moving_.reserve(beams);
   keys_.reserve(static_cast<std::size_t>(2 * config.detection.max_gaps));
   owner_.resize(beams);
 }
 
 void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_gaps) {
-  static_.clear();
+  static_x_.clear();
+  static_y_.clear();
   moving_.clear();
   keys_.clear();
   const int n = scan.size();
@@ -63,7 +65,9 @@ void TrajectoryScorer::SetScan(const ScanData& scan, std::span<const Gap> raw_ga
     if (scan.Free(i)) continue;
     const int o = owner_[static_cast<std::size_t>(i)];
     if (o < 0) {
-      static_.push_back(scan.Point(i));
+      const Eigen::Vector2d p = scan.Point(i);
+      static_x_.push_back(p.x());
+      static_y_.push_back(p.y());
     } else {
       moving_.push_back(MovingReturn{scan.Point(i), keys_[static_cast<std::size_t>(o)].v});
     }
@@ -100,8 +104,30 @@ void TrajectoryScorer::ExtendAgent(const ScanData& scan, int key, double max_wid
 }
 
 double TrajectoryScorer::Clearance(const Eigen::Vector2d& p_R, double t) const {
-  double d2 = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& s : static_) d2 = std::min(d2, (s - p_R).squaredNorm());
+  // Minima over the static returns in two-wide lanes (the minimum does not depend on the order,
+  // and no distance is NaN).
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  using Lanes = Eigen::Array2d;
+  const double px = p_R.x(), py = p_R.y();
+  const std::size_t n = static_x_.size();
+  const double* xs = static_x_.data();
+  const double* ys = static_y_.data();
+  Lanes m0 = Lanes::Constant(kInf), m1 = Lanes::Constant(kInf);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const Lanes dx0 = Eigen::Map<const Lanes>(xs + i) - px;
+    const Lanes dy0 = Eigen::Map<const Lanes>(ys + i) - py;
+    const Lanes dx1 = Eigen::Map<const Lanes>(xs + i + 2) - px;
+    const Lanes dy1 = Eigen::Map<const Lanes>(ys + i + 2) - py;
+    m0 = m0.min(dx0 * dx0 + dy0 * dy0);
+    m1 = m1.min(dx1 * dx1 + dy1 * dy1);
+  }
+  double d2 = m0.min(m1).minCoeff();
+  for (; i < n; ++i) {
+    const double dx = xs[i] - px;
+    const double dy = ys[i] - py;
+    d2 = std::min(d2, dx * dx + dy * dy);
+  }
   for (const MovingReturn& mv : moving_) {
     d2 = std::min(d2, (mv.p + mv.v * t - p_R).squaredNorm());
   }
