@@ -13,6 +13,10 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 PYTHON_BUILD="${PYTHON_BUILD:-$ROOT/build}"
 status=0
 "$(dirname "$0")/fuzz.sh" "${1:-20}" || status=1
+if [ -d "$PYTHON_BUILD/python/dgap" ] && ! compgen -G "$PYTHON_BUILD/python/dgap/_dgap*.so" >/dev/null; then
+  # .ci/run builds only the dgap binary in the release tree: build the extension module too.
+  cmake --build "$PYTHON_BUILD" -j2 --target _dgap
+fi
 if [ -d "$PYTHON_BUILD/python/dgap" ]; then
   HYPOTHESIS_PROFILE=fuzz PYTHONPATH="$PYTHON_BUILD/python" PYTHONDONTWRITEBYTECODE=1 \
     "${PYTHON:-/usr/bin/python3}" -m pytest -q -p no:cacheprovider "$ROOT/tests/python/test_contract.py" ||
