@@ -460,8 +460,9 @@ def load_results(path, *, frame=None):
         path = os.path.join(path, "results.jsonl")
     check.file("path", path)
     records = []
-    with open(path, encoding="utf-8") as f:
-        for line_number, line in enumerate(f, 1):
+    # Lines end at "\n" only, as the C++ reader splits them (a lone "\r" is inside a line).
+    with open(path, encoding="utf-8", newline="") as f:
+        for line_number, line in enumerate(f.read().split("\n"), 1):
             if not line.strip():
                 continue
             records.append(_parse_record(line, f"{path}:{line_number}"))
