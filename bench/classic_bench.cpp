@@ -52,7 +52,7 @@ std::unique_ptr<Controller> Make(const std::string& planner, const dgap::sim::Sc
   }
   if (planner == "mpc") {
     auto config = dgap::tools::DefaultMpcLocalConfig(sim_config);
-    dgap::tools::ApplyMpcLocalOverrides(scenario.planner, scenario.source, &config);
+    dgap::tools::ApplyMpcLocalOverrides(dgap::tools::PlannerOverrides(scenario), scenario.source, &config);
     auto c = std::make_unique<dgap::tools::MpcLocalController>(config, sim_config.laser.beams);
     for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
     return c;
@@ -102,7 +102,7 @@ void RunScenario(benchmark::State& state, const std::string& relative, const std
       dgap::sim::LoadScenario(std::string(DGAP_SOURCE_DIR) + "/" + relative);
   scenario.timeout = timeout;
   if (!PlannerYaml().empty()) {
-    scenario.planner = dgap::sim::LoadYamlString(PlannerYaml(), "--planner-yaml");
+    scenario.planner_yaml = PlannerYaml();
   }
   const dgap::sim::StaticMap map = dgap::sim::LoadWorld(scenario.world);
   const dgap::sim::SimConfig sim_config;

@@ -1,7 +1,8 @@
 # Install rules and the CMake / pkg-config packages (issue 19): `cmake --install build --prefix P`
 # gives P/bin/dgap, the dgap_sim, dgap_planner and dgap_baselines libraries with their headers (and the
 # header-only dgap_common's),
-# the package dgapConfig.cmake exporting dgap::sim, dgap::planner and dgap::baselines, dgap.pc,
+# the package dgapConfig.cmake exporting dgap::sim, dgap::yaml (the strict YAML reader),
+# dgap::planner and dgap::baselines, dgap.pc,
 # and the data the commands read (worlds, scenarios, the baseline results, the plot script)
 # under P/share/dgap. The build tree gets the same data folder as links to the sources
 # (build/share/dgap), so the binary finds its data the same way in both: beside the executable,
@@ -22,14 +23,17 @@ endforeach()
 # dgap_common's header sits in planner/common/include (sim/ uses it without the planner).
 set(DGAP_common_DIR planner/common)
 set(DGAP_sim_DIR sim)
+set(DGAP_yaml_DIR sim)
 set(DGAP_planner_DIR planner)
-foreach(lib IN ITEMS common sim planner)
+foreach(lib IN ITEMS common yaml sim planner)
   set(dir ${PROJECT_SOURCE_DIR}/${DGAP_${lib}_DIR}/include)
   set_target_properties(dgap_${lib} PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES
       "$<BUILD_INTERFACE:${dir}>;$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
     EXPORT_NAME ${lib})
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(NOT lib STREQUAL "yaml")  # dgap_yaml's header sits in sim's folder, installed with it
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endforeach()
 # The baselines' headers sit beside the planner's (dgap/baselines/), installed with them.
 set_target_properties(dgap_baselines PROPERTIES EXPORT_NAME baselines)
@@ -37,7 +41,7 @@ set_target_properties(dgap_baselines PROPERTIES EXPORT_NAME baselines)
 # A sanitized build's archives need the sanitizer runtime in whatever links them.
 set(DGAP_PC_EXTRA_LIBS "")
 if(DGAP_SANITIZE)
-  foreach(lib IN ITEMS dgap_sim dgap_planner dgap_baselines)
+  foreach(lib IN ITEMS dgap_yaml dgap_sim dgap_planner dgap_baselines)
     target_link_options(${lib} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
   endforeach()
   set(DGAP_PC_EXTRA_LIBS "-fsanitize=address,undefined")
@@ -45,7 +49,7 @@ endif()
 
 install(TARGETS dgap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # dgap_warnings is a private, compile-only dependency; the export needs it named all the same.
-install(TARGETS dgap_common dgap_sim dgap_planner dgap_baselines dgap_warnings EXPORT dgapTargets
+install(TARGETS dgap_common dgap_yaml dgap_sim dgap_planner dgap_baselines dgap_warnings EXPORT dgapTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 set(DGAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dgap)

@@ -30,7 +30,7 @@ function(dgap_add_test_suite name dir)
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
 endfunction()
 
-dgap_add_test_suite(sim_tests sim dgap_sim)
+dgap_add_test_suite(sim_tests sim dgap_sim dgap_yaml)
 dgap_add_test_suite(planner_tests planner dgap_planner)
 dgap_add_test_suite(baselines_tests planner/baselines dgap_baselines)
 dgap_add_test_suite(tools_tests tools dgap_cli)

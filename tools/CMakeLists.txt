@@ -33,7 +33,7 @@ function(dgap_tools_library name dir)
 endfunction()
 
 dgap_tools_library(dgap_harness harness
-  dgap_sim dgap_planner dgap_baselines dgap_scene nlohmann_json::nlohmann_json fmt::fmt)
+  dgap_sim dgap_yaml dgap_planner dgap_baselines dgap_scene nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_batch batch dgap_harness nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_experiments experiments dgap_sim dgap_planner nlohmann_json::nlohmann_json fmt::fmt)
 dgap_tools_library(dgap_cli cli dgap_harness dgap_batch dgap_experiments dgap_viewer CLI11::CLI11)

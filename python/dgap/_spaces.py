@@ -20,17 +20,10 @@ def _generator(seed):
     return np.random.Generator(np.random.PCG64(seed))
 
 
-class Box:
-    """A box in R^shape: every element within [low, high] (either may be ±inf)."""
+class _Space:
+    """What Box and Dict share: a lazily seeded generator, ``in`` as ``contains``."""
 
-    def __init__(self, low, high, shape=None, dtype=np.float64):
-        self.dtype = np.dtype(dtype)
-        if shape is None:
-            shape = np.shape(low) if np.ndim(low) else np.shape(high)
-        self.shape = tuple(int(n) for n in shape)
-        self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), self.shape).copy()
-        self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), self.shape).copy()
-        self._np_random = None
+    _np_random = None
 
     @property
     def np_random(self):
@@ -41,6 +34,24 @@ class Box:
     def seed(self, seed=None):
         self._np_random = _generator(seed)
         return [seed]
+
+    def contains(self, x):
+        raise NotImplementedError
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+
+class Box(_Space):
+    """A box in R^shape: every element within [low, high] (either may be ±inf)."""
+
+    def __init__(self, low, high, shape=None, dtype=np.float64):
+        self.dtype = np.dtype(dtype)
+        if shape is None:
+            shape = np.shape(low) if np.ndim(low) else np.shape(high)
+        self.shape = tuple(int(n) for n in shape)
+        self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), self.shape).copy()
+        self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), self.shape).copy()
 
     def sample(self):
         """Uniform where bounded on both sides, exponential from a single bound, normal where
@@ -66,30 +77,20 @@ class Box:
         return bool(x.shape == self.shape and np.can_cast(x.dtype, self.dtype)
                     and np.all(x >= self.low) and np.all(x <= self.high))
 
-    def __contains__(self, x):
-        return self.contains(x)
-
     def __repr__(self):
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
-class Dict:
+class Dict(_Space):
     """A dict of named sub-spaces; a sample is a dict of their samples."""
 
     def __init__(self, spaces):
         self.spaces = dict(spaces)
         self.shape = None
         self.dtype = None
-        self._np_random = None
-
-    @property
-    def np_random(self):
-        if self._np_random is None:
-            self.seed()
-        return self._np_random
 
     def seed(self, seed=None):
-        self._np_random = _generator(seed)
+        super().seed(seed)
         seeds = self._np_random.integers(2**32, size=len(self.spaces))
         for space, s in zip(self.spaces.values(), seeds):
             space.seed(int(s))
@@ -101,9 +102,6 @@ class Dict:
     def contains(self, x):
         return (isinstance(x, dict) and x.keys() == self.spaces.keys()
                 and all(space.contains(x[name]) for name, space in self.spaces.items()))
-
-    def __contains__(self, x):
-        return self.contains(x)
 
     def __getitem__(self, name):
         return self.spaces[name]

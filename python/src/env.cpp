@@ -21,17 +21,6 @@ namespace {
 
 constexpr const char* kOverridesName = "<overrides>";
 
-/// `over` merged into a copy of `base`, mapping by mapping; other values replace.
-YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!base || base.IsNull() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& item : over) {
-    const std::string key = item.first.as<std::string>();
-    out[key] = Merged(out[key], item.second);
-  }
-  return out;
-}
-
 /// Rotation of a world-frame vector into the robot frame at heading `yaw`.
 Eigen::Vector2d ToRobot(const Eigen::Vector2d& v_W, double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
@@ -62,13 +51,14 @@ sim::Scenario LoadScenarioWithOverrides(const std::string& scenario_path, const 
   }
   sim::CheckEpisodeCost(scenario, sim::SimConfig{}.physics_dt, allow_long);
   if (overrides_json.empty()) return scenario;
-  const YAML::Node overrides = sim::LoadYamlString(overrides_json, kOverridesName);
+  sim::LoadYamlString(overrides_json, kOverridesName);  // a parse error names the overrides
   // Check the overrides alone, for every planner, so errors name them and not the scenario.
   sim::Scenario alone = scenario;
   alone.source = kOverridesName;
-  alone.planner = overrides;
+  alone.planner_yaml = overrides_json;
+  alone.planner_overrides.clear();
   tools::CheckPlannerOverrides(alone, sim::SimConfig{});
-  scenario.planner = Merged(scenario.planner, overrides);
+  scenario.planner_overrides.push_back(overrides_json);
   return scenario;
 }
 

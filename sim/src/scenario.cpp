@@ -3,12 +3,14 @@
 
 #include "dgap/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -118,14 +120,58 @@ void ReadAgents(YamlMap& top, Scenario* scenario) {
   }
 }
 
-void ReadPlanner(YamlMap& top, Scenario* scenario) {
+/// The `planner:` value of the top-level mapping `root` as YAML text that parses to the same
+/// mapping at the same lines and columns: `text` (the file) with every line outside the block
+/// emptied and the key with its colon blanked. A flow-style top level (`{seed: 1, planner: …}`)
+/// has no line extent: its block is re-emitted in flow style on the value's own line.
+std::string PlannerBlockText(const std::string& text, const YAML::Node& root,
+                             const YAML::Node& planner) {
+  const int key_line = LineOfKey(root, "planner");
+  int end_line = std::numeric_limits<int>::max();
+  for (const auto& item : root) {
+    const int line = LineOf(item.first);
+    if (line > key_line) end_line = std::min(end_line, line);
+  }
+  std::string out;
+  out.reserve(text.size());
+  bool key_blanked = false;
+  int line = 1;
+  for (std::size_t begin = 0;; ++line) {
+    const std::size_t newline = text.find('\n', begin);
+    const std::size_t end = newline == std::string::npos ? text.size() : newline;
+    if (line == key_line) {
+      std::string key = text.substr(begin, end - begin);
+      const std::size_t name = key.find("planner");
+      const std::size_t colon = name == std::string::npos ? name : key.find(':', name + 7);
+      if (colon != std::string::npos) {
+        key.replace(0, colon + 1, colon + 1, ' ');
+        key_blanked = true;
+      }
+      out += key;
+    } else if (line > key_line && line < end_line) {
+      out.append(text, begin, end - begin);
+    }
+    if (newline == std::string::npos) break;
+    out += '\n';
+    begin = newline + 1;
+  }
+  if (root.Style() != YAML::EmitterStyle::Flow && key_blanked) return out;
+  YAML::Emitter flow;
+  flow << YAML::Flow << planner;
+  const YAML::Mark at = planner.Mark();
+  return std::string(std::max(at.line, 0), '\n') + std::string(std::max(at.column, 0), ' ') +
+         flow.c_str() + "\n";
+}
+
+void ReadPlanner(YamlMap& top, const std::string& text, const YAML::Node& root,
+                 Scenario* scenario) {
   if (!top.Has("planner")) {
     AcceptAbsent(top, "planner");
     return;
   }
   const YAML::Node planner = top.Node("planner");
   if (!planner.IsMap()) top.Fail("planner", "expected a mapping of planner overrides");
-  scenario->planner = planner;  // not cloned: a clone loses the line marks
+  scenario->planner_yaml = PlannerBlockText(text, root, planner);
 }
 
 /// Shortest decimal text that parses back to exactly `value`.
@@ -164,7 +210,9 @@ Scenario LoadScenario(const std::string& path) {
                      "an Arena JSON scenario needs a ROS map as its world: pass it with --map "
                      "MAP.yaml");
   }
-  YamlMap top(LoadYamlFile(path), path);
+  const std::string text = ReadYamlText(path);
+  const YAML::Node root = LoadYamlString(text, path);
+  YamlMap top(root, path);
   Scenario scenario;
   scenario.source = path;
   scenario.name = top.Get<std::string>("name", fs::path(path).stem().string());
@@ -177,7 +225,7 @@ Scenario LoadScenario(const std::string& path) {
   }
   ReadRobot(top.Map("robot"), &scenario);
   ReadAgents(top, &scenario);
-  ReadPlanner(top, &scenario);
+  ReadPlanner(top, text, root, &scenario);
   top.Finish();
   return scenario;
 }
@@ -246,10 +294,14 @@ void WriteScenario(const Scenario& scenario, const std::string& path) {
     }
     out << "]\n";
   }
-  if (scenario.planner && !scenario.planner.IsNull()) {
+  if (!scenario.planner_yaml.empty() || !scenario.planner_overrides.empty()) {
+    YAML::Node tree;
+    if (!scenario.planner_yaml.empty()) tree = LoadYamlString(scenario.planner_yaml, path);
+    for (const std::string& layer : scenario.planner_overrides) {
+      tree.reset(Merged(tree, LoadYamlString(layer, scenario.source)));
+    }
     YAML::Emitter planner;
-    planner << YAML::BeginMap << YAML::Key << "planner" << YAML::Value << scenario.planner
-            << YAML::EndMap;
+    planner << YAML::BeginMap << YAML::Key << "planner" << YAML::Value << tree << YAML::EndMap;
     out << planner.c_str() << "\n";
   }
   std::ofstream file(path, std::ios::binary | std::ios::trunc);

@@ -175,6 +175,22 @@ void RequireRegularFile(const std::string& path, const std::string& key) {
   throw InputError(path, 0, key, "cannot open file");
 }
 
+YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch) {
+  if (!base || !base.IsMap() || !patch.IsMap()) return patch;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& item : base) {
+    const std::string key = item.first.Scalar();
+    if (patch[key].IsDefined()) continue;
+    out.force_insert(item.first, item.second);
+  }
+  for (const auto& item : patch) {
+    const std::string key = item.first.Scalar();
+    const YAML::Node original = base[key];
+    out[key] = original.IsDefined() ? Merged(original, item.second) : item.second;
+  }
+  return out;
+}
+
 int LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
   return mark.line >= 0 ? mark.line + 1 : 0;
@@ -205,7 +221,9 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
   }
 }
 
-YAML::Node LoadYamlFile(const std::string& path) {
+YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlString(ReadYamlText(path), path); }
+
+std::string ReadYamlText(const std::string& path) {
   std::error_code error;
   RequireRegularFile(path);
   if (std::filesystem::file_size(path, error) > kMaxYamlBytes) {
@@ -216,7 +234,7 @@ YAML::Node LoadYamlFile(const std::string& path) {
   if (!in) throw InputError(path, 0, "", "cannot open file");
   std::stringstream text;
   text << in.rdbuf();
-  return LoadYamlString(text.str(), path);
+  return text.str();
 }
 
 bool ParseUint64(const std::string& text, std::uint64_t* value) {

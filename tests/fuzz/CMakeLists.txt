@@ -21,7 +21,7 @@ target_compile_definitions(dgap_fuzz_results PRIVATE DGAP_BUILD_TYPE="fuzz"
 
 foreach(target scenario_yaml world_yaml ros_map arena_json results_jsonl)
   add_executable(${target}_fuzzer ${target}_fuzzer.cpp)
-  target_link_libraries(${target}_fuzzer PRIVATE dgap_sim nlohmann_json::nlohmann_json)
+  target_link_libraries(${target}_fuzzer PRIVATE dgap_sim dgap_yaml nlohmann_json::nlohmann_json)
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(results_jsonl_fuzzer PRIVATE dgap_fuzz_results)

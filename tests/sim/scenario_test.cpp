@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dgap/sim/input_error.hpp"
+#include "dgap/sim/yaml_reader.hpp"
 #include "support/test_paths.hpp"
 
 namespace dgap::sim {
@@ -105,9 +106,46 @@ TEST_F(ScenarioFiles, LoadsEveryField) {
   ASSERT_EQ(s.agents[0].waypoints.size(), 3u);
   EXPECT_EQ(s.agents[0].waypoints[2], Eigen::Vector2d(5.0, 6.0));
   EXPECT_EQ(s.agents[1].waypoints[1], Eigen::Vector2d(-3.0, -4.0));
-  ASSERT_TRUE(s.planner.IsMap());
-  EXPECT_EQ(s.planner["gap"]["min_width"].as<double>(), 0.6);
-  EXPECT_EQ(s.planner["horizon"].as<int>(), 25);
+  const YAML::Node planner = LoadYamlString(s.planner_yaml, path);
+  ASSERT_TRUE(planner.IsMap());
+  EXPECT_EQ(planner["gap"]["min_width"].as<double>(), 0.6);
+  EXPECT_EQ(planner["horizon"].as<int>(), 25);
+}
+
+TEST_F(ScenarioFiles, PlannerLayerParsesAtTheFilesOwnLinesAndColumns) {
+  // A block between other keys, a comment on the key's line: only the block is in the layer.
+  const std::string block = Write(
+      "world: ../worlds/w.yaml\n"
+      "seed: 7\n"
+      "planner:   # tuned\n"
+      "  dgap:\n"
+      "    robot: {inf_ratio: 1.5}\n"
+      "  mpc: {horizon: 25}\n"
+      "robot: {start: [0, 0], goal: [1, 1]}\n");
+  const Scenario s = LoadScenario(block);
+  const YAML::Node p = LoadYamlString(s.planner_yaml, block);
+  EXPECT_EQ(p.size(), 2u);
+  EXPECT_EQ(LineOfKey(p, "dgap"), 4);
+  EXPECT_EQ(LineOfKey(p, "mpc"), 6);
+  EXPECT_EQ(LineOfKey(p["dgap"]["robot"], "inf_ratio"), 5);
+  EXPECT_EQ(p["dgap"]["robot"]["inf_ratio"].Mark().column, 23);
+
+  // A flow mapping on the key's line.
+  const Scenario f =
+      LoadScenario(Write("world: ../worlds/w.yaml\nseed: 7\nrobot: {start: [0, 0], goal: [1, 1]}\n"
+                         "planner: {mpc: {horizon: 25}}\n"));
+  const YAML::Node fp = LoadYamlString(f.planner_yaml, "f");
+  EXPECT_EQ(fp["mpc"]["horizon"].as<int>(), 25);
+  EXPECT_EQ(LineOf(fp), 4);
+  EXPECT_EQ(fp.Mark().column, 9);
+
+  // A flow-style top level: the block is re-emitted on its own line.
+  const Scenario t = LoadScenario(
+      Write("{world: ../worlds/w.yaml, seed: 7, robot: {start: [0, 0], goal: [1, 1]},\n"
+            " planner: {mpc: {horizon: 25}}}\n"));
+  const YAML::Node tp = LoadYamlString(t.planner_yaml, "t");
+  EXPECT_EQ(tp["mpc"]["horizon"].as<int>(), 25);
+  EXPECT_EQ(LineOfKey(tp, "mpc"), 2);
 }
 
 TEST_F(ScenarioFiles, OptionalKeysTakeDefaults) {
@@ -118,7 +156,7 @@ TEST_F(ScenarioFiles, OptionalKeysTakeDefaults) {
   EXPECT_EQ(s.timeout, 300.0);
   EXPECT_EQ(s.start_yaw, 0.0);
   EXPECT_TRUE(s.agents.empty());
-  EXPECT_FALSE(s.planner && !s.planner.IsNull());
+  EXPECT_TRUE(s.planner_yaml.empty());
 }
 
 TEST_F(ScenarioFiles, RoundTripIsExact) {
@@ -133,7 +171,7 @@ TEST_F(ScenarioFiles, RoundTripIsExact) {
   s.goal_yaw = 1e-17;
   s.agents.push_back(AgentSpec{{{0.3, 0.7}, {987654.3210987654, -5e-324}}});  // |x| ≤ 1e6 m
   s.agents.push_back(AgentSpec{{{std::nextafter(1.0, 2.0), 0.0}, {-0.0, 4.0}, {9.0, 9.5}}});
-  s.planner = YAML::Load("{mpc: {horizon: 25, weight: 0.1}, label: \"007\"}");
+  s.planner_yaml = "{mpc: {horizon: 25, weight: 0.1}, label: \"007\"}";
 
   const std::string out = dir_ + "/out/sub/rt.yaml";
   fs::create_directories(fs::path(out).parent_path());
@@ -159,8 +197,9 @@ TEST_F(ScenarioFiles, RoundTripIsExact) {
           << "agent " << i << " waypoint " << j;
     }
   }
-  EXPECT_EQ(YAML::Dump(r.planner), YAML::Dump(s.planner));
-  EXPECT_EQ(r.planner["label"].as<std::string>(), "007");
+  const YAML::Node written = LoadYamlString(r.planner_yaml, out);
+  EXPECT_EQ(YAML::Dump(written), YAML::Dump(YAML::Load(s.planner_yaml)));
+  EXPECT_EQ(written["label"].as<std::string>(), "007");
 
   const std::string again = dir_ + "/out/sub/rt2.yaml";
   WriteScenario(r, again);

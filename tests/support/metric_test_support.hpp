@@ -93,7 +93,13 @@ inline nlohmann::json RunMetric(const std::string& name, const Trajectory& t,
       metric->AfterStep(s);
     }
   }
-  metric->Finish(end);
+  // The episode loop's own sum: Σ |Δp| over the steps.
+  EpisodeEnd with_length = end;
+  with_length.path_length = 0.0;
+  for (std::size_t k = 1; k < t.instants.size(); ++k) {
+    with_length.path_length += (t.instants[k].robot.p_W - t.instants[k - 1].robot.p_W).norm();
+  }
+  metric->Finish(with_length);
   metric->Write(&out);
   return out;
 }

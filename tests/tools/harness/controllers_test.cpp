@@ -22,7 +22,7 @@ namespace {
 sim::Scenario WithOverrides(const std::string& yaml) {
   sim::Scenario scenario;
   scenario.source = "scenario.yaml";
-  if (!yaml.empty()) scenario.planner = sim::LoadYamlString(yaml, "scenario.yaml");
+  if (!yaml.empty()) scenario.planner_yaml = yaml;
   return scenario;
 }
 

@@ -25,7 +25,7 @@ using ::testing::StartsWith;
 sim::Scenario ScenarioWith(const std::string& planner_yaml) {
   sim::Scenario scenario;
   scenario.source = "scenario.yaml";
-  if (!planner_yaml.empty()) scenario.planner = sim::LoadYamlString(planner_yaml, "scenario.yaml");
+  if (!planner_yaml.empty()) scenario.planner_yaml = planner_yaml;
   return scenario;
 }
 
@@ -88,7 +88,7 @@ TEST(OverridesTest, ApplyMergesIntoTheScenarioTreeAndReadsSimAndEpisode) {
   o.Set("sim.pedestrians.body=legs");
   o.Set("episode.goal_radius=0.5");
   sim::Scenario scenario = ScenarioWith("dgap: {robot: {max_vel_x: 0.7}}\nmpc: {q_position: 2}\n");
-  const YAML::Node original = scenario.planner;
+  const std::string original = scenario.planner_yaml;
   sim::SimConfig sim_config;
   EpisodeConfig config;
   o.Apply(&scenario, &sim_config, &config);
@@ -97,12 +97,14 @@ TEST(OverridesTest, ApplyMergesIntoTheScenarioTreeAndReadsSimAndEpisode) {
   EXPECT_EQ(config.goal_radius, 0.5);
   EXPECT_EQ(sim_config.laser.beams, sim::SimConfig{}.laser.beams);
   DgapControllerConfig dgap = DefaultDgapConfig(sim_config);
-  ApplyOverrides(scenario.planner, scenario.source, &dgap);
+  ApplyOverrides(PlannerOverrides(scenario), scenario.source, &dgap);
   EXPECT_EQ(dgap.planner.robot.inf_ratio, 1.5);
   EXPECT_EQ(dgap.planner.robot.max_vel_x, 0.7);  // the scenario's own keys stay
   EXPECT_EQ(dgap.mpc.q_position, 2.0);
-  // The scenario file's tree itself is not written through.
-  EXPECT_FALSE(original["dgap"]["robot"]["inf_ratio"].IsDefined());
+  // The scenario file's layer itself is kept; the overrides are a layer of their own.
+  EXPECT_EQ(scenario.planner_yaml, original);
+  EXPECT_EQ(scenario.planner_overrides.size(), 1u);
+  EXPECT_FALSE(sim::LoadYamlString(original, "s")["dgap"]["robot"]["inf_ratio"].IsDefined());
 }
 
 TEST(OverridesTest, EveryFieldTheRecordShowsIsAnOverridableKeyAndBack) {
@@ -139,11 +141,12 @@ TEST(OverridesTest, EveryFieldTheRecordShowsIsAnOverridableKeyAndBack) {
 TEST(OverridesTest, NoOverridesLeaveEverythingAsItWas) {
   const Overrides o;
   sim::Scenario scenario = ScenarioWith("dgap: {robot: {max_vel_x: 0.7}}\n");
-  const std::string before = YAML::Dump(scenario.planner);
+  const std::string before = scenario.planner_yaml;
   sim::SimConfig sim_config;
   EpisodeConfig config;
   o.Apply(&scenario, &sim_config, &config);
-  EXPECT_EQ(YAML::Dump(scenario.planner), before);
+  EXPECT_EQ(scenario.planner_yaml, before);
+  EXPECT_TRUE(scenario.planner_overrides.empty());
   EXPECT_EQ(RunConfigWith(o), DefaultRunConfig());
 }
 
@@ -179,6 +182,15 @@ TEST(OverridesTest, BadValuesAreRejectedByThePlannersReadersNamingTheSetOption) 
     o.Set(c.set);
     EXPECT_THAT(RunError(o, c.planner), StartsWith(c.message)) << c.set;
   }
+}
+
+TEST(OverridesTest, ScenarioKeysKeepTheirLinesBesideSetOptions) {
+  // A bad key of the scenario file and a bad --set in one run: both listed, each at its origin.
+  Overrides o;
+  o.Set("dgap.robot.max_vel_x=-2");
+  const std::string error = RunError(o, "dgap", "dgap:\n  robot:\n    inf_ratio: -1\n");
+  EXPECT_THAT(error, HasSubstr("scenario.yaml:3: planner.dgap.robot.inf_ratio: must be > 0"));
+  EXPECT_THAT(error, HasSubstr("--set dgap.robot.max_vel_x=-2: dgap.robot.max_vel_x: must be"));
 }
 
 TEST(OverridesTest, MalformedSetOptionsNameTheOption) {

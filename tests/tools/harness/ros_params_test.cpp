@@ -51,7 +51,7 @@ TEST(RosParamsTest, EveryMappedNameReachesOurConfigAndUnknownNamesWarnOnce) {
   EpisodeConfig config;
   o.Apply(&scenario, &sim_config, &config);
   DgapControllerConfig c = DefaultDgapConfig(sim_config);
-  ApplyOverrides(scenario.planner, "", &c);
+  ApplyOverrides(PlannerOverrides(scenario), "", &c);
   EXPECT_EQ(c.planner.robot.robot_radius, 0.3);
   EXPECT_EQ(c.planner.robot.inf_ratio, 1.5);
   EXPECT_EQ(c.planner.robot.max_vel_x, 0.8);

@@ -72,8 +72,20 @@ int KeyPathLine(const YAML::Node& map, const std::string& key_path, int line) {
 
 }  // namespace
 
+YAML::Node PlannerOverrides(const sim::Scenario& scenario) {
+  YAML::Node tree;
+  if (!scenario.planner_yaml.empty()) {
+    tree = sim::LoadYamlString(scenario.planner_yaml, scenario.source);
+  }
+  for (const std::string& layer : scenario.planner_overrides) {
+    tree.reset(sim::Merged(tree, sim::LoadYamlString(layer, "overrides")));
+  }
+  return tree;
+}
+
 int PlannerKeyLine(const sim::Scenario& scenario, const std::string& key_path) {
-  const YAML::Node& planner = scenario.planner;
+  if (scenario.planner_yaml.empty()) return 0;  // lines are the file's only
+  const YAML::Node planner = sim::LoadYamlString(scenario.planner_yaml, scenario.source);
   if (!planner || !planner.IsMap()) return 0;
   return KeyPathLine(planner, key_path, sim::LineOf(planner));
 }
@@ -88,8 +100,8 @@ namespace {
 /// Every top-level section of the scenario's `planner:` must be one some planner reads: a
 /// scenario may tune several planners, and a misspelt section is an error for all of them.
 void CheckPlannerSections(const sim::Scenario& scenario) {
-  if (!scenario.planner || scenario.planner.IsNull()) return;
-  sim::YamlMap root(scenario.planner, scenario.source, "planner");
+  if (scenario.planner_yaml.empty() && scenario.planner_overrides.empty()) return;
+  sim::YamlMap root(PlannerOverrides(scenario), scenario.source, "planner");
   for (const std::string& section : PlannerSections()) {
     if (root.Has(section)) root.Node(section);
   }

@@ -117,6 +117,7 @@ EpisodeMetrics::EpisodeMetrics(const sim::World& world, const EpisodeConfig& con
   result_->samples.reserve(static_cast<std::size_t>(max_samples));
   result_->pedestrian_tracks.reserve(static_cast<std::size_t>(max_samples) *
                                      world.pedestrians().size());
+  last_p_W_ = world.robot().p_W;
   StepState initial = StateOf(world);
   initial.sample = true;
   for (const auto& m : metrics_) m->Begin(initial);
@@ -151,6 +152,8 @@ void EpisodeMetrics::AfterStep(const sim::World& world) {
   for (const sim::ContactEvent& c : world.contact_events()) {
     result_->collision_events.push_back(ToCollisionEvent(c));
   }
+  path_length_ += (world.robot().p_W - last_p_W_).norm();
+  last_p_W_ = world.robot().p_W;
   const StepState state = StateOf(world);
   for (const auto& m : metrics_) m->AfterStep(state);
 }
@@ -177,6 +180,7 @@ void EpisodeMetrics::Finish(const sim::World& world) {
                        .time_to_goal = r.time_to_goal,
                        .duration = r.duration,
                        .global_path_length = Length(r.global_path),
+                       .path_length = path_length_,
                        .max_speed = world.config().robot.max_speed};
   for (const auto& m : metrics_) {
     m->Finish(end);

@@ -5,6 +5,7 @@
 #include <string>
 #include <type_traits>
 
+#include "dgap/tools/controllers.hpp"
 #include "dgap/tools/overrides.hpp"
 #include "dgap/tools/provenance.hpp"
 
@@ -60,8 +61,8 @@ nlohmann::json MakeEpisodeRecord(const sim::Scenario& scenario, const std::strin
   nlohmann::json effective = {{"sim", ToJson(sim_config)},
                               {"episode", ToJson(config, result.rates)}};
   if (!overrides.empty()) effective["overrides"] = overrides.ToJson();
-  if (scenario.planner && !scenario.planner.IsNull()) {
-    effective["planner_overrides"] = YAML::Dump(scenario.planner);
+  if (!scenario.planner_yaml.empty() || !scenario.planner_overrides.empty()) {
+    effective["planner_overrides"] = YAML::Dump(PlannerOverrides(scenario));
   }
   if (!result.controller_config.is_null()) effective["controller"] = result.controller_config;
   nlohmann::json record = {

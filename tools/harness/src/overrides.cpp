@@ -70,24 +70,6 @@ void Flatten(const YAML::Node& node, const std::string& path, const std::string&
   }
 }
 
-/// `base` with `patch` merged in: mappings merge key by key, anything else is replaced. Nodes
-/// of `base` outside the patched keys are shared, so they keep their source lines.
-YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch) {
-  if (!base || !base.IsMap() || !patch.IsMap()) return patch;
-  YAML::Node out(YAML::NodeType::Map);
-  for (const auto& item : base) {
-    const std::string key = item.first.Scalar();
-    if (patch[key].IsDefined()) continue;
-    out.force_insert(item.first, item.second);
-  }
-  for (const auto& item : patch) {
-    const std::string key = item.first.Scalar();
-    const YAML::Node original = base[key];
-    out[key] = original.IsDefined() ? Merged(original, item.second) : item.second;
-  }
-  return out;
-}
-
 /// Reads the mapping `tree[section]`, when present, into `config` (the strict section reader).
 template <class Config>
 void ReadOverrideSection(const YAML::Node& tree, const char* section, Config* config) {
@@ -147,13 +129,15 @@ YAML::Node Overrides::Tree() const {
   YAML::Node tree(YAML::NodeType::Map);
   for (const OverrideEntry& e : entries_) {
     const std::vector<std::string> parts = SplitPath(e.path);
-    YAML::Node patch = e.value;
+    // A clone: entries may share one value (a ROS name mapped onto two keys), and a shared
+    // node would be dumped as an alias, which the layer's strict reader rejects.
+    YAML::Node patch = YAML::Clone(e.value);
     for (std::size_t i = parts.size(); i-- > 0;) {
       YAML::Node parent(YAML::NodeType::Map);
       parent[parts[i]] = patch;
       patch.reset(parent);  // rebinds; operator= would write through to e.value
     }
-    tree.reset(Merged(tree, patch));
+    tree.reset(sim::Merged(tree, patch));
   }
   return tree;
 }
@@ -214,10 +198,7 @@ void Overrides::Apply(sim::Scenario* scenario, sim::SimConfig* sim_config,
     Append(Prefixed(kEpisodeSection, Validate(*config, sim_config->physics_dt)), &violations);
     ThrowIfViolated(violations, "", "", [](const std::string&) { return 0; });
     if (planner.size() > 0) {
-      // reset() rebinds: operator= would write into the node the scenario file shares.
-      scenario->planner.reset((scenario->planner && !scenario->planner.IsNull())
-                                  ? Merged(scenario->planner, planner)
-                                  : planner);
+      scenario->planner_overrides.push_back(YAML::Dump(planner));
     }
   });
 }

@@ -5,8 +5,6 @@
 // their waypoints, the root seed and the timeout. Loaded from our YAML scenario files or
 // imported from Arena-Rosnav JSON scenarios with a ROS map.
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
@@ -34,7 +32,13 @@ struct Scenario {
   std::vector<AgentSpec> agents;    ///< pedestrians
   std::uint64_t seed{0};            ///< root seed of the episode
   double timeout{300.0};            ///< episode time limit [s]
-  YAML::Node planner;               ///< planner overrides, passed through untouched (may be null)
+  /// The file's `planner:` mapping as YAML text, for the tools that read it (the simulator
+  /// never does): the file's text with every line outside the block emptied and the key
+  /// blanked, so a parse of it names the file's own lines and columns. "" when there is none.
+  std::string planner_yaml;
+  /// Planner overrides the tools add (`--set`, `--config`), YAML mapping texts merged over
+  /// planner_yaml in order (sim::Merged).
+  std::vector<std::string> planner_overrides;
   /// 1-based source line of each point's key path ("robot.start", "agents[2].waypoints[1]"),
   /// for geometry errors found once the world is loaded; absent when unknown.
   std::map<std::string, int> lines;

@@ -20,6 +20,10 @@ namespace dgap::sim {
 /// Parses a YAML file; throws InputError when it is missing or malformed.
 YAML::Node LoadYamlFile(const std::string& path);
 
+/// The text of a YAML file, checked as LoadYamlFile checks it (a regular file within the size
+/// limit); throws InputError.
+std::string ReadYamlText(const std::string& path);
+
 /// Parses YAML text (for inline test fixtures); `name` stands in for the file name.
 YAML::Node LoadYamlString(const std::string& text, const std::string& name);
 
@@ -69,6 +73,10 @@ class YamlMap {
   std::string path_;
   std::set<std::string> read_;
 };
+
+/// `base` with `patch` merged in: mappings merge key by key, anything else is replaced. Nodes
+/// of `base` outside the patched keys are shared, so they keep their source lines.
+YAML::Node Merged(const YAML::Node& base, const YAML::Node& patch);
 
 /// Converts one scalar/sequence node; `what` is the key path for messages.
 double ReadDouble(const YAML::Node& node, const std::string& file, const std::string& key);

@@ -102,7 +102,7 @@ TEST(DgapControllerTest, FinalApproachReachesAGoalInFrontOfAWall) {
 TEST(DgapControllerTest, FillsCountersTimingsAndConfig) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/hospital/hospital_00.yaml"));
   s.timeout = 10.0;
-  s.planner = sim::LoadYamlString("controller: {mpc_every: 2}\n", "overrides");
+  s.planner_yaml = "controller: {mpc_every: 2}\n";
   const DgapRun run = RunDgap(sim::LoadWorld(s.world), s);
   const EpisodeResult& r = run.result;
   EXPECT_EQ(run.nonfinite, 0);
@@ -164,10 +164,10 @@ TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
                               "overrides", &config),
                sim::InputError);
   sim::Scenario bad;
-  bad.planner = sim::LoadYamlString("projection: {r_zero: 0.1}\n", "overrides");
+  bad.planner_yaml = "projection: {r_zero: 0.1}\n";
   EXPECT_THROW(MakeController("dgap", bad, sim::SimConfig{}), sim::InputError);
   for (const char* rate : {"controller: {mpc_every: 0}\n", "controller: {mpc_every: 6}\n"}) {
-    bad.planner = sim::LoadYamlString(rate, "overrides");
+    bad.planner_yaml = rate;
     EXPECT_THROW(MakeController("dgap", bad, sim::SimConfig{}), sim::InputError) << rate;
   }
 }
@@ -175,8 +175,7 @@ TEST(DgapControllerTest, OverridesAreAppliedAndUnknownKeysRejected) {
 TEST(DgapControllerTest, ViolationsNameTheirFullKeyPath) {
   sim::Scenario bad;
   bad.source = "bad.yaml";
-  bad.planner = sim::LoadYamlString("projection: {r_zero: -1}\ndgap: {robot: {robot_radius: -1}}\n",
-                                    "bad.yaml");
+  bad.planner_yaml = "projection: {r_zero: -1}\ndgap: {robot: {robot_radius: -1}}\n";
   try {
     MakeController("dgap", bad, sim::SimConfig{});
     FAIL() << "no InputError";

@@ -61,7 +61,7 @@ TEST(DwaControllerTest, GoesAroundABlockInACorridor) {
 TEST(DwaControllerTest, ReportsEffectiveConfigAndStatusCounts) {
   sim::Scenario s = sim::LoadScenario(test::SourcePath("scenarios/hospital/hospital_00.yaml"));
   s.timeout = 5.0;
-  s.planner = sim::LoadYamlString("dwa: {sim_time: 1.2, vx_samples: 7}\n", "overrides");
+  s.planner_yaml = "dwa: {sim_time: 1.2, vx_samples: 7}\n";
   const EpisodeResult r = RunDwa(sim::LoadWorld(s.world), s);
   EXPECT_DOUBLE_EQ(r.controller_config["dwa"]["sim_time"].get<double>(), 1.2);
   EXPECT_EQ(r.controller_config["dwa"]["vx_samples"].get<int>(), 7);
@@ -96,7 +96,7 @@ TEST(DwaControllerTest, OverridesAreStrictInsideTheDwaSectionOnly) {
       ApplyDwaOverrides(sim::LoadYamlString("dwa: {vx_samples: many}\n", "o"), "o", &config),
       sim::InputError);
   sim::Scenario bad;
-  bad.planner = sim::LoadYamlString("dwa: {sim_time: -1}\n", "overrides");
+  bad.planner_yaml = "dwa: {sim_time: -1}\n";
   EXPECT_THROW(MakeController("dwa", bad, sim::SimConfig{}), sim::InputError);
 }
 

@@ -32,7 +32,7 @@ TEST(MpcLocalControllerTest, ReportsStatusCountsSolvesTimingsAndConfig) {
 TEST(MpcLocalControllerTest, SolverFailureIsCountedAndBrakes) {
   sim::Scenario s = test::EmptyRoomScenario();
   s.timeout = 3.0;
-  s.planner = sim::LoadYamlString("mpc_local: {max_iter: 0, active_set_changes: 0}\n", "overrides");
+  s.planner_yaml = "mpc_local: {max_iter: 0, active_set_changes: 0}\n";
   const EpisodeRun run = test::RunController("mpc", sim::LoadWorld(s.world), s);
   EXPECT_EQ(run.result.counters.at("mpc_local_status.max_iter"), run.result.plan_calls);
   EXPECT_EQ(run.result.plan_fallbacks, run.result.plan_calls);

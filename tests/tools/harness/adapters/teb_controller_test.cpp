@@ -51,7 +51,7 @@ TEST(TebControllerTest, ReadsItsOwnSectionOnlyAndStrictly) {
   EXPECT_NE(wrong_type.find("planner.teb.dt_ref: expected a number"), std::string::npos)
       << wrong_type;
   sim::Scenario invalid;
-  invalid.planner = sim::LoadYamlString("teb: {dt_ref: -1.0}\n", "overrides");
+  invalid.planner_yaml = "teb: {dt_ref: -1.0}\n";
   const std::string violation =
       test::InputErrorOf([&] { MakeController("teb", invalid, sim::SimConfig{}); });
   EXPECT_NE(violation.find("planner.teb.dt_ref: must be > 0"), std::string::npos) << violation;

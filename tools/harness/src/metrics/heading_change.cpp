@@ -24,15 +24,11 @@ class HeadingChange final : public Metric {
  public:
   explicit HeadingChange(double stall_speed) : stall_speed_(stall_speed) {}
   std::span<const MetricField> fields() const override { return kFields; }
-  void Begin(const StepState& s) override {
-    last_p_ = s.robot->p_W;
-    Add(s.robot->v_W);
-  }
+  void Begin(const StepState& s) override { Add(s.robot->v_W); }
   void AfterStep(const StepState& s) override {
-    length_ += (s.robot->p_W - last_p_).norm();
-    last_p_ = s.robot->p_W;
     if (s.sample) Add(s.robot->v_W);
   }
+  void Finish(const EpisodeEnd& end) override { length_ = end.path_length; }
   void Write(nlohmann::json* record) const override {
     (*record)["heading_change"] = total_;
     (*record)["heading_change_per_metre"] = ShareOrNull(total_, length_);
@@ -48,7 +44,6 @@ class HeadingChange final : public Metric {
   }
 
   double stall_speed_;
-  Eigen::Vector2d last_p_{0.0, 0.0};
   double length_{0.0};
   double total_{0.0};
   double last_heading_{0.0};

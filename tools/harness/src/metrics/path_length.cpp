@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// path_length and mean_speed: the robot's travelled distance, integrated every physics step.
+// path_length and mean_speed: the robot's travelled distance (EpisodeEnd::path_length, summed
+// over physics steps by the episode loop).
 #include "metric_factories.hpp"
 
 namespace dgap::tools::metrics {
@@ -15,19 +16,16 @@ constexpr MetricField kFields[] = {
 class PathLength final : public Metric {
  public:
   std::span<const MetricField> fields() const override { return kFields; }
-  void Begin(const StepState& s) override { last_ = s.robot->p_W; }
-  void AfterStep(const StepState& s) override {
-    length_ += (s.robot->p_W - last_).norm();
-    last_ = s.robot->p_W;
+  void Finish(const EpisodeEnd& end) override {
+    length_ = end.path_length;
+    duration_ = end.duration;
   }
-  void Finish(const EpisodeEnd& end) override { duration_ = end.duration; }
   void Write(nlohmann::json* record) const override {
     (*record)["path_length"] = length_;
     (*record)["mean_speed"] = duration_ > 0.0 ? length_ / duration_ : 0.0;
   }
 
  private:
-  Eigen::Vector2d last_{0.0, 0.0};
   double length_{0.0};
   double duration_{0.0};
 };

@@ -15,21 +15,14 @@ constexpr MetricField kFields[] = {
 class Spl final : public Metric {
  public:
   std::span<const MetricField> fields() const override { return kFields; }
-  void Begin(const StepState& s) override { last_ = s.robot->p_W; }
-  void AfterStep(const StepState& s) override {
-    length_ += (s.robot->p_W - last_).norm();
-    last_ = s.robot->p_W;
-  }
   void Finish(const EpisodeEnd& end) override {
     const double best = end.global_path_length;
-    const double longer = std::max(length_, best);
+    const double longer = std::max(end.path_length, best);
     value_ = !end.success ? 0.0 : longer > 0.0 ? best / longer : 1.0;
   }
   void Write(nlohmann::json* record) const override { (*record)["spl"] = value_; }
 
  private:
-  Eigen::Vector2d last_{0.0, 0.0};
-  double length_{0.0};
   double value_{0.0};
 };
 

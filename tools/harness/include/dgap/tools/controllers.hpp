@@ -47,6 +47,11 @@ void CheckPlannerOverrides(const sim::Scenario& scenario, const sim::SimConfig& 
 std::unique_ptr<Controller> MakeController(const std::string& name, const sim::Scenario& scenario,
                                            const sim::SimConfig& sim_config);
 
+/// The scenario's planner overrides: its file's block with the tools' overrides merged over it
+/// (a null node when there are none); keys from the file keep its lines.
+/// @throws InputError naming the scenario file.
+YAML::Node PlannerOverrides(const sim::Scenario& scenario);
+
 /// The line of `key_path` ("dgap.robot.inf_ratio", below `planner:`) in the scenario file: the
 /// deepest of its keys the scenario writes, the `planner:` line when it writes none of them.
 int PlannerKeyLine(const sim::Scenario& scenario, const std::string& key_path);
@@ -58,7 +63,7 @@ void ThrowIfPlannerViolated(const sim::Scenario& scenario, const Violations& vio
 /// its Validate (keys below `planner:`, "dwa.sim_time"). @throws InputError.
 template <class Config, class ApplyFn>
 Config ReadPlannerConfig(const sim::Scenario& scenario, Config config, ApplyFn&& apply) {
-  apply(scenario.planner, scenario.source, &config);
+  apply(PlannerOverrides(scenario), scenario.source, &config);
   ThrowIfPlannerViolated(scenario, Validate(config));
   return config;
 }
@@ -67,7 +72,7 @@ Config ReadPlannerConfig(const sim::Scenario& scenario, Config config, ApplyFn&&
 /// below the section): `config` with that section read and validated. @throws InputError.
 template <class Config>
 Config ReadBaselineConfig(const sim::Scenario& scenario, Config config, const char* section) {
-  ReadPlannerSection(scenario.planner, scenario.source, section, &config);
+  ReadPlannerSection(PlannerOverrides(scenario), scenario.source, section, &config);
   ThrowIfPlannerViolated(scenario, Prefixed(section, Validate(config)));
   return config;
 }

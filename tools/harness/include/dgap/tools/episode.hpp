@@ -152,6 +152,8 @@ class EpisodeMetrics {
   EpisodeResult* result_;
   std::vector<std::unique_ptr<Metric>> metrics_;
   Eigen::Vector2d goal_;
+  Eigen::Vector2d last_p_W_{0.0, 0.0};  ///< the robot at the previous physics step [m]
+  double path_length_{0.0};             ///< Σ |Δp| over physics steps so far [m]
   int sample_every_{1};
   std::uint64_t hash_{0};
 };

@@ -96,6 +96,7 @@ struct EpisodeEnd {
   double time_to_goal{0.0};        ///< [s], valid when reached_goal
   double duration{0.0};            ///< [s]
   double global_path_length{0.0};  ///< the A* global path, start to goal [m]
+  double path_length{0.0};         ///< distance the robot centre travelled, Σ over steps [m]
   double max_speed{0.0};           ///< the robot's speed limit [m/s]
 };
 
@@ -106,7 +107,7 @@ class Metric {
   virtual std::span<const MetricField> fields() const = 0;
   /// The initial state, before the first step.
   virtual void Begin(const StepState& /*state*/) {}
-  virtual void AfterStep(const StepState& state) = 0;
+  virtual void AfterStep(const StepState& /*state*/) {}
   virtual void Finish(const EpisodeEnd& /*end*/) {}
   /// Sets record[field.name] for each of fields(); null where undefined (never inf or NaN).
   virtual void Write(nlohmann::json* record) const = 0;
