@@ -48,6 +48,7 @@ Violations Validate(const PlannerConfig& c) {
   check.Positive("robot.robot_radius", c.robot.robot_radius);
   check.Positive("robot.inf_ratio", c.robot.inf_ratio);
   check.Positive("robot.max_vel_x", c.robot.max_vel_x);
+  check.NonNegative("robot.max_vel_theta", c.robot.max_vel_theta);
   check.Positive("scan.max_beams", c.scan.max_beams);
   check.Positive("scan.full_circle_tolerance", c.scan.full_circle_tolerance);
   check.Positive("detection.max_gaps", c.detection.max_gaps);

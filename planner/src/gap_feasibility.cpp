@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dgap/angles.hpp"
+#include "dgap/look_ahead.hpp"
 
 namespace dgap {
 
@@ -76,7 +77,10 @@ GapFeasibility CheckFeasibility(const PlannerConfig& config, const ManipulatedGa
     f.reject = RejectReason::kKinematicallyInfeasible;
     return f;
   }
-  if (life.end == GapEnd::kClosed && f.intercept.time > life.lifespan) {
+  // A unicycle turns toward the pursuit heading (R's x axis is its heading) before it gets
+  // there; 0 for a holonomic robot.
+  const double turn = TurnTime(0.0, f.intercept.heading, config.robot.max_vel_theta);
+  if (life.end == GapEnd::kClosed && f.intercept.time + turn > life.lifespan) {
     f.reject = RejectReason::kClosesBeforeIntercept;
     return f;
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dgap/look_ahead.hpp"
 #include "require_field.hpp"
 
 namespace dgap {
@@ -53,16 +54,32 @@ Violations Validate(const NavigatorConfig& config) {
           config.recovery_stuck_radius);
   require(config.recovery_backout_time > 0.0, "recovery_backout_time", "> 0",
           config.recovery_backout_time);
+  require(std::isfinite(config.min_vel_x) && config.min_vel_x <= 0.0, "min_vel_x", "<= 0",
+          config.min_vel_x);
   require(config.max_scan_points > 0, "max_scan_points", "> 0", config.max_scan_points);
   require(config.max_timing_samples > 0, "max_timing_samples", "> 0", config.max_timing_samples);
   Append(Prefixed("controller", std::move(own)), &errors);
   return errors;
 }
 
+namespace {
+
+/// The clearance the MPC's barriers scale: r_infl about the robot centre; for a unicycle's
+/// look-ahead point, r + l, the disc about it that holds the body (look_ahead.hpp).
+double ControlledRadius(const PlannerConfig& c) {
+  const double r_infl = InflatedRadius(c);
+  return c.robot.max_vel_theta > 0.0 ? c.robot.robot_radius + r_infl : r_infl;
+}
+
+/// Direction samples of the look-ahead reference: positions this far apart in time [s].
+constexpr double kDirectionStep = 0.1;
+
+}  // namespace
+
 Navigator::Navigator(const NavigatorConfig& config)
     : config_(config),
       planner_(config.planner),
-      solver_(config.mpc, InflatedRadius(config.planner)) {
+      solver_(config.mpc, ControlledRadius(config.planner)) {
   ThrowIfInvalid("navigator", Validate(config_));
   const auto points = static_cast<std::size_t>(config_.max_scan_points);
   points_W_.reserve(points);
@@ -301,6 +318,20 @@ Eigen::Vector2d Navigator::TrajectoryPositionAt(double time) const {
   return traj.back().p;
 }
 
+Eigen::Vector2d Navigator::ReferenceAt(double time, double yaw) const {
+  const Eigen::Vector2d p = TrajectoryPositionAt(time);
+  if (!unicycle()) return p;
+  const Eigen::Vector2d ahead = TrajectoryPositionAt(time + kDirectionStep) - p;
+  const double n = ahead.norm();
+  const Eigen::Vector2d dir =
+      n > 1e-6 ? Eigen::Vector2d(ahead / n) : Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  return p + look_ahead_distance() * dir;
+}
+
+double Navigator::look_ahead_distance() const {
+  return unicycle() ? InflatedRadius(config_.planner) : 0.0;
+}
+
 Eigen::Vector2d Navigator::HeldCommand(double time, double dt_control) const {
   if (!solve_ok_) return solve_fallback_;
   // One control period ahead on the first stage, as the MPC's own v_cmd = v_0 + a_0·Δt.
@@ -316,7 +347,7 @@ Eigen::Vector2d Navigator::TrackTrajectory(const NavigatorInput& in, double dt_c
   }
   p_des_F_.clear();
   for (int k = 1; k <= config_.mpc.horizon_steps; ++k) {
-    p_des_F_.push_back(TrajectoryPositionAt(in.time + k * config_.mpc.dt) - in.p_W);
+    p_des_F_.push_back(ReferenceAt(in.time + k * config_.mpc.dt, in.yaw) - in.p_W);
   }
   mpc::MpcInputs inputs;
   inputs.x0 << 0.0, 0.0, in.v_W.x(), in.v_W.y();
@@ -353,6 +384,23 @@ Eigen::Vector2d Navigator::TrackTrajectory(const NavigatorInput& in, double dt_c
 }
 
 Eigen::Vector2d Navigator::Control(const NavigatorInput& in) {
+  if (!unicycle()) return ControlPoint(in);
+  const double l = look_ahead_distance();
+  const Eigen::Vector2d h(std::cos(in.yaw), std::sin(in.yaw));
+  const LookAheadPoint point = LookAheadOf(in.p_W, in.yaw, in.v_W.dot(h), in.yaw_rate, l);
+  NavigatorInput at_point = in;
+  at_point.p_W = point.p;
+  at_point.v_W = point.v;
+  const Eigen::Vector2d u = ControlPoint(at_point);
+  const UnicycleLimits limits{config_.planner.robot.max_vel_x, config_.min_vel_x,
+                              config_.planner.robot.max_vel_theta};
+  const UnicycleCommand c = FeedbackLinearise(u, in.yaw, l, limits);
+  if (c.v == 0.0 && c.w != 0.0 && h.dot(u) < 0.0) ++stats_.turn_in_place_commands;
+  yaw_rate_cmd_ = c.w;
+  return c.v * h;
+}
+
+Eigen::Vector2d Navigator::ControlPoint(const NavigatorInput& in) {
   const double measured = in.time - last_control_time_;
   const double dt_control =
       last_control_time_ >= 0.0 && measured > 0.0 ? measured : config_.control_period;

@@ -282,7 +282,11 @@ void Planner::GeneratePathFollowing(std::span<const Eigen::Vector2d> path_O, con
   if (!done && s_last > 0.0 && out->back().p != last) push(last, s_last);
 }
 
-SpeedLimit Planner::BoxLimit() const {
+SpeedLimit Planner::RobotSpeedLimit() const {
+  // A unicycle's look-ahead point is limited on the norm (its speed along the heading).
+  if (config_.robot.max_vel_theta > 0.0) {
+    return SpeedLimit{SpeedLimitShape::kNorm, config_.robot.max_vel_x, 0.0};
+  }
   // The robot's limit is per axis of the odometry frame (W), whose x axis lies at −yaw in R.
   return SpeedLimit{SpeedLimitShape::kBox, config_.robot.max_vel_x, -ego_.yaw_OR};
 }
@@ -321,7 +325,7 @@ void Planner::PlanGaps(const Eigen::Vector2d& goal_R, bool goal_visible) {
   }
   lap(&timings_.manipulate);
   feasible_ids_.clear();
-  const SpeedLimit limit = BoxLimit();
+  const SpeedLimit limit = RobotSpeedLimit();
   for (std::size_t i = 0; i < n; ++i) {
     GapPlan& gp = gap_plans_[i];
     gp.feasibility = CheckFeasibility(config_, gp.manipulated, gp.life, &scan_, limit);

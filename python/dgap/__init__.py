@@ -44,7 +44,7 @@ if not os.environ.get("DGAP_DATA_DIR") and _find_data_dir():
     os.environ["DGAP_DATA_DIR"] = _find_data_dir()
 
 __all__ = ["Env", "VecEnv", "Planner", "run_episode", "load_results", "metrics", "rlca_reward",
-           "planners", "PLANNER_SECTIONS", "LIMITS", "ArgumentError"]
+           "planners", "PLANNER_SECTIONS", "ROBOTS", "LIMITS", "ArgumentError"]
 
 
 def planners():
@@ -71,6 +71,16 @@ def _split_overrides(overrides):
                        + ", ".join(PLANNER_SECTIONS) + ")")
         check.section_dict(name, value)
     return timeout, (json.dumps(overrides, allow_nan=False) if overrides else "")
+
+
+#: The robot presets (``robot=`` of Env and run_episode, ``--robot`` of the CLI): name →
+#: {"values": sim.robot.* values as YAML text, "source": where they come from}.
+ROBOTS = {p["name"]: {"values": p["values"], "source": p["source"]}
+          for p in _dgap._robot_presets()}
+
+
+def _robot_name(robot):
+    return "" if robot is None else check.text("robot", robot, tuple(ROBOTS))
 
 
 def _map_path(map):
@@ -112,7 +122,7 @@ class Env(_EnvBase):
     """A gymnasium environment over one scenario (``gymnasium.Env``'s API and attributes).
 
     ``Env(scenario, *, map=None, planner=None, seed=None, control_rate=10.0, render_mode=None,
-    allow_long=False, **overrides)``
+    allow_long=False, robot=None, **overrides)``
 
     - ``scenario``: one of our YAML scenario files, or an Arena JSON file together with ``map=``.
     - ``planner``: a built-in planner (``"dgap"``, ``"path"``, ...) whose command ``step(None)``
@@ -123,6 +133,8 @@ class Env(_EnvBase):
     - ``render_mode``: ``None`` or ``"rgb_array"`` (``render()`` returns our renderer's frame,
       a (400, 400, 3) uint8 array of the whole map).
     - ``allow_long``: run a scenario the cost guard refuses (``LIMITS["max_episode_cost"]``).
+    - ``robot``: a robot preset of ``ROBOTS`` (``"turtlebot2"``, ``"jackal"``, ``"rto"``), as
+      ``dgap run --robot``; ``None`` is ``rto``, the holonomic default.
     - ``overrides``: ``timeout=`` in (0, 86 400] [s] (the scenario limit) and planner sections
       as in a scenario's ``planner:`` (``dgap={...}``, ``mpc={...}``, ...); other environment
       options: ``scan_stack=K``, an integer in [1, 64] (observation ``scans``, the last K scans,
@@ -143,7 +155,9 @@ class Env(_EnvBase):
 
     Action (``action_space``): a robot-frame velocity command (v_x, v_y, yaw_rate) [m/s, rad/s]
     within the robot's limits (a 2-vector has yaw rate 0), held for one control period; the
-    simulated robot limits it to its speed and acceleration limits.
+    simulated robot limits it to its speed and acceleration limits. For a differential-drive
+    robot (``robot="turtlebot2"``, ``"jackal"``) the action is (v, ω): forward speed in
+    [min_speed, max_speed] [m/s] and yaw rate in [−max_yaw_rate, max_yaw_rate] [rad/s].
 
     ``terminated`` on success or collision, ``truncated`` on timeout, decided in the episode
     loop's order (timeout → collision → success). ``info`` holds ``time``, ``outcome``
@@ -160,7 +174,7 @@ class Env(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, scenario, *, map=None, planner=None, seed=None, control_rate=10.0,
-                 render_mode=None, allow_long=False, **overrides):
+                 render_mode=None, allow_long=False, robot=None, **overrides):
         scan_stack = check.integer("scan_stack", overrides.pop("scan_stack", 1), 1,
                                    int(LIMITS["scan_stack"]))
         pedestrians = check.flag("pedestrians", overrides.pop("pedestrians", False))
@@ -179,7 +193,9 @@ class Env(_EnvBase):
                                           high=200.0),
                                overrides_json, timeout, scan_stack, pedestrians, terminate,
                                copy_obs, check.flag("allow_long", allow_long),
-                               RENDER_SIZE if render_mode == "rgb_array" else 0)
+                               RENDER_SIZE if render_mode == "rgb_array" else 0,
+                               _robot_name(robot))
+        self.diff_drive = self._env.robot_model == "diff_drive"
         self.planner = planner
         self.control_rate = float(control_rate)
         self.render_mode = render_mode
@@ -238,9 +254,13 @@ class Env(_EnvBase):
         finite (2,) or (3,) array, or ``None`` for the planner's command."""
         if self._ended:
             raise RuntimeError("step() after the episode ended; call reset()")
-        if action is not None:
-            action = check.action("action", action, (2, 3))
-        obs, status, new_collisions = self._env.step(action)
+        if action is not None and self.diff_drive:
+            action = check.action("action", action, (2,))
+            obs, status, new_collisions = self._env.step(np.array([action[0], 0.0, action[1]]))
+        else:
+            if action is not None:
+                action = check.action("action", action, (2, 3))
+            obs, status, new_collisions = self._env.step(action)
         info = self._env.info()
         distance = info["distance_to_goal"]
         outcome = None if status == "running" else status
@@ -290,12 +310,15 @@ def _observation_space(env, scan_stack, pedestrians):
 
 def _action_space(env):
     v, w = env.max_speed, env.max_yaw_rate
+    if env.robot_model == "diff_drive":
+        return _spaces.box(np.array([env.min_speed, -w]), np.array([v, w]), (2,))
     return _spaces.box(np.array([-v, -v, -w]), np.array([v, v, w]), (3,))
 
 
-def run_episode(scenario, planner="dgap", seed=None, *, map=None, allow_long=False,
+def run_episode(scenario, planner="dgap", seed=None, *, map=None, allow_long=False, robot=None,
                 **overrides):
-    """One episode as ``dgap run SCENARIO --planner P [--seed S] [--map M]``; its record.
+    """One episode as ``dgap run SCENARIO --planner P [--seed S] [--map M] [--robot R]``; its
+    record. ``robot``: a preset of ``ROBOTS`` (``None``: rto).
 
     ``seed``: an integer in [0, 2^64 − 1]; ``overrides``: ``timeout=`` in (0, 86 400] [s] and
     planner sections (``dgap={...}``, ``mpc={...}``, ...); ``allow_long`` as ``--allow-long``.
@@ -305,7 +328,7 @@ def run_episode(scenario, planner="dgap", seed=None, *, map=None, allow_long=Fal
     text = _dgap._run_episode_json(check.file("scenario", scenario),
                                    check.text("planner", planner), _map_path(map),
                                    check.seed("seed", seed), timeout, overrides_json,
-                                   check.flag("allow_long", allow_long))
+                                   check.flag("allow_long", allow_long), _robot_name(robot))
     return json.loads(text)
 
 

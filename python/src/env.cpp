@@ -10,6 +10,7 @@
 #include "dgap/sim/yaml_reader.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/episode_record.hpp"
+#include "dgap/tools/robot_presets.hpp"
 #if DGAP_HAVE_RENDER
 #include "dgap/render/renderer.hpp"
 #include "dgap/tools/episode_recorder.hpp"
@@ -153,6 +154,7 @@ Env::Env(const EnvOptions& options)
                                           options.timeout, options.overrides_json,
                                           options.allow_long)),
       map_(sim::LoadWorld(scenario_.world)),
+      sim_config_(tools::PresetSimConfig(options.robot, "robot")),
       beams_(sim_config_.laser.beams) {
   if (options_.scan_stack < 1) {
     throw sim::InputError(kOverridesName, 0, "scan_stack",
@@ -346,11 +348,11 @@ const nlohmann::json& Env::record() const {
 nlohmann::json RunEpisodeRecord(const std::string& scenario_path, const std::string& planner,
                                 const std::string& map, std::optional<std::uint64_t> seed,
                                 std::optional<double> timeout, const std::string& overrides_json,
-                                bool allow_long) {
+                                bool allow_long, const std::string& robot) {
   const sim::Scenario scenario =
       LoadScenarioWithOverrides(scenario_path, map, seed, timeout, overrides_json, allow_long);
   const sim::StaticMap static_map = sim::LoadWorld(scenario.world);
-  const sim::SimConfig sim_config;
+  const sim::SimConfig sim_config = tools::PresetSimConfig(robot, "robot");
   const tools::EpisodeConfig config;
   std::unique_ptr<tools::Controller> controller =
       tools::MakeController(planner, scenario, sim_config);

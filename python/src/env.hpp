@@ -27,6 +27,7 @@ struct EnvOptions {
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's root seed
   double control_rate{10.0};          ///< env steps per simulated second [Hz]
   std::string overrides_json;         ///< planner override sections, JSON ("" for none)
+  std::string robot;                  ///< robot preset (tools::RobotPresets), "" for rto
   std::optional<double> timeout;      ///< overrides the scenario's timeout [s]
   int scan_stack{1};                  ///< scans kept in `scans` (newest last) [-]
   bool pedestrians{false};            ///< fill the pedestrian buffer
@@ -164,6 +165,6 @@ class Env {
 nlohmann::json RunEpisodeRecord(const std::string& scenario, const std::string& planner,
                                 const std::string& map, std::optional<std::uint64_t> seed,
                                 std::optional<double> timeout, const std::string& overrides_json,
-                                bool allow_long);
+                                bool allow_long, const std::string& robot = "");
 
 }  // namespace dgap::python

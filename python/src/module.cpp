@@ -12,6 +12,7 @@
 #include "dgap/sim/input_limits.hpp"
 #include "dgap/tools/controllers.hpp"
 #include "dgap/tools/metrics.hpp"
+#include "dgap/tools/robot_presets.hpp"
 #include "env.hpp"
 #include "learned_binding.hpp"
 #include "planner_binding.hpp"
@@ -150,8 +151,8 @@ PYBIND11_MODULE(_dgap, m) {
                        const std::string& planner, std::optional<std::uint64_t> seed,
                        double control_rate, const std::string& overrides_json,
                        std::optional<double> timeout, int scan_stack, bool pedestrians,
-                       bool terminate_on_collision, bool copy_obs, bool allow_long,
-                       int render_size) {
+                       bool terminate_on_collision, bool copy_obs, bool allow_long, int render_size,
+                       const std::string& robot) {
              EnvOptions o;
              o.scenario = scenario;
              o.map = map;
@@ -165,12 +166,14 @@ PYBIND11_MODULE(_dgap, m) {
              o.terminate_on_collision = terminate_on_collision;
              o.allow_long = allow_long;
              o.render_size = render_size;
+             o.robot = robot;
              return std::make_unique<PyEnv>(o, copy_obs);
            }),
            py::arg("scenario"), py::arg("map"), py::arg("planner"), py::arg("seed"),
            py::arg("control_rate"), py::arg("overrides_json"), py::arg("timeout"),
            py::arg("scan_stack"), py::arg("pedestrians"), py::arg("terminate_on_collision"),
-           py::arg("copy_obs"), py::arg("allow_long"), py::arg("render_size"))
+           py::arg("copy_obs"), py::arg("allow_long"), py::arg("render_size"),
+           py::arg("robot") = "")
       .def(
           "reset",
           [](py::object self, std::optional<std::uint64_t> seed) {
@@ -204,6 +207,13 @@ PYBIND11_MODULE(_dgap, m) {
                              [](const PyEnv& e) { return e.env().sim_config().robot.max_speed; })
       .def_property_readonly("max_yaw_rate",
                              [](const PyEnv& e) { return e.env().sim_config().robot.max_yaw_rate; })
+      .def_property_readonly("min_speed",
+                             [](const PyEnv& e) { return e.env().sim_config().robot.min_speed; })
+      .def_property_readonly(
+          "robot_model",
+          [](const PyEnv& e) {
+            return std::string(dgap::sim::ToString(e.env().sim_config().robot.model));
+          })
       .def_property_readonly("scenario_name",
                              [](const PyEnv& e) { return e.env().scenario().name; });
 
@@ -211,13 +221,31 @@ PYBIND11_MODULE(_dgap, m) {
       "_run_episode_json",
       [](const std::string& scenario, const std::string& planner, const std::string& map,
          std::optional<std::uint64_t> seed, std::optional<double> timeout,
-         const std::string& overrides_json, bool allow_long) {
+         const std::string& overrides_json, bool allow_long, const std::string& robot) {
         py::gil_scoped_release release;
-        return RunEpisodeRecord(scenario, planner, map, seed, timeout, overrides_json, allow_long)
+        return RunEpisodeRecord(scenario, planner, map, seed, timeout, overrides_json, allow_long,
+                                robot)
             .dump();
       },
       py::arg("scenario"), py::arg("planner"), py::arg("map"), py::arg("seed"), py::arg("timeout"),
-      py::arg("overrides_json"), py::arg("allow_long"));
+      py::arg("overrides_json"), py::arg("allow_long"), py::arg("robot") = "");
+
+  m.def(
+      "_robot_presets",
+      [] {
+        py::list presets;
+        for (const dgap::tools::RobotPreset& p : dgap::tools::RobotPresets()) {
+          py::dict entry;
+          entry["name"] = p.name;
+          py::dict values;
+          for (const auto& [key, value] : p.values) values[py::str(key)] = value;
+          entry["values"] = values;
+          entry["source"] = p.source;
+          presets.append(entry);
+        }
+        return presets;
+      },
+      "The robot presets: one dict (name, values as sim.robot.* YAML text, source) each.");
 
   m.def(
       "_limits",

@@ -120,6 +120,7 @@ struct World::Impl {
   }
 
   void TrackVelocity(const VelocityCommand& command) {
+    if (config.robot.model == RobotModel::kDiffDrive) return TrackUnicycle(command);
     const RobotConfig& rc = config.robot;
     const double dt = config.physics_dt;
     Eigen::Vector2d v = robot.v_W;
@@ -128,11 +129,39 @@ struct World::Impl {
       v[axis] = Clamp(v[axis] + dt * a, rc.max_speed);
     }
     robot.a_W = (v - robot.v_W) / dt;
-    const double alpha =
-        Clamp(rc.velocity_gain * (command.yaw_rate - robot.yaw_rate), rc.max_yaw_accel);
-    robot.yaw_rate = Clamp(robot.yaw_rate + dt * alpha, rc.max_yaw_rate);
+    TrackYawRate(command.yaw_rate);
     robot.yaw = std::remainder(robot.yaw + dt * robot.yaw_rate, 2.0 * std::numbers::pi);
     physics.SetRobotVelocity(v);
+  }
+
+  void TrackYawRate(double yaw_rate_cmd) {
+    const RobotConfig& rc = config.robot;
+    const double alpha =
+        Clamp(rc.velocity_gain * (yaw_rate_cmd - robot.yaw_rate), rc.max_yaw_accel);
+    robot.yaw_rate = Clamp(robot.yaw_rate + config.physics_dt * alpha, rc.max_yaw_rate);
+  }
+
+  /// The unicycle: forward speed v and yaw rate ω tracked by the same P law within their limits,
+  /// then one step of the exact arc. Box2D integrates p += dt·v_W, so v_W is the arc's chord over
+  /// dt: length v·dt·sinc(ω·dt/2) along the mean heading yaw + ω·dt/2.
+  void TrackUnicycle(const VelocityCommand& command) {
+    const RobotConfig& rc = config.robot;
+    const double dt = config.physics_dt;
+    // The wheel speed the last step realised: Box2D's velocity along the chord it was given
+    // (less than commanded when a wall held the body).
+    const double speed = chord_scale > 0.0 ? robot.v_W.dot(chord_W) / chord_scale : 0.0;
+    const Eigen::Vector2d heading(std::cos(robot.yaw), std::sin(robot.yaw));
+    const double a = Clamp(rc.velocity_gain * (command.v_W.dot(heading) - speed), rc.max_accel);
+    const double v = std::clamp(speed + dt * a, rc.min_speed, rc.max_speed);
+    TrackYawRate(command.yaw_rate);
+    const double half_turn = 0.5 * dt * robot.yaw_rate;
+    const double mid = robot.yaw + half_turn;
+    chord_W = Eigen::Vector2d(std::cos(mid), std::sin(mid));
+    chord_scale = half_turn == 0.0 ? 1.0 : std::sin(half_turn) / half_turn;
+    const Eigen::Vector2d v_W = v * chord_scale * chord_W;
+    robot.a_W = (v_W - robot.v_W) / dt;
+    robot.yaw = std::remainder(robot.yaw + 2.0 * half_turn, 2.0 * std::numbers::pi);
+    physics.SetRobotVelocity(v_W);
   }
 
   /// Pedestrian bodies as the laser and the contact check see them.
@@ -204,6 +233,10 @@ struct World::Impl {
   Laser laser;
   RobotState robot;
   std::vector<Circle> circles;
+  // Diff drive: the chord direction and sinc factor of the last step (the realised wheel speed
+  // is Box2D's velocity along chord_W over chord_scale; 0 before the first step).
+  Eigen::Vector2d chord_W{1.0, 0.0};
+  double chord_scale{0.0};
   std::int64_t steps{0};
   int collisions{0};
   bool contact{false};
@@ -213,13 +246,14 @@ struct World::Impl {
 
 namespace {
 
-enum class Rule { kPositive, kNonNegative, kUnitInterval };
+enum class Rule { kPositive, kNonNegative, kNonPositive, kUnitInterval };
 
 /// The rule of every real-valued field, by its VisitFields key (the others are checked below).
 constexpr std::pair<std::string_view, Rule> kRealRules[] = {
     {"physics_dt", Rule::kPositive},
     {"robot.radius", Rule::kPositive},
     {"robot.max_speed", Rule::kPositive},
+    {"robot.min_speed", Rule::kNonPositive},
     {"robot.max_yaw_rate", Rule::kNonNegative},
     {"robot.velocity_gain", Rule::kPositive},
     {"robot.max_accel", Rule::kPositive},
@@ -252,6 +286,8 @@ void CheckReal(std::string_view key, double x, Violations* v) {
         return Require(std::isfinite(x) && x > 0.0, key, "must be > 0", x, v);
       case Rule::kNonNegative:
         return Require(std::isfinite(x) && x >= 0.0, key, "must be >= 0", x, v);
+      case Rule::kNonPositive:
+        return Require(std::isfinite(x) && x <= 0.0, key, "must be <= 0", x, v);
       case Rule::kUnitInterval:
         return Require(x >= 0.0 && x <= 1.0, key, "must be in [0, 1]", x, v);
     }
@@ -267,6 +303,11 @@ Violations Validate(const SimConfig& c) {
       CheckReal(key, value, &v);
     }
   });
+  Require(!(c.robot.min_speed < -c.robot.max_speed), "robot.min_speed",
+          "must be >= -robot.max_speed", c.robot.min_speed, &v);
+  Require(c.robot.model == RobotModel::kDiffDrive || c.robot.min_speed == 0.0, "robot.min_speed",
+          "must be 0 for a holonomic robot (reverse applies to robot.model diff_drive)",
+          c.robot.min_speed, &v);
   Require(c.laser.beams > 0, "laser.beams", "must be > 0", c.laser.beams, &v);
   Require(std::isfinite(c.laser.range_max) && c.laser.range_max > c.laser.range_min,
           "laser.range_max", "must be > laser.range_min", c.laser.range_max, &v);
@@ -327,6 +368,10 @@ int World::collision_count() const { return impl_->collisions; }
 std::span<const ContactEvent> World::contact_events() const {
   return impl_->new_contact ? std::span<const ContactEvent>(&impl_->event, 1)
                             : std::span<const ContactEvent>();
+}
+
+const char* ToString(RobotModel model) {
+  return model == RobotModel::kDiffDrive ? "diff_drive" : "holonomic";
 }
 
 const char* ToString(ContactBody body) {

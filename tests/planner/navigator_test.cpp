@@ -9,9 +9,9 @@
 #include <cmath>
 #include <vector>
 
+#include "support/config_checks.hpp"
 #include "support/scan_fixtures.hpp"
 #include "support/violation_messages.hpp"
-#include "support/config_checks.hpp"
 
 namespace dgap {
 namespace {
@@ -142,6 +142,70 @@ TEST(NavigatorTest, NoRecoveryWhenDisabled) {
   EXPECT_EQ(navigator.stats().recoveries, 0);
 }
 
+/// The navigator of a TurtleBot2-like unicycle (what the harness builds for --robot turtlebot2).
+NavigatorConfig UnicycleConfig() {
+  NavigatorConfig config;
+  config.planner.robot.robot_radius = 0.15;
+  config.planner.robot.inf_ratio = 1.25;
+  config.planner.robot.max_vel_x = 0.4;
+  config.planner.robot.max_vel_theta = 0.8;
+  config.mpc.v_max = 0.4;
+  config.projection.v_max = 0.4;
+  return config;
+}
+
+TEST(NavigatorTest, AUnicycleIsCommandedAlongItsHeadingWithinItsLimits) {
+  const test::SyntheticScan synthetic(360, 5.0);
+  const std::vector<double> ranges = synthetic.Cast();
+  // The goal to the left: the look-ahead point is sent left, so the robot turns left.
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {0.0, 1.0}, {0.0, 2.0}};
+  const NavigatorConfig config = UnicycleConfig();
+  Navigator navigator(config);
+  EXPECT_TRUE(navigator.unicycle());
+  EXPECT_DOUBLE_EQ(navigator.look_ahead_distance(), 0.15 * 1.25);
+  // The barriers keep the body's disc about the look-ahead point, r + l, clear.
+  EXPECT_DOUBLE_EQ(navigator.mpc_barrier_radius(), config.mpc.inflation_margin * (0.15 + 0.1875));
+  NavigatorInput in = Input(0.0, synthetic.View(ranges), path);
+  in.yaw = 0.0;
+  navigator.OnScan(in);
+  navigator.Plan(in);
+  const Eigen::Vector2d v = navigator.Control(in);
+  EXPECT_NEAR(v.y(), 0.0, 1e-12);  // along the heading (+x)
+  EXPECT_GE(v.x(), 0.0);
+  EXPECT_LE(v.x(), 0.4);
+  EXPECT_GT(navigator.yaw_rate_command(), 0.0);
+  EXPECT_LE(navigator.yaw_rate_command(), 0.8);
+}
+
+TEST(NavigatorTest, AUnicycleFacingAwayTurnsInPlace) {
+  const test::SyntheticScan synthetic(360, 5.0);
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {2.0, 0.0}};
+  Navigator navigator(UnicycleConfig());
+  NavigatorInput in = Input(0.0, synthetic.View(ranges), path);
+  in.yaw = 3.0;  // nearly facing away from the goal (+x in W)
+  navigator.OnScan(in);
+  navigator.Plan(in);
+  const Eigen::Vector2d v = navigator.Control(in);
+  EXPECT_EQ(v, Eigen::Vector2d::Zero());
+  EXPECT_NE(navigator.yaw_rate_command(), 0.0);
+  EXPECT_EQ(navigator.stats().turn_in_place_commands, 1);
+}
+
+TEST(NavigatorTest, AHolonomicRobotHasNoYawRateCommand) {
+  const test::SyntheticScan synthetic(360, 5.0);
+  const std::vector<double> ranges = synthetic.Cast();
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {0.0, 2.0}};
+  Navigator navigator(NavigatorConfig{});
+  const NavigatorInput in = Input(0.0, synthetic.View(ranges), path);
+  navigator.OnScan(in);
+  navigator.Plan(in);
+  navigator.Control(in);
+  EXPECT_FALSE(navigator.unicycle());
+  EXPECT_EQ(navigator.look_ahead_distance(), 0.0);
+  EXPECT_EQ(navigator.yaw_rate_command(), 0.0);
+}
+
 TEST(NavigatorTest, RepelsWhenItHasNoTrajectory) {
   NavigatorConfig config;
   const test::SyntheticScan synthetic(360, 5.0);
@@ -174,7 +238,8 @@ TEST(NavigatorTest, ValidateNamesEveryViolationWithItsKeyPath) {
 }
 
 TEST(NavigatorConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
-  dgap::test::ExpectEveryFieldValidated(NavigatorConfig{}, [](const NavigatorConfig& c) { return Validate(c); }, "controller.");
+  dgap::test::ExpectEveryFieldValidated(
+      NavigatorConfig{}, [](const NavigatorConfig& c) { return Validate(c); }, "controller.");
 }
 
 }  // namespace

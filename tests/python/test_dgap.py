@@ -85,6 +85,12 @@ def test_dgap_acting_reproduces_the_committed_hospital_00_record():
     config = record["config"]
     if "metrics" not in config["episode"]:  # recorded before the metric thresholds existed
         config = dict(config, episode=dict(config["episode"], metrics=got["config"]["episode"]["metrics"]))
+    # Recorded before the diff-drive keys existed: they hold their holonomic defaults.
+    if "model" not in config["sim"]["robot"]:
+        config = json.loads(json.dumps(config))
+        config["sim"]["robot"].update(model="holonomic", min_speed=0.0)
+        config["controller"]["dgap"]["robot.max_vel_theta"] = 0.0
+        config["controller"]["controller"]["min_vel_x"] = 0.0
     assert got["config"] == config
     assert steps == math.ceil(record["duration"] * 10 - 1e-9)
     assert "planner_action" in info

@@ -31,6 +31,12 @@ struct PlannerConfig {
     /// Speed limit v_e of the holonomic robot, per axis of the odometry frame as the robot and
     /// the original clip (notes §9.4): trajectories run up to √2·max_vel_x diagonally [m/s].
     double max_vel_x{1.0};
+    /// 0: a holonomic robot. > 0: the yaw-rate limit of a unicycle (differential drive) whose
+    /// look-ahead point follows the trajectories (look_ahead.hpp): its speed limit is max_vel_x
+    /// on the norm, not per axis, and the time to turn toward a gap's pursuit heading at this
+    /// rate counts against the gap's lifespan (a gap behind the robot costs a half turn)
+    /// [rad/s]. teb_local_planner's name.
+    double max_vel_theta{0.0};
   } robot;
 
   struct Scan {
@@ -142,6 +148,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("robot.robot_radius", c.robot.robot_radius);
   visit("robot.inf_ratio", c.robot.inf_ratio);
   visit("robot.max_vel_x", c.robot.max_vel_x);
+  visit("robot.max_vel_theta", c.robot.max_vel_theta);
   visit("scan.max_beams", c.scan.max_beams);
   visit("scan.full_circle_tolerance", c.scan.full_circle_tolerance);
   visit("detection.max_gaps", c.detection.max_gaps);

@@ -10,6 +10,16 @@
 // odometry frame O. MPC and filter work in F: robot-centred, world-aligned axes (the robot's
 // velocity limits are per world axis). Plain inputs, no simulator types. After construction, no
 // call allocates on the heap.
+//
+// A unicycle (differential drive; dgap.robot.max_vel_theta > 0): the planner still plans for a
+// holonomic point from the axle, and Control drives the look-ahead point L at
+// l = r_infl = robot_radius·inf_ratio ahead of the axle (look_ahead.hpp). The MPC's double
+// integrator is L's model — under feedback linearisation L is exactly holonomic — with state
+// (p_L, ṗ_L) and reference the trajectory shifted l along its direction of travel (where L of a
+// robot driving along it would be); its barriers and the projection operator keep L away from
+// the scan points, the barriers at r + l (the disc about L that holds the body, look_ahead.hpp)
+// times mpc.inflation_margin. The filtered velocity of L becomes (v, ω) by feedback
+// linearisation, clipped to the unicycle's limits.
 
 #include <array>
 #include <span>
@@ -65,6 +75,9 @@ struct NavigatorConfig {
   double recovery_stuck_time{20.0};
   double recovery_stuck_radius{0.5};  ///< [m]
   double recovery_backout_time{3.0};  ///< [s]
+  /// Unicycle only (dgap.robot.max_vel_theta > 0): the lowest forward speed command, ≤ 0; 0
+  /// never reverses, a look-ahead velocity behind the robot then turns it in place [m/s].
+  double min_vel_x{0.0};
   /// Scan points kept per scan (buffer capacity); extra returns are dropped [-].
   int max_scan_points{2048};
   /// Control and solve-time samples kept for the episode statistics (buffer capacity) [-].
@@ -83,6 +96,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("recovery_stuck_time", c.recovery_stuck_time);
   visit("recovery_stuck_radius", c.recovery_stuck_radius);
   visit("recovery_backout_time", c.recovery_backout_time);
+  visit("min_vel_x", c.min_vel_x);
   visit("max_scan_points", c.max_scan_points);
   visit("max_timing_samples", c.max_timing_samples);
 }
@@ -122,6 +136,7 @@ struct NavigatorStats {
   int scans_rejected{0};
   int goal_approaches{0};
   int recoveries{0};                     ///< back-outs started by the freeze recovery
+  int turn_in_place_commands{0};         ///< unicycle: look-ahead velocity behind, turned in place
   std::vector<double> mpc_times;         ///< wall time per MPC solve [s]
   std::vector<double> perception_times;  ///< wall time per OnScan [s]
 };
@@ -143,8 +158,15 @@ class Navigator final {
   void OnScan(const NavigatorInput& in);
   /// One planning cycle, at plan_rate.
   NavigatorPlan Plan(const NavigatorInput& in);
-  /// The velocity command in W [m/s], every control_period.
+  /// The velocity command in W [m/s], every control_period. For a unicycle it lies along the
+  /// heading (forward speed v times the heading) and yaw_rate_command() holds ω.
   Eigen::Vector2d Control(const NavigatorInput& in);
+  /// The yaw rate of the last Control [rad/s]: ω for a unicycle, 0 for a holonomic robot.
+  double yaw_rate_command() const { return yaw_rate_cmd_; }
+  /// Whether the robot is a unicycle driven through its look-ahead point.
+  bool unicycle() const { return config_.planner.robot.max_vel_theta > 0.0; }
+  /// The look-ahead distance l = r_infl for a unicycle, 0 for a holonomic robot [m].
+  double look_ahead_distance() const;
 
   const NavigatorConfig& config() const { return config_; }
   const NavigatorStats& stats() const { return stats_; }
@@ -154,7 +176,7 @@ class Navigator final {
   /// Positions the MPC predicted at its last solve [m]; valid until the next Control.
   std::span<const Eigen::Vector2d> mpc_prediction_W() const { return prediction_W_; }
   /// The MPC's clearance from scan points: mpc.inflation_margin × the planner's inflated
-  /// radius (InflatedRadius) [m].
+  /// radius (InflatedRadius); for a unicycle × (robot_radius + l), about the look-ahead point [m].
   double mpc_barrier_radius() const { return solver_.qp().barrier_radius(); }
   CommandSource last_source() const { return last_source_; }
 
@@ -170,6 +192,12 @@ class Navigator final {
 
   void TrackGap(const PlanResult& plan);
   Eigen::Vector2d TrajectoryPositionAt(double time) const;
+  /// What the controlled point tracks at `time`: the trajectory's position; for a unicycle, its
+  /// look-ahead point, l further along the direction of travel (the heading `yaw` when the
+  /// trajectory stands still there).
+  Eigen::Vector2d ReferenceAt(double time, double yaw) const;
+  /// The holonomic pipeline (MPC or repulsion, then the filter) for the controlled point in `in`.
+  Eigen::Vector2d ControlPoint(const NavigatorInput& in);
   /// Velocity of the trajectory's last segment; zero when it ends at the goal.
   Eigen::Vector2d TailVelocity(const Eigen::Vector2d& goal_W) const;
   /// Whether the freeze recovery backs out now (starting a back-out when stuck).
@@ -219,6 +247,7 @@ class Navigator final {
   int controls_since_solve_{0};
   Eigen::Vector2d solve_v0_{0.0, 0.0}, solve_a0_{0.0, 0.0}, solve_fallback_{0.0, 0.0};
   CommandSource last_source_{CommandSource::kNone};
+  double yaw_rate_cmd_{0.0};
   NavigatorStats stats_;
 };
 

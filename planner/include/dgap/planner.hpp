@@ -152,8 +152,9 @@ class Planner final {
   /// go-to-goal trajectory is selected (Plan arms it after trajectory.stall_time).
   void UpdateStall(CandidateKind selected);
   Candidate& NextCandidate(CandidateKind kind, int gap);
-  /// The robot's speed limit in R: max_vel_x per axis of the odometry frame.
-  SpeedLimit BoxLimit() const;
+  /// The robot's speed limit in R: max_vel_x per axis of the odometry frame, or on the norm for
+  /// a unicycle's look-ahead point (robot.max_vel_theta > 0).
+  SpeedLimit RobotSpeedLimit() const;
   /// The lowest-cost usable candidate, or −1.
   int PickCandidate() const;
   void Emit(PlanStatus status);

@@ -39,6 +39,18 @@ double Clearance(std::span<const Eigen::Vector2d> obstacles, const Eigen::Vector
   return best;
 }
 
+/// Chords along which an arc rollout's clearance is measured: the sagitta of one is
+/// R·(1 − cos(φ/8)) for a turn φ of radius R, 7 mm for a TurtleBot's 1.36 rad over 1.7 s.
+constexpr int kArcChords = 4;
+
+/// Pose after time t on the arc from the origin at heading yaw with speed v and yaw rate w.
+Eigen::Vector2d ArcPoint(double v, double w, double yaw, double t) {
+  const double turn = w * t;
+  const double half = 0.5 * turn;
+  const double chord = std::abs(half) > 1e-12 ? v * t * std::sin(half) / half : v * t;
+  return chord * Eigen::Vector2d(std::cos(yaw + half), std::sin(yaw + half));
+}
+
 /// ROS ObstacleCostFunction's footprint scale: 1 up to scaling_speed, then linear to
 /// 1 + max_scaling_factor at max_vel_trans [-].
 double FootprintScale(const DwaConfig& c, double speed) {
@@ -77,6 +89,10 @@ Violations Validate(const DwaConfig& c) {
   positive("sim_granularity", c.sim_granularity);
   Require(c.vx_samples >= 1, "vx_samples", ">= 1", c.vx_samples, &e);
   Require(c.vy_samples >= 1, "vy_samples", ">= 1", c.vy_samples, &e);
+  non_negative("max_vel_theta", c.max_vel_theta);
+  non_negative("min_vel_theta", c.min_vel_theta);
+  positive("acc_lim_theta", c.acc_lim_theta);
+  Require(c.vth_samples >= 1, "vth_samples", ">= 1", c.vth_samples, &e);
   non_negative("path_distance_bias", c.path_distance_bias);
   non_negative("goal_distance_bias", c.goal_distance_bias);
   non_negative("occdist_scale", c.occdist_scale);
@@ -121,6 +137,7 @@ DwaPlanner::DwaPlanner(const DwaConfig& config) : config_(config) {
   // Up to max(2, n) lattice values plus an inserted zero per axis.
   vx_.reserve(static_cast<std::size_t>(std::max(2, config_.vx_samples) + 1));
   vy_.reserve(static_cast<std::size_t>(std::max(2, config_.vy_samples) + 1));
+  vth_.reserve(static_cast<std::size_t>(std::max(2, config_.vth_samples) + 1));
   cells_ = LocalGridCells(config_);
   const auto grid = static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_);
   blocked_.resize(grid);
@@ -140,6 +157,7 @@ void DwaPlanner::Reset() {
 const DwaResult& DwaPlanner::Plan(const DwaInputs& in) {
   result_.status = DwaStatus::kNoValidTrajectory;
   result_.v_cmd.setZero();
+  result_.yaw_rate_cmd = 0.0;
   result_.cost = result_.path_distance = result_.goal_distance = result_.obstacle_cost = 0.0;
   result_.samples = 0;
   result_.rejected = DwaRejections{};
@@ -156,6 +174,10 @@ const DwaResult& DwaPlanner::Plan(const DwaInputs& in) {
   SeedPath(in.path_F, &path_cells_);
   has_path_field_ = std::find(path_cells_.begin(), path_cells_.end(), 0) != path_cells_.end();
   if (has_path_field_) Propagate(&path_cells_);
+  if (config_.max_vel_theta > 0.0) {
+    if (PlanArcs(in)) result_.status = DwaStatus::kOk;
+    return result_;
+  }
   SampleAxis(in.v_F.x(), config_.min_vel_x, config_.max_vel_x, config_.acc_lim_x,
              config_.vx_samples, &vx_);
   SampleAxis(in.v_F.y(), config_.min_vel_y, config_.max_vel_y, config_.acc_lim_y,
@@ -219,14 +241,80 @@ bool DwaPlanner::ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in, Scor
     return false;
   }
   const Eigen::Vector2d end = v * config_.sim_time;
+  const int cell = ReachableCell(end);
+  return cell >= 0 && ScoreAt(cell, Clearance(in.obstacles_F, end), speed, score);
+}
+
+bool DwaPlanner::PlanArcs(const DwaInputs& in) {
+  const Eigen::Vector2d h(std::cos(in.yaw_F), std::sin(in.yaw_F));
+  SampleAxis(in.v_F.dot(h), config_.min_vel_x, config_.max_vel_x, config_.acc_lim_x,
+             config_.vx_samples, &vx_);
+  SampleAxis(in.yaw_rate, -config_.max_vel_theta, config_.max_vel_theta, config_.acc_lim_theta,
+             config_.vth_samples, &vth_);
+  Score best{std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
+  double v_best = 0.0;
+  double w_best = 0.0;
+  for (const double v : vx_) {
+    for (const double w : vth_) {
+      ++result_.samples;
+      Score score;
+      if (ScoreArc(v, w, in, &score) && score.total < best.total) {
+        best = score;
+        v_best = v;
+        w_best = w;
+      }
+    }
+  }
+  if (!std::isfinite(best.total)) return false;
+  result_.v_cmd = v_best * h;
+  result_.yaw_rate_cmd = w_best;
+  result_.cost = best.total;
+  result_.path_distance = best.path;
+  result_.goal_distance = best.goal;
+  result_.obstacle_cost = best.obstacle;
+  FillArc(v_best, w_best, in.yaw_F);
+  UpdateLatches(Eigen::Vector2d(v_best, w_best), in.p_odom);
+  return true;
+}
+
+bool DwaPlanner::ScoreArc(double v, double w, const DwaInputs& in, Score* score) {
+  const double speed = std::abs(v);
+  const bool turning = std::abs(w) >= config_.min_vel_theta && config_.min_vel_theta > 0.0;
+  if (speed > config_.max_vel_trans + kSpeedSlack || (speed < config_.min_vel_trans && !turning)) {
+    ++result_.rejected.speed;
+    return false;
+  }
+  if (Forbidden(v, latch_x_) || Forbidden(w, latch_y_)) {
+    ++result_.rejected.oscillation;
+    return false;
+  }
+  const int cell = ReachableCell(ArcPoint(v, w, in.yaw_F, config_.sim_time));
+  if (cell < 0) return false;
+  double clearance = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  for (int k = 1; k <= kArcChords; ++k) {
+    const Eigen::Vector2d b = ArcPoint(v, w, in.yaw_F, config_.sim_time * k / kArcChords);
+    for (const Eigen::Vector2d& p : in.obstacles_F) {
+      clearance = std::min(clearance, SegmentDistance(a, b, p));
+    }
+    a = b;
+  }
+  return ScoreAt(cell, clearance, speed, score);
+}
+
+int DwaPlanner::ReachableCell(const Eigen::Vector2d& end) {
   const int cell = CellOf(end);
   const auto c = static_cast<std::size_t>(cell);
   if (cell < 0 || blocked_[c] != 0 || goal_cells_[c] == kUnreached ||
       (has_path_field_ && path_cells_[c] == kUnreached)) {
     ++result_.rejected.unreachable;
-    return false;
+    return -1;
   }
-  const double clearance = Clearance(in.obstacles_F, end);
+  return cell;
+}
+
+bool DwaPlanner::ScoreAt(int cell, double clearance, double speed, Score* score) {
+  const auto c = static_cast<std::size_t>(cell);
   if (clearance <= config_.robot_radius * FootprintScale(config_, speed)) {
     ++result_.rejected.collision;
     return false;
@@ -276,6 +364,17 @@ void DwaPlanner::FillTrajectory(const Eigen::Vector2d& v) {
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = config_.sim_time * static_cast<double>(k) / static_cast<double>(steps);
     poses.push_back(v * t);
+  }
+}
+
+void DwaPlanner::FillArc(double v, double w, double yaw) {
+  auto& poses = result_.trajectory_F;
+  const double length = std::abs(v) * config_.sim_time;
+  const auto wanted = static_cast<std::size_t>(std::ceil(length / config_.sim_granularity));
+  const std::size_t steps = std::clamp<std::size_t>(wanted, 1, poses.capacity() - 1);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = config_.sim_time * static_cast<double>(k) / static_cast<double>(steps);
+    poses.push_back(ArcPoint(v, w, yaw, t));
   }
 }
 

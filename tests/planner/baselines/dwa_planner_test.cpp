@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "support/violation_messages.hpp"
 #include "support/config_checks.hpp"
+#include "support/violation_messages.hpp"
 
 namespace dgap::baselines {
 namespace {
@@ -170,8 +170,57 @@ TEST(DwaPlannerTest, ValidateNamesEveryViolation) {
   EXPECT_TRUE(Validate(DwaConfig{}).empty());
 }
 
+/// A TurtleBot2-like differential-drive DWA.
+DwaConfig DiffDrive() {
+  DwaConfig c;
+  c.max_vel_x = 0.4;
+  c.min_vel_x = 0.0;
+  c.max_vel_y = c.min_vel_y = 0.0;
+  c.max_vel_trans = 0.4;
+  c.acc_lim_x = 1.0;
+  c.max_vel_theta = 0.8;
+  c.acc_lim_theta = 2.0;
+  c.robot_radius = 0.15;
+  return c;
+}
+
+TEST(DwaPlannerTest, ADiffDriveRobotTurnsAlongAnArcTowardAGoalToItsLeft) {
+  DwaPlanner planner{DiffDrive()};
+  Fixture f;
+  f.path = {{0.0, 0.0}, {0.0, 2.5}};
+  DwaInputs in = f.Inputs({0.3, 0.0});  // heading +x at 0.3 m/s
+  in.goal_F = {0.0, 5.0};
+  const DwaResult& r = planner.Plan(in);
+  ASSERT_EQ(r.status, DwaStatus::kOk);
+  EXPECT_GT(r.yaw_rate_cmd, 0.0);                // turns left
+  EXPECT_LE(r.yaw_rate_cmd, 2.0 / 5.0 + 1e-12);  // inside the ω window from rest: ±acc/f
+  EXPECT_NEAR(r.v_cmd.y(), 0.0, 1e-12);          // v along the heading
+  EXPECT_GE(r.v_cmd.x(), 0.0);
+  EXPECT_LE(r.v_cmd.x(), 0.4 + 1e-12);
+  // The rollout is the arc: it bends toward +y, never sideways at the start.
+  ASSERT_GE(r.trajectory_F.size(), 3u);
+  EXPECT_GT(r.trajectory_F.back().y(), 0.0);
+  const Eigen::Vector2d first = r.trajectory_F[1];
+  EXPECT_LT(std::abs(first.y()), first.x());
+}
+
+TEST(DwaPlannerTest, ADiffDriveRobotTurnsInPlaceTowardAGoalBehindIt) {
+  DwaConfig c = DiffDrive();
+  c.acc_lim_theta = 5.0;  // the window from rest reaches min_vel_theta
+  DwaPlanner planner{c};
+  Fixture f;
+  f.path = {{0.0, 0.0}, {-2.5, 0.0}};
+  DwaInputs in = f.Inputs();
+  in.goal_F = {-5.0, 0.1};
+  const DwaResult& r = planner.Plan(in);
+  ASSERT_EQ(r.status, DwaStatus::kOk);
+  EXPECT_NE(r.yaw_rate_cmd, 0.0);
+  EXPECT_GE(std::abs(r.yaw_rate_cmd), c.min_vel_theta);
+}
+
 TEST(DwaConfigTest, EveryVisitedKeyIsValidatedAndEachBadKeyIsOneViolation) {
-  dgap::test::ExpectEveryFieldValidated(DwaConfig{}, [](const DwaConfig& c) { return Validate(c); });
+  dgap::test::ExpectEveryFieldValidated(DwaConfig{},
+                                        [](const DwaConfig& c) { return Validate(c); });
 }
 
 }  // namespace

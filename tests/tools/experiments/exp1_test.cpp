@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 namespace dgap::tools {
@@ -51,6 +52,40 @@ TEST(Exp1Test, NoCollisionAtAnySweptSpeed) {
     EXPECT_EQ(s.counts[static_cast<std::size_t>(Exp1Outcome::kCollision)], 0) << speed << " m/s";
     EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kSuccess)], o.trials / 4) << speed;
   }
+}
+
+TEST(Exp1Test, DiffDriveBodyNeverTouchesAGapPointAtAnySweptSpeed) {
+  // The look-ahead point obeys the holonomic law at r + l; the body stays l behind it.
+  for (const double speed : {0.2, 0.4, 0.8}) {
+    Exp1Options o;
+    o.robot = Exp1Robot::kDiffDrive;
+    o.trials = 2000;
+    o.seed = 3;
+    o.robot_speed = speed;
+    const Exp1Summary s = RunExp1(o);
+    EXPECT_EQ(std::accumulate(s.counts.begin(), s.counts.end(), 0), o.trials) << speed;
+    EXPECT_EQ(s.counts[static_cast<std::size_t>(Exp1Outcome::kCollision)], 0) << speed << " m/s";
+    EXPECT_GT(s.counts[static_cast<std::size_t>(Exp1Outcome::kSuccess)], o.trials / 10) << speed;
+  }
+}
+
+TEST(Exp1Test, DiffDriveAxleStaysTheLookAheadDistanceBehind) {
+  Exp1Options o;
+  o.robot = Exp1Robot::kDiffDrive;
+  o.robot_speed = 0.4;
+  const PlannerConfig c = Exp1PlannerConfig(o);
+  EXPECT_DOUBLE_EQ(InflatedRadius(c), o.robot_radius + LookAheadDistance(o));
+  int judged = 0;
+  for (std::uint64_t i = 0; i < 200 && judged < 20; ++i) {
+    const Exp1Trial t = RunExp1Trial(o, c, i);
+    if (t.outcome != Exp1Outcome::kSuccess) continue;
+    ++judged;
+    ASSERT_FALSE(t.axle.empty());
+    const Eigen::Vector2d h0(std::cos(t.start_yaw), std::sin(t.start_yaw));
+    EXPECT_NEAR((t.axle.front() + LookAheadDistance(o) * h0).norm(), 0.0, 1e-12);
+    EXPECT_GE(t.min_clearance, o.robot_radius);
+  }
+  EXPECT_EQ(judged, 20);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <fstream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,8 @@ void RunSweep(const Exp1Options& base, const std::vector<double>& speeds, const 
     fmt::print(" {:>{}}", Exp1OutcomeName(static_cast<Exp1Outcome>(k)),
                Exp1OutcomeName(static_cast<Exp1Outcome>(k)).size());
   }
+  const bool diff_drive = base.robot == Exp1Robot::kDiffDrive;
+  if (diff_drive) fmt::print(" max_yaw_rate");
   fmt::print("\n");
   nlohmann::json rows = nlohmann::json::array();
   for (const double speed : speeds) {
@@ -37,12 +40,19 @@ void RunSweep(const Exp1Options& base, const std::vector<double>& speeds, const 
       counts[std::string(name)] = s.counts[static_cast<std::size_t>(k)];
       fmt::print(" {:>{}}", s.counts[static_cast<std::size_t>(k)], name.size());
     }
+    if (diff_drive) fmt::print(" {:>12.3g}", s.max_yaw_rate);
     fmt::print("\n");
     rows.push_back({{"robot_speed_mps", speed}, {"counts", counts}, {"seconds", s.seconds}});
+    if (diff_drive) rows.back()["max_yaw_rate_radps"] = s.max_yaw_rate;
   }
-  fmt::print("{} trials per speed, seed {}\n", base.trials, base.seed);
-  const nlohmann::json result{
-      {"experiment", "exp1"}, {"trials", base.trials}, {"seed", base.seed}, {"sweep", rows}};
+  fmt::print("{} trials per speed, seed {}, robot {}\n", base.trials, base.seed,
+             Exp1RobotName(base.robot));
+  nlohmann::json result{{"experiment", "exp1"},
+                        {"robot", Exp1RobotName(base.robot)},
+                        {"trials", base.trials},
+                        {"seed", base.seed},
+                        {"sweep", rows}};
+  if (diff_drive) result["look_ahead_m"] = LookAheadDistance(base);
   std::ofstream f(out);
   if (!f) throw sim::InputError(out, 0, "", "cannot write the result file");
   f << result.dump(2) << "\n";
@@ -66,6 +76,16 @@ void AddExp1Command(CLI::App& app) {
       ->delimiter(',')
       ->check(PositiveValue())
       ->excludes(speed);
+  cmd->add_option("--robot", options->robot,
+                  "holonomic (the paper's) or diff_drive: a unicycle driven through its "
+                  "look-ahead point, the body judged")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Exp1Robot>{{"holonomic", Exp1Robot::kHolonomic},
+                                           {"diff_drive", Exp1Robot::kDiffDrive}},
+          CLI::ignore_case));
+  cmd->add_option("--look-ahead-ratio", options->look_ahead_ratio,
+                  "diff_drive: look-ahead distance over the robot radius")
+      ->check(PositiveValue());
   cmd->add_option("--out", *out, "JSON result file");
   cmd->add_option("--figure", *figure,
                   "Also draw a few trials (one per outcome class) into this PNG file");
@@ -84,6 +104,10 @@ void AddExp1Command(CLI::App& app) {
       fmt::print("{:<28} {:>7}\n", name, s.counts[static_cast<std::size_t>(k)]);
     }
     fmt::print("{} trials in {:.3f} s\n", options->trials, s.seconds);
+    if (options->robot == Exp1Robot::kDiffDrive) {
+      fmt::print("look-ahead {:.3f} m, largest |yaw rate| of a success {:.3g} rad/s\n",
+                 LookAheadDistance(*options), s.max_yaw_rate);
+    }
     const nlohmann::json infeasible{
         {"no_intercept",
          s.infeasible_by_reason[static_cast<std::size_t>(RejectReason::kKinematicallyInfeasible)]},
@@ -97,11 +121,14 @@ void AddExp1Command(CLI::App& app) {
     VisitFields(planner_config, [&](const char* key, const auto& v) { config[key] = v; });
     const nlohmann::json result{
         {"experiment", "exp1"},
+        {"robot", Exp1RobotName(options->robot)},
         {"trials", options->trials},
         {"seed", options->seed},
         {"counts", counts},
         {"kinematically_infeasible_split", infeasible},
         {"seconds", s.seconds},
+        {"max_yaw_rate_radps", s.max_yaw_rate},
+        {"look_ahead_m", LookAheadDistance(*options)},
         {"choices",
          {{"robot_speed_mps", options->robot_speed},
           {"robot_radius_m", options->robot_radius},

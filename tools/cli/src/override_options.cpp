@@ -5,9 +5,17 @@
 #include <filesystem>
 #include <set>
 
+#include "dgap/tools/robot_presets.hpp"
+
 namespace dgap::tools {
 
 void AddOverrideOptions(CLI::App* command, OverrideOptions* options) {
+  std::string presets;
+  for (const RobotPreset& p : RobotPresets()) presets += "\n  " + p.name + ": " + p.source;
+  command->add_option("--robot", options->robot,
+                      "Robot preset, a set of sim.robot.* values applied before --ros-params, "
+                      "--config and --set:" +
+                          presets);
   command
       ->add_option("--set", options->sets,
                    "Override one config key, KEY=VALUE with a full key path (repeatable): "
@@ -31,6 +39,11 @@ void AddOverrideOptions(CLI::App* command, OverrideOptions* options) {
 
 Overrides ResolveOverrides(const OverrideOptions& options) {
   Overrides overrides;
+  if (!options.robot.empty()) {
+    for (const auto& set : RobotPresetSets(options.robot, "--robot")) {
+      overrides.Set(set, "--robot " + options.robot);
+    }
+  }
   std::vector<std::string> warnings;
   for (const auto& file : options.ros_params) overrides.AddRosParams(file, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "dgap: warning: %s\n", w.c_str());
@@ -84,6 +97,10 @@ void GuardBatchCost(const std::vector<std::pair<std::string, std::string>>& scen
 
 std::vector<std::string> WorkerOverrideArgs(const OverrideOptions& options) {
   std::vector<std::string> args;
+  if (!options.robot.empty()) {
+    args.push_back("--robot");
+    args.push_back(options.robot);
+  }
   const auto add_files = [&args](const char* option, const std::vector<std::string>& files) {
     for (const auto& file : files) {
       args.push_back(option);

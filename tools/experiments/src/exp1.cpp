@@ -64,6 +64,38 @@ bool Passed(const Eigen::Vector2d& p, const Eigen::Vector2d& l, const Eigen::Vec
   return crossed || (inside && beyond);
 }
 
+/// The unicycle's axle behind the look-ahead point that follows `traj` exactly: ψ̇ = n·u / l for
+/// L's velocity u, A = L − l·h. Samples every `step` up to `t_end` into trial->axle; returns the
+/// smallest distance of the body centre to either moving gap point.
+double FollowWithAxle(const std::vector<TrajectoryPose>& traj, const Gap& g, double l, double step,
+                      double t_end, Exp1Trial* trial) {
+  double yaw = trial->start_yaw;
+  double clearance = std::numeric_limits<double>::infinity();
+  const int steps = static_cast<int>(std::ceil(t_end / step));
+  trial->axle.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = std::min(t_end, k * step);
+    const Eigen::Vector2d h(std::cos(yaw), std::sin(yaw));
+    const Eigen::Vector2d axle = RobotAt(traj, t) - l * h;
+    trial->axle.push_back(axle);
+    for (const GapPoint* gp : {&g.left, &g.right}) {
+      clearance = std::min(clearance, (axle - (gp->p_R + gp->v_R * t)).norm());
+    }
+    if (k == steps) break;
+    // L's velocity over the next sample (midpoint of the step, inside one segment but at a
+    // corner), then ψ by the midpoint rule.
+    const double dt = std::min(t_end, (k + 1) * step) - t;
+    const Eigen::Vector2d u = (RobotAt(traj, t + dt) - RobotAt(traj, t)) / dt;
+    const Eigen::Vector2d n(-h.y(), h.x());
+    const double w0 = n.dot(u) / l;
+    const double mid = yaw + 0.5 * dt * w0;
+    const double w = Eigen::Vector2d(-std::sin(mid), std::cos(mid)).dot(u) / l;
+    trial->max_yaw_rate = std::max(trial->max_yaw_rate, std::abs(w));
+    yaw += dt * w;
+  }
+  return clearance;
+}
+
 }  // namespace
 
 std::string_view Exp1OutcomeName(Exp1Outcome o) {
@@ -82,10 +114,19 @@ std::string_view Exp1OutcomeName(Exp1Outcome o) {
   return "unknown";
 }
 
+std::string_view Exp1RobotName(Exp1Robot r) {
+  return r == Exp1Robot::kDiffDrive ? "diff_drive" : "holonomic";
+}
+
+double LookAheadDistance(const Exp1Options& o) {
+  return o.robot == Exp1Robot::kDiffDrive ? o.robot_radius * o.look_ahead_ratio : 0.0;
+}
+
 PlannerConfig Exp1PlannerConfig(const Exp1Options& o) {
   PlannerConfig c;
   c.robot.robot_radius = o.robot_radius;
-  c.robot.inf_ratio = 1.0;
+  // The holonomic point keeps r (the robot centre) or r + l (the look-ahead point) clear.
+  c.robot.inf_ratio = 1.0 + LookAheadDistance(o) / o.robot_radius;
   c.robot.max_vel_x = o.robot_speed;
   c.propagation.integrate_maxt = o.horizon;
   c.trajectory.goal_stop_radius = o.goal_stop_radius;
@@ -104,7 +145,13 @@ Exp1Trial RunExp1Trial(const Exp1Options& o, const PlannerConfig& config, std::u
   const double bisector =
       std::atan2(g.left.p_R.y(), g.left.p_R.x()) - 0.5 * GapSpan(g.left.p_R, g.right.p_R);
   trial.inflated = ManipulateGap(config, g, Polar(10.0, bisector));
-  if (trial.inflated.reject == RejectReason::kTooNarrow) {
+  const double l = LookAheadDistance(o);
+  if (o.robot == Exp1Robot::kDiffDrive) trial.start_yaw = rng.Uniform(-kPi, kPi);
+  // The disc about the look-ahead point that holds the body already holds a gap point.
+  const double start_clear = o.robot_radius + l;
+  const bool start_blocked =
+      l > 0.0 && std::min(g.left.p_R.norm(), g.right.p_R.norm()) < start_clear;
+  if (trial.inflated.reject == RejectReason::kTooNarrow || start_blocked) {
     trial.outcome = Exp1Outcome::kTooNarrow;
     return trial;
   }
@@ -160,6 +207,10 @@ Exp1Trial RunExp1Trial(const Exp1Options& o, const PlannerConfig& config, std::u
       clearance = std::min(clearance, MinDistance(d0, v_robot - gp->v_R, len));
     }
   }
+  if (l > 0.0) {
+    // The body is the disc about the axle: judge that instead of the look-ahead point.
+    clearance = FollowWithAxle(traj, g, l, o.judge_step, t_check, &trial);
+  }
   trial.min_clearance = clearance;
   if (clearance < o.robot_radius) {
     trial.outcome = Exp1Outcome::kCollision;
@@ -177,6 +228,8 @@ Exp1Summary RunExp1(const Exp1Options& options) {
   for (int i = 0; i < options.trials; ++i) {
     const Exp1Trial t = RunExp1Trial(options, config, static_cast<std::uint64_t>(i));
     ++s.counts[static_cast<std::size_t>(t.outcome)];
+    if (t.outcome == Exp1Outcome::kSuccess)
+      s.max_yaw_rate = std::max(s.max_yaw_rate, t.max_yaw_rate);
     if (t.outcome == Exp1Outcome::kKinematicallyInfeasible) {
       ++s.infeasible_by_reason[static_cast<std::size_t>(t.infeasible_reason)];
     }

@@ -9,6 +9,7 @@
 #include "dgap/tools/adapters/dgap_controller.hpp"
 #include "dgap/tools/adapters/dwa_controller.hpp"
 #include "dgap/tools/adapters/learned_controller.hpp"
+#include "dgap/tools/adapters/look_ahead_drive.hpp"
 #include "dgap/tools/adapters/mpc_local_controller.hpp"
 #include "dgap/tools/adapters/path_follower.hpp"
 #include "dgap/tools/adapters/teb_controller.hpp"
@@ -123,7 +124,20 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const sim::S
     throw sim::InputError("", 0, "--planner", UnknownPlannerMessage(name));
   }
   CheckPlannerSections(scenario);
-  return entry->make(scenario, sim_config);
+  const bool diff_drive = sim_config.robot.model == sim::RobotModel::kDiffDrive;
+  if (diff_drive && entry->diff_drive == PlannerEntry::DiffDrive::kRefused) {
+    throw sim::InputError("", 0, "sim.robot.model",
+                          "planner '" + name +
+                              "' is holonomic only and cannot drive a diff_drive robot: use "
+                              "--robot rto or a planner with a diff-drive form");
+  }
+  std::unique_ptr<Controller> controller = entry->make(scenario, sim_config);
+  if (diff_drive && entry->diff_drive == PlannerEntry::DiffDrive::kLookAhead) {
+    // The look-ahead point at the body's edge: as close as control stays well conditioned.
+    return std::make_unique<LookAheadDrive>(std::move(controller), sim_config.robot,
+                                            sim_config.robot.radius);
+  }
+  return controller;
 }
 
 }  // namespace dgap::tools

@@ -22,6 +22,8 @@ struct JsonWriter {
         dot == std::string::npos ? (*out)[key] : (*out)[key.substr(0, dot)][key.substr(dot + 1)];
     if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
       slot = value == sim::PedestrianBody::kDisc ? "disc" : "legs";
+    } else if constexpr (std::is_same_v<T, sim::RobotModel>) {
+      slot = sim::ToString(value);
     } else {
       slot = value;
     }

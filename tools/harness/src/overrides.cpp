@@ -108,8 +108,8 @@ std::string OverridePath(const std::string& key) {
 
 void Overrides::Add(OverrideEntry entry) { entries_.push_back(std::move(entry)); }
 
-void Overrides::Set(const std::string& assignment) {
-  const std::string origin = "--set " + assignment;
+void Overrides::Set(const std::string& assignment, const std::string& origin_in) {
+  const std::string origin = origin_in.empty() ? "--set " + assignment : origin_in;
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos) {
     throw sim::InputError(origin, 0, "", "expected key=value (e.g. dgap.robot.inf_ratio=1.5)");

@@ -35,8 +35,15 @@
 //    sign, and for y only while |v_x| ≤ min_vel_trans (a forward-driving base). Both axes of this
 //    robot are equal, so each axis latches on its own; the latches clear once the robot has moved
 //    oscillation_reset_dist from where the last one was set.
-//  * not mapped: vth_samples, twirling, goal-front/alignment critics and the stop-and-rotate
-//    behaviour (yaw is fixed); use_dwa = false (always the dynamic window).
+//  * not mapped: twirling, goal-front/alignment critics and the stop-and-rotate behaviour;
+//    use_dwa = false (always the dynamic window).
+//
+// A differential-drive robot (max_vel_theta > 0) is sampled as ROS samples one: (v, ω) on a
+// vx_samples × vth_samples grid inside [v ± acc_lim_x/f] ∩ [min_vel_x, max_vel_x] and
+// [ω ± acc_lim_theta/f] ∩ [−max_vel_theta, max_vel_theta], each rolled out for sim_time as the
+// arc from the robot's heading yaw_F (the clearance taken along kArcChords chords of it); a
+// sample slower than min_vel_trans is kept only when it turns at min_vel_theta or more (turning
+// in place), and the latches are on v and ω.
 // After construction no call allocates on the heap.
 
 #include <Eigen/Core>
@@ -68,6 +75,13 @@ struct DwaConfig {
   double sim_granularity{0.025};  ///< pose spacing of the reported best rollout [m]; ROS 0.025
   int vx_samples{10};  ///< samples over the window in x [-]; ROS 3 (y's 10 for both axes here)
   int vy_samples{10};  ///< samples over the window in y [-]; ROS 10
+  /// 0: the holonomic robot, (v_x, v_y) sampled in F. > 0: a differential-drive robot, (v, ω)
+  /// sampled with |ω| ≤ this [rad/s]; ROS 1.0.
+  double max_vel_theta{0.0};
+  double min_vel_theta{
+      0.4};  ///< diff drive: slowest turn kept below min_vel_trans [rad/s]; ROS 0.4
+  double acc_lim_theta{3.2};  ///< diff drive: [rad/s²]; ROS 3.2
+  int vth_samples{20};        ///< diff drive: samples over the ω window [-]; ROS 20
 
   // Scoring.
   double path_distance_bias{0.6};  ///< weight of the endpoint's distance to the path [1/m]
@@ -109,6 +123,10 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("sim_granularity", c.sim_granularity);
   visit("vx_samples", c.vx_samples);
   visit("vy_samples", c.vy_samples);
+  visit("max_vel_theta", c.max_vel_theta);
+  visit("min_vel_theta", c.min_vel_theta);
+  visit("acc_lim_theta", c.acc_lim_theta);
+  visit("vth_samples", c.vth_samples);
   visit("path_distance_bias", c.path_distance_bias);
   visit("goal_distance_bias", c.goal_distance_bias);
   visit("occdist_scale", c.occdist_scale);
@@ -136,6 +154,8 @@ struct DwaInputs {
   /// cost is zero [m].
   std::span<const Eigen::Vector2d> path_F;
   Eigen::Vector2d goal_F{0.0, 0.0};  ///< final goal [m]
+  double yaw_F{0.0};                 ///< diff drive: the robot's heading in F [rad]
+  double yaw_rate{0.0};              ///< diff drive: its current yaw rate [rad/s]
 };
 
 enum class DwaStatus {
@@ -156,7 +176,8 @@ struct DwaRejections {
 
 struct DwaResult {
   DwaStatus status{DwaStatus::kNoValidTrajectory};
-  Eigen::Vector2d v_cmd{0.0, 0.0};  ///< velocity command [m/s]
+  Eigen::Vector2d v_cmd{0.0, 0.0};  ///< velocity command [m/s]; diff drive: v along yaw_F
+  double yaw_rate_cmd{0.0};         ///< diff drive: ω of the command, else 0 [rad/s]
   double cost{0.0};                 ///< total cost of the chosen sample [-]
   double path_distance{0.0};        ///< its endpoint's distance to the local path [m]
   double goal_distance{0.0};        ///< its endpoint's distance to the local goal [m]
@@ -200,8 +221,20 @@ class DwaPlanner {
                   std::vector<double>* out) const;
   /// The sample's score, or false when it is rejected (counted in result_.rejected).
   bool ScoreSample(const Eigen::Vector2d& v, const DwaInputs& in, Score* score);
+  /// Diff drive: the (v, ω) sample's score, or false when rejected.
+  bool ScoreArc(double v, double w, const DwaInputs& in, Score* score);
+  /// The cell of a rollout's end, or −1 (counted) when it is outside the grid, blocked or cut
+  /// off from the path or the goal.
+  int ReachableCell(const Eigen::Vector2d& end);
+  /// The score of a rollout ending in `cell` with obstacle clearance `clearance` at speed
+  /// `speed`, or false when an obstacle is inside the footprint (shared by both robots).
+  bool ScoreAt(int cell, double clearance, double speed, Score* score);
+  /// Diff drive: the best (v, ω) sample into result_; false when none is valid.
+  bool PlanArcs(const DwaInputs& in);
   void UpdateLatches(const Eigen::Vector2d& v, const Eigen::Vector2d& p_odom);
   void FillTrajectory(const Eigen::Vector2d& v);
+  /// Diff drive: the chosen arc's poses.
+  void FillArc(double v, double w, double yaw);
   /// Cell index of a point of F, or −1 outside the grid.
   int CellOf(const Eigen::Vector2d& p_F) const;
   /// Cell index of the grid cell nearest to a point of F (inside the grid).
@@ -214,6 +247,7 @@ class DwaPlanner {
   DwaConfig config_;
   std::vector<double> vx_;  // samples of the current window
   std::vector<double> vy_;
+  std::vector<double> vth_;
   int cells_{0};                        // grid cells per side
   std::vector<unsigned char> blocked_;  // 1: within robot_radius of a return
   std::vector<int> path_cells_;         // wavefront distance from the local path [cells]

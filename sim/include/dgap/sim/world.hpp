@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The deterministic simulated world: a holonomic disc robot, pedestrians moved by a social-force
-// model, a 360° ray-cast laser and rising-edge collision events. Fixed time step; time =
+// The deterministic simulated world: a disc robot (holonomic, or a differential-drive unicycle),
+// pedestrians moved by a social-force model, a 360° ray-cast laser that turns with the robot and
+// rising-edge collision events. Fixed time step; time =
 // step × dt; no clock reads. Box2D types stay inside sim/src (pImpl).
 
 #include <Eigen/Core>
@@ -18,13 +19,30 @@
 
 namespace dgap::sim {
 
-/// Holonomic robot, defaults of Arena's `rto`.
+/// How the robot's base turns a velocity command into motion.
+enum class RobotModel {
+  /// Arena's `rto`: world-frame velocity tracked per axis, yaw independent of motion.
+  kHolonomic,
+  /// A unicycle (differential drive): the base drives along its heading at forward speed v and
+  /// turns at ω. It takes the command's component along its heading as v and its yaw_rate as ω,
+  /// and drops the lateral component, as a ROS diff-drive base drops Twist.linear.y.
+  kDiffDrive,
+};
+const char* ToString(RobotModel model);
+
+/// The robot's body and base; defaults are Arena's holonomic `rto`.
 struct RobotConfig {
-  double radius{0.225};       ///< disc radius [m]
-  double max_speed{1.0};      ///< per-axis linear speed limit [m/s]
+  RobotModel model{RobotModel::kHolonomic};
+  double radius{0.225};  ///< disc radius [m]
+  /// Linear speed limit [m/s]: per axis when holonomic, on the forward speed v for diff drive.
+  double max_speed{1.0};
+  /// Diff drive: the lowest forward speed, ≤ 0 (reverse down to it; 0 = never reverses) [m/s].
+  /// Not used by a holonomic robot.
+  double min_speed{0.0};
   double max_yaw_rate{1.0};   ///< angular speed limit [rad/s]
   double velocity_gain{5.0};  ///< P gain of the velocity tracker, a = gain·(v_cmd − v) [1/s]
-  double max_accel{5.0};      ///< per-axis acceleration limit [m/s²]
+  /// Linear acceleration limit [m/s²]: per axis when holonomic, on dv/dt for diff drive.
+  double max_accel{5.0};
   double max_yaw_accel{5.0};  ///< angular acceleration limit [rad/s²]
 };
 
@@ -85,8 +103,10 @@ Violations Validate(const SimConfig& config);
 template <ConfigOf<SimConfig> Config, class Visitor>
 void VisitFields(Config& c, Visitor&& visit) {
   visit("physics_dt", c.physics_dt);
+  visit("robot.model", c.robot.model);
   visit("robot.radius", c.robot.radius);
   visit("robot.max_speed", c.robot.max_speed);
+  visit("robot.min_speed", c.robot.min_speed);
   visit("robot.max_yaw_rate", c.robot.max_yaw_rate);
   visit("robot.velocity_gain", c.robot.velocity_gain);
   visit("robot.max_accel", c.robot.max_accel);
@@ -160,7 +180,8 @@ struct ContactEvent {
   double other_closing{0.0};              ///< −v_pedestrian · n; 0 for walls [m/s]
 };
 
-/// Robot velocity command in the world frame.
+/// Robot velocity command in the world frame. A diff-drive base takes v_W's component along its
+/// heading as its forward speed and drops the rest (RobotModel::kDiffDrive).
 struct VelocityCommand {
   Eigen::Vector2d v_W{0.0, 0.0};  ///< [m/s]
   double yaw_rate{0.0};           ///< [rad/s]

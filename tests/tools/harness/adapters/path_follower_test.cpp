@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace dgap::tools {
@@ -74,6 +75,57 @@ TEST(PathFollowerTest, WithoutAPathItDrivesStraightToTheGoal) {
   const Eigen::Vector2d v = CommandAt(follower, {0.0, 0.0}, {}, {0, -4});
   EXPECT_NEAR(v.x(), 0.0, 1e-12);
   EXPECT_NEAR(v.y(), -1.0, 1e-12);
+}
+
+/// The pure-pursuit command of a diff-drive robot at `p` heading `yaw`.
+sim::VelocityCommand PursuitAt(PathFollower& follower, const Eigen::Vector2d& p, double yaw,
+                               const std::vector<Eigen::Vector2d>& path,
+                               const Eigen::Vector2d& goal) {
+  sim::RobotState robot;
+  robot.p_W = p;
+  robot.yaw = yaw;
+  Observation obs;
+  obs.robot = &robot;
+  obs.global_path = path;
+  obs.goal = goal;
+  return follower.Control(obs);
+}
+
+PathFollowerConfig PurePursuit() {
+  return PathFollowerConfig{.speed = 0.4, .pure_pursuit = true, .max_yaw_rate = 0.8};
+}
+
+TEST(PathFollowerTest, PurePursuitDrivesTheArcThroughTheCarrot) {
+  PathFollower follower(PurePursuit());
+  const std::vector<Eigen::Vector2d> path = {{0, 0}, {10, 0}};
+  // 0.3 m left of the path heading along it: the carrot is 0.6 m ahead, 0.3 m to the right.
+  const sim::VelocityCommand c = PursuitAt(follower, {3.0, 0.3}, 0.0, path, {10, 0});
+  const double d2 = 0.6 * 0.6 + 0.3 * 0.3;
+  const double kappa = 2.0 * -0.3 / d2;
+  // Never sideways: the command lies along the heading.
+  EXPECT_NEAR(c.v_W.y(), 0.0, 1e-12);
+  const double v = std::min(0.4, 0.8 / std::abs(kappa));
+  EXPECT_NEAR(c.v_W.x(), v, 1e-12);
+  EXPECT_NEAR(c.yaw_rate, v * kappa, 1e-12);
+  EXPECT_LE(std::abs(c.yaw_rate), 0.8 + 1e-12);
+}
+
+TEST(PathFollowerTest, PurePursuitOnThePathDrivesStraight) {
+  PathFollower follower(PurePursuit());
+  const std::vector<Eigen::Vector2d> path = {{0, 0}, {0, 10}};
+  const sim::VelocityCommand c = PursuitAt(follower, {0.0, 2.0}, 0.5 * M_PI, path, {0, 10});
+  EXPECT_NEAR(c.v_W.norm(), 0.4, 1e-12);
+  EXPECT_NEAR(c.v_W.y(), 0.4, 1e-12);
+  EXPECT_NEAR(c.yaw_rate, 0.0, 1e-12);
+}
+
+TEST(PathFollowerTest, PurePursuitTurnsInPlaceTowardACarrotBehind) {
+  PathFollower follower(PurePursuit());
+  const std::vector<Eigen::Vector2d> path = {{0, 0}, {10, 0}};
+  // Facing −x just right of the path: the carrot (3.6, 0) is behind, to the robot's right.
+  const sim::VelocityCommand c = PursuitAt(follower, {3.0, -0.1}, M_PI, path, {10, 0});
+  EXPECT_EQ(c.v_W, Eigen::Vector2d::Zero());
+  EXPECT_EQ(c.yaw_rate, -0.8);
 }
 
 }  // namespace

@@ -45,6 +45,14 @@ DgapControllerConfig DefaultDgapConfig(const sim::SimConfig& sim_config) {
   c.mpc.v_max = robot.max_speed;
   c.projection.v_max = robot.max_speed;
   c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
+  if (robot.model == sim::RobotModel::kDiffDrive) {
+    // DynamicGap HEAD's non-holonomic mode and its TurtleBot2 block (notes §9.5, §13): the
+    // look-ahead point at l = 1.25·r, gap points associated up to 1 m apart.
+    c.planner.robot.max_vel_theta = robot.max_yaw_rate;
+    c.planner.robot.inf_ratio = 1.25;
+    c.planner.association.assoc_thresh = 1.0;
+    c.min_vel_x = robot.min_speed;
+  }
   return c;
 }
 
@@ -74,9 +82,11 @@ const std::vector<std::string> kDgapSections = {"dgap", "mpc", "projection", "co
 }  // namespace
 
 PlannerEntry DgapPlannerEntry() {
-  return EntryOf<DgapController, ReadDgapConfig<GapModel::kDynamic>>(
+  PlannerEntry entry = EntryOf<DgapController, ReadDgapConfig<GapModel::kDynamic>>(
       "dgap", kDgapSections,
       "dynamic gap: gap planner, MPC tracking and the projection-operator filter");
+  entry.diff_drive = PlannerEntry::DiffDrive::kNative;  // the look-ahead mode of the navigator
+  return entry;
 }
 
 PlannerEntry PgapPlannerEntry() {
@@ -85,6 +95,7 @@ PlannerEntry PgapPlannerEntry() {
       "pgap", kDgapSections,
       "potential gap: dgap's pipeline with every gap end taken as standing still");
   entry.check = &CheckByReading<ReadDgapConfig<GapModel::kDynamic>>;
+  entry.diff_drive = PlannerEntry::DiffDrive::kNative;
   return entry;
 }
 
@@ -127,7 +138,8 @@ PlanOutcome DgapController::Plan(const Observation& obs) {
 }
 
 sim::VelocityCommand DgapController::Control(const Observation& obs) {
-  return sim::VelocityCommand{navigator_.Control(ToInput(obs)), 0.0};
+  const Eigen::Vector2d v_W = navigator_.Control(ToInput(obs));
+  return sim::VelocityCommand{v_W, navigator_.yaw_rate_command()};
 }
 
 void DgapController::Report(EpisodeResult* result) const {
@@ -152,6 +164,7 @@ void DgapController::Report(EpisodeResult* result) const {
   counters["scans_rejected"] = stats.scans_rejected;
   counters["goal_approaches"] = stats.goal_approaches;
   counters["recoveries"] = stats.recoveries;
+  if (navigator_.unicycle()) counters["turn_in_place_commands"] = stats.turn_in_place_commands;
   result->controller_timings["mpc_solve"] = Summarise(stats.mpc_times);
   result->controller_timings["perception"] = Summarise(stats.perception_times);
   result->controller_config = ToJson(navigator_.config());

@@ -65,6 +65,17 @@ DwaControllerConfig DefaultDwaConfig(const sim::SimConfig& sim_config) {
   c.dwa.robot_radius = robot.radius;
   c.dwa.inflation_radius = std::max(c.dwa.inflation_radius, robot.radius);
   c.max_scan_points = std::max(c.max_scan_points, sim_config.laser.beams);
+  if (robot.model == sim::RobotModel::kDiffDrive) {
+    // (v, ω) along the heading, as ROS samples a differential-drive base.
+    c.dwa.max_vel_x = robot.max_speed;
+    c.dwa.min_vel_x = robot.min_speed;
+    c.dwa.max_vel_y = c.dwa.min_vel_y = 0.0;
+    c.dwa.max_vel_trans = robot.max_speed;
+    c.dwa.acc_lim_x = robot.max_accel;
+    c.dwa.max_vel_theta = robot.max_yaw_rate;
+    c.dwa.acc_lim_theta = robot.max_yaw_accel;
+    c.dwa.scaling_speed = std::min(c.dwa.scaling_speed, 0.5 * robot.max_speed);
+  }
   return c;
 }
 
@@ -91,8 +102,10 @@ DwaControllerConfig ReadDwaConfig(const sim::Scenario& scenario, const sim::SimC
 }  // namespace
 
 PlannerEntry DwaPlannerEntry() {
-  return EntryOf<DwaController, ReadDwaConfig>(
-      "dwa", {"dwa"}, "ROS dwa_local_planner scoring for the holonomic robot");
+  PlannerEntry entry = EntryOf<DwaController, ReadDwaConfig>(
+      "dwa", {"dwa"}, "ROS dwa_local_planner scoring; (v, ω) arcs for a diff-drive robot");
+  entry.diff_drive = PlannerEntry::DiffDrive::kNative;
+  return entry;
 }
 
 DwaController::DwaController(const DwaControllerConfig& config)
@@ -152,6 +165,8 @@ PlanOutcome DwaController::Plan(const Observation& obs) {
   inputs.obstacles_F = points_F_;
   inputs.path_F = path_F_;
   inputs.goal_F = obs.goal - robot.p_W;
+  inputs.yaw_F = robot.yaw;
+  inputs.yaw_rate = robot.yaw_rate;
   const baselines::DwaResult& result = planner_.Plan(inputs);
   last_result_ = &result;
   ++status_counts_[static_cast<std::size_t>(result.status)];
@@ -160,6 +175,8 @@ PlanOutcome DwaController::Plan(const Observation& obs) {
   rejected_.collision += result.rejected.collision;
   rejected_.unreachable += result.rejected.unreachable;
   v_cmd_W_ = result.v_cmd;
+  yaw_rate_cmd_ = result.yaw_rate_cmd;
+  forward_cmd_ = result.v_cmd.dot(Eigen::Vector2d(std::cos(robot.yaw), std::sin(robot.yaw)));
   switch (result.status) {
     case baselines::DwaStatus::kOk:
     case baselines::DwaStatus::kGoalReached:
@@ -170,7 +187,13 @@ PlanOutcome DwaController::Plan(const Observation& obs) {
   return PlanOutcome::kNoTrajectory;
 }
 
-sim::VelocityCommand DwaController::Control(const Observation& /*obs*/) {
+sim::VelocityCommand DwaController::Control(const Observation& obs) {
+  if (config_.dwa.max_vel_theta > 0.0) {
+    // (v, ω) held over the period: v along the heading as it turns.
+    const double yaw = obs.robot->yaw;
+    return sim::VelocityCommand{forward_cmd_ * Eigen::Vector2d(std::cos(yaw), std::sin(yaw)),
+                                yaw_rate_cmd_};
+  }
   return sim::VelocityCommand{v_cmd_W_, 0.0};
 }
 

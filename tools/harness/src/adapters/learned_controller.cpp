@@ -133,6 +133,23 @@ WeightFile LoadWeightFile(const fs::path& json_path, const std::string& architec
   return out;
 }
 
+namespace {
+
+/// The policies were trained on the holonomic robot and command world-aligned (v_x, v_y): they
+/// refuse a differential-drive robot rather than drive it wrongly.
+void RequireHolonomic(LearnedPolicy policy, const sim::SimConfig& sim_config) {
+  if (sim_config.robot.model == sim::RobotModel::kHolonomic) return;
+  throw sim::InputError("", 0, "sim.robot.model",
+                        std::string(ToString(policy)) +
+                            " is a learned policy trained for the holonomic robot (it commands "
+                            "(v_x, v_y)); it cannot drive a " +
+                            sim::ToString(sim_config.robot.model) +
+                            " robot: use --robot rto or a classical planner (dgap, pgap, teb, "
+                            "dwa, mpc, path)");
+}
+
+}  // namespace
+
 LearnedController::LearnedController(LearnedPolicy policy, const WeightFile& weights,
                                      const sim::SimConfig& sim_config, std::size_t pedestrians)
     : policy_(policy),
@@ -140,6 +157,7 @@ LearnedController::LearnedController(LearnedPolicy policy, const WeightFile& wei
       max_speed_(sim_config.robot.max_speed),
       frames_(policy == LearnedPolicy::kRlca ? baselines::RlcaLayout::kFrames
                                              : baselines::TrailLayout::kFrames) {
+  RequireHolonomic(policy, sim_config);
   if (sim_config.laser.beams != baselines::RlcaLayout::kBeams) {
     throw sim::InputError(
         weights.path, 0, "architecture",
@@ -233,6 +251,7 @@ void LearnedController::Report(EpisodeResult* result) const {
 std::unique_ptr<Controller> MakeLearnedController(LearnedPolicy policy,
                                                   const sim::Scenario& scenario,
                                                   const sim::SimConfig& sim_config) {
+  RequireHolonomic(policy, sim_config);  // before the weights are read
   const WeightFile weights = LoadWeightFile(DefaultWeightsPath(policy), ToString(policy));
   return std::make_unique<LearnedController>(policy, weights, sim_config, scenario.agents.size());
 }
@@ -252,7 +271,8 @@ PlannerEntry RlcaPlannerEntry() {
           {},
           &MakeLearned<LearnedPolicy::kRlca>,
           nullptr,
-          "RLCA (Long et al. 2018), trained here: CNN over the last scans, heads for the goal"};
+          "RLCA (Long et al. 2018), trained here: CNN over the last scans, heads for the goal",
+          PlannerEntry::DiffDrive::kRefused};
 }
 
 PlannerEntry TrailPlannerEntry() {
@@ -260,7 +280,8 @@ PlannerEntry TrailPlannerEntry() {
           {},
           &MakeLearned<LearnedPolicy::kTrail>,
           nullptr,
-          "DRL-VO-style policy (Xie & Dames 2023), trained here; reads pedestrian states"};
+          "DRL-VO-style policy (Xie & Dames 2023), trained here; reads pedestrian states",
+          PlannerEntry::DiffDrive::kRefused};
 }
 
 }  // namespace dgap::tools

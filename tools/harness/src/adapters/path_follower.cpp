@@ -26,6 +26,8 @@ std::unique_ptr<Controller> MakePath(const sim::Scenario& /*scenario*/,
                                      const sim::SimConfig& sim_config) {
   PathFollowerConfig config;
   config.speed = sim_config.robot.max_speed;
+  config.pure_pursuit = sim_config.robot.model == sim::RobotModel::kDiffDrive;
+  config.max_yaw_rate = sim_config.robot.max_yaw_rate;
   return std::make_unique<PathFollower>(config);
 }
 
@@ -36,7 +38,8 @@ PlannerEntry PathPlannerEntry() {
           {},
           &MakePath,
           nullptr,
-          "lower bound: follows the A* global path at full speed, no obstacle avoidance"};
+          "lower bound: follows the A* global path at full speed, no obstacle avoidance",
+          PlannerEntry::DiffDrive::kNative};
 }
 
 PathFollower::PathFollower(const PathFollowerConfig& config) : config_(config) {}
@@ -74,9 +77,33 @@ sim::VelocityCommand PathFollower::Control(const Observation& obs) {
   const Eigen::Vector2d to_target = target - p;
   const double dist_goal = (obs.goal - p).norm();
   const double speed = config_.speed * std::min(1.0, dist_goal / config_.slow_radius + 0.3);
+  if (config_.pure_pursuit) return PurePursuit(*obs.robot, to_target, speed);
   sim::VelocityCommand cmd;
   const double n = to_target.norm();
   if (n > 1e-9) cmd.v_W = to_target / n * speed;
+  return cmd;
+}
+
+sim::VelocityCommand PathFollower::PurePursuit(const sim::RobotState& robot,
+                                               const Eigen::Vector2d& to_target_W,
+                                               double speed) const {
+  const Eigen::Vector2d h(std::cos(robot.yaw), std::sin(robot.yaw));
+  const double x = h.dot(to_target_W);
+  const double y = h.x() * to_target_W.y() - h.y() * to_target_W.x();
+  const double d2 = to_target_W.squaredNorm();
+  sim::VelocityCommand cmd;
+  if (!(d2 > 1e-18)) return cmd;
+  if (x <= 0.0) {
+    // The carrot is behind: no forward arc reaches it, turn in place toward it.
+    cmd.yaw_rate = y >= 0.0 ? config_.max_yaw_rate : -config_.max_yaw_rate;
+    return cmd;
+  }
+  const double kappa = 2.0 * y / d2;
+  const double v = std::abs(kappa) * speed > config_.max_yaw_rate
+                       ? config_.max_yaw_rate / std::abs(kappa)
+                       : speed;
+  cmd.v_W = v * h;
+  cmd.yaw_rate = v * kappa;
   return cmd;
 }
 

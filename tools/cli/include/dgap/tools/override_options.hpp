@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The override options shared by run, render, bench and check: --set, --config, --ros-params.
+// The override options shared by run, render, bench and check: --robot, --set, --config,
+// --ros-params.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -13,17 +14,19 @@
 namespace dgap::tools {
 
 struct OverrideOptions {
+  std::string robot;                    ///< --robot PRESET ("" = none): its sets come first
   std::vector<std::string> ros_params;  ///< --ros-params FILE (applied first)
   std::vector<std::string> configs;     ///< --config FILE (then these, in order)
   std::vector<std::string> sets;        ///< --set key=value (last, in order: they win)
   bool allow_long{false};               ///< --allow-long: run episodes the cost guard refuses
 };
 
-/// Adds --set, --config, --ros-params and --allow-long to `command`, filling `options`.
+/// Adds --robot, --set, --config, --ros-params and --allow-long to `command`, filling `options`.
 void AddOverrideOptions(CLI::App* command, OverrideOptions* options);
 
-/// The overrides the options name: --ros-params files, then --config files, then --set, later
-/// ones winning. Warnings (ROS names without an equivalent) go to stderr.
+/// The overrides the options name: the --robot preset's values, then --ros-params files, then
+/// --config files, then --set, later ones winning. Warnings (ROS names without an equivalent) go to
+/// stderr.
 /// @throws InputError naming the option or file.
 Overrides ResolveOverrides(const OverrideOptions& options);
 

@@ -30,6 +30,11 @@ T ReadValue(sim::YamlMap& map, const std::string& key, const T& fallback) {
     if (name == "disc") return sim::PedestrianBody::kDisc;
     if (name == "legs") return sim::PedestrianBody::kLegs;
     map.Fail(key, "expected disc or legs (got '" + name + "')");
+  } else if constexpr (std::is_same_v<T, sim::RobotModel>) {
+    const std::string name = map.Get<std::string>(key, sim::ToString(fallback));
+    if (name == "holonomic") return sim::RobotModel::kHolonomic;
+    if (name == "diff_drive") return sim::RobotModel::kDiffDrive;
+    map.Fail(key, "expected holonomic or diff_drive (got '" + name + "')");
   } else {
     return map.Get<T>(key, fallback);
   }

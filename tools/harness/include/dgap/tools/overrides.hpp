@@ -35,8 +35,9 @@ struct OverrideEntry {
 class Overrides {
  public:
   /// `--set key=value`: the value parses as YAML (scalars, flow lists and maps: `[1, 2]`).
-  /// @throws InputError (naming the option) for a malformed key path or value.
-  void Set(const std::string& assignment);
+  /// Errors about it name `origin` ("--set key=value" when empty; "--robot turtlebot2" for a
+  /// preset's values). @throws InputError (naming the option) for a malformed key path or value.
+  void Set(const std::string& assignment, const std::string& origin = "");
   /// `--config FILE`: every leaf of the file's mapping, with its line.
   /// @throws InputError for a missing or malformed file.
   void AddFile(const std::string& path);

@@ -24,11 +24,19 @@ struct PlannerEntry {
   /// @throws sim::InputError as Factory.
   using Check = void (*)(const sim::Scenario& scenario, const sim::SimConfig& sim_config);
 
+  /// How the planner drives a differential-drive robot (sim.robot.model diff_drive).
+  enum class DiffDrive {
+    kNative,     ///< its own non-holonomic form
+    kLookAhead,  ///< its holonomic command moves the look-ahead point (LookAheadDrive)
+    kRefused,    ///< holonomic only: building it for a diff-drive robot is an input error
+  };
+
   std::string name;                   ///< "dgap", as `--planner` takes it
   std::vector<std::string> sections;  ///< the `planner:` sections it reads, in order
   Factory make{nullptr};
   Check check{nullptr};     ///< null when it reads no section
   std::string description;  ///< one line for `--help` and `dgap.planners()`
+  DiffDrive diff_drive{DiffDrive::kLookAhead};
 };
 
 /// A Check from a config reader `kRead(scenario, sim_config)`: reads, validates and drops it.

@@ -5,7 +5,8 @@
 // frame; Plan (at the plan rate, the ROS controller_frequency) cuts the local path out of the
 // global path, moves returns and path into F (robot-centred, world-aligned: the robot's
 // velocity limits are per world axis) and runs baselines::DwaPlanner; Control holds the last
-// command. Yaw stays fixed. After construction no call allocates on the heap.
+// command. Yaw stays fixed for the holonomic robot; a diff-drive one gets DWA's (v, ω) window,
+// v held along its heading. After construction no call allocates on the heap.
 
 #include <yaml-cpp/yaml.h>
 
@@ -79,6 +80,8 @@ class DwaController final : public Controller {
   std::vector<Eigen::Vector2d> path_F_;    // local path relative to the robot
   std::size_t segment_{0};                 // global path segment the robot is on (monotone)
   Eigen::Vector2d v_cmd_W_{0.0, 0.0};
+  double forward_cmd_{0.0};                           // diff drive: v of the last plan [m/s]
+  double yaw_rate_cmd_{0.0};                          // diff drive: ω of the last plan [rad/s]
   const baselines::DwaResult* last_result_{nullptr};  // owned by planner_
 
   // Episode statistics.
