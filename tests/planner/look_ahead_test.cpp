@@ -17,7 +17,7 @@ TEST(LookAheadTest, FeedbackLinearisationMovesThePointAtTheCommandedVelocity) {
   // ṗ_L = v·h + l·ω·n must equal u for any heading and any u inside the limits.
   const double l = 0.1875;
   for (const double yaw : {0.0, 0.7, -2.5, kPi}) {
-    for (const Eigen::Vector2d u :
+    for (const Eigen::Vector2d& u :
          {Eigen::Vector2d(0.3, 0.1), Eigen::Vector2d(-0.2, 0.25), Eigen::Vector2d(0.0, -0.4)}) {
       const UnicycleCommand c = FeedbackLinearise(u, yaw, l, Far());
       const LookAheadPoint p = LookAheadOf(Eigen::Vector2d(1.0, 2.0), yaw, c.v, c.w, l);
