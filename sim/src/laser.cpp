@@ -224,7 +224,8 @@ double WallIndex::MeanCandidates() const {
   return cells > 0.0 ? static_cast<double>(candidate_edges_.size()) / cells : 0.0;
 }
 
-double WallIndex::Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* closest) const {
+double WallIndex::Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* closest,
+                          Eigen::Vector2d* along) const {
   if (all_.empty()) {
     if (closest != nullptr) *closest = p;
     return kInf;
@@ -239,15 +240,18 @@ double WallIndex::Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* closest) co
     end = candidate_edges_.data() + candidate_start_[c + 1];
   }  // else outside the grid: brute force over all segments (never happens inside a closed map)
   double best = kInf, bx = p.x(), by = p.y(), qx = 0.0, qy = 0.0;
+  const Edge* nearest = begin;
   for (const Edge* e = begin; e != end; ++e) {
     const double d2 = PointEdgeDistance2(p.x(), p.y(), *e, &qx, &qy);
     if (d2 < best) {
       best = d2;
       bx = qx;
       by = qy;
+      nearest = e;
     }
   }
   if (closest != nullptr) *closest = Eigen::Vector2d(bx, by);
+  if (along != nullptr && nearest != end) *along = Eigen::Vector2d(nearest->ex, nearest->ey);
   return std::sqrt(best);
 }
 

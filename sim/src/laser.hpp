@@ -49,8 +49,10 @@ class WallIndex {
             double cell_size);
 
   /// Distance from p to the nearest wall [m], +inf without walls. Writes the nearest wall point
-  /// to `closest` when it is not null. Does not allocate.
-  double Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* closest) const;
+  /// to `closest` and that wall segment's direction (end − start, not normalised) to `along`
+  /// when they are not null (`along` is left alone without walls). Does not allocate.
+  double Nearest(const Eigen::Vector2d& p, Eigen::Vector2d* closest,
+                 Eigen::Vector2d* along = nullptr) const;
 
   /// Smallest t in [0, t_max] where origin + t·dir (dir unit) hits a wall, +inf when none.
   double RayCast(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double t_max) const;

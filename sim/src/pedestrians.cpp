@@ -47,7 +47,8 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
       toggle_period_steps_(PeriodSteps(config.run_toggle_period, dt)),
       stuck_period_steps_(PeriodSteps(config.stuck_period, dt)),
       stuck_backoff_steps_(std::llround(config.stuck_backoff / dt)),
-      stuck_window_(static_cast<std::size_t>(std::max(0, config.stuck_window))) {
+      stuck_window_(static_cast<std::size_t>(std::max(0, config.stuck_window))),
+      cos_along_wall_angle_(std::cos(config.along_wall_angle)) {
   assert(dt > 0.0);
   assert(config.stuck_window >= 0 && config.stuck_backoff >= 0.0);
   agents_.reserve(agents.size());
@@ -146,13 +147,16 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   }
 
   Eigen::Vector2d obstacle = Eigen::Vector2d::Zero();
+  Eigen::Vector2d along_wall = Eigen::Vector2d::Zero();
   if (walls_ != nullptr) {
     Eigen::Vector2d q;
-    const double dist = walls_->Nearest(self.p_W, &q);
+    Eigen::Vector2d wall_direction = Eigen::Vector2d::Zero();
+    const double dist = walls_->Nearest(self.p_W, &q, &wall_direction);
     if (std::isfinite(dist) && dist > 0.0) {
       const double gap = dist - config_.radius;
-      const double magnitude = gap > 1.0 / SF::kMaxWallForce ? 1.0 / gap : SF::kMaxWallForce;
+      const double magnitude = WallForceMagnitude(gap);
       obstacle = magnitude / dist * (self.p_W - q);
+      along_wall = AlongWallForce(self, e_hat, q - self.p_W, dist, wall_direction);
     }
   }
 
@@ -161,7 +165,28 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   const Eigen::Vector2d random = agent.random_from + phase * (agent.random_to - agent.random_from);
 
   return desired + config_.social_factor * social + config_.obstacle_factor * obstacle +
-         config_.random_factor * random;
+         config_.random_factor * random + along_wall;
+}
+
+double Crowd::WallForceMagnitude(double gap) const {
+  if (config_.obstacle_sigma > 0.0) return std::exp(-gap / config_.obstacle_sigma);
+  return gap > 1.0 / SF::kMaxWallForce ? 1.0 / gap : SF::kMaxWallForce;
+}
+
+Eigen::Vector2d Crowd::AlongWallForce(const PedestrianState& self, const Eigen::Vector2d& e_hat,
+                                      const Eigen::Vector2d& to_wall, double wall_dist,
+                                      const Eigen::Vector2d& wall_direction) const {
+  if (config_.along_wall_factor == 0.0 || self.v_W.norm() > config_.along_wall_speed ||
+      wall_dist > config_.along_wall_distance) {
+    return Eigen::Vector2d::Zero();
+  }
+  // The agent walks into the wall: its nearest point lies within the angle of its desired
+  // direction (a zero desired direction fails the test).
+  if (!(e_hat.dot(to_wall) >= cos_along_wall_angle_ * wall_dist)) return Eigen::Vector2d::Zero();
+  const double length = wall_direction.norm();
+  if (length == 0.0) return Eigen::Vector2d::Zero();
+  const double side = e_hat.dot(wall_direction) >= 0.0 ? 1.0 : -1.0;
+  return (side * config_.along_wall_factor / length) * wall_direction;
 }
 
 void Crowd::ComputePairForces() {
@@ -181,6 +206,13 @@ void Crowd::ComputePairForces() {
   }
 }
 
+double Crowd::TurnToward(double yaw, double wanted) const {
+  const double max_turn = SF::kMaxTurnRate * dt_;
+  const double turn = std::clamp(std::remainder(wanted - yaw, 2.0 * std::numbers::pi), -max_turn,
+                                 max_turn);
+  return std::remainder(yaw + turn, 2.0 * std::numbers::pi);
+}
+
 void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v) {
   for (std::size_t i = 0; i < states_.size(); ++i) UpdateDiscreteState(i);
   ComputePairForces();
@@ -192,7 +224,7 @@ void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector
     const double v_max = MaxSpeed(i);
     if (speed > v_max) v *= std::sqrt(v_max * speed) / speed;  // pedsim's soft cap
     state.v_W = v;
-    if (speed > 1e-3) state.yaw = std::atan2(v.y(), v.x());
+    if (speed > SF::kHeadingSpeed) state.yaw = TurnToward(state.yaw, std::atan2(v.y(), v.x()));
   }
   ++step_;
 }

@@ -11,13 +11,17 @@
 //
 // Choices (documented here, asserted by tests):
 //   * social distance is centre to centre (Arena's effective SFM radius is 0, notes §3.2); the
-//     wall force uses the body radius: magnitude min(1/(dist − r), 10), 10 when dist ≤ r;
+//     wall force uses the body radius: magnitude min(1/(dist − r), 10), 10 when dist ≤ r (or
+//     pedsim's reference exp(−(dist − r)/σ) with obstacle_sigma σ > 0);
 //   * waypoints are visited in a loop i → i+1 mod N (ping-pong with two), first target index 1;
 //   * pedsim's "stuck" rule (notes §3.4) on two timers of stuck_period each: one samples |v|²
 //     (the body's velocity after physics) into the agent's ring, the other checks the full
 //     ring's mean and, when it is below stuck_mean_speed_sq, moves the target on one waypoint,
 //     sets the agent walking and delays its next check by stuck_backoff. The ring is kept, so an
 //     agent that stays slow switches again after period + backoff;
+//   * pedsim's force along walls as pedsim_simulator computes it: the speed, the centre's
+//     distance to the nearest wall point and the angle between the desired direction and that
+//     point decide; the push follows the nearest segment, unweighted by obstacle_factor;
 //   * the one-cycle force latency of pedsim_agents is not modelled.
 // Randomness: one Rng per agent, seeded SplitSeed(root, kPedestrians, index), so results do
 // not depend on update order.
@@ -43,6 +47,13 @@ struct SocialForceConstants {
   static constexpr double kNPrime = 3.0;         ///< angular decay of the braking term
   static constexpr double kMaxWallForce = 10.0;  ///< wall force cap [m/s²]
   static constexpr double kRandomPeriod = 1.0;   ///< random force key-frame period [s]
+  /// The heading follows the velocity only above this speed [m/s]: slower motion (a body held
+  /// against a wall, the along-wall push's step-to-step chatter there) does not turn a person,
+  /// which with the leg body would swing the legs through the wall.
+  static constexpr double kHeadingSpeed = 0.05;
+  /// Fastest turn of the heading [rad/s]: the leg body turns with it, and a leg swung in one
+  /// step through a zero-thickness wall would be pushed out on the far side.
+  static constexpr double kMaxTurnRate = 3.141592653589793;
 };
 
 class Crowd {
@@ -87,6 +98,15 @@ class Crowd {
   void ApplyStuckRule(std::size_t i);
   Eigen::Vector2d Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
                                const Eigen::Vector2d& robot_v) const;
+  /// The nearest-wall repulsion at the gap g = distance − radius [m/s², unweighted].
+  double WallForceMagnitude(double gap) const;
+  /// pedsim's push along the nearest wall for an agent that walks into it (PedestrianConfig
+  /// along_wall_*); `to_wall` = nearest wall point − p, `wall_dist` its length.
+  Eigen::Vector2d AlongWallForce(const PedestrianState& self, const Eigen::Vector2d& e_hat,
+                                 const Eigen::Vector2d& to_wall, double wall_dist,
+                                 const Eigen::Vector2d& wall_direction) const;
+  /// `yaw` turned toward `wanted` by at most kMaxTurnRate·dt [rad].
+  double TurnToward(double yaw, double wanted) const;
   static Eigen::Vector2d DrawRandomForce(Rng* rng);
 
   PedestrianConfig config_;
@@ -97,6 +117,7 @@ class Crowd {
   std::int64_t stuck_period_steps_;
   std::int64_t stuck_backoff_steps_;
   std::size_t stuck_window_;  ///< ring length; 0 = rule off
+  double cos_along_wall_angle_;
   std::int64_t step_{0};
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;

@@ -237,11 +237,16 @@ constexpr std::pair<std::string_view, Rule> kRealRules[] = {
     {"pedestrians.leg_offset", Rule::kNonNegative},
     {"pedestrians.social_factor", Rule::kNonNegative},
     {"pedestrians.obstacle_factor", Rule::kNonNegative},
+    {"pedestrians.obstacle_sigma", Rule::kNonNegative},
     {"pedestrians.random_factor", Rule::kNonNegative},
     {"pedestrians.neighbour_range", Rule::kPositive},
     {"pedestrians.stuck_period", Rule::kPositive},
     {"pedestrians.stuck_mean_speed_sq", Rule::kNonNegative},
     {"pedestrians.stuck_backoff", Rule::kNonNegative},
+    {"pedestrians.along_wall_factor", Rule::kNonNegative},
+    {"pedestrians.along_wall_speed", Rule::kNonNegative},
+    {"pedestrians.along_wall_distance", Rule::kNonNegative},
+    {"pedestrians.along_wall_angle", Rule::kNonNegative},
 };
 
 void CheckReal(std::string_view key, double x, Violations* v) {
@@ -275,6 +280,8 @@ Violations Validate(const SimConfig& c) {
           "pedestrians.stuck_window",
           "must be in [0, " + std::to_string(PedestrianConfig::kMaxStuckWindow) + "] (0 = off)",
           p.stuck_window, &v);
+  Require(!(p.along_wall_angle > std::numbers::pi), "pedestrians.along_wall_angle",
+          "must be in [0, pi] [rad]", p.along_wall_angle, &v);
   Require(!p.plan_around_walls, "pedestrians.plan_around_walls",
           "must be false (not implemented yet: pedestrians walk straight at their waypoint)",
           p.plan_around_walls, &v);

@@ -209,6 +209,92 @@ TEST(CrowdTest, WallForcePushesAwayFromNearestWall) {
   EXPECT_EQ(free_walker.states()[0].v_W.x(), 0.0);
 }
 
+/// One step of a single agent placed at `p` at rest next to the plate x = 0, y ∈ [3, 7];
+/// returns its velocity after the step.
+Eigen::Vector2d AlongWallStep(const PedestrianConfig& config, const Eigen::Vector2d& p,
+                              const Eigen::Vector2d& target, const Eigen::Vector2d& v) {
+  const std::vector<Segment> plate{{Eigen::Vector2d(0, 3), Eigen::Vector2d(0, 7)}};
+  const WallIndex index(plate, {-5, 0}, {5, 10}, 0.5);
+  const std::vector<AgentSpec> agents{Agent(p, target)};
+  Crowd crowd(config, agents, 3, kDt, &index);
+  crowd.SetBodyState(0, p, v);
+  crowd.UpdateVelocities(Eigen::Vector2d(-100, -100), Eigen::Vector2d::Zero());
+  return crowd.states()[0].v_W;
+}
+
+TEST(CrowdAlongWallTest, PushesAlongTheWallOnlyWhenSlowCloseAndWalkingIntoIt) {
+  PedestrianConfig config;
+  config.random_factor = 0.0;
+  config.run_toggle_probability = 0.0;
+  config.obstacle_factor = 0.0;  // isolate the push along the wall
+  // 0.5 m from the plate, target behind it a little to +y: the desired force has a small +y
+  // part (0.1·v0/τ); the push adds along_wall_factor along +y, the end the target lies toward.
+  const Eigen::Vector2d p(0.5, 5.0), target(-3.0, 5.3);
+  const double pushed = AlongWallStep(config, p, target, Eigen::Vector2d::Zero()).y();
+  PedestrianConfig off = config;
+  off.along_wall_factor = 0.0;
+  const double unpushed = AlongWallStep(off, p, target, Eigen::Vector2d::Zero()).y();
+  EXPECT_GT(unpushed, 0.0);
+  EXPECT_NEAR(pushed - unpushed, kDt * config.along_wall_factor, 1e-12);
+  // The other way round: target to −y, push to −y.
+  EXPECT_NEAR(AlongWallStep(config, p, {-3.0, 4.7}, Eigen::Vector2d::Zero()).y() -
+                  AlongWallStep(off, p, {-3.0, 4.7}, Eigen::Vector2d::Zero()).y(),
+              -kDt * config.along_wall_factor, 1e-12);
+  // Each gate alone turns it off: faster than along_wall_speed, farther than
+  // along_wall_distance, or the wall more than along_wall_angle off the desired direction.
+  const Eigen::Vector2d fast(-0.25, 0.0);
+  EXPECT_EQ(AlongWallStep(config, p, target, fast), AlongWallStep(off, p, target, fast));
+  const Eigen::Vector2d far(0.7, 5.0);
+  EXPECT_EQ(AlongWallStep(config, far, target, Eigen::Vector2d::Zero()),
+            AlongWallStep(off, far, target, Eigen::Vector2d::Zero()));
+  const Eigen::Vector2d oblique(-3.0, 7.0);  // 30° off the wall normal
+  EXPECT_EQ(AlongWallStep(config, p, oblique, Eigen::Vector2d::Zero()),
+            AlongWallStep(off, p, oblique, Eigen::Vector2d::Zero()));
+}
+
+/// Time [s] agent 0, walking from (2, 5) at the plate x = 0, y ∈ [3, 7] toward `target` behind
+/// it, first gets past the plate's upper end (y > 7); +inf within 60 s.
+double TimeToPassThePlate(const PedestrianConfig& config, const Eigen::Vector2d& target) {
+  const std::vector<Segment> plate{{Eigen::Vector2d(0, 3), Eigen::Vector2d(0, 7)}};
+  const WallIndex index(plate, {-15, 0}, {5, 10}, 0.5);
+  const std::vector<AgentSpec> agents{Agent({2.0, 5.0}, target)};
+  Crowd crowd(config, agents, 3, kDt, &index);
+  for (int k = 0; k < static_cast<int>(60.0 / kDt); ++k) {
+    StepCrowd(&crowd, 1);
+    if (crowd.states()[0].p_W.y() > 7.0) return k * kDt;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(CrowdAlongWallTest, SpeedsUpTheSlideTowardTheTargetsSide) {
+  // The wall force holds the agent where the desired force balances it (gap 1/(v0/τ) = 1 m,
+  // centre 1.3 m from the plate); the along-wall gate is widened to reach it there. The target
+  // lies 12° off the plate's normal: the desired force alone slides the agent along the plate
+  // at v0·sin 12° ≈ 0.1 m/s, the push keeps it near along_wall_speed.
+  PedestrianConfig config;
+  config.random_factor = 0.0;
+  config.run_toggle_probability = 0.0;
+  config.stuck_window = 0;
+  config.along_wall_distance = 1.5;
+  const Eigen::Vector2d target(-10.0, 7.5);
+  const double pushed = TimeToPassThePlate(config, target);
+  config.along_wall_factor = 0.0;
+  const double unpushed = TimeToPassThePlate(config, target);
+  EXPECT_LT(pushed, 0.7 * unpushed) << pushed << " s against " << unpushed << " s";
+}
+
+TEST(CrowdAlongWallTest, TargetStraightBehindTheWallHoldsTheAgent) {
+  // As in pedsim, the push points to the side the target lies on, so the foot of the
+  // perpendicular from the target is where the agent stays: the force does not free an agent
+  // whose target is straight behind a wall (the stuck rule does).
+  PedestrianConfig config;
+  config.random_factor = 0.0;
+  config.run_toggle_probability = 0.0;
+  config.stuck_window = 0;
+  config.along_wall_distance = 1.5;
+  EXPECT_EQ(TimeToPassThePlate(config, {-2.0, 5.0}), std::numeric_limits<double>::infinity());
+}
+
 /// Steps one agent for `seconds`; returns the times [s] of the steps that changed its target
 /// (the time at the start of the step). With `pin`, the agent is held there at rest after every
 /// step, as a physics engine holds a body against a wall.

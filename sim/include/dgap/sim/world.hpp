@@ -55,6 +55,10 @@ struct PedestrianConfig {
       0.19};  ///< leg centre distance from the body centre, across the heading, for kLegs [m]
   double social_factor{5.0};      ///< weight of the Moussaïd social force
   double obstacle_factor{1.0};    ///< weight of the nearest-wall repulsion
+  /// Law of the nearest-wall repulsion over the gap g = distance − radius: 0 = Arena's
+  /// min(1/g, 10) (arena-benchmark-notes §3.3); > 0 = pedsim's reference exp(−g/σ) with this σ
+  /// (§3.7: 0.2 m with obstacle_factor 10) [m].
+  double obstacle_sigma{0.0};
   double random_factor{0.1};      ///< weight of the random force
   double neighbour_range{10.0};   ///< social interaction range [m]
   bool react_to_robot{false};     ///< treat the robot as one more pedestrian in social forces
@@ -67,6 +71,16 @@ struct PedestrianConfig {
   int stuck_window{30};             ///< samples in the ring; 0 turns the rule off
   double stuck_mean_speed_sq{0.3};  ///< stuck below this mean of |v|² [m²/s²]
   double stuck_backoff{10.0};       ///< extra wait before the check after a switch [s]
+  // pedsim's force along walls (pedsim_simulator's AlongWallForce, arena-benchmark-notes §3.3):
+  // an agent at most along_wall_speed fast whose nearest wall point lies within
+  // along_wall_distance of its centre and within along_wall_angle of its desired direction
+  // (it walks into that wall) is pushed along the nearest wall segment, toward the end its
+  // desired direction points to, with along_wall_factor.
+  double along_wall_factor{2.0};    ///< magnitude of the push [m/s²]; 0 turns it off
+  double along_wall_speed{0.2};     ///< active at or below this speed [m/s]
+  double along_wall_distance{0.6};  ///< active with the nearest wall this close to the centre [m]
+  double along_wall_angle{0.3490658503988659};  ///< 20°: wall point this close to the desired
+                                                ///< direction [rad]
 };
 
 struct SimConfig {
@@ -107,6 +121,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("pedestrians.leg_offset", c.pedestrians.leg_offset);
   visit("pedestrians.social_factor", c.pedestrians.social_factor);
   visit("pedestrians.obstacle_factor", c.pedestrians.obstacle_factor);
+  visit("pedestrians.obstacle_sigma", c.pedestrians.obstacle_sigma);
   visit("pedestrians.random_factor", c.pedestrians.random_factor);
   visit("pedestrians.neighbour_range", c.pedestrians.neighbour_range);
   visit("pedestrians.react_to_robot", c.pedestrians.react_to_robot);
@@ -115,6 +130,10 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("pedestrians.stuck_window", c.pedestrians.stuck_window);
   visit("pedestrians.stuck_mean_speed_sq", c.pedestrians.stuck_mean_speed_sq);
   visit("pedestrians.stuck_backoff", c.pedestrians.stuck_backoff);
+  visit("pedestrians.along_wall_factor", c.pedestrians.along_wall_factor);
+  visit("pedestrians.along_wall_speed", c.pedestrians.along_wall_speed);
+  visit("pedestrians.along_wall_distance", c.pedestrians.along_wall_distance);
+  visit("pedestrians.along_wall_angle", c.pedestrians.along_wall_angle);
 }
 
 /// Robot state in the world frame W.
