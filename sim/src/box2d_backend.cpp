@@ -113,7 +113,7 @@ Box2DBackend::Box2DBackend(std::span<const Segment> walls, const RobotConfig& ro
       AddCircle(body, b2Vec2(0.0f, offset), config.leg_radius, kPedestrianBits, kWallBits, 0.0f);
       AddCircle(body, b2Vec2(0.0f, -offset), config.leg_radius, kPedestrianBits, kWallBits, 0.0f);
     } else {
-      AddCircle(body, b2Vec2(0.0f, 0.0f), config.radius, kPedestrianBits, kWallBits, 0.0f);
+      AddCircle(body, b2Vec2(0.0f, 0.0f), state.radius, kPedestrianBits, kWallBits, 0.0f);
     }
     impl_->pedestrians.push_back(body);
   }

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <optional>
+#include <string>
 
 namespace dgap::sim {
 
@@ -14,6 +17,20 @@ using SF = SocialForceConstants;
 
 std::int64_t PeriodSteps(double period, double dt) {
   return std::max<std::int64_t>(1, std::llround(period / dt));
+}
+
+/// Unit vector of v, zero for the zero vector.
+Eigen::Vector2d Unit(const Eigen::Vector2d& v) {
+  const double length = v.norm();
+  return length > 0.0 ? Eigen::Vector2d(v / length) : Eigen::Vector2d::Zero();
+}
+
+/// Velocity toward `point` that slows down to stand on it: (point − p)/τ, at most `speed`.
+Eigen::Vector2d ArriveVelocity(const Eigen::Vector2d& p, const Eigen::Vector2d& point, double speed,
+                               double tau) {
+  const Eigen::Vector2d v = (point - p) / tau;
+  const double length = v.norm();
+  return length > speed ? Eigen::Vector2d(v * (speed / length)) : v;
 }
 
 }  // namespace
@@ -53,20 +70,59 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
   assert(config.stuck_window >= 0 && config.stuck_backoff >= 0.0);
   agents_.reserve(agents.size());
   states_.reserve(agents.size());
+  std::map<std::string, std::vector<std::size_t>> groups;  // construction only: ordered by id
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    assert(!agents[i].waypoints.empty());
-    Agent agent{agents[i].waypoints, Rng(SplitSeed(root_seed, Stream::kPedestrians, i)),
-                Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    const AgentSpec& spec = agents[i];
+    assert(!spec.waypoints.empty());
+    assert(spec.waits.empty() || spec.waits.size() == spec.waypoints.size());
+    Agent agent{Rng(SplitSeed(root_seed, Stream::kPedestrians, i))};
+    agent.waypoints = spec.waypoints;
+    for (const double wait : spec.waits) agent.wait_steps.push_back(std::llround(wait / dt));
+    agent.loop = spec.loop;
+    agent.v0 = spec.speed.value_or(config.v0);
+    agent.behavior =
+        spec.behavior.value_or(config.react_to_robot ? Behavior::kRegular : Behavior::kImpassive);
     agent.random_to = DrawRandomForce(&agent.rng);
     agent.next_stuck_check = stuck_period_steps_;
     PedestrianState state;
     state.p_W = agent.waypoints.front();
-    state.target = agent.waypoints.size() > 1 ? 1 : 0;
+    state.radius = spec.radius.value_or(config.radius);
+    if (!agent.wait_steps.empty() && agent.wait_steps.front() > 0) {
+      state.target = 0;  // stands at its start first
+      agent.wait_until = agent.wait_steps.front();
+    } else {
+      state.target = agent.waypoints.size() > 1 ? 1 : 0;
+    }
+    agent.finished = agent.waypoints.size() == 1;  // one waypoint: it stands there
     const Eigen::Vector2d to_target =
         agent.waypoints[static_cast<std::size_t>(state.target)] - state.p_W;
     state.yaw = to_target.squaredNorm() > 0.0 ? std::atan2(to_target.y(), to_target.x()) : 0.0;
+    if (!spec.group.empty()) groups[spec.group].push_back(i);
     agents_.push_back(std::move(agent));
     states_.push_back(state);
+  }
+  // Groups in order of their first member, so indices do not depend on the ids' spelling.
+  std::vector<std::vector<std::size_t>> ordered;
+  for (auto& entry : groups) ordered.push_back(std::move(entry.second));
+  std::sort(ordered.begin(), ordered.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  group_start_.push_back(0);
+  for (const std::vector<std::size_t>& members : ordered) {
+    const int g = static_cast<int>(group_start_.size()) - 1;
+    for (const std::size_t m : members) {
+      agents_[m].group = g;
+      agents_[m].group_slot = group_members_.size() - group_start_.back();
+      group_members_.push_back(m);
+    }
+    agents_[members.front()].leader = true;
+    group_start_.push_back(group_members_.size());
+  }
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    if (agents_[i].group >= 0 && !agents_[i].leader) {
+      // A follower walks its leader's route from its own start.
+      const std::size_t owner = RouteOwner(i);
+      states_[i].target = states_[owner].target;
+    }
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
   pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
@@ -81,16 +137,130 @@ Eigen::Vector2d Crowd::DrawRandomForce(Rng* rng) {
 }
 
 double Crowd::MaxSpeed(std::size_t i) const {
-  return states_[i].running ? config_.run_factor * config_.v0 : config_.v0;
+  const Agent& agent = agents_[i];
+  double speed = states_[i].running ? config_.run_factor * agent.v0 : agent.v0;
+  if (agent.reacting) {
+    if (agent.behavior == Behavior::kScared) speed *= config_.behaviors.scared_speed_factor;
+    if (agent.behavior == Behavior::kThreatening) {
+      speed *= config_.behaviors.threatening_speed_factor;
+    }
+  }
+  return speed;
 }
 
-void Crowd::UpdateDiscreteState(std::size_t i) {
+std::size_t Crowd::RouteOwner(std::size_t i) const {
+  const Agent& agent = agents_[i];
+  if (agent.group < 0 || agent.leader) return i;
+  return group_members_[group_start_[static_cast<std::size_t>(agent.group)]];
+}
+
+bool Crowd::Standing(std::size_t i) const {
+  const Agent& owner = agents_[RouteOwner(i)];
+  if (owner.finished || owner.wait_until > step_) return true;
+  const Agent& agent = agents_[i];
+  return agent.reacting && agent.behavior == Behavior::kSurprised;
+}
+
+int Crowd::NextTarget(std::size_t i, int target) {
+  Agent& agent = agents_[i];
+  const int n = static_cast<int>(agent.waypoints.size());
+  switch (agent.loop) {
+    case WaypointLoop::kCycle:
+      return (target + 1) % n;
+    case WaypointLoop::kShuttle:
+      if (n == 1) return 0;
+      if (target + agent.direction < 0 || target + agent.direction >= n) {
+        agent.direction = -agent.direction;
+      }
+      return target + agent.direction;
+    case WaypointLoop::kOnce:
+      if (target + 1 >= n) {
+        agent.finished = true;
+        return target;
+      }
+      return target + 1;
+  }
+  return target;
+}
+
+void Crowd::UpdateRoute(std::size_t i) {
   Agent& agent = agents_[i];
   PedestrianState& state = states_[i];
   const auto target = static_cast<std::size_t>(state.target);
-  if ((agent.waypoints[target] - state.p_W).norm() < config_.arrival_radius) {
-    state.target = static_cast<int>((target + 1) % agent.waypoints.size());
+  if (agent.wait_until >= 0) {
+    if (step_ < agent.wait_until) return;
+    agent.wait_until = -1;  // the wait is over: on to the next waypoint
+    state.target = NextTarget(i, state.target);
+    return;
   }
+  if (agent.finished) return;
+  // A group leader arrives for the group when the group's centre does.
+  Eigen::Vector2d p = state.p_W;
+  if (agent.group >= 0) {
+    const auto g = static_cast<std::size_t>(agent.group);
+    p = Eigen::Vector2d::Zero();
+    for (std::size_t k = group_start_[g]; k < group_start_[g + 1]; ++k) {
+      p += states_[group_members_[k]].p_W;
+    }
+    p /= static_cast<double>(group_start_[g + 1] - group_start_[g]);
+  }
+  if ((agent.waypoints[target] - p).norm() < config_.arrival_radius) {
+    if (!agent.wait_steps.empty() && agent.wait_steps[target] > 0) {
+      agent.wait_until = step_ + agent.wait_steps[target];
+    } else {
+      state.target = NextTarget(i, state.target);
+    }
+  }
+}
+
+void Crowd::UpdateReaction(std::size_t i, const Eigen::Vector2d& robot_p) {
+  Agent& agent = agents_[i];
+  const BehaviorConfig& b = config_.behaviors;
+  double range = 0.0;
+  double duration = 0.0;
+  switch (agent.behavior) {
+    case Behavior::kRegular:
+    case Behavior::kImpassive:
+      return;
+    case Behavior::kSurprised:
+      range = b.surprised_range;
+      duration = b.surprised_duration;
+      break;
+    case Behavior::kCurious:
+      range = b.curious_range;
+      duration = b.curious_duration;
+      break;
+    case Behavior::kScared:
+      range = b.scared_range;
+      break;
+    case Behavior::kThreatening:
+      range = b.threatening_range;
+      duration = b.threatening_duration;
+      break;
+  }
+  const bool within = (robot_p - states_[i].p_W).norm() <= range;
+  if (agent.behavior == Behavior::kScared) {
+    agent.reacting = within;
+    return;
+  }
+  if (agent.reacting && step_ >= agent.reaction_end) agent.reacting = false;
+  if (!agent.reacting && agent.armed && within) {
+    agent.reacting = true;
+    agent.armed = false;
+    agent.reaction_end = step_ + std::llround(duration / dt_);
+  }
+  if (!within) agent.armed = true;
+}
+
+void Crowd::UpdateDiscreteState(std::size_t i, const Eigen::Vector2d& robot_p) {
+  Agent& agent = agents_[i];
+  PedestrianState& state = states_[i];
+  if (RouteOwner(i) == i) {
+    UpdateRoute(i);
+  } else {
+    state.target = states_[RouteOwner(i)].target;  // the leader was updated first
+  }
+  UpdateReaction(i, robot_p);
   if (step_ > 0 && step_ % toggle_period_steps_ == 0 &&
       agent.rng.Bernoulli(config_.run_toggle_probability)) {
     state.running = !state.running;
@@ -99,7 +269,9 @@ void Crowd::UpdateDiscreteState(std::size_t i) {
     agent.random_from = agent.random_to;
     agent.random_to = DrawRandomForce(&agent.rng);
   }
-  if (stuck_window_ > 0) ApplyStuckRule(i);
+  if (stuck_window_ > 0 && !Standing(i) && !agent.reacting && RouteOwner(i) == i) {
+    ApplyStuckRule(i);
+  }
 }
 
 void Crowd::ApplyStuckRule(std::size_t i) {
@@ -117,11 +289,139 @@ void Crowd::ApplyStuckRule(std::size_t i) {
   double sum = 0.0;
   for (std::size_t k = 0; k < stuck_window_; ++k) sum += ring[k];
   if (sum / static_cast<double>(window) >= config_.stuck_mean_speed_sq) return;
-  state.target =
-      static_cast<int>((static_cast<std::size_t>(state.target) + 1) % agent.waypoints.size());
+  state.target = NextTarget(i, state.target);
   state.running = false;
   agent.next_stuck_check += stuck_backoff_steps_;
   ++agent.stuck_switches;
+}
+
+Eigen::Vector2d Crowd::DesiredVelocity(std::size_t i, const Eigen::Vector2d& robot_p,
+                                       const Eigen::Vector2d& robot_v,
+                                       Eigen::Vector2d* e_hat) const {
+  if (const std::optional<Eigen::Vector2d> v = ReactionOrStandVelocity(i, robot_p, robot_v)) {
+    *e_hat = Unit(*v);
+    return *v;
+  }
+  const Agent& owner = agents_[RouteOwner(i)];
+  const PedestrianState& self = states_[i];
+  const Eigen::Vector2d to_target =
+      owner.waypoints[static_cast<std::size_t>(self.target)] - self.p_W;
+  const double target_dist = to_target.norm();
+  *e_hat = target_dist > 0.0 ? Eigen::Vector2d(to_target / target_dist) : Eigen::Vector2d::Zero();
+  return MaxSpeed(i) * *e_hat;
+}
+
+std::optional<Eigen::Vector2d> Crowd::ReactionOrStandVelocity(
+    std::size_t i, const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v) const {
+  const Agent& agent = agents_[i];
+  const PedestrianState& self = states_[i];
+  const BehaviorConfig& b = config_.behaviors;
+  if (agent.reacting) {
+    switch (agent.behavior) {
+      case Behavior::kSurprised:
+        return Eigen::Vector2d::Zero();
+      case Behavior::kCurious: {
+        // Slowly to the robot, then stands at curious_distance from it.
+        const Eigen::Vector2d to_robot = robot_p - self.p_W;
+        const double d = to_robot.norm();
+        if (d <= b.curious_distance) return Eigen::Vector2d::Zero();
+        const Eigen::Vector2d stop = robot_p - b.curious_distance * (to_robot / d);
+        return ArriveVelocity(self.p_W, stop, b.curious_speed_factor * agent.v0, config_.tau);
+      }
+      case Behavior::kThreatening: {
+        // Into the robot's path: the point lookahead ahead of it on its motion (toward the
+        // agent while the robot stands), and stands there.
+        Eigen::Vector2d ahead = Unit(robot_v);
+        if (robot_v.norm() < 0.05) ahead = Unit(self.p_W - robot_p);
+        const Eigen::Vector2d block = robot_p + b.threatening_lookahead * ahead;
+        return ArriveVelocity(self.p_W, block, MaxSpeed(i), config_.tau);
+      }
+      default:
+        break;
+    }
+  }
+  const Agent& owner = agents_[RouteOwner(i)];
+  if (owner.finished || owner.wait_until > step_) {
+    if (agent.group < 0) return Eigen::Vector2d::Zero();
+    // A standing group: member k of n on the circle of group_formation_radius around the
+    // waypoint at the bearing 2πk/n, facing it (an F-formation).
+    const auto g = static_cast<std::size_t>(agent.group);
+    const std::size_t n = group_start_[g + 1] - group_start_[g];
+    const double bearing =
+        2.0 * std::numbers::pi * static_cast<double>(agent.group_slot) / static_cast<double>(n);
+    const Eigen::Vector2d centre = owner.waypoints[static_cast<std::size_t>(self.target)];
+    const Eigen::Vector2d slot = centre + config_.group_formation_radius *
+                                              Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    return ArriveVelocity(self.p_W, slot, agent.v0, config_.tau);
+  }
+  return std::nullopt;
+}
+
+Eigen::Vector2d Crowd::RobotSocialForce(std::size_t i, const Eigen::Vector2d& robot_p,
+                                        const Eigen::Vector2d& robot_v) const {
+  const Agent& agent = agents_[i];
+  const PedestrianState& self = states_[i];
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
+  if (!((robot_p - self.p_W).squaredNorm() <= range2)) return Eigen::Vector2d::Zero();
+  switch (agent.behavior) {
+    case Behavior::kRegular:
+    case Behavior::kScared:
+      return SocialForce(self.p_W, self.v_W, robot_p, robot_v);
+    case Behavior::kSurprised:
+    case Behavior::kCurious:
+    case Behavior::kThreatening:
+      // Regular toward the robot until they react (the reaction has its own motion).
+      if (agent.reacting) return Eigen::Vector2d::Zero();
+      return SocialForce(self.p_W, self.v_W, robot_p, robot_v);
+    case Behavior::kImpassive:
+      break;
+  }
+  return Eigen::Vector2d::Zero();
+}
+
+Eigen::Vector2d Crowd::ScaredForce(std::size_t i, const Eigen::Vector2d& robot_p) const {
+  const BehaviorConfig& b = config_.behaviors;
+  const Eigen::Vector2d away = states_[i].p_W - robot_p;
+  const double d = away.norm();
+  if (d == 0.0) return Eigen::Vector2d::Zero();
+  return b.scared_factor * std::exp((b.scared_distance - d) / b.scared_sigma) * (away / d);
+}
+
+Eigen::Vector2d Crowd::GroupForce(std::size_t i, const Eigen::Vector2d& e_hat) const {
+  const Agent& agent = agents_[i];
+  const auto g = static_cast<std::size_t>(agent.group);
+  const std::size_t begin = group_start_[g];
+  const std::size_t end = group_start_[g + 1];
+  const double members = static_cast<double>(end - begin);
+  const Eigen::Vector2d& p = states_[i].p_W;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Vector2d repulsion = Eigen::Vector2d::Zero();
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t j = group_members_[k];
+    sum += states_[j].p_W;
+    if (j == i) continue;
+    const Eigen::Vector2d diff = p - states_[j].p_W;
+    if (diff.norm() < config_.group_repulsion_distance) repulsion += diff;
+  }
+  Eigen::Vector2d force = config_.group_repulsion_factor * repulsion;
+  // A standing group holds its formation instead of walking together.
+  if (members < 2.0 || Standing(i)) return force;
+  // Coherence toward the centre of all members, beyond (members − 1)/2 from it.
+  const Eigen::Vector2d to_centre = sum / members - p;
+  if (to_centre.norm() >= (members - 1.0) / 2.0) {
+    force += config_.group_coherence_factor * Unit(to_centre);
+  }
+  // Gaze: the centre of the others should lie within the vision angle of the walking
+  // direction; beyond it the agent slows down by the rotation it would need.
+  const Eigen::Vector2d to_others = (sum - p) / (members - 1.0) - p;
+  const double others_dist = to_others.norm();
+  if (e_hat.squaredNorm() > 0.0 && others_dist > 0.0) {
+    const double angle = std::acos(std::clamp(e_hat.dot(to_others) / others_dist, -1.0, 1.0));
+    if (angle > config_.group_vision_angle) {
+      force -= config_.group_gaze_factor * (angle - config_.group_vision_angle) * e_hat;
+    }
+  }
+  return force;
 }
 
 Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
@@ -129,22 +429,22 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   const Agent& agent = agents_[i];
   const PedestrianState& self = states_[i];
 
-  const Eigen::Vector2d to_target =
-      agent.waypoints[static_cast<std::size_t>(self.target)] - self.p_W;
-  const double target_dist = to_target.norm();
-  const Eigen::Vector2d e_hat =
-      target_dist > 0.0 ? Eigen::Vector2d(to_target / target_dist) : Eigen::Vector2d::Zero();
-  const Eigen::Vector2d desired = (MaxSpeed(i) * e_hat - self.v_W) / config_.tau;
+  Eigen::Vector2d e_hat;
+  const Eigen::Vector2d v_desired = DesiredVelocity(i, robot_p, robot_v, &e_hat);
+  const Eigen::Vector2d desired = (v_desired - self.v_W) / config_.tau;
 
   Eigen::Vector2d social = Eigen::Vector2d::Zero();
   const std::size_t n = states_.size();
+  // Members of a standing group hold their formation slots: among them only the group
+  // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
+  // bearing, kept a ring of standing members circling its slots).
+  const int formation = agent.group >= 0 && Standing(i) ? agent.group : -1;
   for (std::size_t j = 0; j < n; ++j) {
-    if (neighbours_[i * n + j] != 0) social += pair_force_[i * n + j];
+    if (neighbours_[i * n + j] == 0) continue;
+    if (formation >= 0 && agents_[j].group == formation) continue;
+    social += pair_force_[i * n + j];
   }
-  const double range2 = config_.neighbour_range * config_.neighbour_range;
-  if (config_.react_to_robot && (robot_p - self.p_W).squaredNorm() <= range2) {
-    social += SocialForce(self.p_W, self.v_W, robot_p, robot_v);
-  }
+  if (agent.behavior != Behavior::kImpassive) social += RobotSocialForce(i, robot_p, robot_v);
 
   Eigen::Vector2d obstacle = Eigen::Vector2d::Zero();
   Eigen::Vector2d along_wall = Eigen::Vector2d::Zero();
@@ -153,19 +453,26 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
     Eigen::Vector2d wall_direction = Eigen::Vector2d::Zero();
     const double dist = walls_->Nearest(self.p_W, &q, &wall_direction);
     if (std::isfinite(dist) && dist > 0.0) {
-      const double gap = dist - config_.radius;
+      const double gap = dist - self.radius;
       const double magnitude = WallForceMagnitude(gap);
       obstacle = magnitude / dist * (self.p_W - q);
       along_wall = AlongWallForce(self, e_hat, q - self.p_W, dist, wall_direction);
     }
   }
 
-  const double phase =
-      static_cast<double>(step_ % random_period_steps_) / static_cast<double>(random_period_steps_);
-  const Eigen::Vector2d random = agent.random_from + phase * (agent.random_to - agent.random_from);
+  Eigen::Vector2d random = Eigen::Vector2d::Zero();
+  if (!Standing(i)) {
+    const double phase = static_cast<double>(step_ % random_period_steps_) /
+                         static_cast<double>(random_period_steps_);
+    random = agent.random_from + phase * (agent.random_to - agent.random_from);
+  }
 
-  return desired + config_.social_factor * social + config_.obstacle_factor * obstacle +
-         config_.random_factor * random + along_wall;
+  Eigen::Vector2d total = desired + config_.social_factor * social +
+                          config_.obstacle_factor * obstacle + config_.random_factor * random +
+                          along_wall;
+  if (agent.behavior == Behavior::kScared && agent.reacting) total += ScaredForce(i, robot_p);
+  if (agent.group >= 0) total += GroupForce(i, e_hat);
+  return total;
 }
 
 double Crowd::WallForceMagnitude(double gap) const {
@@ -208,13 +515,13 @@ void Crowd::ComputePairForces() {
 
 double Crowd::TurnToward(double yaw, double wanted) const {
   const double max_turn = SF::kMaxTurnRate * dt_;
-  const double turn = std::clamp(std::remainder(wanted - yaw, 2.0 * std::numbers::pi), -max_turn,
-                                 max_turn);
+  const double turn =
+      std::clamp(std::remainder(wanted - yaw, 2.0 * std::numbers::pi), -max_turn, max_turn);
   return std::remainder(yaw + turn, 2.0 * std::numbers::pi);
 }
 
 void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v) {
-  for (std::size_t i = 0; i < states_.size(); ++i) UpdateDiscreteState(i);
+  for (std::size_t i = 0; i < states_.size(); ++i) UpdateDiscreteState(i, robot_p);
   ComputePairForces();
   for (std::size_t i = 0; i < states_.size(); ++i) accel_[i] = Acceleration(i, robot_p, robot_v);
   for (std::size_t i = 0; i < states_.size(); ++i) {
@@ -224,7 +531,14 @@ void Crowd::UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector
     const double v_max = MaxSpeed(i);
     if (speed > v_max) v *= std::sqrt(v_max * speed) / speed;  // pedsim's soft cap
     state.v_W = v;
-    if (speed > SF::kHeadingSpeed) state.yaw = TurnToward(state.yaw, std::atan2(v.y(), v.x()));
+    if (agents_[i].reacting && agents_[i].behavior == Behavior::kSurprised) {
+      const Eigen::Vector2d to_robot = robot_p - state.p_W;
+      if (to_robot.squaredNorm() > 0.0) {
+        state.yaw = TurnToward(state.yaw, std::atan2(to_robot.y(), to_robot.x()));
+      }
+    } else if (speed > SF::kHeadingSpeed) {
+      state.yaw = TurnToward(state.yaw, std::atan2(v.y(), v.x()));
+    }
   }
   ++step_;
 }

@@ -3,31 +3,36 @@
 
 // Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3–3.4), pure C++.
 //
-// Per step: every agent first updates its own discrete state (waypoint switch on arrival,
-// walk/run toggle, random-force key frame), then all forces are computed from the same snapshot
-// of positions and velocities, then all velocities are integrated (two-phase update). Positions
-// are advanced by the caller: the World lets Box2D move the bodies so walls stop them, tests
-// without physics call AdvancePositions().
+// Per step: every agent first updates its own discrete state (waypoint switch on arrival, waits,
+// walk/run toggle, random-force key frame, its reaction to the robot), then all forces are
+// computed from the same snapshot of positions and velocities, then all velocities are
+// integrated (two-phase update). Positions are advanced by the caller: the World lets Box2D move
+// the bodies so walls stop them, tests without physics call AdvancePositions().
 //
 // Choices (documented here, asserted by tests):
 //   * social distance is centre to centre (Arena's effective SFM radius is 0, notes §3.2); the
 //     wall force uses the body radius: magnitude min(1/(dist − r), 10), 10 when dist ≤ r (or
 //     pedsim's reference exp(−(dist − r)/σ) with obstacle_sigma σ > 0);
-//   * waypoints are visited in a loop i → i+1 mod N (ping-pong with two), first target index 1;
+//   * waypoints are visited in the agent's loop order (cycle by default: i → i+1 mod N,
+//     ping-pong with two), first target index 1;
 //   * pedsim's "stuck" rule (notes §3.4) on two timers of stuck_period each: one samples |v|²
 //     (the body's velocity after physics) into the agent's ring, the other checks the full
 //     ring's mean and, when it is below stuck_mean_speed_sq, moves the target on one waypoint,
 //     sets the agent walking and delays its next check by stuck_backoff. The ring is kept, so an
-//     agent that stays slow switches again after period + backoff;
+//     agent that stays slow switches again after period + backoff. An agent that stands on
+//     purpose (a wait, the end of a `once` route, a reaction) neither samples nor checks;
 //   * pedsim's force along walls as pedsim_simulator computes it: the speed, the centre's
 //     distance to the nearest wall point and the angle between the desired direction and that
 //     point decide; the push follows the nearest segment, unweighted by obstacle_factor;
+//   * a standing agent (waiting, done with a `once` route, or a reaction that stands) wants zero
+//     velocity and feels no random force, so it stays where it stopped unless pushed;
 //   * the one-cycle force latency of pedsim_agents is not modelled.
 // Randomness: one Rng per agent, seeded SplitSeed(root, kPedestrians, index), so results do
-// not depend on update order.
+// not depend on update order. Behaviours and groups draw no random numbers.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -58,13 +63,15 @@ struct SocialForceConstants {
 
 class Crowd {
  public:
-  /// @param walls nearest-wall queries; may be null (no wall force)
-  /// @param dt    step [s]; periods are rounded to whole steps
+  /// @param agents validated specs (scenario.cpp): at least one waypoint each, group followers
+  ///               with their start only
+  /// @param walls  nearest-wall queries; may be null (no wall force)
+  /// @param dt     step [s]; periods are rounded to whole steps
   Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents, std::uint64_t root_seed,
         double dt, const WallIndex* walls);
 
   /// Phases 1 and 2: all forces from the current state, then all velocities. Positions are
-  /// unchanged. `robot` is included as a neighbour when config.react_to_robot. Does not allocate.
+  /// unchanged. The robot enters each agent's forces as its behaviour says. Does not allocate.
   void UpdateVelocities(const Eigen::Vector2d& robot_p, const Eigen::Vector2d& robot_v);
 
   /// p ← p + dt·v for every agent (for use without a physics engine).
@@ -77,25 +84,71 @@ class Crowd {
   std::size_t size() const { return states_.size(); }
   /// Waypoint switches agent i made because the stuck rule fired.
   int StuckSwitches(std::size_t i) const { return agents_[i].stuck_switches; }
-  /// Speed limit of agent i now [m/s]: v0, or run_factor·v0 while running.
+  /// Speed limit of agent i now [m/s]: its v0, ×run_factor while running, ×the behaviour's
+  /// speed factor while it reacts (scared, threatening).
   double MaxSpeed(std::size_t i) const;
+  /// The behaviour agent i follows (its own, else the config's default).
+  Behavior behavior(std::size_t i) const { return agents_[i].behavior; }
+  /// Whether agent i's reaction to the robot is on now.
+  bool Reacting(std::size_t i) const { return agents_[i].reacting; }
+  /// Whether agent i wants to stand still now (a wait, the end of a `once` route, a standing
+  /// reaction).
+  bool Standing(std::size_t i) const;
 
  private:
   struct Agent {
-    std::vector<Eigen::Vector2d> waypoints;
     Rng rng;
+    std::vector<Eigen::Vector2d> waypoints;
+    std::vector<std::int64_t> wait_steps;  ///< per waypoint; empty = no waits
+    WaypointLoop loop{WaypointLoop::kCycle};
+    double v0{0.0};
+    Behavior behavior{Behavior::kImpassive};
+    int group{-1};              ///< index into group_start_, −1 alone
+    bool leader{false};         ///< first member of its group: owns the route and its waits
+    std::size_t group_slot{0};  ///< its place among the members (0 = the leader)
     Eigen::Vector2d random_from{0.0, 0.0};  ///< random force at the last key frame
     Eigen::Vector2d random_to{0.0, 0.0};    ///< random force at the next key frame
     std::int64_t stuck_samples{0};          ///< |v|² samples recorded so far
     std::int64_t next_stuck_check{0};       ///< step of the next stuck check
     int stuck_switches{0};                  ///< waypoint switches by the stuck rule
+    int direction{1};                       ///< shuttle: +1 forward, −1 back
+    std::int64_t wait_until{-1};            ///< standing at its target until this step
+    bool finished{false};                   ///< `once` route done: stands
+    bool reacting{false};                   ///< reaction to the robot on
+    bool armed{true};                       ///< may react (re-armed when the robot leaves)
+    std::int64_t reaction_end{0};           ///< step its timed reaction ends
   };
 
-  void UpdateDiscreteState(std::size_t i);
+  void UpdateDiscreteState(std::size_t i, const Eigen::Vector2d& robot_p);
+  /// Arrival, waits and the loop order of a walker (or group leader) i.
+  void UpdateRoute(std::size_t i);
+  void UpdateReaction(std::size_t i, const Eigen::Vector2d& robot_p);
+  /// The waypoint index after `target` in agent i's loop order (updates its direction and
+  /// `finished`).
+  int NextTarget(std::size_t i, int target);
   /// Fills neighbours_ and pair_force_ from the current snapshot.
   void ComputePairForces();
   /// pedsim's stuck rule for agent i at this step (both of its timers).
   void ApplyStuckRule(std::size_t i);
+  /// The agent whose route and waits agent i follows (itself, or its group's leader).
+  std::size_t RouteOwner(std::size_t i) const;
+  /// Velocity agent i wants now [m/s]; `e_hat` = its walking direction (to its waypoint, as
+  /// pedsim's desired direction; else the unit desired velocity).
+  Eigen::Vector2d DesiredVelocity(std::size_t i, const Eigen::Vector2d& robot_p,
+                                  const Eigen::Vector2d& robot_v, Eigen::Vector2d* e_hat) const;
+  /// The velocity of a reaction with its own motion or of standing; none when agent i walks
+  /// its route.
+  std::optional<Eigen::Vector2d> ReactionOrStandVelocity(std::size_t i,
+                                                         const Eigen::Vector2d& robot_p,
+                                                         const Eigen::Vector2d& robot_v) const;
+  /// The robot as one more neighbour in agent i's social force, as its behaviour sees it
+  /// (unweighted; zero for impassive agents and during a reaction with its own motion).
+  Eigen::Vector2d RobotSocialForce(std::size_t i, const Eigen::Vector2d& robot_p,
+                                   const Eigen::Vector2d& robot_v) const;
+  /// A reacting scared agent's extra push away from the robot [m/s²].
+  Eigen::Vector2d ScaredForce(std::size_t i, const Eigen::Vector2d& robot_p) const;
+  /// pedsim's group gaze, coherence and repulsion on member i walking along e_hat.
+  Eigen::Vector2d GroupForce(std::size_t i, const Eigen::Vector2d& e_hat) const;
   Eigen::Vector2d Acceleration(std::size_t i, const Eigen::Vector2d& robot_p,
                                const Eigen::Vector2d& robot_v) const;
   /// The nearest-wall repulsion at the gap g = distance − radius [m/s², unweighted].
@@ -130,7 +183,10 @@ class Crowd {
   std::vector<Eigen::Vector2d> pair_force_;
   /// 1 where i and j are distinct and within neighbour_range of each other (symmetric).
   std::vector<std::uint8_t> neighbours_;
-  std::vector<double> stuck_ring_;      ///< agent i's |v|² ring at [i·window, (i+1)·window)
+  std::vector<double> stuck_ring_;  ///< agent i's |v|² ring at [i·window, (i+1)·window)
+  /// Members of group g: group_members_[group_start_[g] … group_start_[g + 1]), by index.
+  std::vector<std::size_t> group_start_;
+  std::vector<std::size_t> group_members_;
 };
 
 }  // namespace dgap::sim

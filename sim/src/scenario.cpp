@@ -3,6 +3,7 @@
 
 #include "dgap/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -21,6 +22,10 @@ namespace dgap::sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Plausibility bounds of an agent's own speed and radius (a running person, a wide trolley).
+constexpr double kMaxPedestrianSpeed = 10.0;  ///< [m/s]
+constexpr double kMaxPedestrianRadius = 2.0;  ///< [m]
 
 bool HasJsonExtension(const std::string& path) { return fs::path(path).extension() == ".json"; }
 
@@ -76,27 +81,103 @@ void ReadRobot(YamlMap robot, Scenario* scenario) {
   robot.Finish();
 }
 
+constexpr Behavior kBehaviors[] = {Behavior::kRegular,   Behavior::kImpassive,
+                                   Behavior::kSurprised, Behavior::kCurious,
+                                   Behavior::kScared,    Behavior::kThreatening};
+constexpr WaypointLoop kLoops[] = {WaypointLoop::kCycle, WaypointLoop::kShuttle,
+                                   WaypointLoop::kOnce};
+
+/// The enum value whose ToString is the text at `key`; fails listing the accepted names.
+template <class Enum, std::size_t N>
+Enum ReadEnum(YamlMap& map, const std::string& key, const Enum (&values)[N]) {
+  const std::string text = map.Get<std::string>(key);
+  std::string names;
+  for (const Enum value : values) {
+    if (text == ToString(value)) return value;
+    names += std::string(names.empty() ? "" : " | ") + ToString(value);
+  }
+  map.Fail(key, "unknown value '" + text + "' (expected " + names + ")");
+}
+
+/// A positive, finite optional number (the map's Get checks finiteness).
+std::optional<double> ReadPositive(YamlMap& map, const std::string& key, const char* unit) {
+  if (!map.Has(key)) {
+    AcceptAbsent(map, key);
+    return std::nullopt;
+  }
+  const double value = map.Get<double>(key);
+  if (!(value > 0.0)) map.Fail(key, std::string("must be > 0 ") + unit);
+  return value;
+}
+
+/// Waypoint `index`: `[x, y]`, or `{at: [x, y], wait: SECONDS}`; returns its wait (0 without).
+double ReadWaypoint(const YAML::Node& node, const std::string& file, const std::string& key,
+                    Scenario* scenario, AgentSpec* spec) {
+  if (!node.IsMap()) {
+    spec->waypoints.push_back(ReadPoint(node, file, key, LineOf(node), scenario));
+    return 0.0;
+  }
+  YamlMap waypoint(node, file, key);
+  spec->waypoints.push_back(
+      ReadPoint(waypoint.Node("at"), file, key, waypoint.LineOfKey("at"), scenario));
+  const double wait = waypoint.Get<double>("wait", 0.0);
+  if (!(wait >= 0.0)) waypoint.Fail("wait", "must be >= 0 [s]");
+  if (wait > kMaxTimeout) {
+    waypoint.Fail("wait", "must be at most " + FormatLimit(kMaxTimeout) + " [s] (one day)");
+  }
+  waypoint.Finish();
+  return wait;
+}
+
+/// @param leaders the index of each group's first member so far (group id → agent index)
 AgentSpec ReadAgent(const YAML::Node& node, const std::string& file, const std::string& key,
-                    Scenario* scenario) {
+                    std::map<std::string, std::size_t>* leaders, Scenario* scenario) {
   YamlMap agent(node, file, key);
   const YAML::Node waypoints = agent.Node("waypoints");
   const std::string waypoints_key = agent.KeyPath("waypoints");
-  if (!waypoints.IsSequence()) agent.Fail("waypoints", "expected a list of [x, y] points");
-  if (waypoints.size() < 2) {
-    agent.Fail("waypoints",
-               "needs at least 2 waypoints (got " + std::to_string(waypoints.size()) + ")");
+  if (!waypoints.IsSequence()) {
+    agent.Fail("waypoints", "expected a list of [x, y] points or {at: [x, y], wait: s}");
   }
+  if (waypoints.size() < 1) agent.Fail("waypoints", "needs at least 1 waypoint (got 0)");
   if (waypoints.size() > kMaxWaypoints) {
     agent.Fail("waypoints", "at most " + std::to_string(kMaxWaypoints) +
                                 " waypoints per agent (got " + std::to_string(waypoints.size()) +
                                 ")");
   }
   AgentSpec spec;
+  std::vector<double> waits;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    spec.waypoints.push_back(ReadPoint(waypoints[i], file,
-                                       waypoints_key + "[" + std::to_string(i) + "]",
-                                       LineOf(waypoints[i]), scenario));
+    waits.push_back(ReadWaypoint(waypoints[i], file, waypoints_key + "[" + std::to_string(i) + "]",
+                                 scenario, &spec));
   }
+  if (std::any_of(waits.begin(), waits.end(), [](double w) { return w > 0.0; })) {
+    spec.waits = std::move(waits);
+  }
+  spec.loop = agent.Has("loop") ? ReadEnum(agent, "loop", kLoops) : WaypointLoop::kCycle;
+  AcceptAbsent(agent, "loop");
+  spec.speed = ReadPositive(agent, "speed", "[m/s]");
+  if (spec.speed && *spec.speed > kMaxPedestrianSpeed) {
+    agent.Fail("speed", "must be at most " + FormatLimit(kMaxPedestrianSpeed) + " [m/s]");
+  }
+  spec.radius = ReadPositive(agent, "radius", "[m]");
+  if (spec.radius && *spec.radius > kMaxPedestrianRadius) {
+    agent.Fail("radius", "must be at most " + FormatLimit(kMaxPedestrianRadius) + " [m]");
+  }
+  if (agent.Has("behavior")) spec.behavior = ReadEnum(agent, "behavior", kBehaviors);
+  AcceptAbsent(agent, "behavior");
+  if (agent.Has("group")) {
+    spec.group = agent.Get<std::string>("group");
+    if (spec.group.empty()) agent.Fail("group", "must be a non-empty id");
+    const auto [leader, first] = leaders->try_emplace(spec.group, scenario->agents.size());
+    const std::string led_by = "agents[" + std::to_string(leader->second) + "] leads group '" +
+                               spec.group + "' and owns its route";
+    if (!first && waypoints.size() > 1) {
+      agent.Fail("waypoints", led_by + ": a later member gives only its start (1 waypoint)");
+    }
+    if (!first && !spec.waits.empty()) agent.Fail("waypoints", led_by + ": set waits there");
+    if (!first && agent.Has("loop")) agent.Fail("loop", led_by + ": set the loop there");
+  }
+  AcceptAbsent(agent, "group");
   agent.Finish();
   return spec;
 }
@@ -112,9 +193,11 @@ void ReadAgents(YamlMap& top, Scenario* scenario) {
     top.Fail("agents", "at most " + std::to_string(kMaxAgents) + " agents per scenario (got " +
                            std::to_string(agents.size()) + ")");
   }
+  std::map<std::string, std::size_t> leaders;
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    scenario->agents.push_back(ReadAgent(
-        agents[i], top.file(), top.KeyPath("agents") + "[" + std::to_string(i) + "]", scenario));
+    scenario->agents.push_back(ReadAgent(agents[i], top.file(),
+                                         top.KeyPath("agents") + "[" + std::to_string(i) + "]",
+                                         &leaders, scenario));
   }
 }
 
@@ -157,6 +240,36 @@ std::string RelativeWorld(const std::string& world, const std::string& output) {
 }
 
 }  // namespace
+
+const char* ToString(Behavior behavior) {
+  switch (behavior) {
+    case Behavior::kRegular:
+      return "regular";
+    case Behavior::kImpassive:
+      return "impassive";
+    case Behavior::kSurprised:
+      return "surprised";
+    case Behavior::kCurious:
+      return "curious";
+    case Behavior::kScared:
+      return "scared";
+    case Behavior::kThreatening:
+      return "threatening";
+  }
+  return "?";
+}
+
+const char* ToString(WaypointLoop loop) {
+  switch (loop) {
+    case WaypointLoop::kCycle:
+      return "cycle";
+    case WaypointLoop::kShuttle:
+      return "shuttle";
+    case WaypointLoop::kOnce:
+      return "once";
+  }
+  return "?";
+}
 
 Scenario LoadScenario(const std::string& path) {
   if (HasJsonExtension(path)) {
@@ -242,9 +355,20 @@ void WriteScenario(const Scenario& scenario, const std::string& path) {
   for (const AgentSpec& agent : scenario.agents) {
     out << "  - waypoints: [";
     for (std::size_t i = 0; i < agent.waypoints.size(); ++i) {
-      out << (i == 0 ? "" : ", ") << FormatPoint(agent.waypoints[i]);
+      out << (i == 0 ? "" : ", ");
+      if (agent.waits.empty()) {
+        out << FormatPoint(agent.waypoints[i]);
+      } else {
+        out << "{at: " << FormatPoint(agent.waypoints[i])
+            << ", wait: " << FormatDouble(agent.waits[i]) << "}";
+      }
     }
     out << "]\n";
+    if (agent.loop != WaypointLoop::kCycle) out << "    loop: " << ToString(agent.loop) << "\n";
+    if (agent.speed) out << "    speed: " << FormatDouble(*agent.speed) << "\n";
+    if (agent.radius) out << "    radius: " << FormatDouble(*agent.radius) << "\n";
+    if (agent.behavior) out << "    behavior: " << ToString(*agent.behavior) << "\n";
+    if (!agent.group.empty()) out << "    group: " << FormatString(agent.group) << "\n";
   }
   if (scenario.planner && !scenario.planner.IsNull()) {
     YAML::Emitter planner;

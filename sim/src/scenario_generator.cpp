@@ -134,6 +134,42 @@ std::string IndexText(int index) {
   return text;
 }
 
+/// Turns pedestrians 3g+1 and (drawn) 3g+2 into followers of pedestrian 3g for every group g:
+/// each keeps only a start within group_spread of the leader's, free and apart from the others.
+void AddGroups(const StaticMap& map, const GeneratorConfig& config, Rng& rng, Scenario* scenario) {
+  for (int g = 0; g < config.groups; ++g) {
+    const auto leader = static_cast<std::size_t>(3 * g);
+    const std::size_t members = 2 + rng.Index(2);
+    const std::string id = "g" + std::to_string(g);
+    scenario->agents[leader].group = id;
+    const Eigen::Vector2d centre = scenario->agents[leader].waypoints.front();
+    for (std::size_t m = 1; m < members; ++m) {
+      AgentSpec& follower = scenario->agents[leader + m];
+      bool placed = false;
+      for (int attempt = 0; attempt < config.max_point_attempts && !placed; ++attempt) {
+        const double r = rng.Uniform(0.5, config.group_spread);
+        const double a = rng.Uniform(-std::numbers::pi, std::numbers::pi);
+        const Eigen::Vector2d p(Snap(centre.x() + r * std::cos(a), config.coordinate_step),
+                                Snap(centre.y() + r * std::sin(a), config.coordinate_step));
+        if (!map.IsFree(p, config.clearance) ||
+            !map.SegmentClear(centre, p, SegmentClearance(config))) {
+          continue;
+        }
+        bool apart = true;
+        for (std::size_t k = 0; k < scenario->agents.size(); ++k) {
+          if (k == leader + m) continue;
+          apart = apart && (scenario->agents[k].waypoints.front() - p).norm() >= 0.5;
+        }
+        if (!apart) continue;
+        follower = AgentSpec{{p}};
+        follower.group = id;
+        placed = true;
+      }
+      if (!placed) TooCramped(map, "no start for a member of group " + id);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> GeneratorConfig::Validate() const {
@@ -154,6 +190,9 @@ std::vector<std::string> GeneratorConfig::Validate() const {
   require(min_agent_spacing >= 0.0, "min_agent_spacing must be non-negative");
   require(timeout > 0.0, "timeout must be positive");
   require(coordinate_step > 0.0, "coordinate_step must be positive");
+  require(groups >= 0 && 3 * groups <= agent_count,
+          "groups must be in [0, agent_count / 3] (each takes up to 3 pedestrians)");
+  require(group_spread > 0.0, "group_spread must be positive");
   require(max_point_attempts > 0 && max_robot_attempts > 0 && max_goal_draws > 0 &&
               max_agent_attempts > 0,
           "attempt budgets must be positive");
@@ -180,6 +219,13 @@ Scenario GenerateScenario(const StaticMap& map, const GeneratorConfig& config, s
   SampleRobot(map, config, rng, &scenario);
   for (int i = 0; i < config.agent_count; ++i) {
     scenario.agents.push_back(SampleAgent(map, config, rng, scenario));
+  }
+  Rng extras(SplitSeed(stream_seed, Stream::kScenario, 1));
+  AddGroups(map, config, extras, &scenario);
+  if (config.behaviors == BehaviorMix::kMix) {
+    constexpr Behavior kAll[] = {Behavior::kRegular, Behavior::kImpassive, Behavior::kSurprised,
+                                 Behavior::kCurious, Behavior::kScared,    Behavior::kThreatening};
+    for (AgentSpec& agent : scenario.agents) agent.behavior = kAll[extras.Index(6)];
   }
   return scenario;
 }
@@ -211,6 +257,10 @@ std::vector<std::string> CheckGeneratorConstraints(const StaticMap& map,
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
     const std::vector<Eigen::Vector2d>& w = scenario.agents[i].waypoints;
     const std::string agent = "agent " + std::to_string(i);
+    if (w.size() == 1 && !scenario.agents[i].group.empty()) {
+      free_check(w[0], agent + " (a group member) start");
+      continue;
+    }
     if (w.size() != 2) {
       problems.push_back(agent + " has " + std::to_string(w.size()) + " waypoints instead of 2");
       continue;

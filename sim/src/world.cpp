@@ -82,7 +82,7 @@ void ValidateGeometry(const StaticMap& map, const WallIndex& walls, const Scenar
     if (waypoints.empty()) throw InputError(file, 0, agent + ".waypoints", "has no waypoint");
     for (std::size_t k = 0; k < waypoints.size(); ++k) {
       CheckFreePoint(map, walls, scenario, agent + ".waypoints[" + std::to_string(k) + "]",
-                     waypoints[k], config.pedestrians.radius);
+                     waypoints[k], scenario.agents[i].radius.value_or(config.pedestrians.radius));
     }
   }
 }
@@ -141,7 +141,7 @@ struct World::Impl {
     const auto peds = crowd.states();
     for (std::size_t i = 0; i < peds.size(); ++i) {
       if (pc.body == PedestrianBody::kDisc) {
-        circles[i] = Circle{peds[i].p_W, pc.radius};
+        circles[i] = Circle{peds[i].p_W, peds[i].radius};
       } else {
         const Eigen::Vector2d across(-std::sin(peds[i].yaw), std::cos(peds[i].yaw));
         circles[2 * i] = Circle{peds[i].p_W + pc.leg_offset * across, pc.leg_radius};
@@ -247,6 +247,27 @@ constexpr std::pair<std::string_view, Rule> kRealRules[] = {
     {"pedestrians.along_wall_speed", Rule::kNonNegative},
     {"pedestrians.along_wall_distance", Rule::kNonNegative},
     {"pedestrians.along_wall_angle", Rule::kNonNegative},
+    {"pedestrians.group_gaze_factor", Rule::kNonNegative},
+    {"pedestrians.group_coherence_factor", Rule::kNonNegative},
+    {"pedestrians.group_repulsion_factor", Rule::kNonNegative},
+    {"pedestrians.group_repulsion_distance", Rule::kNonNegative},
+    {"pedestrians.group_vision_angle", Rule::kNonNegative},
+    {"pedestrians.group_formation_radius", Rule::kNonNegative},
+    {"pedestrians.behaviors.surprised.range", Rule::kPositive},
+    {"pedestrians.behaviors.surprised.duration", Rule::kNonNegative},
+    {"pedestrians.behaviors.curious.range", Rule::kPositive},
+    {"pedestrians.behaviors.curious.distance", Rule::kNonNegative},
+    {"pedestrians.behaviors.curious.speed_factor", Rule::kPositive},
+    {"pedestrians.behaviors.curious.duration", Rule::kNonNegative},
+    {"pedestrians.behaviors.scared.range", Rule::kPositive},
+    {"pedestrians.behaviors.scared.distance", Rule::kNonNegative},
+    {"pedestrians.behaviors.scared.factor", Rule::kNonNegative},
+    {"pedestrians.behaviors.scared.sigma", Rule::kPositive},
+    {"pedestrians.behaviors.scared.speed_factor", Rule::kPositive},
+    {"pedestrians.behaviors.threatening.range", Rule::kPositive},
+    {"pedestrians.behaviors.threatening.lookahead", Rule::kNonNegative},
+    {"pedestrians.behaviors.threatening.speed_factor", Rule::kPositive},
+    {"pedestrians.behaviors.threatening.duration", Rule::kNonNegative},
 };
 
 void CheckReal(std::string_view key, double x, Violations* v) {

@@ -114,6 +114,38 @@ TEST(ScenarioGenerator, IsDeterministic) {
   EXPECT_NE(Text(GenerateScenario(map, config, 78, 3)), a) << "seed changes the scenario";
 }
 
+TEST(ScenarioGenerator, BehaviorsAndGroupsKeepThePointsAndMeetTheProtocol) {
+  const StaticMap map = ToyWorld();
+  const GeneratorConfig plain;
+  GeneratorConfig mixed;
+  mixed.behaviors = BehaviorMix::kMix;
+  mixed.groups = 3;
+  for (int index = 0; index < 3; ++index) {
+    const Scenario a = GenerateScenario(map, plain, 5, index);
+    const Scenario b = GenerateScenario(map, mixed, 5, index);
+    EXPECT_EQ(a.start, b.start);
+    EXPECT_EQ(a.goal, b.goal);
+    ASSERT_EQ(a.agents.size(), b.agents.size());
+    int followers = 0;
+    for (std::size_t i = 0; i < a.agents.size(); ++i) {
+      EXPECT_FALSE(a.agents[i].behavior.has_value());
+      EXPECT_TRUE(b.agents[i].behavior.has_value());
+      if (b.agents[i].waypoints.size() == 1) {
+        ++followers;
+        EXPECT_FALSE(b.agents[i].group.empty());
+      } else {
+        EXPECT_EQ(a.agents[i].waypoints, b.agents[i].waypoints) << "agent " << i;
+      }
+    }
+    EXPECT_GE(followers, 3);
+    EXPECT_LE(followers, 6);
+    EXPECT_EQ(b.agents[0].group, "g0");
+    EXPECT_EQ(b.agents[6].group, "g2");
+    const std::vector<std::string> problems = CheckGeneratorConstraints(map, mixed, b);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
+}
+
 TEST(ScenarioGenerator, CheckReportsViolations) {
   const StaticMap map = ToyWorld();
   const GeneratorConfig config;
@@ -192,7 +224,9 @@ TEST(ScenarioGenerator, CommittedScenariosLoadAndMeetTheProtocol) {
   std::vector<fs::path> files;
   if (fs::is_directory(root)) {
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
-      if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+      // The interaction suite is hand-written (its own test builds every scenario of it).
+      const bool generated = *entry.path().lexically_relative(root).begin() != "interactions";
+      if (entry.path().extension() == ".yaml" && generated) files.push_back(entry.path());
     }
   }
   if (files.empty()) GTEST_SKIP() << "no committed scenarios/*/*.yaml yet";

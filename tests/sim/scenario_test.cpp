@@ -204,11 +204,95 @@ TEST_F(ScenarioFiles, NonFiniteNumbersAreRejected) {
       6, "agents[0].waypoints[1][0]", "finite");
 }
 
-TEST_F(ScenarioFiles, OneWaypointIsRejected) {
+TEST_F(ScenarioFiles, NoWaypointIsRejected) {
   ExpectError(
       "world: ../worlds/w.yaml\nseed: 1\nrobot: {start: [0, 0], goal: [1, 1]}\n"
-      "agents:\n  - waypoints: [[0, 0], [1, 1]]\n  - waypoints: [[0, 0]]\n",
-      6, "agents[1].waypoints", "at least 2 waypoints");
+      "agents:\n  - waypoints: [[0, 0], [1, 1]]\n  - waypoints: []\n",
+      6, "agents[1].waypoints", "at least 1 waypoint");
+}
+
+constexpr const char* kHead =
+    "world: ../worlds/w.yaml\nseed: 1\nrobot: {start: [0, 0], goal: [1, 1]}\nagents:\n";
+
+TEST_F(ScenarioFiles, AgentsDescribeThemselves) {
+  const Scenario s = LoadScenario(
+      Write(std::string(kHead) +
+            "  - waypoints: [[0, 0], {at: [4, 0], wait: 2.5}, [4, 4]]\n"
+            "    loop: shuttle\n    speed: 0.8\n    radius: 0.25\n    behavior: curious\n"
+            "  - waypoints: [[1, 1], [2, 2]]\n    loop: once\n    group: friends\n"
+            "  - waypoints: [[1, 2]]\n    group: friends\n    behavior: scared\n"
+            "  - waypoints: [[5, 5]]\n"));
+  ASSERT_EQ(s.agents.size(), 4u);
+  const AgentSpec& a = s.agents[0];
+  EXPECT_EQ(a.waypoints[1], Eigen::Vector2d(4, 0));
+  EXPECT_EQ(a.waits, (std::vector<double>{0.0, 2.5, 0.0}));
+  EXPECT_EQ(a.loop, WaypointLoop::kShuttle);
+  EXPECT_EQ(a.speed, 0.8);
+  EXPECT_EQ(a.radius, 0.25);
+  EXPECT_EQ(a.behavior, Behavior::kCurious);
+  EXPECT_EQ(s.LineOf("agents[0].waypoints[1]"), 5);
+  EXPECT_EQ(s.agents[1].loop, WaypointLoop::kOnce);
+  EXPECT_EQ(s.agents[1].group, "friends");
+  EXPECT_EQ(s.agents[2].behavior, Behavior::kScared);
+  // Unset keys keep today's pedestrian: no waits, cycle, the config's speed, radius, behaviour.
+  const AgentSpec& plain = s.agents[3];
+  EXPECT_TRUE(plain.waits.empty());
+  EXPECT_EQ(plain.loop, WaypointLoop::kCycle);
+  EXPECT_FALSE(plain.speed || plain.radius || plain.behavior);
+  EXPECT_TRUE(plain.group.empty());
+}
+
+TEST_F(ScenarioFiles, BadAgentKeysNameFileLineAndKey) {
+  const std::string one = "  - waypoints: [[0, 0], [1, 1]]\n";
+  ExpectError(std::string(kHead) + one + "    behavior: angry\n", 6, "agents[0].behavior",
+              "unknown value 'angry' (expected regular | impassive | surprised | curious | "
+              "scared | threatening)");
+  ExpectError(std::string(kHead) + one + "    loop: pingpong\n", 6, "agents[0].loop",
+              "expected cycle | shuttle | once");
+  ExpectError(std::string(kHead) + one + "    speed: .nan\n", 6, "agents[0].speed", "finite");
+  ExpectError(std::string(kHead) + one + "    speed: -0.5\n", 6, "agents[0].speed", "> 0");
+  ExpectError(std::string(kHead) + one + "    radius: 0\n", 6, "agents[0].radius", "> 0");
+  ExpectError(std::string(kHead) + one + "    radius: 3\n", 6, "agents[0].radius", "at most");
+  ExpectError(std::string(kHead) + one + "    mood: calm\n", 6, "agents[0].mood", "");
+  ExpectError(std::string(kHead) + "  - waypoints: [[0, 0], {at: [1, 1], wait: -1}]\n", 5,
+              "agents[0].waypoints[1].wait", ">= 0");
+  ExpectError(std::string(kHead) + "  - waypoints: [[0, 0], {at: [1, 1], pause: 1}]\n", 5,
+              "agents[0].waypoints[1].pause", "");
+  ExpectError(std::string(kHead) + "  - waypoints: [[0, 0], {wait: 1}]\n", 5,
+              "agents[0].waypoints[1]", "missing required key 'agents[0].waypoints[1].at'");
+  ExpectError(std::string(kHead) + one + "    group: g\n" +
+                  "  - waypoints: [[2, 2], [3, 3]]\n    group: g\n",
+              7, "agents[1].waypoints", "agents[0] leads group 'g'");
+  ExpectError(std::string(kHead) + one + "    group: g\n" +
+                  "  - waypoints: [[2, 2]]\n    group: g\n    loop: once\n",
+              9, "agents[1].loop", "set the loop there");
+}
+
+TEST_F(ScenarioFiles, AgentFieldsRoundTrip) {
+  Scenario s;
+  s.world = world_;
+  AgentSpec a{{{0, 0}, {1.5, 2}}};
+  a.waits = {0.0, 1.25};
+  a.loop = WaypointLoop::kOnce;
+  a.speed = 0.7;
+  a.radius = 0.35;
+  a.behavior = Behavior::kThreatening;
+  a.group = "g 1";
+  s.agents = {a, AgentSpec{{{3, 3}}}};
+  s.agents[1].group = "g 1";
+  const std::string out = dir_ + "/out/agents.yaml";
+  fs::create_directories(fs::path(out).parent_path());
+  WriteScenario(s, out);
+  const Scenario r = LoadScenario(out);
+  ASSERT_EQ(r.agents.size(), 2u);
+  EXPECT_EQ(r.agents[0].waits, a.waits);
+  EXPECT_EQ(r.agents[0].loop, a.loop);
+  EXPECT_EQ(r.agents[0].speed, a.speed);
+  EXPECT_EQ(r.agents[0].radius, a.radius);
+  EXPECT_EQ(r.agents[0].behavior, a.behavior);
+  EXPECT_EQ(r.agents[0].group, a.group);
+  EXPECT_EQ(r.agents[1].group, a.group);
+  EXPECT_EQ(r.agents[1].waypoints.size(), 1u);
 }
 
 TEST_F(ScenarioFiles, MissingWorldFileIsRejected) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "dgap/sim/yaml_reader.hpp"
@@ -109,24 +110,25 @@ TEST(OverridesTest, EveryFieldTheRecordShowsIsAnOverridableKeyAndBack) {
   // The record's "config.sim" and the accepted `--set sim.…` keys come from one list.
   const nlohmann::json recorded = ToJson(sim::SimConfig{});
   int leaves = 0;
-  for (const auto& [group, value] : recorded.items()) {
-    const auto set = [&](const std::string& key, const nlohmann::json& v) {
-      Overrides o;
-      o.Set("sim." + key + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
-      sim::Scenario scenario = ScenarioWith("");
-      sim::SimConfig sim_config;
-      EpisodeConfig config;
-      EXPECT_NO_THROW(o.Apply(&scenario, &sim_config, &config)) << key;
-      EXPECT_EQ(ToJson(sim_config), recorded) << key;
-      ++leaves;
-    };
-    if (!value.is_object()) {
-      set(group, value);
-      continue;
-    }
-    for (const auto& [name, leaf] : value.items()) set(group + "." + name, leaf);
-  }
-  EXPECT_GE(leaves, 30);
+  // Every leaf, however deep (sim.pedestrians.behaviors.surprised.range).
+  const std::function<void(const std::string&, const nlohmann::json&)> set =
+      [&](const std::string& key, const nlohmann::json& v) {
+        if (v.is_object()) {
+          for (const auto& [name, child] : v.items()) set(key + "." + name, child);
+          return;
+        }
+        Overrides o;
+        o.Set("sim." + key + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
+        sim::Scenario scenario = ScenarioWith("");
+        sim::SimConfig sim_config;
+        EpisodeConfig config;
+        EXPECT_NO_THROW(o.Apply(&scenario, &sim_config, &config)) << key;
+        EXPECT_EQ(ToJson(sim_config), recorded) << key;
+        ++leaves;
+      };
+  for (const auto& [group, value] : recorded.items()) set(group, value);
+  EXPECT_GE(leaves, 55);
+  EXPECT_TRUE(recorded["pedestrians"]["behaviors"]["surprised"]["range"].is_number());
   Overrides o;
   o.Set("sim.pedestrians.leg_offset=0.07");
   sim::Scenario scenario = ScenarioWith("");
@@ -134,6 +136,26 @@ TEST(OverridesTest, EveryFieldTheRecordShowsIsAnOverridableKeyAndBack) {
   EpisodeConfig config;
   o.Apply(&scenario, &sim_config, &config);
   EXPECT_EQ(ToJson(sim_config)["pedestrians"]["leg_offset"], 0.07);
+}
+
+TEST(OverridesTest, NestedPedestrianKeysAreReadAndUnknownOnesNamed) {
+  Overrides o;
+  o.Set("sim.pedestrians.behaviors.surprised.range=6.5");
+  o.Set("sim.pedestrians.along_wall_factor=0");
+  sim::Scenario scenario = ScenarioWith("");
+  sim::SimConfig sim_config;
+  EpisodeConfig config;
+  o.Apply(&scenario, &sim_config, &config);
+  EXPECT_EQ(sim_config.pedestrians.behaviors.surprised_range, 6.5);
+  EXPECT_EQ(sim_config.pedestrians.along_wall_factor, 0.0);
+  Overrides bad;
+  bad.Set("sim.pedestrians.behaviors.surprised.rnage=6.5");
+  try {
+    bad.Apply(&scenario, &sim_config, &config);
+    ADD_FAILURE() << "no error";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rnage"), std::string::npos) << e.what();
+  }
 }
 
 TEST(OverridesTest, NoOverridesLeaveEverythingAsItWas) {

@@ -118,6 +118,17 @@ ScenarioSource WorldSource(const std::string& name) {
                             (known.empty() ? " (no worlds there yet)" : " (known: " + known + ")"));
 }
 
+/// The interaction suite: every folder of DATA/scenarios/interactions, labelled by its world.
+std::vector<ScenarioSource> InteractionSuiteSources() {
+  const fs::path root = DataPath("scenarios") / "interactions";
+  std::vector<ScenarioSource> sources;
+  for (const std::string& name : KnownWorlds(root)) sources.push_back({(root / name).string(), ""});
+  if (sources.empty()) {
+    throw sim::InputError("", 0, "--suite", "no interaction scenarios in " + root.string());
+  }
+  return sources;
+}
+
 std::vector<ScenarioSource> Sources(const BenchOptions& o) {
   const int kinds =
       !o.worlds.empty() + !o.scenarios.empty() + !o.arena_scenarios.empty() + !o.suite.empty();
@@ -129,8 +140,14 @@ std::vector<ScenarioSource> Sources(const BenchOptions& o) {
     throw sim::InputError("", 0, "--arena-dir", "only with --suite arena");
   }
   if (!o.suite.empty()) {
+    if (o.suite == "interactions") {
+      if (!o.arena_dir.empty())
+        throw sim::InputError("", 0, "--arena-dir", "only with --suite arena");
+      return InteractionSuiteSources();
+    }
     if (o.suite != "arena") {
-      throw sim::InputError("", 0, "--suite", "unknown suite '" + o.suite + "' (known: arena)");
+      throw sim::InputError("", 0, "--suite",
+                            "unknown suite '" + o.suite + "' (known: arena, interactions)");
     }
     return ArenaSuiteSources(ArenaDir(o.arena_dir));
   }
@@ -313,7 +330,8 @@ void AddBenchCommand(CLI::App& app) {
   bench->add_option("--map", o->maps, "ROS map_server YAML of the matching --arena-scenarios");
   bench->add_option("--suite", o->suite,
                     "A whole benchmark suite: 'arena' = Arena-Rosnav's 3 maps x 25 scenarios, the "
-                    "world labelled by the map");
+                    "world labelled by the map; 'interactions' = DATA/scenarios/interactions, "
+                    "the world labelled by its folder");
   bench->add_option("--arena-dir", o->arena_dir,
                     "Arena-Rosnav data folder for --suite arena (default: $DGAP_ARENA_DIR, else "
                     "../shared/arena beside the source tree)");

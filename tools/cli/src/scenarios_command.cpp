@@ -32,6 +32,8 @@ struct GenerateOptions {
   int count{25};
   std::uint64_t seed{0};
   std::string out;
+  std::string behaviors{"none"};
+  int groups{0};
 };
 
 struct ListOptions {
@@ -84,8 +86,15 @@ std::string Summary(const sim::Scenario& s) {
 
 void Generate(const GenerateOptions& options) {
   const sim::StaticMap map = sim::LoadWorld(WorldFile(options.world, "--world"));
+  sim::GeneratorConfig config;
+  config.behaviors = options.behaviors == "mix" ? sim::BehaviorMix::kMix : sim::BehaviorMix::kNone;
+  config.groups = options.groups;
+  if (3 * config.groups > config.agent_count) {
+    throw sim::InputError("--groups", 0, "",
+                          fmt::format("at most {} groups of up to 3 of the {} pedestrians",
+                                      config.agent_count / 3, config.agent_count));
+  }
   PrepareOutputFolder(options.out, "--out");
-  const sim::GeneratorConfig config;
   for (int index = 0; index < options.count; ++index) {
     const sim::Scenario scenario = sim::GenerateScenario(map, config, options.seed, index);
     const std::string path = (fs::path(options.out) / (scenario.name + ".yaml")).string();
@@ -153,6 +162,17 @@ void AddScenariosCommand(CLI::App& app) {
       ->required();
   generate->add_option("--out", generate_options->out, "Output folder (created if missing)")
       ->required();
+  generate
+      ->add_option("--behaviors", generate_options->behaviors,
+                   "Pedestrian behaviours: none (the sim's default) or mix (each drawn from "
+                   "regular, impassive, surprised, curious, scared, threatening)")
+      ->check(CLI::IsMember({"none", "mix"}))
+      ->capture_default_str();
+  generate
+      ->add_option("--groups", generate_options->groups,
+                   "Groups of 2-3 walking together, made from the pedestrians (at most 5)")
+      ->check(IntegerValue(0))
+      ->capture_default_str();
   generate->callback([generate_options] { Generate(*generate_options); });
 
   auto list_options = std::make_shared<ListOptions>();

@@ -12,14 +12,19 @@ namespace dgap::tools {
 
 namespace {
 
-/// Writes visit(key, field) as json[group][name] (or json[name] for a plain key).
+/// Writes visit(key, field) as json[group][name] (json[name] for a plain key, one level per
+/// dot for deeper keys).
 struct JsonWriter {
   nlohmann::json* out;
   template <class T>
   void operator()(const std::string& key, const T& value) const {
-    const std::size_t dot = key.find('.');
-    nlohmann::json& slot =
-        dot == std::string::npos ? (*out)[key] : (*out)[key.substr(0, dot)][key.substr(dot + 1)];
+    nlohmann::json* node = out;
+    std::size_t begin = 0;
+    for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', begin)) {
+      node = &(*node)[key.substr(begin, dot - begin)];
+      begin = dot + 1;
+    }
+    nlohmann::json& slot = (*node)[key.substr(begin)];
     if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
       slot = value == sim::PedestrianBody::kDisc ? "disc" : "legs";
     } else {

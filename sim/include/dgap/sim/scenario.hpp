@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,35 @@
 
 namespace dgap::sim {
 
-/// One pedestrian: starts at waypoints[0] and shuttles between its waypoints.
+/// How a pedestrian reacts to the robot (README "Pedestrian behaviours"; parameters in
+/// sim.pedestrians.behaviors).
+enum class Behavior { kRegular, kImpassive, kSurprised, kCurious, kScared, kThreatening };
+
+/// The order in which a pedestrian visits its waypoints 0 … N−1.
+enum class WaypointLoop {
+  kCycle,    ///< 0, 1, …, N−1, 0, 1, … (with two waypoints: back and forth)
+  kShuttle,  ///< 0, 1, …, N−1, N−2, …, 0, 1, …
+  kOnce,     ///< 0, 1, …, N−1, then stands at the last one
+};
+
+/// Behavior and WaypointLoop as the scenario format spells them.
+const char* ToString(Behavior behavior);
+const char* ToString(WaypointLoop loop);
+
+/// One pedestrian: starts at waypoints[0] and walks its waypoints in `loop` order. Every field
+/// but the waypoints is optional; unset ones take the sim.pedestrians defaults, which keep the
+/// motion of files that set none of them unchanged.
 struct AgentSpec {
-  std::vector<Eigen::Vector2d> waypoints;  ///< world frame [m], at least 2
+  std::vector<Eigen::Vector2d> waypoints;  ///< world frame [m], at least 1
+  /// Time it stands at waypoint k on each arrival [s], one per waypoint; empty = no waits.
+  std::vector<double> waits;
+  WaypointLoop loop{WaypointLoop::kCycle};
+  std::optional<double> speed;   ///< its walking desired speed [m/s]; unset: pedestrians.v0
+  std::optional<double> radius;  ///< its body radius [m]; unset: pedestrians.radius
+  /// Its reaction to the robot; unset: regular with pedestrians.react_to_robot, else impassive.
+  std::optional<Behavior> behavior;
+  /// Members of one group (same non-empty id) walk together; "" = alone.
+  std::string group;
 };
 
 struct Scenario {

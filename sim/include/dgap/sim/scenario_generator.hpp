@@ -15,6 +15,8 @@
 
 namespace dgap::sim {
 
+enum class BehaviorMix { kNone, kMix };
+
 struct GeneratorConfig {
   double min_start_goal_distance{18.0};  ///< straight-line robot start→goal distance, lower [m]
   double max_start_goal_distance{38.0};  ///< upper bound of the same [m]
@@ -36,6 +38,14 @@ struct GeneratorConfig {
   int max_robot_attempts{200};           ///< start-goal distances tried (each costs ≤ 1 A*)
   int max_goal_draws{1000};              ///< start/direction pairs drawn per distance
   int max_agent_attempts{2000};          ///< waypoint pairs tried per pedestrian
+  /// Behaviours of the pedestrians: kNone leaves them unset (the sim's default), kMix draws
+  /// each uniformly from the six (README "Pedestrian behaviours").
+  BehaviorMix behaviors{BehaviorMix::kNone};
+  /// Groups formed from the pedestrians (issue 29): group g's leader is pedestrian 3g, and the
+  /// next one or two (drawn) become its followers, started within group_spread of the leader's
+  /// start. The pedestrian count stays agent_count.
+  int groups{0};
+  double group_spread{1.0};  ///< followers start at most this far from their leader [m]
 
   /// Every violated bound, one sentence each (empty when valid).
   std::vector<std::string> Validate() const;
@@ -49,6 +59,8 @@ struct GeneratorConfig {
 /// Name "<map.name>_<NN>" (NN = index, two digits at least), world = map.source, start_yaw 0
 /// as in the Arena files. Every first waypoint is also reachable from the robot start with the
 /// robot's clearance, so no pedestrian is wasted in a sealed-off part of the map.
+/// Behaviours and groups draw from a stream of their own (SplitSeed(scenario seed,
+/// Stream::kScenario, 1)), so they never move the sampled points.
 /// Same map, config, seed and index → identical scenario.
 /// @throws InputError when the config is invalid or the world is too cramped for the
 /// constraints (after the bounded number of attempts).

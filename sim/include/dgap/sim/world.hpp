@@ -38,6 +38,29 @@ struct LaserConfig {
 
 enum class PedestrianBody { kDisc, kLegs };
 
+/// Parameters of the reactive behaviours (AgentSpec::behavior; README "Pedestrian behaviours"),
+/// after HuNavSim's. Regular agents see the robot as a pedestrian within neighbour_range;
+/// each other behaviour but impassive reacts while the robot's centre is within its range of the
+/// agent's centre; a reaction with a duration ends after it, and the agent reacts again only
+/// once the robot has left the range.
+struct BehaviorConfig {
+  double surprised_range{4.0};           ///< surprised: reacts within this [m]
+  double surprised_duration{4.0};        ///< stands turned to the robot this long [s]
+  double curious_range{5.0};             ///< curious: reacts within this [m]
+  double curious_distance{1.2};          ///< walks to the robot until this close (centres) [m]
+  double curious_speed_factor{0.6};      ///< approach speed = factor·v0
+  double curious_duration{20.0};         ///< then goes on after this long [s]
+  double scared_range{4.0};              ///< scared: reacts within this [m]
+  double scared_distance{2.5};           ///< repulsion factor·exp((distance − d)/sigma) [m]
+  double scared_factor{2.0};             ///< repulsion at d = distance [m/s²]
+  double scared_sigma{0.5};              ///< decay length of the repulsion [m]
+  double scared_speed_factor{1.5};       ///< speed limit ×factor while reacting
+  double threatening_range{5.0};         ///< threatening: reacts within this [m]
+  double threatening_lookahead{1.0};     ///< walks to this far ahead of the robot on its motion [m]
+  double threatening_speed_factor{1.5};  ///< speed limit ×factor while reacting
+  double threatening_duration{20.0};     ///< then goes on after this long [s]
+};
+
 /// Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3).
 struct PedestrianConfig {
   static constexpr int kMaxStuckWindow = 1000;  ///< largest stuck_window accepted
@@ -53,8 +76,8 @@ struct PedestrianConfig {
   double leg_radius{0.13};  ///< leg circle radius for kLegs [m]
   double leg_offset{
       0.19};  ///< leg centre distance from the body centre, across the heading, for kLegs [m]
-  double social_factor{5.0};      ///< weight of the Moussaïd social force
-  double obstacle_factor{1.0};    ///< weight of the nearest-wall repulsion
+  double social_factor{5.0};    ///< weight of the Moussaïd social force
+  double obstacle_factor{1.0};  ///< weight of the nearest-wall repulsion
   /// Law of the nearest-wall repulsion over the gap g = distance − radius: 0 = Arena's
   /// min(1/g, 10) (arena-benchmark-notes §3.3); > 0 = pedsim's reference exp(−g/σ) with this σ
   /// (§3.7: 0.2 m with obstacle_factor 10) [m].
@@ -81,6 +104,19 @@ struct PedestrianConfig {
   double along_wall_distance{0.6};  ///< active with the nearest wall this close to the centre [m]
   double along_wall_angle{0.3490658503988659};  ///< 20°: wall point this close to the desired
                                                 ///< direction [rad]
+  // Groups (AgentSpec::group), Moussaïd et al. 2010 as pedsim_simulator implements them; each
+  // force is added unweighted by the other factors. Gaze: when the centre of the other members
+  // lies more than group_vision_angle off the desired direction, −factor·(angle − vision)·ê.
+  // Coherence: factor·(unit vector to the group centre) beyond (members − 1)/2 m from it.
+  // Repulsion: factor·(p_i − p_j) for every member j closer than group_repulsion_distance.
+  double group_gaze_factor{3.0};                  ///< [m/s² per rad]
+  double group_coherence_factor{2.0};             ///< [m/s²]
+  double group_repulsion_factor{1.0};             ///< [1/s²]
+  double group_repulsion_distance{0.5};           ///< [m]
+  double group_vision_angle{1.5707963267948966};  ///< 90°: half field of view [rad]
+  double group_formation_radius{0.7};  ///< a standing group's members stand this far from its
+                                       ///< centre, facing it (an F-formation) [m]
+  BehaviorConfig behaviors;
 };
 
 struct SimConfig {
@@ -134,6 +170,29 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("pedestrians.along_wall_speed", c.pedestrians.along_wall_speed);
   visit("pedestrians.along_wall_distance", c.pedestrians.along_wall_distance);
   visit("pedestrians.along_wall_angle", c.pedestrians.along_wall_angle);
+  visit("pedestrians.group_gaze_factor", c.pedestrians.group_gaze_factor);
+  visit("pedestrians.group_coherence_factor", c.pedestrians.group_coherence_factor);
+  visit("pedestrians.group_repulsion_factor", c.pedestrians.group_repulsion_factor);
+  visit("pedestrians.group_repulsion_distance", c.pedestrians.group_repulsion_distance);
+  visit("pedestrians.group_vision_angle", c.pedestrians.group_vision_angle);
+  visit("pedestrians.group_formation_radius", c.pedestrians.group_formation_radius);
+  visit("pedestrians.behaviors.surprised.range", c.pedestrians.behaviors.surprised_range);
+  visit("pedestrians.behaviors.surprised.duration", c.pedestrians.behaviors.surprised_duration);
+  visit("pedestrians.behaviors.curious.range", c.pedestrians.behaviors.curious_range);
+  visit("pedestrians.behaviors.curious.distance", c.pedestrians.behaviors.curious_distance);
+  visit("pedestrians.behaviors.curious.speed_factor", c.pedestrians.behaviors.curious_speed_factor);
+  visit("pedestrians.behaviors.curious.duration", c.pedestrians.behaviors.curious_duration);
+  visit("pedestrians.behaviors.scared.range", c.pedestrians.behaviors.scared_range);
+  visit("pedestrians.behaviors.scared.distance", c.pedestrians.behaviors.scared_distance);
+  visit("pedestrians.behaviors.scared.factor", c.pedestrians.behaviors.scared_factor);
+  visit("pedestrians.behaviors.scared.sigma", c.pedestrians.behaviors.scared_sigma);
+  visit("pedestrians.behaviors.scared.speed_factor", c.pedestrians.behaviors.scared_speed_factor);
+  visit("pedestrians.behaviors.threatening.range", c.pedestrians.behaviors.threatening_range);
+  visit("pedestrians.behaviors.threatening.lookahead",
+        c.pedestrians.behaviors.threatening_lookahead);
+  visit("pedestrians.behaviors.threatening.speed_factor",
+        c.pedestrians.behaviors.threatening_speed_factor);
+  visit("pedestrians.behaviors.threatening.duration", c.pedestrians.behaviors.threatening_duration);
 }
 
 /// Robot state in the world frame W.
@@ -151,6 +210,7 @@ struct PedestrianState {
   double yaw{0.0};                ///< heading: direction of the last non-negligible velocity [rad]
   int target{0};                  ///< index of the waypoint it walks to
   bool running{false};            ///< running at run_factor·v0 instead of walking at v0
+  double radius{0.3};             ///< body disc radius: its own or pedestrians.radius [m]
 };
 
 /// A laser scan in the robot frame: index i ↔ bearing angle_min + i·angle_increment.

@@ -35,32 +35,38 @@ T ReadValue(sim::YamlMap& map, const std::string& key, const T& fallback) {
   }
 }
 
-/// Reads every field `visit_fields(visit)` lists (`visit(key, field)`) from `map`: a key
-/// "group.name" from the nested mapping `group`, a plain key from `map` itself, then rejects
-/// the unknown keys of every group. A field the mapping does not set keeps its value.
+/// ReadFields below `prefix` ("" or "group.", ...): a field "<prefix>name" from `map` itself, a
+/// field "<prefix>group.rest" from the nested mapping `group`, recursively, whose unknown keys
+/// are then rejected.
 template <class VisitFieldsFn>
-void ReadFields(sim::YamlMap& map, VisitFieldsFn&& visit_fields) {
+void ReadFieldsBelow(sim::YamlMap& map, const std::string& prefix, VisitFieldsFn& visit_fields) {
   std::vector<std::string> groups;
   visit_fields([&](const auto& name, auto& field) {
     const std::string key = name;
-    const std::size_t dot = key.find('.');
+    if (key.compare(0, prefix.size(), prefix) != 0) return;
+    const std::string rest = key.substr(prefix.size());
+    const std::size_t dot = rest.find('.');
     if (dot == std::string::npos) {
-      field = ReadValue(map, key, field);
-    } else if (std::find(groups.begin(), groups.end(), key.substr(0, dot)) == groups.end()) {
-      groups.push_back(key.substr(0, dot));
+      field = ReadValue(map, rest, field);
+    } else if (std::find(groups.begin(), groups.end(), rest.substr(0, dot)) == groups.end()) {
+      groups.push_back(rest.substr(0, dot));
     }
   });
   for (const std::string& group : groups) {
     if (!map.Has(group)) continue;
     sim::YamlMap nested = map.Map(group);
-    visit_fields([&](const auto& name, auto& field) {
-      const std::string key = name;
-      if (key.compare(0, group.size() + 1, group + ".") == 0) {
-        field = ReadValue(nested, key.substr(group.size() + 1), field);
-      }
-    });
+    ReadFieldsBelow(nested, prefix + group + ".", visit_fields);
     nested.Finish();
   }
+}
+
+/// Reads every field `visit_fields(visit)` lists (`visit(key, field)`) from `map`: a key
+/// "group.name" from the nested mapping `group` (deeper keys from deeper mappings), a plain key
+/// from `map` itself, then rejects the unknown keys of every group. A field the mapping does not
+/// set keeps its value.
+template <class VisitFieldsFn>
+void ReadFields(sim::YamlMap& map, VisitFieldsFn&& visit_fields) {
+  ReadFieldsBelow(map, "", visit_fields);
 }
 
 /// Reads the mapping `parent[key]`, when present, with ReadFields, then rejects its unknown keys.

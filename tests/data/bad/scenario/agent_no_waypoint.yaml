@@ -5,4 +5,4 @@ robot:
   start: [3.84, 6.43]
   goal: [25.68, 15.97]
 agents:
-  - waypoints: [[5, 5]]
+  - waypoints: []
