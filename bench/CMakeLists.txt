@@ -13,7 +13,8 @@ foreach(src ${DGAP_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE dgap_planner)
   elseif(name STREQUAL "dwa_bench")
     target_link_libraries(${name} PRIVATE dgap_baselines)
-  elseif(name STREQUAL "sim_bench" OR name STREQUAL "world_bench")
+  elseif(name STREQUAL "sim_bench" OR name STREQUAL "world_bench" OR
+         name STREQUAL "crowd_bench")
     # sim_bench also measures the private laser and Box2D adapter directly.
     target_link_libraries(${name} PRIVATE dgap_sim box2d::box2d)
   else()

@@ -127,6 +127,11 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
   pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
   neighbours_.assign(agents.size() * agents.size(), 0);
+  grid_capacity_ = std::max<std::size_t>(64, 4 * agents.size());
+  grid_start_.assign(grid_capacity_ + 1, 0);
+  grid_fill_.assign(grid_capacity_, 0);
+  grid_agents_.assign(agents.size(), 0);
+  agent_cell_.assign(agents.size(), 0);
   stuck_ring_.assign(agents.size() * stuck_window_, 0.0);
 }
 
@@ -496,19 +501,76 @@ Eigen::Vector2d Crowd::AlongWallForce(const PedestrianState& self, const Eigen::
   return (side * config_.along_wall_factor / length) * wall_direction;
 }
 
+void Crowd::BuildNeighbourGrid() {
+  const std::size_t n = states_.size();
+  Eigen::Vector2d lo = states_.front().p_W;
+  Eigen::Vector2d hi = lo;
+  for (const PedestrianState& s : states_) {
+    lo = lo.cwiseMin(s.p_W);
+    hi = hi.cwiseMax(s.p_W);
+  }
+  // Cells at least neighbour_range wide, so every pair in range lies in the same or adjacent
+  // cells; wider when the crowd is spread so far that the cells would not fit the buffers.
+  const Eigen::Vector2d extent = hi - lo;
+  assert(extent.allFinite());
+  double cell = config_.neighbour_range;
+  while ((std::floor(extent.x() / cell) + 1.0) * (std::floor(extent.y() / cell) + 1.0) >
+         static_cast<double>(grid_capacity_)) {
+    cell *= 2.0;
+  }
+  grid_origin_ = lo;
+  grid_cell_ = cell;
+  grid_nx_ = static_cast<int>(std::floor(extent.x() / cell)) + 1;
+  grid_ny_ = static_cast<int>(std::floor(extent.y() / cell)) + 1;
+  const auto cells = static_cast<std::size_t>(grid_nx_) * static_cast<std::size_t>(grid_ny_);
+  std::fill(grid_start_.begin(), grid_start_.begin() + static_cast<std::ptrdiff_t>(cells + 1), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    agent_cell_[i] = CellOf(states_[i].p_W);
+    ++grid_start_[agent_cell_[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) grid_start_[c + 1] += grid_start_[c];
+  // Counting sort by cell, agents in index order within a cell.
+  std::copy(grid_start_.begin(), grid_start_.begin() + static_cast<std::ptrdiff_t>(cells),
+            grid_fill_.begin());
+  for (std::size_t i = 0; i < n; ++i) grid_agents_[grid_fill_[agent_cell_[i]]++] = i;
+}
+
+std::size_t Crowd::CellOf(const Eigen::Vector2d& p) const {
+  const auto ix =
+      std::clamp(static_cast<int>((p.x() - grid_origin_.x()) / grid_cell_), 0, grid_nx_ - 1);
+  const auto iy =
+      std::clamp(static_cast<int>((p.y() - grid_origin_.y()) / grid_cell_), 0, grid_ny_ - 1);
+  return static_cast<std::size_t>(iy) * static_cast<std::size_t>(grid_nx_) +
+         static_cast<std::size_t>(ix);
+}
+
 void Crowd::ComputePairForces() {
   const std::size_t n = states_.size();
+  if (n == 0) return;
+  std::fill(neighbours_.begin(), neighbours_.end(), std::uint8_t{0});
+  BuildNeighbourGrid();
   const double range2 = config_.neighbour_range * config_.neighbour_range;
+  // Each pair i < j within range once, from i's cell and its eight neighbours; the order of
+  // the pairs does not matter (each writes its own entries), the sums in Acceleration run over
+  // j in index order as before.
   for (std::size_t i = 0; i < n; ++i) {
-    neighbours_[i * n + i] = 0;
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const PedestrianState& a = states_[i];
-      const PedestrianState& b = states_[j];
-      const bool near = !((b.p_W - a.p_W).squaredNorm() > range2);
-      neighbours_[i * n + j] = neighbours_[j * n + i] = near ? 1 : 0;
-      if (!near) continue;
-      pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
-      pair_force_[j * n + i] = -pair_force_[i * n + j];
+    const PedestrianState& a = states_[i];
+    const auto cx = static_cast<int>(agent_cell_[i] % static_cast<std::size_t>(grid_nx_));
+    const auto cy = static_cast<int>(agent_cell_[i] / static_cast<std::size_t>(grid_nx_));
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid_ny_ - 1); ++y) {
+      for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid_nx_ - 1); ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_nx_) +
+                              static_cast<std::size_t>(x);
+        for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
+          const std::size_t j = grid_agents_[k];
+          if (j <= i) continue;
+          const PedestrianState& b = states_[j];
+          if ((b.p_W - a.p_W).squaredNorm() > range2) continue;
+          neighbours_[i * n + j] = neighbours_[j * n + i] = 1;
+          pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
+          pair_force_[j * n + i] = -pair_force_[i * n + j];
+        }
+      }
     }
   }
 }

@@ -126,8 +126,13 @@ class Crowd {
   /// The waypoint index after `target` in agent i's loop order (updates its direction and
   /// `finished`).
   int NextTarget(std::size_t i, int target);
-  /// Fills neighbours_ and pair_force_ from the current snapshot.
+  /// Fills neighbours_ and pair_force_ from the current snapshot: the pairs within
+  /// neighbour_range, found on a uniform grid.
   void ComputePairForces();
+  /// Sorts the agents into the grid's cells (at least neighbour_range wide) over their
+  /// bounding box. Does not allocate.
+  void BuildNeighbourGrid();
+  std::size_t CellOf(const Eigen::Vector2d& p) const;
   /// pedsim's stuck rule for agent i at this step (both of its timers).
   void ApplyStuckRule(std::size_t i);
   /// The agent whose route and waits agent i follows (itself, or its group's leader).
@@ -183,7 +188,17 @@ class Crowd {
   std::vector<Eigen::Vector2d> pair_force_;
   /// 1 where i and j are distinct and within neighbour_range of each other (symmetric).
   std::vector<std::uint8_t> neighbours_;
-  std::vector<double> stuck_ring_;  ///< agent i's |v|² ring at [i·window, (i+1)·window)
+  // The neighbour grid of this step, buffers sized once (grid_capacity_ cells at most).
+  std::size_t grid_capacity_{0};
+  Eigen::Vector2d grid_origin_{0.0, 0.0};
+  double grid_cell_{1.0};
+  int grid_nx_{1};
+  int grid_ny_{1};
+  std::vector<std::size_t> grid_start_;   ///< agents of cell c: grid_agents_[start[c], start[c+1])
+  std::vector<std::size_t> grid_fill_;    ///< counting-sort cursors
+  std::vector<std::size_t> grid_agents_;  ///< agent indices by cell
+  std::vector<std::size_t> agent_cell_;   ///< cell of agent i
+  std::vector<double> stuck_ring_;        ///< agent i's |v|² ring at [i·window, (i+1)·window)
   /// Members of group g: group_members_[group_start_[g] … group_start_[g + 1]), by index.
   std::vector<std::size_t> group_start_;
   std::vector<std::size_t> group_members_;

@@ -417,6 +417,33 @@ TEST(CrowdStuckTest, WindowAndThresholdAreTheConfiguredOnes) {
   EXPECT_TRUE(TargetChanges(&never, 60.0, &held).empty());
 }
 
+TEST(CrowdTest, NeighbourGridLayoutDoesNotChangeTheTracks) {
+  // 40 walkers over a 60 × 40 m floor (many pairs beyond the 10 m range, many across cell
+  // borders) plus one agent standing far away, which only moves the grid: at 70 m it adds a
+  // few 10 m cells, at 5 km it makes the grid coarsen its cells to fit its buffers. The walkers'
+  // tracks must be the same bit for bit.
+  Rng rng(11);
+  std::vector<AgentSpec> agents;
+  for (int i = 0; i < 40; ++i) {
+    agents.push_back(Agent({rng.Uniform(0, 60), rng.Uniform(0, 40)},
+                           {rng.Uniform(0, 60), rng.Uniform(0, 40)}));
+  }
+  const auto tracks = [&](const Eigen::Vector2d& far) {
+    std::vector<AgentSpec> all = agents;
+    all.push_back(AgentSpec{{far}});
+    Crowd crowd(PedestrianConfig{}, all, 5, kDt, nullptr);
+    std::vector<Eigen::Vector2d> out;
+    for (int k = 0; k < 2000; ++k) {
+      StepCrowd(&crowd, 1);
+      for (std::size_t i = 0; i < agents.size(); ++i) out.push_back(crowd.states()[i].p_W);
+    }
+    return out;
+  };
+  const std::vector<Eigen::Vector2d> near = tracks({130, 40});
+  EXPECT_TRUE(near == tracks({5000, -3000}));
+  EXPECT_TRUE(near == tracks({-70, 110}));
+}
+
 TEST(CrowdTest, SeedsSelectIndependentStreams) {
   const std::vector<AgentSpec> agents{Agent({1, 1}, {9, 9}), Agent({9, 1}, {1, 9})};
   PedestrianConfig config;
