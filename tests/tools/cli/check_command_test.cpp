@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `dgap check` through the built dgap binary (../tools/dgap): the Arena part of the gate.
+// `dgap check` through the built dgap binary (../tools/dgap): the Arena and interaction-suite
+// parts of the gate.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -68,6 +69,37 @@ TEST(CheckCli, ArenaEpisodesOfTheBaselineAreReRunWhenTheDataIsThere) {
   const auto rerun = test::RecordsIn(dir + "/c/arena");
   ASSERT_EQ(rerun.size(), 1u);
   EXPECT_EQ(rerun[0]["episode_key"], "path/map_empty/0");
+  EXPECT_NE(rerun[0]["outcome"], "error");
+}
+
+TEST(CheckCli, InteractionSuiteEpisodesAreReRunFromTheirSuiteFolder) {
+  REQUIRE_DGAP();
+  const std::string scenario = "corridor/head_on_1";
+  if (!fs::is_regular_file(test::SourcePath("scenarios/interactions/" + scenario + ".yaml"))) {
+    GTEST_SKIP() << "no scenarios/interactions yet";
+  }
+  const std::string dir = test::TempDir("cli_check_interactions");
+  WriteTinyBaselines(dir);
+  // The record's scenario file names its suite folder (a path from another checkout: only the
+  // part below scenarios/ counts).
+  WriteResultsAtomically(
+      dir + "/interactions.jsonl",
+      {nlohmann::json{
+          {"episode_key", "path/corridor/head_on_1"},
+          {"planner", "path"},
+          {"world", "corridor"},
+          {"scenario", scenario},
+          {"scenario_file", "/elsewhere/share/dgap/scenarios/interactions/" + scenario + ".yaml"},
+          {"outcome", "collision"},
+          {"trajectory_hash", "0000000000000000"}}});
+  const test::DgapOutcome o = test::RunDgap(
+      "check --planner path -j 1 --baseline " + dir + "/ours.jsonl --out " + dir +
+      "/c --arena-baseline none --interactions-baseline " + dir + "/interactions.jsonl");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("Interaction suite (" + dir + "/interactions.jsonl)"));
+  const auto rerun = test::RecordsIn(dir + "/c/interactions");
+  ASSERT_EQ(rerun.size(), 1u);
+  EXPECT_EQ(rerun[0]["episode_key"], "path/corridor/head_on_1");
   EXPECT_NE(rerun[0]["outcome"], "error");
 }
 

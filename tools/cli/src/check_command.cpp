@@ -38,6 +38,7 @@ struct CheckOptions {
   /// explicit --baseline checks that file alone); "none": skip the Arena episodes.
   std::string arena_baseline;
   std::string arena_dir;
+  std::string interactions_baseline;
   std::string planner{"dgap"};
   std::string out{"check_out"};
   int tolerance{1};
@@ -46,6 +47,24 @@ struct CheckOptions {
   bool update{false};
   OverrideOptions overrides;  ///< applied to every re-run episode (to see what a change does)
 };
+
+/// The scenario file of record `r` in this checkout: its recorded path below the last
+/// `scenarios/` folder (a suite's subfolders, e.g. interactions/corridor/), under this data
+/// folder's; WORLD/SCENARIO.yaml when the record names none.
+fs::path ScenarioFileOf(const json& r, const std::string& world, const std::string& scenario) {
+  fs::path below;
+  bool found = false;
+  for (const fs::path& part : fs::path(r.value("scenario_file", std::string()))) {
+    if (part == "scenarios") {
+      found = true;
+      below.clear();
+    } else if (found) {
+      below /= part;
+    }
+  }
+  if (found && !below.empty()) return DataPath("scenarios") / below;
+  return DataPath("scenarios") / world / (scenario + ".yaml");
+}
 
 /// The baseline's episodes of `planner`, on the scenario files of this checkout.
 std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std::string& planner,
@@ -56,8 +75,8 @@ std::vector<EpisodeSpec> EpisodesOf(const std::vector<json>& baseline, const std
     EpisodeSpec e;
     e.planner = planner;
     e.world = r.value("world", std::string());
-    e.scenario = r.value("scenario", std::string());
-    const fs::path file = DataPath("scenarios") / e.world / (e.scenario + ".yaml");
+    const fs::path file = ScenarioFileOf(r, e.world, r.value("scenario", std::string()));
+    e.scenario = file.stem().string();  // as bench keys it (a suite's names may hold a folder)
     if (!fs::is_regular_file(file)) {
       throw sim::InputError(baseline_path, 0, r.value("episode_key", std::string("episode")),
                             "no scenario file " + file.string() +
@@ -182,6 +201,52 @@ bool CheckArena(const CheckOptions& o) {
   return report.passed && DescribeErrorRecords(current).empty();
 }
 
+/// The interaction suite's baseline the options name, or "" when it is not checked.
+std::string InteractionsBaselinePath(const CheckOptions& o) {
+  if (o.interactions_baseline == "none") return "";
+  if (!o.interactions_baseline.empty()) return ResultsPathOf(o.interactions_baseline);
+  if (!o.baseline.empty()) return "";
+  return (DataPath("results") / "interactions" / kResultsFileName).string();
+}
+
+/// Re-runs the planner's episodes of one baseline of our scenario files into `out` and compares
+/// (or, with --update, replaces them). Returns whether it passed; `current` gets the re-run.
+bool CheckOurs(const CheckOptions& o, const std::string& baseline_path, const std::string& out,
+               std::vector<json>* current) {
+  const std::vector<json> baseline = ReadBaseline(baseline_path).records;
+  *current = RunEpisodes(o, out, EpisodesOf(baseline, o.planner, baseline_path));
+  if (o.update) {
+    UpdateBaseline(baseline_path, baseline, *current, o.planner);
+    return true;
+  }
+  const CheckReport report = CompareWithBaseline(baseline, *current, o.planner, o.tolerance);
+  std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
+  return report.passed;
+}
+
+/// The interaction suite's part of the gate, when its baseline holds the planner's episodes.
+bool CheckInteractions(const CheckOptions& o) {
+  const std::string baseline_path = InteractionsBaselinePath(o);
+  if (baseline_path.empty()) return true;
+  if (!fs::is_regular_file(baseline_path)) {
+    std::fprintf(stderr, "dgap check: no interaction-suite baseline %s, not checked\n",
+                 baseline_path.c_str());
+    return true;
+  }
+  const std::vector<json> baseline = ReadBaseline(baseline_path).records;
+  if (std::none_of(baseline.begin(), baseline.end(),
+                   [&](const json& r) { return r.value("planner", std::string()) == o.planner; })) {
+    std::fprintf(stderr, "dgap check: %s holds no %s episodes, interaction suite not checked\n",
+                 baseline_path.c_str(), o.planner.c_str());
+    return true;
+  }
+  if (!o.update) std::fprintf(stdout, "Interaction suite (%s):\n", baseline_path.c_str());
+  std::vector<json> current;
+  const bool passed =
+      CheckOurs(o, baseline_path, (fs::path(o.out) / "interactions").string(), &current);
+  return passed && DescribeErrorRecords(current).empty();
+}
+
 void Check(const CheckOptions& o) {
   if (o.jobs < 0)
     throw sim::InputError("", 0, "-j",
@@ -192,24 +257,19 @@ void Check(const CheckOptions& o) {
   if (!fs::is_regular_file(baseline_path)) {
     throw sim::InputError(baseline_path, 0, "--baseline", "no such results file");
   }
-  const std::vector<json> baseline = ReadBaseline(baseline_path).records;
-  const std::vector<json> current =
-      RunEpisodes(o, o.out, EpisodesOf(baseline, o.planner, baseline_path));
-  bool passed = true;
-  if (o.update) {
-    UpdateBaseline(baseline_path, baseline, current, o.planner);
-  } else {
-    const CheckReport report = CompareWithBaseline(baseline, current, o.planner, o.tolerance);
-    std::fputs(FormatCheckReport(report, o.planner, o.tolerance).c_str(), stdout);
-    passed = report.passed;
-  }
+  std::vector<json> current;
+  const bool passed = CheckOurs(o, baseline_path, o.out, &current);
   const bool arena_passed = CheckArena(o);
+  const bool interactions_passed = CheckInteractions(o);
   if (!DescribeErrorRecords(current).empty()) {
     throw std::runtime_error("episodes of the re-run ended in an error");
   }
   if (!passed) throw std::runtime_error("success rate dropped against " + baseline_path);
   if (!arena_passed) {
     throw std::runtime_error("success rate dropped against " + ArenaBaselinePath(o));
+  }
+  if (!interactions_passed) {
+    throw std::runtime_error("success rate dropped against " + InteractionsBaselinePath(o));
   }
 }
 
@@ -230,6 +290,10 @@ void AddCheckCommand(CLI::App& app) {
   check->add_option("--arena-dir", o->arena_dir,
                     "Arena-Rosnav data folder (default: $DGAP_ARENA_DIR, else ../shared/arena "
                     "beside the source tree)");
+  check->add_option("--interactions-baseline", o->interactions_baseline,
+                    "Baseline of the interaction suite (scenarios/interactions/), re-run too "
+                    "[default: DATA/results/interactions/results.jsonl unless --baseline is "
+                    "given; 'none' skips it]");
   check->add_option("--planner", o->planner, "Planner whose episodes are re-run")
       ->capture_default_str();
   check->add_option("--tolerance", o->tolerance, "Successes a world may lose [episodes]")
