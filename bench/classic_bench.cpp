@@ -52,7 +52,8 @@ std::unique_ptr<Controller> Make(const std::string& planner, const dgap::sim::Sc
   }
   if (planner == "mpc") {
     auto config = dgap::tools::DefaultMpcLocalConfig(sim_config);
-    dgap::tools::ApplyMpcLocalOverrides(dgap::tools::PlannerOverrides(scenario), scenario.source, &config);
+    dgap::tools::ApplyMpcLocalOverrides(dgap::tools::PlannerOverrides(scenario), scenario.source,
+                                        &config);
     auto c = std::make_unique<dgap::tools::MpcLocalController>(config, sim_config.laser.beams);
     for (const auto& [k, v] : IpoptOptions()) c->planner().SetIpoptOption(k, v);
     return c;

@@ -221,7 +221,9 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
   }
 }
 
-YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlString(ReadYamlText(path), path); }
+YAML::Node LoadYamlFile(const std::string& path) {
+  return LoadYamlString(ReadYamlText(path), path);
+}
 
 std::string ReadYamlText(const std::string& path) {
   std::error_code error;

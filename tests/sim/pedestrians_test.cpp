@@ -425,8 +425,8 @@ TEST(CrowdTest, NeighbourGridLayoutDoesNotChangeTheTracks) {
   Rng rng(11);
   std::vector<AgentSpec> agents;
   for (int i = 0; i < 40; ++i) {
-    agents.push_back(Agent({rng.Uniform(0, 60), rng.Uniform(0, 40)},
-                           {rng.Uniform(0, 60), rng.Uniform(0, 40)}));
+    agents.push_back(
+        Agent({rng.Uniform(0, 60), rng.Uniform(0, 40)}, {rng.Uniform(0, 60), rng.Uniform(0, 40)}));
   }
   const auto tracks = [&](const Eigen::Vector2d& far) {
     std::vector<AgentSpec> all = agents;
