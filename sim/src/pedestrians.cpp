@@ -33,6 +33,29 @@ Eigen::Vector2d ArriveVelocity(const Eigen::Vector2d& p, const Eigen::Vector2d& 
   return length > speed ? Eigen::Vector2d(v * (speed / length)) : v;
 }
 
+/// The behaviour of agent i when its spec sets none (PedestrianConfig::behavior).
+Behavior DefaultBehavior(const PedestrianConfig& config, std::size_t i) {
+  constexpr Behavior kMix[] = {Behavior::kRegular, Behavior::kImpassive, Behavior::kSurprised,
+                               Behavior::kCurious, Behavior::kScared,    Behavior::kThreatening};
+  switch (config.behavior) {
+    case CrowdBehavior::kImpassive:
+      return config.react_to_robot ? Behavior::kRegular : Behavior::kImpassive;
+    case CrowdBehavior::kRegular:
+      return Behavior::kRegular;
+    case CrowdBehavior::kSurprised:
+      return Behavior::kSurprised;
+    case CrowdBehavior::kCurious:
+      return Behavior::kCurious;
+    case CrowdBehavior::kScared:
+      return Behavior::kScared;
+    case CrowdBehavior::kThreatening:
+      return Behavior::kThreatening;
+    case CrowdBehavior::kMix:
+      return kMix[i % 6];
+  }
+  return Behavior::kImpassive;
+}
+
 }  // namespace
 
 Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
@@ -80,8 +103,7 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     for (const double wait : spec.waits) agent.wait_steps.push_back(std::llround(wait / dt));
     agent.loop = spec.loop;
     agent.v0 = spec.speed.value_or(config.v0);
-    agent.behavior =
-        spec.behavior.value_or(config.react_to_robot ? Behavior::kRegular : Behavior::kImpassive);
+    agent.behavior = spec.behavior.value_or(DefaultBehavior(config, i));
     agent.random_to = DrawRandomForce(&agent.rng);
     agent.next_stuck_check = stuck_period_steps_;
     PedestrianState state;

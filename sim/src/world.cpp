@@ -322,6 +322,26 @@ void CheckReal(std::string_view key, double x, Violations* v) {
 
 }  // namespace
 
+namespace {
+
+constexpr Named<RobotModel> kRobotModels[] = {{RobotModel::kHolonomic, "holonomic"},
+                                              {RobotModel::kDiffDrive, "diff_drive"}};
+constexpr Named<PedestrianBody> kPedestrianBodies[] = {{PedestrianBody::kDisc, "disc"},
+                                                       {PedestrianBody::kLegs, "legs"}};
+constexpr Named<CrowdBehavior> kCrowdBehaviors[] = {{CrowdBehavior::kImpassive, "impassive"},
+                                                    {CrowdBehavior::kRegular, "regular"},
+                                                    {CrowdBehavior::kSurprised, "surprised"},
+                                                    {CrowdBehavior::kCurious, "curious"},
+                                                    {CrowdBehavior::kScared, "scared"},
+                                                    {CrowdBehavior::kThreatening, "threatening"},
+                                                    {CrowdBehavior::kMix, "mix"}};
+
+}  // namespace
+
+std::span<const Named<RobotModel>> Names(RobotModel) { return kRobotModels; }
+std::span<const Named<PedestrianBody>> Names(PedestrianBody) { return kPedestrianBodies; }
+std::span<const Named<CrowdBehavior>> Names(CrowdBehavior) { return kCrowdBehaviors; }
+
 Violations Validate(const SimConfig& c) {
   Violations v;
   VisitFields(c, [&](std::string_view key, const auto& value) {
@@ -398,9 +418,7 @@ std::span<const ContactEvent> World::contact_events() const {
                             : std::span<const ContactEvent>();
 }
 
-const char* ToString(RobotModel model) {
-  return model == RobotModel::kDiffDrive ? "diff_drive" : "holonomic";
-}
+const char* ToString(RobotModel model) { return NameOf(model); }
 
 const char* ToString(ContactBody body) {
   return body == ContactBody::kPedestrian ? "pedestrian" : "wall";

@@ -91,6 +91,10 @@ def test_dgap_acting_reproduces_the_committed_hospital_00_record():
         config["sim"]["robot"].update(model="holonomic", min_speed=0.0)
         config["controller"]["dgap"]["robot.max_vel_theta"] = 0.0
         config["controller"]["controller"]["min_vel_x"] = 0.0
+    # Recorded before sim.pedestrians.behavior existed: it holds its default.
+    if "behavior" not in config["sim"]["pedestrians"]:
+        config = json.loads(json.dumps(config))
+        config["sim"]["pedestrians"]["behavior"] = "impassive"
     assert got["config"] == config
     assert steps == math.ceil(record["duration"] * 10 - 1e-9)
     assert "planner_action" in info

@@ -75,6 +75,36 @@ TEST(CrowdBehaviorTest, ImpassiveIsTheDefaultAndIgnoresTheRobot) {
   EXPECT_EQ(with_robot.states()[0].p_W, without.states()[0].p_W);
 }
 
+TEST(CrowdBehaviorTest, TheConfigBehaviorAppliesToAgentsThatSetNone) {
+  // sim.pedestrians.behavior: one behaviour for all, or mix (agent i the (i mod 6)-th); an
+  // agent's own behavior key wins.
+  std::vector<AgentSpec> agents(8, AgentSpec{{{0, 0}, {20, 0}}});
+  agents[7].behavior = Behavior::kCurious;
+  PedestrianConfig config = Quiet();
+  config.behavior = CrowdBehavior::kScared;
+  const Crowd scared(config, agents, 1, kDt, nullptr);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(scared.behavior(i), Behavior::kScared) << i;
+  EXPECT_EQ(scared.behavior(7), Behavior::kCurious);
+  config.behavior = CrowdBehavior::kMix;
+  const Crowd mix(config, agents, 1, kDt, nullptr);
+  const Behavior expected[] = {Behavior::kRegular, Behavior::kImpassive, Behavior::kSurprised,
+                               Behavior::kCurious, Behavior::kScared,    Behavior::kThreatening,
+                               Behavior::kRegular, Behavior::kCurious};
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(mix.behavior(i), expected[i]) << i;
+  // regular is react_to_robot: the same tracks.
+  config.behavior = CrowdBehavior::kRegular;
+  Crowd regular(config, agents, 1, kDt, nullptr);
+  config.behavior = CrowdBehavior::kImpassive;
+  config.react_to_robot = true;
+  Crowd reacting(config, agents, 1, kDt, nullptr);
+  const RobotScript robot{{6, 0.2}, {0, 0}};
+  Simulate(&regular, robot, 5.0);
+  Simulate(&reacting, robot, 5.0);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(regular.states()[i].p_W, reacting.states()[i].p_W) << i;
+  }
+}
+
 TEST(CrowdBehaviorTest, SurprisedStopsWithinOneAndAHalfSecondsFacingTheRobotThenGoesOn) {
   // Walking +x toward a standing robot 1 m off its line: within surprised.range (4 m) it
   // stops (below 0.05 m/s within 1.5 s: v decays as e^(−t/τ) from ≤ 0.5 m/s), turns to the

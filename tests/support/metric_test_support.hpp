@@ -29,7 +29,6 @@ struct Trajectory {
   double dt{0.1};       ///< physics step [s]
   int sample_every{1};  ///< steps per recorded sample
   double robot_radius{0.2};
-  double pedestrian_radius{0.3};
   double social_factor{5.0};
   double neighbour_range{10.0};
   Eigen::Vector2d goal{0.0, 0.0};
@@ -79,8 +78,9 @@ inline nlohmann::json RunMetric(const std::string& name, const Trajectory& t,
                       .robot = &i.robot,
                       .pedestrians = i.pedestrians,
                       .nearest_pedestrian = nearest,
+                      .nearest_pedestrian_surface =
+                          NearestSurfaceDistance(i.robot.p_W, t.robot_radius, i.pedestrians),
                       .robot_radius = t.robot_radius,
-                      .pedestrian_radius = t.pedestrian_radius,
                       .map = &t.map,
                       .contacts = i.contacts,
                       .goal = t.goal,

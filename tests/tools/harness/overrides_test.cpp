@@ -87,6 +87,7 @@ TEST(OverridesTest, ApplyMergesIntoTheScenarioTreeAndReadsSimAndEpisode) {
   o.Set("dgap.robot.inf_ratio=1.5");
   o.Set("sim.pedestrians.react_to_robot=true");
   o.Set("sim.pedestrians.body=legs");
+  o.Set("sim.pedestrians.behavior=mix");
   o.Set("episode.goal_radius=0.5");
   sim::Scenario scenario = ScenarioWith("dgap: {robot: {max_vel_x: 0.7}}\nmpc: {q_position: 2}\n");
   const std::string original = scenario.planner_yaml;
@@ -95,6 +96,7 @@ TEST(OverridesTest, ApplyMergesIntoTheScenarioTreeAndReadsSimAndEpisode) {
   o.Apply(&scenario, &sim_config, &config);
   EXPECT_TRUE(sim_config.pedestrians.react_to_robot);
   EXPECT_EQ(sim_config.pedestrians.body, sim::PedestrianBody::kLegs);
+  EXPECT_EQ(sim_config.pedestrians.behavior, sim::CrowdBehavior::kMix);
   EXPECT_EQ(config.goal_radius, 0.5);
   EXPECT_EQ(sim_config.laser.beams, sim::SimConfig{}.laser.beams);
   DgapControllerConfig dgap = DefaultDgapConfig(sim_config);
@@ -192,6 +194,12 @@ TEST(OverridesTest, BadValuesAreRejectedByThePlannersReadersNamingTheSetOption) 
        "false"},
       {"sim.pedestrians.body=tripod", "path",
        "--set sim.pedestrians.body=tripod: sim.pedestrians.body: expected disc or legs"},
+      {"sim.pedestrians.behavior=shy", "path",
+       "--set sim.pedestrians.behavior=shy: sim.pedestrians.behavior: expected impassive, "
+       "regular, surprised, curious, scared, threatening or mix (got 'shy')"},
+      {"sim.robot.model=tank", "path",
+       "--set sim.robot.model=tank: sim.robot.model: expected holonomic or diff_drive (got "
+       "'tank')"},
       {"sim.robots.radius=1", "path", "--set sim.robots.radius=1: sim.robots: unknown key"},
       {"episode.goal=1", "path", "--set episode.goal=1: episode.goal: unknown key"},
       {"episode.metrics.ttc_cap=soon", "path",

@@ -130,8 +130,9 @@ StepState EpisodeMetrics::StateOf(const sim::World& world) const {
           .robot = &world.robot(),
           .pedestrians = world.pedestrians(),
           .nearest_pedestrian = world.NearestPedestrianDistance(),
+          .nearest_pedestrian_surface =
+              NearestSurfaceDistance(world.robot().p_W, sim.robot.radius, world.pedestrians()),
           .robot_radius = sim.robot.radius,
-          .pedestrian_radius = sim.pedestrians.radius,
           .map = &world.map(),
           .contacts = world.contact_events(),
           .goal = goal_,

@@ -26,10 +26,8 @@ struct JsonWriter {
       begin = dot + 1;
     }
     nlohmann::json& slot = (*node)[key.substr(begin)];
-    if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
-      slot = value == sim::PedestrianBody::kDisc ? "disc" : "legs";
-    } else if constexpr (std::is_same_v<T, sim::RobotModel>) {
-      slot = sim::ToString(value);
+    if constexpr (std::is_enum_v<T>) {
+      slot = sim::NameOf(value);
     } else {
       slot = value;
     }

@@ -19,6 +19,24 @@
 
 namespace dgap::sim {
 
+/// A config enum's value beside its name in configs and records. Every enum a SimConfig field
+/// holds has a Names(Enum) overload listing all its values, which the readers and writers of
+/// configs use (one mechanism for every enum: no per-type parsing).
+template <class Enum>
+struct Named {
+  Enum value;
+  const char* name;
+};
+
+/// The name of `value` in configs ("?" for a value Names does not list).
+template <class Enum>
+const char* NameOf(Enum value) {
+  for (const Named<Enum>& named : Names(value)) {
+    if (named.value == value) return named.name;
+  }
+  return "?";
+}
+
 /// How the robot's base turns a velocity command into motion.
 enum class RobotModel {
   /// Arena's `rto`: world-frame velocity tracked per axis, yaw independent of motion.
@@ -29,6 +47,7 @@ enum class RobotModel {
   kDiffDrive,
 };
 const char* ToString(RobotModel model);
+std::span<const Named<RobotModel>> Names(RobotModel);
 
 /// The robot's body and base; defaults are Arena's holonomic `rto`.
 struct RobotConfig {
@@ -55,6 +74,7 @@ struct LaserConfig {
 };
 
 enum class PedestrianBody { kDisc, kLegs };
+std::span<const Named<PedestrianBody>> Names(PedestrianBody);
 
 /// Parameters of the reactive behaviours (AgentSpec::behavior; README "Pedestrian behaviours"),
 /// after HuNavSim's. Regular agents see the robot as a pedestrian within neighbour_range;
@@ -79,6 +99,20 @@ struct BehaviorConfig {
   double threatening_duration{20.0};     ///< then goes on after this long [s]
 };
 
+/// The behaviour of the agents that set none of their own (`sim.pedestrians.behavior`): one of
+/// the six for all of them, or kMix: agent i takes the (i mod 6)-th of regular, impassive,
+/// surprised, curious, scared, threatening.
+enum class CrowdBehavior {
+  kImpassive,
+  kRegular,
+  kSurprised,
+  kCurious,
+  kScared,
+  kThreatening,
+  kMix
+};
+std::span<const Named<CrowdBehavior>> Names(CrowdBehavior);
+
 /// Social-force pedestrians in the pedsim style (arena-benchmark-notes §3.3).
 struct PedestrianConfig {
   static constexpr int kMaxStuckWindow = 1000;  ///< largest stuck_window accepted
@@ -100,9 +134,12 @@ struct PedestrianConfig {
   /// min(1/g, 10) (arena-benchmark-notes §3.3); > 0 = pedsim's reference exp(−g/σ) with this σ
   /// (§3.7: 0.2 m with obstacle_factor 10) [m].
   double obstacle_sigma{0.0};
-  double random_factor{0.1};      ///< weight of the random force
-  double neighbour_range{10.0};   ///< social interaction range [m]
-  bool react_to_robot{false};     ///< treat the robot as one more pedestrian in social forces
+  double random_factor{0.1};     ///< weight of the random force
+  double neighbour_range{10.0};  ///< social interaction range [m]
+  bool react_to_robot{false};    ///< treat the robot as one more pedestrian in social forces
+  /// Behaviour of every agent that sets none; impassive (the paper's setting) turns regular
+  /// with react_to_robot.
+  CrowdBehavior behavior{CrowdBehavior::kImpassive};
   bool plan_around_walls{false};  ///< follow an A* path to the next waypoint instead of a line
   // pedsim's "stuck" rule (arena-benchmark-notes §3.4): every stuck_period the agent's |v|² goes
   // into a ring of stuck_window samples; at every later sample, once the ring is full, a mean
@@ -181,6 +218,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("pedestrians.random_factor", c.pedestrians.random_factor);
   visit("pedestrians.neighbour_range", c.pedestrians.neighbour_range);
   visit("pedestrians.react_to_robot", c.pedestrians.react_to_robot);
+  visit("pedestrians.behavior", c.pedestrians.behavior);
   visit("pedestrians.plan_around_walls", c.pedestrians.plan_around_walls);
   visit("pedestrians.stuck_period", c.pedestrians.stuck_period);
   visit("pedestrians.stuck_window", c.pedestrians.stuck_window);

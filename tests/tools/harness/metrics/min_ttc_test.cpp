@@ -27,6 +27,13 @@ TEST(MinTtcMetric, ConstantVelocityTimeUntilTheDiscsTouch) {
   EXPECT_DOUBLE_EQ(Ttc(Pedestrian({0.4, 0}), {0, 0}), 0.0);
 }
 
+TEST(MinTtcMetric, EachPedestrianCountsWithItsOwnRadius) {
+  // A child (0.15 m) head-on from 5 m: 5 − 0.2 − 0.15 = 4.65 m close at 2 m/s.
+  sim::PedestrianState child = Pedestrian({5, 0}, {-1, 0});
+  child.radius = 0.15;
+  EXPECT_DOUBLE_EQ(Ttc(child, {1, 0}), 2.325);
+}
+
 TEST(MinTtcMetric, NoCollisionCourseReadsAsTheCap) {
   EXPECT_DOUBLE_EQ(Ttc(Pedestrian({5, 1}, {-1, 0}), {1, 0}), 10.0);    // passes 1 m aside
   EXPECT_DOUBLE_EQ(Ttc(Pedestrian({5, 0}, {1, 0}), {-1, 0}), 10.0);    // moving apart

@@ -22,9 +22,9 @@ class HallZones final : public Metric {
   explicit HallZones(const MetricsConfig& c)
       : intimate_(c.intimate_zone), personal_(c.personal_zone), social_(c.social_zone) {}
   std::span<const MetricField> fields() const override { return kFields; }
-  void Begin(const StepState& s) override { Enter(NearestSurface(s) < personal_); }
+  void Begin(const StepState& s) override { Enter(s.nearest_pedestrian_surface < personal_); }
   void AfterStep(const StepState& s) override {
-    const double d = NearestSurface(s);
+    const double d = s.nearest_pedestrian_surface;
     time_ += s.dt;
     if (d < intimate_) {
       intimate_time_ += s.dt;

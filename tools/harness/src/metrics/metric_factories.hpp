@@ -33,11 +33,6 @@ std::unique_ptr<Metric> MakeSpaceCompliance(const MetricsConfig& config);
 // Effect on people.
 std::unique_ptr<Metric> MakeSocialImpulse();
 
-/// Surface distance of the nearest pedestrian (centre distance minus both radii) [m].
-inline double NearestSurface(const StepState& s) {
-  return s.nearest_pedestrian - s.robot_radius - s.pedestrian_radius;
-}
-
 /// Steps of `dt` in `period` seconds (≥ 1).
 int StepsIn(double period, double dt);
 

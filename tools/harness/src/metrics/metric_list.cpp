@@ -2,7 +2,9 @@
 // The list of metrics, in the order records, tables and docs show them.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "metric_factories.hpp"
 
@@ -19,6 +21,18 @@ nlohmann::json ShareOrNull(double value, double total) {
 }
 
 }  // namespace metrics
+
+double NearestSurfaceDistance(const Eigen::Vector2d& robot, double robot_radius,
+                              std::span<const sim::PedestrianState> pedestrians) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const sim::PedestrianState& p : pedestrians) {
+    // The square root only where it can lower the minimum: |d| < best + both radii.
+    const double reach = best + robot_radius + p.radius;
+    const double d2 = (p.p_W - robot).squaredNorm();
+    if (d2 < reach * reach) best = std::min(best, std::sqrt(d2) - robot_radius - p.radius);
+  }
+  return best;
+}
 
 nlohmann::json FiniteOrNull(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);

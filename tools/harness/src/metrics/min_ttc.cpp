@@ -36,10 +36,9 @@ class MinTtc final : public Metric {
   explicit MinTtc(double cap) : cap_(cap), min_(cap) {}
   std::span<const MetricField> fields() const override { return kFields; }
   void AfterStep(const StepState& s) override {
-    const double radius = s.robot_radius + s.pedestrian_radius;
     for (const sim::PedestrianState& p : s.pedestrians) {
-      min_ =
-          std::min(min_, TimeToContact(p.p_W - s.robot->p_W, p.v_W - s.robot->v_W, radius, cap_));
+      min_ = std::min(min_, TimeToContact(p.p_W - s.robot->p_W, p.v_W - s.robot->v_W,
+                                          s.robot_radius + p.radius, cap_));
     }
   }
   void Write(nlohmann::json* record) const override { (*record)["min_ttc"] = min_; }

@@ -13,7 +13,7 @@ namespace {
 constexpr MetricField kFields[] = {
     {"min_pedestrian_distance", "m", "smallest centre-to-centre distance robot ↔ pedestrian"},
     {"min_pedestrian_surface_distance", "m",
-     "smallest centre distance − robot radius − pedestrian radius (< 0: overlap)"},
+     "smallest centre distance − robot radius − that pedestrian's own radius (< 0: overlap)"},
     {"time_near_pedestrians", "s",
      "time with a pedestrian centre within episode.personal_space (1 m) of the robot centre"},
 };
@@ -22,23 +22,21 @@ class PedestrianDistance final : public Metric {
  public:
   explicit PedestrianDistance(double personal_space) : personal_space_(personal_space) {}
   std::span<const MetricField> fields() const override { return kFields; }
-  void Begin(const StepState& s) override {
-    surface_offset_ = s.robot_radius + s.pedestrian_radius;
-  }
   void AfterStep(const StepState& s) override {
     min_ = std::min(min_, s.nearest_pedestrian);
+    min_surface_ = std::min(min_surface_, s.nearest_pedestrian_surface);
     if (s.nearest_pedestrian < personal_space_) near_ += s.dt;
   }
   void Write(nlohmann::json* record) const override {
     (*record)["min_pedestrian_distance"] = FiniteOrNull(min_);
-    (*record)["min_pedestrian_surface_distance"] = FiniteOrNull(min_ - surface_offset_);
+    (*record)["min_pedestrian_surface_distance"] = FiniteOrNull(min_surface_);
     (*record)["time_near_pedestrians"] = near_;
   }
 
  private:
   double personal_space_;
-  double surface_offset_{0.0};
   double min_{std::numeric_limits<double>::infinity()};
+  double min_surface_{std::numeric_limits<double>::infinity()};
   double near_{0.0};
 };
 

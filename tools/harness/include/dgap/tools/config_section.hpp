@@ -24,17 +24,15 @@ namespace dgap::tools {
 /// The value of `key` in `map` (or `fallback` when absent), read strictly as a T.
 template <class T>
 T ReadValue(sim::YamlMap& map, const std::string& key, const T& fallback) {
-  if constexpr (std::is_same_v<T, sim::PedestrianBody>) {
-    const std::string name = map.Get<std::string>(
-        key, fallback == sim::PedestrianBody::kDisc ? std::string("disc") : std::string("legs"));
-    if (name == "disc") return sim::PedestrianBody::kDisc;
-    if (name == "legs") return sim::PedestrianBody::kLegs;
-    map.Fail(key, "expected disc or legs (got '" + name + "')");
-  } else if constexpr (std::is_same_v<T, sim::RobotModel>) {
-    const std::string name = map.Get<std::string>(key, sim::ToString(fallback));
-    if (name == "holonomic") return sim::RobotModel::kHolonomic;
-    if (name == "diff_drive") return sim::RobotModel::kDiffDrive;
-    map.Fail(key, "expected holonomic or diff_drive (got '" + name + "')");
+  if constexpr (std::is_enum_v<T>) {
+    const std::string name = map.Get<std::string>(key, sim::NameOf(fallback));
+    std::string expected;
+    const auto names = sim::Names(fallback);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (name == names[k].name) return names[k].value;
+      expected += std::string(k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k].name;
+    }
+    map.Fail(key, "expected " + expected + " (got '" + name + "')");
   } else {
     return map.Get<T>(key, fallback);
   }

@@ -78,8 +78,10 @@ struct StepState {
   std::span<const sim::PedestrianState> pedestrians;
   /// Centre distance robot ↔ nearest pedestrian; +inf without pedestrians [m].
   double nearest_pedestrian{0.0};
-  double robot_radius{0.0};            ///< [m]
-  double pedestrian_radius{0.0};       ///< [m]
+  /// Smallest surface distance robot ↔ pedestrian, each with its own radius (< 0: overlap);
+  /// +inf without pedestrians [m]. NearestSurfaceDistance.
+  double nearest_pedestrian_surface{0.0};
+  double robot_radius{0.0};            ///< [m] (each pedestrian's own: PedestrianState::radius)
   const sim::StaticMap* map{nullptr};  ///< the walls, for distance queries
   /// Contacts that began during this step (rising edges), as the world reports them.
   std::span<const sim::ContactEvent> contacts;
@@ -125,6 +127,10 @@ const MetricField* FindMetric(std::string_view name);
 
 /// A Markdown table of MetricList() (metric, unit, scope, definition): the README's table.
 std::string MetricTableMarkdown();
+
+/// min over pedestrians of |p − robot| − robot_radius − p.radius (+inf for none) [m].
+double NearestSurfaceDistance(const Eigen::Vector2d& robot, double robot_radius,
+                              std::span<const sim::PedestrianState> pedestrians);
 
 /// JSON has no infinity or NaN: such a value is null.
 nlohmann::json FiniteOrNull(double value);
