@@ -393,10 +393,12 @@ Eigen::Vector2d Crowd::RobotSocialForce(std::size_t i, const Eigen::Vector2d& ro
   switch (agent.behavior) {
     case Behavior::kRegular:
     case Behavior::kScared:
+    case Behavior::kThreatening:
+      // A threatening agent blocks the robot's path but walks around its body to get there,
+      // as a person would, rather than through it.
       return SocialForce(self.p_W, self.v_W, robot_p, robot_v);
     case Behavior::kSurprised:
     case Behavior::kCurious:
-    case Behavior::kThreatening:
       // Regular toward the robot until they react (the reaction has its own motion).
       if (agent.reacting) return Eigen::Vector2d::Zero();
       return SocialForce(self.p_W, self.v_W, robot_p, robot_v);

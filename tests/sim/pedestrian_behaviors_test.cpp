@@ -209,6 +209,24 @@ TEST(CrowdBehaviorTest, ThreateningStepsIntoTheRobotsPath) {
   EXPECT_GT(in_path_time(Behavior::kThreatening), 10.0);
 }
 
+TEST(CrowdBehaviorTest, ThreateningWalksAroundTheRobotToGetInFront) {
+  // The agent starts 3 m behind a robot driving +x: to block it must overtake it, and it
+  // passes beside the robot's body (robot 0.225 m + agent 0.3 m), not through it.
+  const PedestrianConfig config = Quiet();
+  const RobotScript robot{{0, 0}, {0.3, 0}};
+  const std::vector<AgentSpec> agents{Walker({-3, 0.05}, {20, 0.05}, Behavior::kThreatening)};
+  Crowd crowd(config, agents, 1, kDt, nullptr);
+  double closest = std::numeric_limits<double>::infinity();
+  double ahead_time = 0.0;
+  Simulate(&crowd, robot, 25.0, [&](double t) {
+    const Eigen::Vector2d rel = crowd.states()[0].p_W - robot.At(t);
+    closest = std::min(closest, rel.norm());
+    if (rel.x() > 0.5 && rel.x() < 2.0 && std::abs(rel.y()) < 0.5) ahead_time += kDt;
+  });
+  EXPECT_GT(closest, 0.525);
+  EXPECT_GT(ahead_time, 5.0);
+}
+
 TEST(CrowdRouteTest, WaitingAgentDoesNotMove) {
   // Stands 5 s at its start, walks to waypoint 1, stands 5 s there, walks back.
   const PedestrianConfig config = Quiet();
