@@ -2,6 +2,7 @@
 #include "pedestrians.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <map>
@@ -126,7 +127,8 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
   pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
-  neighbours_.assign(agents.size() * agents.size(), 0);
+  neighbour_words_ = (agents.size() + 63) / 64;
+  neighbour_bits_.assign(agents.size() * neighbour_words_, 0);
   grid_capacity_ = std::max<std::size_t>(64, 4 * agents.size());
   grid_start_.assign(grid_capacity_ + 1, 0);
   grid_fill_.assign(grid_capacity_, 0);
@@ -444,10 +446,14 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
   // bearing, kept a ring of standing members circling its slots).
   const int formation = agent.group >= 0 && Standing(i) ? agent.group : -1;
-  for (std::size_t j = 0; j < n; ++j) {
-    if (neighbours_[i * n + j] == 0) continue;
-    if (formation >= 0 && agents_[j].group == formation) continue;
-    social += pair_force_[i * n + j];
+  // Set bits from the lowest: the neighbours in index order.
+  const std::uint64_t* row = neighbour_bits_.data() + i * neighbour_words_;
+  for (std::size_t w = 0; w < neighbour_words_; ++w) {
+    for (std::uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
+      const std::size_t j = 64 * w + static_cast<std::size_t>(std::countr_zero(bits));
+      if (formation >= 0 && agents_[j].group == formation) continue;
+      social += pair_force_[i * n + j];
+    }
   }
   if (agent.behavior != Behavior::kImpassive) social += RobotSocialForce(i, robot_p, robot_v);
 
@@ -547,7 +553,7 @@ std::size_t Crowd::CellOf(const Eigen::Vector2d& p) const {
 void Crowd::ComputePairForces() {
   const std::size_t n = states_.size();
   if (n == 0) return;
-  std::fill(neighbours_.begin(), neighbours_.end(), std::uint8_t{0});
+  std::fill(neighbour_bits_.begin(), neighbour_bits_.end(), std::uint64_t{0});
   BuildNeighbourGrid();
   const double range2 = config_.neighbour_range * config_.neighbour_range;
   // Each pair i < j within range once, from i's cell and its eight neighbours; the order of
@@ -566,7 +572,8 @@ void Crowd::ComputePairForces() {
           if (j <= i) continue;
           const PedestrianState& b = states_[j];
           if ((b.p_W - a.p_W).squaredNorm() > range2) continue;
-          neighbours_[i * n + j] = neighbours_[j * n + i] = 1;
+          neighbour_bits_[i * neighbour_words_ + j / 64] |= std::uint64_t{1} << (j % 64);
+          neighbour_bits_[j * neighbour_words_ + i / 64] |= std::uint64_t{1} << (i % 64);
           pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
           pair_force_[j * n + i] = -pair_force_[i * n + j];
         }

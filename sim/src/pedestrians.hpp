@@ -126,7 +126,7 @@ class Crowd {
   /// The waypoint index after `target` in agent i's loop order (updates its direction and
   /// `finished`).
   int NextTarget(std::size_t i, int target);
-  /// Fills neighbours_ and pair_force_ from the current snapshot: the pairs within
+  /// Fills neighbour_bits_ and pair_force_ from the current snapshot: the pairs within
   /// neighbour_range, found on a uniform grid.
   void ComputePairForces();
   /// Sorts the agents into the grid's cells (at least neighbour_range wide) over their
@@ -180,14 +180,17 @@ class Crowd {
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;
   std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
-  /// SocialForce on i from j at [i·n + j] where neighbours_ is set, n × n, sized once. Each pair
-  /// is evaluated once: the force on j from i is the exact negation of the force on i from j
-  /// (every operation of SocialForce is odd in the swap: the differences and quotients change
-  /// sign, the angle and the exponentials do not; zeros may differ in sign only, which no sum
-  /// from +0 sees).
+  /// SocialForce on i from j at [i·n + j] where neighbour_bits_ has bit j of row i, n × n, sized
+  /// once. Each pair is evaluated once: the force on j from i is the exact negation of the force on
+  /// i from j (every operation of SocialForce is odd in the swap: the differences and quotients
+  /// change sign, the angle and the exponentials do not; zeros may differ in sign only, which no
+  /// sum from +0 sees).
   std::vector<Eigen::Vector2d> pair_force_;
-  /// 1 where i and j are distinct and within neighbour_range of each other (symmetric).
-  std::vector<std::uint8_t> neighbours_;
+  /// Row i (neighbour_words_ words, bit j % 64 of word j / 64) has bit j set where i and j are
+  /// distinct and within neighbour_range of each other (symmetric). A row's set bits give the
+  /// neighbours in index order without visiting the others.
+  std::vector<std::uint64_t> neighbour_bits_;
+  std::size_t neighbour_words_{0};
   // The neighbour grid of this step, buffers sized once (grid_capacity_ cells at most).
   std::size_t grid_capacity_{0};
   Eigen::Vector2d grid_origin_{0.0, 0.0};
