@@ -36,6 +36,23 @@ Eigen::Vector2d ArriveVelocity(const Eigen::Vector2d& p, const Eigen::Vector2d& 
 
 }  // namespace
 
+namespace {
+
+/// The social force's tail from the pair's geometry: the distance and unit direction to the
+/// neighbour, the unit interaction direction t̂ and its length before normalising, and the signed
+/// angle from t̂ to d̂. Shared by SocialForce and the crowd's batched pairs, so both round alike.
+Eigen::Vector2d ForceFromGeometry(double dist, const Eigen::Vector2d& t_hat, double length,
+                                  double theta) {
+  const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
+  const double b = SF::kGamma * length;
+  const double braking = std::exp(-dist / b - std::pow(SF::kNPrime * b * theta, 2));
+  const double sideways = std::exp(-dist / b - std::pow(SF::kN * b * theta, 2));
+  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
+  return -braking * t_hat - sign * sideways * n_hat;
+}
+
+}  // namespace
+
 Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
                             const Eigen::Vector2d& p_j, const Eigen::Vector2d& v_j) {
   const Eigen::Vector2d d = p_j - p_i;
@@ -46,14 +63,9 @@ Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v
   const double length = interaction.norm();
   if (length == 0.0) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d t_hat = interaction / length;
-  const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
   // Signed angle that turns the interaction direction onto the direction to the neighbour.
   const double theta = std::atan2(t_hat.x() * d_hat.y() - t_hat.y() * d_hat.x(), t_hat.dot(d_hat));
-  const double b = SF::kGamma * length;
-  const double braking = std::exp(-dist / b - std::pow(SF::kNPrime * b * theta, 2));
-  const double sideways = std::exp(-dist / b - std::pow(SF::kN * b * theta, 2));
-  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
-  return -braking * t_hat - sign * sideways * n_hat;
+  return ForceFromGeometry(dist, t_hat, length, theta);
 }
 
 Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
@@ -574,12 +586,66 @@ void Crowd::ComputePairForces() {
           if ((b.p_W - a.p_W).squaredNorm() > range2) continue;
           neighbour_bits_[i * neighbour_words_ + j / 64] |= std::uint64_t{1} << (j % 64);
           neighbour_bits_[j * neighbour_words_ + i / 64] |= std::uint64_t{1} << (i % 64);
-          pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
-          pair_force_[j * n + i] = -pair_force_[i * n + j];
+          QueuePair(i, j);
         }
       }
     }
   }
+  FlushPairs();
+}
+
+void Crowd::QueuePair(std::size_t i, std::size_t j) {
+  PairBlock& q = pairs_;
+  const PedestrianState& a = states_[i];
+  const PedestrianState& b = states_[j];
+  const auto k = static_cast<Eigen::Index>(q.count);
+  q.i[q.count] = static_cast<std::uint32_t>(i);
+  q.j[q.count] = static_cast<std::uint32_t>(j);
+  q.dx[k] = b.p_W.x() - a.p_W.x();
+  q.dy[k] = b.p_W.y() - a.p_W.y();
+  q.dvx[k] = a.v_W.x() - b.v_W.x();
+  q.dvy[k] = a.v_W.y() - b.v_W.y();
+  if (++q.count == kPairBlock) FlushPairs();
+}
+
+void Crowd::FlushPairs() {
+  PairBlock& q = pairs_;
+  const auto m = static_cast<Eigen::Index>(q.count);
+  if (m == 0) return;
+  // SocialForce up to the angle, a block of pairs at a time in SIMD lanes: the same IEEE
+  // operations in the same order per pair (square roots and quotients round exactly in a lane
+  // as in a scalar register), so every pair's force is bit-identical to SocialForce's.
+  const auto dx = q.dx.head(m);
+  const auto dy = q.dy.head(m);
+  auto dist = q.dist.head(m);
+  auto dhx = q.dhx.head(m);
+  auto dhy = q.dhy.head(m);
+  auto tx = q.tx.head(m);
+  auto ty = q.ty.head(m);
+  auto length = q.length.head(m);
+  dist = (dx.square() + dy.square()).sqrt();
+  dhx = dx / dist;
+  dhy = dy / dist;
+  tx = SF::kLambda * q.dvx.head(m) + dhx;
+  ty = SF::kLambda * q.dvy.head(m) + dhy;
+  length = (tx.square() + ty.square()).sqrt();
+  tx /= length;
+  ty /= length;
+  q.cross.head(m) = tx * dhy - ty * dhx;
+  q.dot.head(m) = tx * dhx + ty * dhy;
+  const std::size_t n = states_.size();
+  for (Eigen::Index k = 0; k < m; ++k) {
+    Eigen::Vector2d f = Eigen::Vector2d::Zero();  // coincident, or no interaction direction
+    if (dist[k] != 0.0 && length[k] != 0.0) {
+      const double theta = std::atan2(q.cross[k], q.dot[k]);
+      f = ForceFromGeometry(dist[k], Eigen::Vector2d(tx[k], ty[k]), length[k], theta);
+    }
+    const std::size_t i = q.i[static_cast<std::size_t>(k)];
+    const std::size_t j = q.j[static_cast<std::size_t>(k)];
+    pair_force_[i * n + j] = f;
+    pair_force_[j * n + i] = -f;
+  }
+  q.count = 0;
 }
 
 double Crowd::TurnToward(double yaw, double wanted) const {

@@ -31,6 +31,7 @@
 // not depend on update order. Behaviours and groups draw no random numbers.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -129,6 +130,10 @@ class Crowd {
   /// Fills neighbour_bits_ and pair_force_ from the current snapshot: the pairs within
   /// neighbour_range, found on a uniform grid.
   void ComputePairForces();
+  /// Adds the pair i < j to the block of pairs to evaluate; evaluates a full block.
+  void QueuePair(std::size_t i, std::size_t j);
+  /// Writes pair_force_ of every queued pair and empties the block.
+  void FlushPairs();
   /// Sorts the agents into the grid's cells (at least neighbour_range wide) over their
   /// bounding box. Does not allocate.
   void BuildNeighbourGrid();
@@ -191,6 +196,22 @@ class Crowd {
   /// neighbours in index order without visiting the others.
   std::vector<std::uint64_t> neighbour_bits_;
   std::size_t neighbour_words_{0};
+  /// Pairs evaluated together, in structure-of-arrays form for SIMD lanes.
+  static constexpr std::size_t kPairBlock = 64;
+  struct PairBlock {
+    using Lanes = Eigen::Array<double, kPairBlock, 1>;
+    std::size_t count{0};
+    std::array<std::uint32_t, kPairBlock> i{};
+    std::array<std::uint32_t, kPairBlock> j{};
+    Lanes dx, dy;      ///< p_j − p_i [m]
+    Lanes dvx, dvy;    ///< v_i − v_j [m/s]
+    Lanes dist;        ///< |p_j − p_i| [m]
+    Lanes dhx, dhy;    ///< unit direction to the neighbour
+    Lanes tx, ty;      ///< unit interaction direction
+    Lanes length;      ///< interaction length before normalising
+    Lanes cross, dot;  ///< sine and cosine parts of the angle from t̂ to d̂
+  };
+  PairBlock pairs_;
   // The neighbour grid of this step, buffers sized once (grid_capacity_ cells at most).
   std::size_t grid_capacity_{0};
   Eigen::Vector2d grid_origin_{0.0, 0.0};
