@@ -567,26 +567,23 @@ void Crowd::ComputePairForces() {
   if (n == 0) return;
   std::fill(neighbour_bits_.begin(), neighbour_bits_.end(), std::uint64_t{0});
   BuildNeighbourGrid();
-  const double range2 = config_.neighbour_range * config_.neighbour_range;
-  // Each pair i < j within range once, from i's cell and its eight neighbours; the order of
-  // the pairs does not matter (each writes its own entries), the sums in Acceleration run over
-  // j in index order as before.
-  for (std::size_t i = 0; i < n; ++i) {
-    const PedestrianState& a = states_[i];
-    const auto cx = static_cast<int>(agent_cell_[i] % static_cast<std::size_t>(grid_nx_));
-    const auto cy = static_cast<int>(agent_cell_[i] / static_cast<std::size_t>(grid_nx_));
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid_ny_ - 1); ++y) {
-      for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid_nx_ - 1); ++x) {
-        const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_nx_) +
-                              static_cast<std::size_t>(x);
-        for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
-          const std::size_t j = grid_agents_[k];
-          if (j <= i) continue;
-          const PedestrianState& b = states_[j];
-          if ((b.p_W - a.p_W).squaredNorm() > range2) continue;
-          neighbour_bits_[i * neighbour_words_ + j / 64] |= std::uint64_t{1} << (j % 64);
-          neighbour_bits_[j * neighbour_words_ + i / 64] |= std::uint64_t{1} << (i % 64);
-          QueuePair(i, j);
+  // Each unordered pair once: a cell's agents against the later ones of the same cell and all
+  // of the four cells east, north-west, north and north-east of it. The order of the pairs
+  // does not matter (each writes its own entries); the sums in Acceleration run over the
+  // neighbours in index order.
+  constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  for (int cy = 0; cy < grid_ny_; ++cy) {
+    for (int cx = 0; cx < grid_nx_; ++cx) {
+      const std::size_t c = GridCell(cx, cy);
+      for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
+        const std::size_t i = grid_agents_[k];
+        QueueNear(i, k + 1, grid_start_[c + 1]);
+        for (const auto& offset : kForward) {
+          const int x = cx + offset[0];
+          const int y = cy + offset[1];
+          if (x < 0 || x >= grid_nx_ || y >= grid_ny_) continue;
+          const std::size_t other = GridCell(x, y);
+          QueueNear(i, grid_start_[other], grid_start_[other + 1]);
         }
       }
     }
@@ -594,24 +591,38 @@ void Crowd::ComputePairForces() {
   FlushPairs();
 }
 
-void Crowd::QueuePair(std::size_t i, std::size_t j) {
+void Crowd::QueueNear(std::size_t i, std::size_t begin, std::size_t end) {
   PairBlock& q = pairs_;
-  const PedestrianState& a = states_[i];
-  const PedestrianState& b = states_[j];
-  const auto k = static_cast<Eigen::Index>(q.count);
-  q.i[q.count] = static_cast<std::uint32_t>(i);
-  q.j[q.count] = static_cast<std::uint32_t>(j);
-  q.dx[k] = b.p_W.x() - a.p_W.x();
-  q.dy[k] = b.p_W.y() - a.p_W.y();
-  q.dvx[k] = a.v_W.x() - b.v_W.x();
-  q.dvy[k] = a.v_W.y() - b.v_W.y();
-  if (++q.count == kPairBlock) FlushPairs();
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
+  const Eigen::Vector2d p = states_[i].p_W;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t j = grid_agents_[k];
+    // Whether j is in range is as good as random: every candidate is written, and only one in
+    // range advances the block and sets its bits (no branch on the test).
+    const bool near = !((states_[j].p_W - p).squaredNorm() > range2);
+    const std::size_t lo = std::min(i, j);
+    const std::size_t hi = std::max(i, j);
+    q.i[q.count] = static_cast<std::uint32_t>(lo);
+    q.j[q.count] = static_cast<std::uint32_t>(hi);
+    q.count += near ? 1 : 0;
+    neighbour_bits_[lo * neighbour_words_ + hi / 64] |= std::uint64_t{near} << (hi % 64);
+    neighbour_bits_[hi * neighbour_words_ + lo / 64] |= std::uint64_t{near} << (lo % 64);
+    if (q.count == kPairBlock) FlushPairs();
+  }
 }
 
 void Crowd::FlushPairs() {
   PairBlock& q = pairs_;
   const auto m = static_cast<Eigen::Index>(q.count);
   if (m == 0) return;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const PedestrianState& a = states_[q.i[static_cast<std::size_t>(k)]];
+    const PedestrianState& b = states_[q.j[static_cast<std::size_t>(k)]];
+    q.dx[k] = b.p_W.x() - a.p_W.x();
+    q.dy[k] = b.p_W.y() - a.p_W.y();
+    q.dvx[k] = a.v_W.x() - b.v_W.x();
+    q.dvy[k] = a.v_W.y() - b.v_W.y();
+  }
   // SocialForce up to the angle, a block of pairs at a time in SIMD lanes: the same IEEE
   // operations in the same order per pair (square roots and quotients round exactly in a lane
   // as in a scalar register), so every pair's force is bit-identical to SocialForce's.

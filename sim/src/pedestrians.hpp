@@ -130,14 +130,19 @@ class Crowd {
   /// Fills neighbour_bits_ and pair_force_ from the current snapshot: the pairs within
   /// neighbour_range, found on a uniform grid.
   void ComputePairForces();
-  /// Adds the pair i < j to the block of pairs to evaluate; evaluates a full block.
-  void QueuePair(std::size_t i, std::size_t j);
+  /// Marks agent i and each agent grid_agents_[begin, end) within neighbour_range of it as
+  /// neighbours and queues the pair (lower index first); evaluates every full block.
+  void QueueNear(std::size_t i, std::size_t begin, std::size_t end);
   /// Writes pair_force_ of every queued pair and empties the block.
   void FlushPairs();
   /// Sorts the agents into the grid's cells (at least neighbour_range wide) over their
   /// bounding box. Does not allocate.
   void BuildNeighbourGrid();
   std::size_t CellOf(const Eigen::Vector2d& p) const;
+  std::size_t GridCell(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(grid_nx_) +
+           static_cast<std::size_t>(ix);
+  }
   /// pedsim's stuck rule for agent i at this step (both of its timers).
   void ApplyStuckRule(std::size_t i);
   /// The agent whose route and waits agent i follows (itself, or its group's leader).
@@ -201,6 +206,7 @@ class Crowd {
   struct PairBlock {
     using Lanes = Eigen::Array<double, kPairBlock, 1>;
     std::size_t count{0};
+    /// Agent indices, lower first; entry `count` (< kPairBlock) holds the candidate in test.
     std::array<std::uint32_t, kPairBlock> i{};
     std::array<std::uint32_t, kPairBlock> j{};
     Lanes dx, dy;      ///< p_j − p_i [m]
