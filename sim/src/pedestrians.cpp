@@ -138,7 +138,8 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     }
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
-  pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
+  social_.assign(agents.size(), Eigen::Vector2d::Zero());
+  formation_.assign(agents.size(), -1);
   neighbour_words_ = (agents.size() + 63) / 64;
   neighbour_bits_.assign(agents.size() * neighbour_words_, 0);
   grid_capacity_ = std::max<std::size_t>(64, 4 * agents.size());
@@ -452,21 +453,7 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   const Eigen::Vector2d v_desired = DesiredVelocity(i, robot_p, robot_v, &e_hat);
   const Eigen::Vector2d desired = (v_desired - self.v_W) / config_.tau;
 
-  Eigen::Vector2d social = Eigen::Vector2d::Zero();
-  const std::size_t n = states_.size();
-  // Members of a standing group hold their formation slots: among them only the group
-  // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
-  // bearing, kept a ring of standing members circling its slots).
-  const int formation = agent.group >= 0 && Standing(i) ? agent.group : -1;
-  // Set bits from the lowest: the neighbours in index order.
-  const std::uint64_t* row = neighbour_bits_.data() + i * neighbour_words_;
-  for (std::size_t w = 0; w < neighbour_words_; ++w) {
-    for (std::uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
-      const std::size_t j = 64 * w + static_cast<std::size_t>(std::countr_zero(bits));
-      if (formation >= 0 && agents_[j].group == formation) continue;
-      social += pair_force_[i * n + j];
-    }
-  }
+  Eigen::Vector2d social = social_[i];
   if (agent.behavior != Behavior::kImpassive) social += RobotSocialForce(i, robot_p, robot_v);
 
   Eigen::Vector2d obstacle = Eigen::Vector2d::Zero();
@@ -568,46 +555,62 @@ void Crowd::ComputePairForces() {
   std::fill(neighbour_bits_.begin(), neighbour_bits_.end(), std::uint64_t{0});
   BuildNeighbourGrid();
   // Each unordered pair once: a cell's agents against the later ones of the same cell and all
-  // of the four cells east, north-west, north and north-east of it. The order of the pairs
-  // does not matter (each writes its own entries); the sums in Acceleration run over the
-  // neighbours in index order.
+  // of the four cells east, north-west, north and north-east of it.
   constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   for (int cy = 0; cy < grid_ny_; ++cy) {
     for (int cx = 0; cx < grid_nx_; ++cx) {
       const std::size_t c = GridCell(cx, cy);
       for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
         const std::size_t i = grid_agents_[k];
-        QueueNear(i, k + 1, grid_start_[c + 1]);
+        MarkNear(i, k + 1, grid_start_[c + 1]);
         for (const auto& offset : kForward) {
           const int x = cx + offset[0];
           const int y = cy + offset[1];
           if (x < 0 || x >= grid_nx_ || y >= grid_ny_) continue;
           const std::size_t other = GridCell(x, y);
-          QueueNear(i, grid_start_[other], grid_start_[other + 1]);
+          MarkNear(i, grid_start_[other], grid_start_[other + 1]);
         }
+      }
+    }
+  }
+  // Members of a standing group hold their formation slots: among them only the group
+  // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
+  // bearing, kept a ring of standing members circling its slots).
+  for (std::size_t i = 0; i < n; ++i) {
+    social_[i] = Eigen::Vector2d::Zero();
+    formation_[i] = agents_[i].group >= 0 && Standing(i) ? agents_[i].group : -1;
+  }
+  // The pairs i < j in lexicographic order: every agent then receives its forces in the index
+  // order of the neighbour (those from lower indices while they are the pair's i, then those
+  // from higher ones), the order of the sum over neighbours j = 0 … n − 1.
+  pair_count_ = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t* row = neighbour_bits_.data() + i * neighbour_words_;
+    const std::size_t first = i / 64;
+    for (std::size_t w = first; w < neighbour_words_; ++w) {
+      // In i's own word only the bits above i.
+      std::uint64_t bits = w == first ? row[w] & ~((std::uint64_t{2} << (i % 64)) - 1) : row[w];
+      for (; bits != 0; bits &= bits - 1) {
+        PairBlock& q = pairs_;
+        q.i[q.count] = static_cast<std::uint32_t>(i);
+        q.j[q.count] = static_cast<std::uint32_t>(64 * w + std::countr_zero(bits));
+        if (++q.count == kPairBlock) FlushPairs();
       }
     }
   }
   FlushPairs();
 }
 
-void Crowd::QueueNear(std::size_t i, std::size_t begin, std::size_t end) {
-  PairBlock& q = pairs_;
+void Crowd::MarkNear(std::size_t i, std::size_t begin, std::size_t end) {
   const double range2 = config_.neighbour_range * config_.neighbour_range;
   const Eigen::Vector2d p = states_[i].p_W;
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t j = grid_agents_[k];
-    // Whether j is in range is as good as random: every candidate is written, and only one in
-    // range advances the block and sets its bits (no branch on the test).
-    const bool near = !((states_[j].p_W - p).squaredNorm() > range2);
-    const std::size_t lo = std::min(i, j);
-    const std::size_t hi = std::max(i, j);
-    q.i[q.count] = static_cast<std::uint32_t>(lo);
-    q.j[q.count] = static_cast<std::uint32_t>(hi);
-    q.count += near ? 1 : 0;
-    neighbour_bits_[lo * neighbour_words_ + hi / 64] |= std::uint64_t{near} << (hi % 64);
-    neighbour_bits_[hi * neighbour_words_ + lo / 64] |= std::uint64_t{near} << (lo % 64);
-    if (q.count == kPairBlock) FlushPairs();
+    // Whether j is in range is as good as random: the bits are or-ed with the test's outcome
+    // (no branch on it).
+    const std::uint64_t near = !((states_[j].p_W - p).squaredNorm() > range2) ? 1 : 0;
+    neighbour_bits_[i * neighbour_words_ + j / 64] |= near << (j % 64);
+    neighbour_bits_[j * neighbour_words_ + i / 64] |= near << (i % 64);
   }
 }
 
@@ -644,7 +647,6 @@ void Crowd::FlushPairs() {
   ty /= length;
   q.cross.head(m) = tx * dhy - ty * dhx;
   q.dot.head(m) = tx * dhx + ty * dhy;
-  const std::size_t n = states_.size();
   for (Eigen::Index k = 0; k < m; ++k) {
     Eigen::Vector2d f = Eigen::Vector2d::Zero();  // coincident, or no interaction direction
     if (dist[k] != 0.0 && length[k] != 0.0) {
@@ -653,9 +655,13 @@ void Crowd::FlushPairs() {
     }
     const std::size_t i = q.i[static_cast<std::size_t>(k)];
     const std::size_t j = q.j[static_cast<std::size_t>(k)];
-    pair_force_[i * n + j] = f;
-    pair_force_[j * n + i] = -f;
+    // The force on j from i is the exact negation of the force on i from j (every operation of
+    // SocialForce is odd in the swap: the differences and quotients change sign, the angle and
+    // the exponentials do not; zeros may differ in sign only, which no sum from +0 sees).
+    if (formation_[i] < 0 || agents_[j].group != formation_[i]) social_[i] += f;
+    if (formation_[j] < 0 || agents_[i].group != formation_[j]) social_[j] -= f;
   }
+  pair_count_ += q.count;
   q.count = 0;
 }
 

@@ -95,6 +95,9 @@ class Crowd {
   /// Whether agent i wants to stand still now (a wait, the end of a `once` route, a standing
   /// reaction).
   bool Standing(std::size_t i) const;
+  /// Pairs of agents within neighbour_range of each other at the last step (a cost indicator
+  /// for benchmarks: one social force each).
+  std::size_t neighbour_pairs() const { return pair_count_; }
 
  private:
   struct Agent {
@@ -127,13 +130,14 @@ class Crowd {
   /// The waypoint index after `target` in agent i's loop order (updates its direction and
   /// `finished`).
   int NextTarget(std::size_t i, int target);
-  /// Fills neighbour_bits_ and pair_force_ from the current snapshot: the pairs within
-  /// neighbour_range, found on a uniform grid.
+  /// Fills neighbour_bits_ with the pairs within neighbour_range, found on a uniform grid, and
+  /// social_ with every agent's sum of their social forces.
   void ComputePairForces();
   /// Marks agent i and each agent grid_agents_[begin, end) within neighbour_range of it as
-  /// neighbours and queues the pair (lower index first); evaluates every full block.
-  void QueueNear(std::size_t i, std::size_t begin, std::size_t end);
-  /// Writes pair_force_ of every queued pair and empties the block.
+  /// neighbours.
+  void MarkNear(std::size_t i, std::size_t begin, std::size_t end);
+  /// Evaluates the queued pairs, adds each force to both agents' social_ sums and empties the
+  /// block.
   void FlushPairs();
   /// Sorts the agents into the grid's cells (at least neighbour_range wide) over their
   /// bounding box. Does not allocate.
@@ -190,12 +194,11 @@ class Crowd {
   std::vector<Agent> agents_;
   std::vector<PedestrianState> states_;
   std::vector<Eigen::Vector2d> accel_;  ///< phase-1 results, sized once
-  /// SocialForce on i from j at [i·n + j] where neighbour_bits_ has bit j of row i, n × n, sized
-  /// once. Each pair is evaluated once: the force on j from i is the exact negation of the force on
-  /// i from j (every operation of SocialForce is odd in the swap: the differences and quotients
-  /// change sign, the angle and the exponentials do not; zeros may differ in sign only, which no
-  /// sum from +0 sees).
-  std::vector<Eigen::Vector2d> pair_force_;
+  /// Sum over the neighbours j in index order of the social force on i from j (none from
+  /// members of i's own group while it stands in formation), this step's, sized once.
+  std::vector<Eigen::Vector2d> social_;
+  std::vector<int> formation_;  ///< the group agent i stands in formation with this step, or −1
+  std::size_t pair_count_{0};   ///< pairs within neighbour_range this step
   /// Row i (neighbour_words_ words, bit j % 64 of word j / 64) has bit j set where i and j are
   /// distinct and within neighbour_range of each other (symmetric). A row's set bits give the
   /// neighbours in index order without visiting the others.
@@ -206,7 +209,7 @@ class Crowd {
   struct PairBlock {
     using Lanes = Eigen::Array<double, kPairBlock, 1>;
     std::size_t count{0};
-    /// Agent indices, lower first; entry `count` (< kPairBlock) holds the candidate in test.
+    /// Agent indices, i < j.
     std::array<std::uint32_t, kPairBlock> i{};
     std::array<std::uint32_t, kPairBlock> j{};
     Lanes dx, dy;      ///< p_j − p_i [m]
