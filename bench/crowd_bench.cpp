@@ -48,6 +48,11 @@ void CrowdStep(benchmark::State& state, double w, double h) {
     benchmark::DoNotOptimize(crowd.states().data());
   }
   state.counters["pedestrians"] = n;
+  // Pairs within the neighbour range (one social force each) at the last step, and their rate.
+  const auto pairs = static_cast<double>(crowd.neighbour_pairs());
+  state.counters["pairs"] = pairs;
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   // Steps per second over the 200 steps of one simulated second: real-time factor of the
   // crowd alone.
   state.counters["realtime_x"] =
