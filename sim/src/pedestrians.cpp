@@ -38,9 +38,10 @@ Eigen::Vector2d ArriveVelocity(const Eigen::Vector2d& p, const Eigen::Vector2d& 
 
 namespace {
 
-/// The social force's tail from the pair's geometry: the distance and unit direction to the
-/// neighbour, the unit interaction direction t̂ and its length before normalising, and the signed
-/// angle from t̂ to d̂. Shared by SocialForce and the crowd's batched pairs, so both round alike.
+/// The social force's tail from the pair's geometry: the distance to the neighbour, the unit
+/// interaction direction t̂ and its length before normalising, and the signed angle from t̂ to
+/// the direction to the neighbour. Shared by SocialForce and the crowd's batched pairs, so both
+/// round alike.
 Eigen::Vector2d ForceFromGeometry(double dist, const Eigen::Vector2d& t_hat, double length,
                                   double theta) {
   const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
@@ -647,11 +648,12 @@ void Crowd::FlushPairs() {
   ty /= length;
   q.cross.head(m) = tx * dhy - ty * dhx;
   q.dot.head(m) = tx * dhx + ty * dhy;
+  // The angles first, in a loop of their own: no call waits for the one before.
+  for (Eigen::Index k = 0; k < m; ++k) q.theta[k] = std::atan2(q.cross[k], q.dot[k]);
   for (Eigen::Index k = 0; k < m; ++k) {
     Eigen::Vector2d f = Eigen::Vector2d::Zero();  // coincident, or no interaction direction
     if (dist[k] != 0.0 && length[k] != 0.0) {
-      const double theta = std::atan2(q.cross[k], q.dot[k]);
-      f = ForceFromGeometry(dist[k], Eigen::Vector2d(tx[k], ty[k]), length[k], theta);
+      f = ForceFromGeometry(dist[k], Eigen::Vector2d(tx[k], ty[k]), length[k], q.theta[k]);
     }
     const std::size_t i = q.i[static_cast<std::size_t>(k)];
     const std::size_t j = q.j[static_cast<std::size_t>(k)];

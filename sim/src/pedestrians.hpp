@@ -219,6 +219,7 @@ class Crowd {
     Lanes tx, ty;      ///< unit interaction direction
     Lanes length;      ///< interaction length before normalising
     Lanes cross, dot;  ///< sine and cosine parts of the angle from t̂ to d̂
+    Lanes theta;       ///< the angle from t̂ to d̂ [rad]
   };
   PairBlock pairs_;
   // The neighbour grid of this step, buffers sized once (grid_capacity_ cells at most).

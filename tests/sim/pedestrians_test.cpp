@@ -444,6 +444,47 @@ TEST(CrowdTest, NeighbourGridLayoutDoesNotChangeTheTracks) {
   EXPECT_TRUE(near == tracks({-70, 110}));
 }
 
+TEST(CrowdTest, SocialSumsAreSocialForceSummedInIndexOrderBitForBit) {
+  // 80 walkers in a 20 × 15 m room, about two thousand pairs within the 10 m range: many blocks
+  // of the crowd's batched pair evaluation and a partial last one. After they have mixed, one
+  // step's velocities must equal the model written out pair by pair with SocialForce, the sum
+  // over the neighbours j in index order, bit for bit. No walls, random force, run toggle or
+  // stuck rule, so the desired and social forces are all that act.
+  PedestrianConfig config;
+  config.random_factor = 0.0;
+  config.run_toggle_probability = 0.0;
+  config.stuck_window = 0;
+  Rng rng(3);
+  std::vector<AgentSpec> agents;
+  for (int i = 0; i < 80; ++i) {
+    agents.push_back(
+        Agent({rng.Uniform(1, 19), rng.Uniform(1, 14)}, {rng.Uniform(1, 19), rng.Uniform(1, 14)}));
+  }
+  Crowd crowd(config, agents, 9, kDt, nullptr);
+  StepCrowd(&crowd, 400);
+  const std::vector<PedestrianState> before(crowd.states().begin(), crowd.states().end());
+  crowd.UpdateVelocities(Eigen::Vector2d(-100, -100), Eigen::Vector2d::Zero());
+  ASSERT_GT(crowd.neighbour_pairs(), 1000u);
+  ASSERT_NE(crowd.neighbour_pairs() % 64, 0u);
+  const double range2 = config.neighbour_range * config.neighbour_range;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const PedestrianState& a = before[i];
+    const auto target = static_cast<std::size_t>(crowd.states()[i].target);
+    const Eigen::Vector2d to_target = agents[i].waypoints[target] - a.p_W;
+    const Eigen::Vector2d desired =
+        (config.v0 * (to_target / to_target.norm()) - a.v_W) / config.tau;
+    Eigen::Vector2d social = Eigen::Vector2d::Zero();
+    for (std::size_t j = 0; j < before.size(); ++j) {
+      if (j == i || (before[j].p_W - a.p_W).squaredNorm() > range2) continue;
+      social += SocialForce(a.p_W, a.v_W, before[j].p_W, before[j].v_W);
+    }
+    Eigen::Vector2d v = a.v_W + kDt * (desired + config.social_factor * social);
+    const double speed = v.norm();
+    if (speed > config.v0) v *= std::sqrt(config.v0 * speed) / speed;
+    EXPECT_EQ(crowd.states()[i].v_W, v) << "agent " << i;
+  }
+}
+
 TEST(CrowdTest, SeedsSelectIndependentStreams) {
   const std::vector<AgentSpec> agents{Agent({1, 1}, {9, 9}), Agent({9, 1}, {1, 9})};
   PedestrianConfig config;
