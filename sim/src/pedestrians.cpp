@@ -630,30 +630,24 @@ void Crowd::FlushPairs() {
   // SocialForce up to the angle, a block of pairs at a time in SIMD lanes: the same IEEE
   // operations in the same order per pair (square roots and quotients round exactly in a lane
   // as in a scalar register), so every pair's force is bit-identical to SocialForce's.
-  const auto dx = q.dx.head(m);
-  const auto dy = q.dy.head(m);
-  auto dist = q.dist.head(m);
-  auto dhx = q.dhx.head(m);
-  auto dhy = q.dhy.head(m);
-  auto tx = q.tx.head(m);
-  auto ty = q.ty.head(m);
-  auto length = q.length.head(m);
-  dist = (dx.square() + dy.square()).sqrt();
-  dhx = dx / dist;
-  dhy = dy / dist;
-  tx = SF::kLambda * q.dvx.head(m) + dhx;
-  ty = SF::kLambda * q.dvy.head(m) + dhy;
-  length = (tx.square() + ty.square()).sqrt();
-  tx /= length;
-  ty /= length;
-  q.cross.head(m) = tx * dhy - ty * dhx;
-  q.dot.head(m) = tx * dhx + ty * dhy;
+  // All lanes, the unused ones too (finite or NaN, never read): fixed-size loops without
+  // peeling.
+  q.dist = (q.dx.square() + q.dy.square()).sqrt();
+  q.dhx = q.dx / q.dist;
+  q.dhy = q.dy / q.dist;
+  q.tx = SF::kLambda * q.dvx + q.dhx;
+  q.ty = SF::kLambda * q.dvy + q.dhy;
+  q.length = (q.tx.square() + q.ty.square()).sqrt();
+  q.tx /= q.length;
+  q.ty /= q.length;
+  q.cross = q.tx * q.dhy - q.ty * q.dhx;
+  q.dot = q.tx * q.dhx + q.ty * q.dhy;
   // The angles first, in a loop of their own: no call waits for the one before.
   for (Eigen::Index k = 0; k < m; ++k) q.theta[k] = std::atan2(q.cross[k], q.dot[k]);
   for (Eigen::Index k = 0; k < m; ++k) {
     Eigen::Vector2d f = Eigen::Vector2d::Zero();  // coincident, or no interaction direction
-    if (dist[k] != 0.0 && length[k] != 0.0) {
-      f = ForceFromGeometry(dist[k], Eigen::Vector2d(tx[k], ty[k]), length[k], q.theta[k]);
+    if (q.dist[k] != 0.0 && q.length[k] != 0.0) {
+      f = ForceFromGeometry(q.dist[k], Eigen::Vector2d(q.tx[k], q.ty[k]), q.length[k], q.theta[k]);
     }
     const std::size_t i = q.i[static_cast<std::size_t>(k)];
     const std::size_t j = q.j[static_cast<std::size_t>(k)];

@@ -212,12 +212,12 @@ class Crowd {
     /// Agent indices, i < j.
     std::array<std::uint32_t, kPairBlock> i{};
     std::array<std::uint32_t, kPairBlock> j{};
-    Lanes dx, dy;      ///< p_j − p_i [m]
-    Lanes dvx, dvy;    ///< v_i − v_j [m/s]
-    Lanes dist;        ///< |p_j − p_i| [m]
-    Lanes dhx, dhy;    ///< unit direction to the neighbour
-    Lanes tx, ty;      ///< unit interaction direction
-    Lanes length;      ///< interaction length before normalising
+    Lanes dx{Lanes::Zero()}, dy{Lanes::Zero()};    ///< p_j − p_i [m]
+    Lanes dvx{Lanes::Zero()}, dvy{Lanes::Zero()};  ///< v_i − v_j [m/s]
+    Lanes dist;                                    ///< |p_j − p_i| [m]
+    Lanes dhx, dhy;                                ///< unit direction to the neighbour
+    Lanes tx, ty;                                  ///< unit interaction direction
+    Lanes length;                                  ///< interaction length before normalising
     Lanes cross, dot;  ///< sine and cosine parts of the angle from t̂ to d̂
     Lanes theta;       ///< the angle from t̂ to d̂ [rad]
   };
