@@ -34,10 +34,6 @@ Eigen::Vector2d ArriveVelocity(const Eigen::Vector2d& p, const Eigen::Vector2d& 
   return length > speed ? Eigen::Vector2d(v * (speed / length)) : v;
 }
 
-}  // namespace
-
-namespace {
-
 /// The social force's tail from the pair's geometry: the distance to the neighbour, the unit
 /// interaction direction t̂ and its length before normalising, and the signed angle from t̂ to
 /// the direction to the neighbour. Shared by SocialForce and the crowd's batched pairs, so both
