@@ -2,6 +2,7 @@
 #include "pedestrians.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <map>
@@ -56,6 +57,20 @@ Behavior DefaultBehavior(const PedestrianConfig& config, std::size_t i) {
   return Behavior::kImpassive;
 }
 
+/// The social force's tail from the pair's geometry: the distance to the neighbour, the unit
+/// interaction direction t̂ and its length before normalising, and the signed angle from t̂ to
+/// the direction to the neighbour. Shared by SocialForce and the crowd's batched pairs, so both
+/// round alike.
+Eigen::Vector2d ForceFromGeometry(double dist, const Eigen::Vector2d& t_hat, double length,
+                                  double theta) {
+  const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
+  const double b = SF::kGamma * length;
+  const double braking = std::exp(-dist / b - std::pow(SF::kNPrime * b * theta, 2));
+  const double sideways = std::exp(-dist / b - std::pow(SF::kN * b * theta, 2));
+  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
+  return -braking * t_hat - sign * sideways * n_hat;
+}
+
 }  // namespace
 
 Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v_i,
@@ -68,14 +83,9 @@ Eigen::Vector2d SocialForce(const Eigen::Vector2d& p_i, const Eigen::Vector2d& v
   const double length = interaction.norm();
   if (length == 0.0) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d t_hat = interaction / length;
-  const Eigen::Vector2d n_hat(-t_hat.y(), t_hat.x());
   // Signed angle that turns the interaction direction onto the direction to the neighbour.
   const double theta = std::atan2(t_hat.x() * d_hat.y() - t_hat.y() * d_hat.x(), t_hat.dot(d_hat));
-  const double b = SF::kGamma * length;
-  const double braking = std::exp(-dist / b - std::pow(SF::kNPrime * b * theta, 2));
-  const double sideways = std::exp(-dist / b - std::pow(SF::kN * b * theta, 2));
-  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
-  return -braking * t_hat - sign * sideways * n_hat;
+  return ForceFromGeometry(dist, t_hat, length, theta);
 }
 
 Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
@@ -147,8 +157,10 @@ Crowd::Crowd(const PedestrianConfig& config, std::span<const AgentSpec> agents,
     }
   }
   accel_.assign(agents.size(), Eigen::Vector2d::Zero());
-  pair_force_.assign(agents.size() * agents.size(), Eigen::Vector2d::Zero());
-  neighbours_.assign(agents.size() * agents.size(), 0);
+  social_.assign(agents.size(), Eigen::Vector2d::Zero());
+  formation_.assign(agents.size(), -1);
+  neighbour_words_ = (agents.size() + 63) / 64;
+  neighbour_bits_.assign(agents.size() * neighbour_words_, 0);
   grid_capacity_ = std::max<std::size_t>(64, 4 * agents.size());
   grid_start_.assign(grid_capacity_ + 1, 0);
   grid_fill_.assign(grid_capacity_, 0);
@@ -462,17 +474,7 @@ Eigen::Vector2d Crowd::Acceleration(std::size_t i, const Eigen::Vector2d& robot_
   const Eigen::Vector2d v_desired = DesiredVelocity(i, robot_p, robot_v, &e_hat);
   const Eigen::Vector2d desired = (v_desired - self.v_W) / config_.tau;
 
-  Eigen::Vector2d social = Eigen::Vector2d::Zero();
-  const std::size_t n = states_.size();
-  // Members of a standing group hold their formation slots: among them only the group
-  // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
-  // bearing, kept a ring of standing members circling its slots).
-  const int formation = agent.group >= 0 && Standing(i) ? agent.group : -1;
-  for (std::size_t j = 0; j < n; ++j) {
-    if (neighbours_[i * n + j] == 0) continue;
-    if (formation >= 0 && agents_[j].group == formation) continue;
-    social += pair_force_[i * n + j];
-  }
+  Eigen::Vector2d social = social_[i];
   if (agent.behavior != Behavior::kImpassive) social += RobotSocialForce(i, robot_p, robot_v);
 
   Eigen::Vector2d obstacle = Eigen::Vector2d::Zero();
@@ -571,32 +573,112 @@ std::size_t Crowd::CellOf(const Eigen::Vector2d& p) const {
 void Crowd::ComputePairForces() {
   const std::size_t n = states_.size();
   if (n == 0) return;
-  std::fill(neighbours_.begin(), neighbours_.end(), std::uint8_t{0});
+  std::fill(neighbour_bits_.begin(), neighbour_bits_.end(), std::uint64_t{0});
   BuildNeighbourGrid();
-  const double range2 = config_.neighbour_range * config_.neighbour_range;
-  // Each pair i < j within range once, from i's cell and its eight neighbours; the order of
-  // the pairs does not matter (each writes its own entries), the sums in Acceleration run over
-  // j in index order as before.
-  for (std::size_t i = 0; i < n; ++i) {
-    const PedestrianState& a = states_[i];
-    const auto cx = static_cast<int>(agent_cell_[i] % static_cast<std::size_t>(grid_nx_));
-    const auto cy = static_cast<int>(agent_cell_[i] / static_cast<std::size_t>(grid_nx_));
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid_ny_ - 1); ++y) {
-      for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid_nx_ - 1); ++x) {
-        const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_nx_) +
-                              static_cast<std::size_t>(x);
-        for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
-          const std::size_t j = grid_agents_[k];
-          if (j <= i) continue;
-          const PedestrianState& b = states_[j];
-          if ((b.p_W - a.p_W).squaredNorm() > range2) continue;
-          neighbours_[i * n + j] = neighbours_[j * n + i] = 1;
-          pair_force_[i * n + j] = SocialForce(a.p_W, a.v_W, b.p_W, b.v_W);
-          pair_force_[j * n + i] = -pair_force_[i * n + j];
+  // Each unordered pair once: a cell's agents against the later ones of the same cell and all
+  // of the four cells east, north-west, north and north-east of it.
+  constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  for (int cy = 0; cy < grid_ny_; ++cy) {
+    for (int cx = 0; cx < grid_nx_; ++cx) {
+      const std::size_t c = GridCell(cx, cy);
+      for (std::size_t k = grid_start_[c]; k < grid_start_[c + 1]; ++k) {
+        const std::size_t i = grid_agents_[k];
+        MarkNear(i, k + 1, grid_start_[c + 1]);
+        for (const auto& offset : kForward) {
+          const int x = cx + offset[0];
+          const int y = cy + offset[1];
+          if (x < 0 || x >= grid_nx_ || y >= grid_ny_) continue;
+          const std::size_t other = GridCell(x, y);
+          MarkNear(i, grid_start_[other], grid_start_[other + 1]);
         }
       }
     }
   }
+  // Members of a standing group hold their formation slots: among them only the group
+  // repulsion acts (the social force's sideways term, which flips sign across a neighbour's
+  // bearing, kept a ring of standing members circling its slots).
+  for (std::size_t i = 0; i < n; ++i) {
+    social_[i] = Eigen::Vector2d::Zero();
+    formation_[i] = agents_[i].group >= 0 && Standing(i) ? agents_[i].group : -1;
+  }
+  // The pairs i < j in lexicographic order: every agent then receives its forces in the index
+  // order of the neighbour (those from lower indices while they are the pair's i, then those
+  // from higher ones), the order of the sum over neighbours j = 0 … n − 1.
+  pair_count_ = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t* row = neighbour_bits_.data() + i * neighbour_words_;
+    const std::size_t first = i / 64;
+    for (std::size_t w = first; w < neighbour_words_; ++w) {
+      // In i's own word only the bits above i.
+      std::uint64_t bits = w == first ? row[w] & ~((std::uint64_t{2} << (i % 64)) - 1) : row[w];
+      for (; bits != 0; bits &= bits - 1) {
+        PairBlock& q = pairs_;
+        q.i[q.count] = static_cast<std::uint32_t>(i);
+        q.j[q.count] = static_cast<std::uint32_t>(64 * w + std::countr_zero(bits));
+        if (++q.count == kPairBlock) FlushPairs();
+      }
+    }
+  }
+  FlushPairs();
+}
+
+void Crowd::MarkNear(std::size_t i, std::size_t begin, std::size_t end) {
+  const double range2 = config_.neighbour_range * config_.neighbour_range;
+  const Eigen::Vector2d p = states_[i].p_W;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t j = grid_agents_[k];
+    // Whether j is in range is as good as random: the bits are or-ed with the test's outcome
+    // (no branch on it).
+    const std::uint64_t near = !((states_[j].p_W - p).squaredNorm() > range2) ? 1 : 0;
+    neighbour_bits_[i * neighbour_words_ + j / 64] |= near << (j % 64);
+    neighbour_bits_[j * neighbour_words_ + i / 64] |= near << (i % 64);
+  }
+}
+
+void Crowd::FlushPairs() {
+  PairBlock& q = pairs_;
+  const auto m = static_cast<Eigen::Index>(q.count);
+  if (m == 0) return;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const PedestrianState& a = states_[q.i[static_cast<std::size_t>(k)]];
+    const PedestrianState& b = states_[q.j[static_cast<std::size_t>(k)]];
+    q.dx[k] = b.p_W.x() - a.p_W.x();
+    q.dy[k] = b.p_W.y() - a.p_W.y();
+    q.dvx[k] = a.v_W.x() - b.v_W.x();
+    q.dvy[k] = a.v_W.y() - b.v_W.y();
+  }
+  // SocialForce up to the angle, a block of pairs at a time in SIMD lanes: the same IEEE
+  // operations in the same order per pair (square roots and quotients round exactly in a lane
+  // as in a scalar register), so every pair's force is bit-identical to SocialForce's.
+  // All lanes, the unused ones too (finite or NaN, never read): fixed-size loops without
+  // peeling.
+  q.dist = (q.dx.square() + q.dy.square()).sqrt();
+  q.dhx = q.dx / q.dist;
+  q.dhy = q.dy / q.dist;
+  q.tx = SF::kLambda * q.dvx + q.dhx;
+  q.ty = SF::kLambda * q.dvy + q.dhy;
+  q.length = (q.tx.square() + q.ty.square()).sqrt();
+  q.tx /= q.length;
+  q.ty /= q.length;
+  q.cross = q.tx * q.dhy - q.ty * q.dhx;
+  q.dot = q.tx * q.dhx + q.ty * q.dhy;
+  // The angles first, in a loop of their own: no call waits for the one before.
+  for (Eigen::Index k = 0; k < m; ++k) q.theta[k] = std::atan2(q.cross[k], q.dot[k]);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    Eigen::Vector2d f = Eigen::Vector2d::Zero();  // coincident, or no interaction direction
+    if (q.dist[k] != 0.0 && q.length[k] != 0.0) {
+      f = ForceFromGeometry(q.dist[k], Eigen::Vector2d(q.tx[k], q.ty[k]), q.length[k], q.theta[k]);
+    }
+    const std::size_t i = q.i[static_cast<std::size_t>(k)];
+    const std::size_t j = q.j[static_cast<std::size_t>(k)];
+    // The force on j from i is the exact negation of the force on i from j (every operation of
+    // SocialForce is odd in the swap: the differences and quotients change sign, the angle and
+    // the exponentials do not; zeros may differ in sign only, which no sum from +0 sees).
+    if (formation_[i] < 0 || agents_[j].group != formation_[i]) social_[i] += f;
+    if (formation_[j] < 0 || agents_[i].group != formation_[j]) social_[j] -= f;
+  }
+  pair_count_ += q.count;
+  q.count = 0;
 }
 
 double Crowd::TurnToward(double yaw, double wanted) const {
