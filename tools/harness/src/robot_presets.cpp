@@ -27,11 +27,12 @@ const std::vector<RobotPreset>& RobotPresets() {
         {"min_speed", "0.0"},
         {"max_yaw_rate", "0.8"},
         {"velocity_gain", "5.0"},
-        {"max_accel", "1.0"},
-        {"max_yaw_accel", "2.0"}},
+        {"max_accel", "0.5"},
+        {"max_yaw_accel", "1.0"}},
        "DynamicGap's TurtleBot2 hardware block (r 0.15 m, 0.4 m/s, 0.8 rad/s; "
        "dynamicgap-ros-notes §13); accelerations and forward-only driving from "
-       "turtlebot_navigation's DWA parameters (acc_lim_x 1.0, acc_lim_theta 2.0, min_vel_x 0)"},
+       "turtlebot_apps' turtlebot_navigation DWA and base_local_planner parameters (acc_lim_x 0.5, "
+       "acc_lim_theta 1.0, min_vel_x 0)"},
       {"jackal",
        {{"model", "diff_drive"},
         {"radius", "0.333"},
