@@ -53,7 +53,12 @@ struct TebBand {
   /// reallocated, so the solver's parameter blocks can point into them.
   std::vector<Eigen::Vector2d> poses;
   std::vector<double> time_diffs;
+  /// diff_drive: headings θ_0..θ_n (θ_0 the robot's, θ_n the local goal's), capacity
+  /// max_samples; empty for a holonomic band.
+  std::vector<double> yaws;
   Eigen::Vector2d v_start{Eigen::Vector2d::Zero()};  ///< measured velocity at p_0
+  /// diff_drive: measured (v, ω) at p_0, clipped to the limits [m/s, rad/s].
+  Eigen::Vector2d vw_start{Eigen::Vector2d::Zero()};
   bool final_goal{false};  ///< p_n is the global goal: the band ends at rest
 
   /// Obstacle points associated with pose i: obstacles[i·K + j], j < obstacle_count[i].
@@ -126,5 +131,7 @@ class TebSolver final {
 
 std::unique_ptr<TebSolver::Backend> MakeCeresTebBackend(const TebConfig& config, TebBand* band);
 std::unique_ptr<TebSolver::Backend> MakeBandedTebBackend(const TebConfig& config, TebBand* band);
+/// The diff_drive band's backend (teb_diff_drive.cpp): poses (x, y, θ) on Ceres.
+std::unique_ptr<TebSolver::Backend> MakeDiffDriveTebBackend(const TebConfig& config, TebBand* band);
 
 }  // namespace dgap::baselines

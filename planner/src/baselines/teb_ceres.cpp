@@ -166,6 +166,7 @@ TebBand::TebBand(const TebConfig& config) {
   const auto n = static_cast<std::size_t>(config.max_samples);
   poses.reserve(n);
   time_diffs.reserve(n);
+  yaws.reserve(n);
   obstacles.assign(n * static_cast<std::size_t>(config.obstacles_per_pose),
                    Eigen::Vector2d::Zero());
   obstacle_count.assign(n, 0);

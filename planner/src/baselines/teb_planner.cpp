@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "../require_field.hpp"
+#include "dgap/angles.hpp"
 #include "dgap/baselines/local_geometry.hpp"
 #include "teb_band.hpp"
 #include "teb_homotopy.hpp"
@@ -44,6 +45,9 @@ constexpr int kResizePasses = 3;
 
 Violations Validate(const TebConfig& c) {
   Violations e;
+  const bool diff_drive = c.robot_model == "diff_drive";
+  Require(c.robot_model == "holonomic" || diff_drive, "robot_model", "holonomic or diff_drive",
+          c.robot_model, &e);
   Require(Positive(c.dt_ref), "dt_ref", "> 0", c.dt_ref, &e);
   Require(NonNegative(c.dt_hysteresis) && c.dt_hysteresis < c.dt_ref, "dt_hysteresis",
           "in [0, dt_ref)", c.dt_hysteresis, &e);
@@ -56,6 +60,13 @@ Violations Validate(const TebConfig& c) {
           c.force_reinit_new_goal_dist, &e);
   Require(Positive(c.max_vel_x), "max_vel_x", "> 0", c.max_vel_x, &e);
   Require(Positive(c.acc_lim_x), "acc_lim_x", "> 0", c.acc_lim_x, &e);
+  Require(NonNegative(c.max_vel_x_backwards), "max_vel_x_backwards", ">= 0", c.max_vel_x_backwards,
+          &e);
+  Require(Positive(c.max_vel_theta), "max_vel_theta", "> 0", c.max_vel_theta, &e);
+  Require(Positive(c.acc_lim_theta), "acc_lim_theta", "> 0", c.acc_lim_theta, &e);
+  Require(c.min_turning_radius == 0.0, "min_turning_radius",
+          "0 (a differential drive; the car-like edge is not implemented)", c.min_turning_radius,
+          &e);
   Require(NonNegative(c.robot_radius), "robot_radius", ">= 0", c.robot_radius, &e);
   Require(NonNegative(c.min_obstacle_dist), "min_obstacle_dist", ">= 0", c.min_obstacle_dist, &e);
   Require(NonNegative(c.penalty_epsilon) && c.penalty_epsilon < c.acc_lim_x, "penalty_epsilon",
@@ -70,6 +81,14 @@ Violations Validate(const TebConfig& c) {
   Require(NonNegative(c.weight_shortest_path), "weight_shortest_path", ">= 0",
           c.weight_shortest_path, &e);
   Require(NonNegative(c.weight_acc_lim_x), "weight_acc_lim_x", ">= 0", c.weight_acc_lim_x, &e);
+  Require(NonNegative(c.weight_max_vel_theta), "weight_max_vel_theta", ">= 0",
+          c.weight_max_vel_theta, &e);
+  Require(NonNegative(c.weight_acc_lim_theta), "weight_acc_lim_theta", ">= 0",
+          c.weight_acc_lim_theta, &e);
+  Require(NonNegative(c.weight_kinematics_nh), "weight_kinematics_nh", ">= 0",
+          c.weight_kinematics_nh, &e);
+  Require(NonNegative(c.weight_kinematics_forward_drive), "weight_kinematics_forward_drive", ">= 0",
+          c.weight_kinematics_forward_drive, &e);
   Require(NonNegative(c.weight_obstacle), "weight_obstacle", ">= 0", c.weight_obstacle, &e);
   Require(NonNegative(c.inflation_dist), "inflation_dist", ">= 0", c.inflation_dist, &e);
   Require(NonNegative(c.weight_inflation), "weight_inflation", ">= 0", c.weight_inflation, &e);
@@ -81,6 +100,8 @@ Violations Validate(const TebConfig& c) {
   Require(c.no_inner_iterations >= 1 && c.no_inner_iterations <= 1000, "no_inner_iterations",
           "in [1, 1000]", c.no_inner_iterations, &e);
   Require(c.solver == "banded" || c.solver == "ceres", "solver", "banded or ceres", c.solver, &e);
+  Require(!diff_drive || c.solver == "ceres", "solver",
+          "ceres for robot_model diff_drive (the banded backend is holonomic only)", c.solver, &e);
   Require(c.max_number_classes >= 1 && c.max_number_classes <= 16, "max_number_classes",
           "in [1, 16]", c.max_number_classes, &e);
   Require(Positive(c.selection_cost_hysteresis), "selection_cost_hysteresis", "> 0",
@@ -103,6 +124,26 @@ Violations Validate(const TebConfig& c) {
           "max_ratio_detours_duration_best_duration", ">= 1",
           c.max_ratio_detours_duration_best_duration, &e);
   return e;
+}
+
+TebRobotModel RobotModelOf(const TebConfig& config) {
+  return config.robot_model == "diff_drive" ? TebRobotModel::kDiffDrive : TebRobotModel::kHolonomic;
+}
+
+UnicycleCommand TebResult::UnicycleAt(double elapsed, const TebConfig& config) const {
+  double t = 0.0;
+  for (std::size_t i = 0; i < time_diffs.size() && i + 1 < yaws.size(); ++i) {
+    t += time_diffs[i];
+    if (elapsed < t && time_diffs[i] > 0.0) {
+      const Eigen::Vector2d d = poses[i + 1] - poses[i];
+      const double along = d.dot(Eigen::Vector2d(std::cos(yaws[i]), std::sin(yaws[i])));
+      const double v = (along < 0.0 ? -1.0 : along > 0.0 ? 1.0 : 0.0) * d.norm() / time_diffs[i];
+      const double w = WrapAngle(yaws[i + 1] - yaws[i]) / time_diffs[i];
+      return {std::clamp(v, -config.max_vel_x_backwards, config.max_vel_x),
+              std::clamp(w, -config.max_vel_theta, config.max_vel_theta)};
+    }
+  }
+  return {};
 }
 
 Eigen::Vector2d TebResult::VelocityAt(double elapsed, double max_vel) const {
@@ -287,13 +328,25 @@ void TebBand::Associate(std::span<const Eigen::Vector2d> points, const TebPointG
   }
 }
 
+namespace {
+
+std::unique_ptr<TebSolver::Backend> MakeBackend(const TebConfig& config, TebBand* band) {
+  if (RobotModelOf(config) == TebRobotModel::kDiffDrive) {
+    return MakeDiffDriveTebBackend(config, band);
+  }
+  return config.solver == "ceres" ? MakeCeresTebBackend(config, band)
+                                  : MakeBandedTebBackend(config, band);
+}
+
+}  // namespace
+
 TebSolver::TebSolver(const TebConfig& config, TebBand* band)
-    : backend_(config.solver == "ceres" ? MakeCeresTebBackend(config, band)
-                                        : MakeBandedTebBackend(config, band)) {}
+    : backend_(MakeBackend(config, band)) {}
 TebSolver::~TebSolver() = default;
 
 TebPlanner::TebPlanner(const TebConfig& config)
     : config_(Validated(config)),
+      model_(RobotModelOf(config_)),
       roadmap_(std::make_unique<TebRoadmap>(config_)),
       grid_(std::make_unique<TebPointGrid>()) {
   const int slots = config_.max_number_classes + 1;  // one scratch slot for a candidate
@@ -311,6 +364,7 @@ TebPlanner::TebPlanner(const TebConfig& config)
   const auto n = static_cast<std::size_t>(config_.max_samples);
   result_.poses.reserve(n);
   result_.time_diffs.reserve(n);
+  result_.yaws.reserve(n);
   Reset();
 }
 
@@ -325,6 +379,8 @@ void TebPlanner::Reset() noexcept {
 
 bool TebPlanner::InputsAreValid(const TebInputs& in) const {
   if (!in.p.allFinite() || !in.v.allFinite() || in.path.empty()) return false;
+  if (model_ == TebRobotModel::kDiffDrive && !(std::isfinite(in.yaw) && std::isfinite(in.yaw_rate)))
+    return false;
   return std::all_of(in.path.begin(), in.path.end(),
                      [](const Eigen::Vector2d& q) { return q.allFinite(); });
 }
@@ -369,6 +425,19 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
   const Eigen::Vector2d goal = PointAtArcLength(in.path, s_goal);
   const bool final_goal = s_goal >= length - 1e-9;
   const Eigen::Vector2d v_start = ClipBox(in.v, config_.max_vel_x);
+  const bool diff_drive = model_ == TebRobotModel::kDiffDrive;
+  Eigen::Vector2d vw_start = Eigen::Vector2d::Zero();
+  if (diff_drive) {
+    const double forward = in.v.dot(Eigen::Vector2d(std::cos(in.yaw), std::sin(in.yaw)));
+    vw_start = {std::clamp(forward, -config_.max_vel_x_backwards, config_.max_vel_x),
+                std::clamp(in.yaw_rate, -config_.max_vel_theta, config_.max_vel_theta)};
+    start_yaw_ = WrapAngle(in.yaw);
+    // The local goal's heading: the path's direction there (teb_local_planner's
+    // global_plan_overwrite_orientation), toward the goal from the robot on a short path.
+    const Eigen::Vector2d before = PointAtArcLength(in.path, std::max(s_goal - 0.5, 0.0));
+    const Eigen::Vector2d along = (goal - before).norm() > 1e-6 ? goal - before : goal - in.p;
+    goal_yaw_ = along.norm() > 1e-9 ? std::atan2(along.y(), along.x()) : start_yaw_;
+  }
 
   if ((goal - in.p).norm() < kArrived) {
     for (auto& b : bands_) b->active = false;
@@ -376,6 +445,7 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     result_.status = SolveStatus::kSolved;
     result_.poses.assign({in.p, goal});
     result_.time_diffs.assign({config_.dt_ref});
+    if (diff_drive) result_.yaws.assign({start_yaw_, start_yaw_});
     return result_;
   }
   const int slots = static_cast<int>(bands_.size());
@@ -394,6 +464,7 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     UpdateBand(i, in, goal);
     bands_[i]->final_goal = final_goal;
     bands_[i]->v_start = v_start;
+    bands_[i]->vw_start = vw_start;
   }
   auto prepare = [&](int slot) {
     TebBand& b = *bands_[slot];
@@ -401,6 +472,7 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
     b.initial_plan = false;
     b.final_goal = final_goal;
     b.v_start = v_start;
+    b.vw_start = vw_start;
   };
 
   if (config_.enable_homotopy_class_planning) {
@@ -519,6 +591,7 @@ const TebResult& TebPlanner::Plan(const TebInputs& in) noexcept {
   result_.objective = b.cost;
   result_.poses.assign(b.poses.begin(), b.poses.end());
   result_.time_diffs.assign(b.time_diffs.begin(), b.time_diffs.end());
+  result_.yaws.assign(b.yaws.begin(), b.yaws.end());
   return result_;
 }
 
@@ -585,9 +658,43 @@ void TebPlanner::InitBandAlongPolyline(int slot) {
   while (static_cast<int>(b.poses.size()) < config_.min_samples) {
     b.poses.insert(b.poses.end() - 1, 0.5 * (b.poses[b.poses.size() - 2] + b.poses.back()));
   }
+  if (model_ == TebRobotModel::kDiffDrive) {
+    InitHeadings(slot);
+    return;
+  }
   for (std::size_t i = 0; i + 1 < b.poses.size(); ++i) {
     const double d = (b.poses[i + 1] - b.poses[i]).cwiseAbs().maxCoeff();
     b.time_diffs.push_back(std::max(d / config_.max_vel_x, TebBand::kMinTimeDiff * 2.0));
+  }
+}
+
+namespace {
+
+/// teb_local_planner's initial interval of a diff-drive segment: the longer of driving it at
+/// max_vel_x and turning it at max_vel_theta.
+double DiffDriveInterval(const TebConfig& config, const Eigen::Vector2d& p1,
+                         const Eigen::Vector2d& p2, double yaw1, double yaw2) {
+  return std::max((p2 - p1).norm() / config.max_vel_x,
+                  std::fabs(WrapAngle(yaw2 - yaw1)) / config.max_vel_theta);
+}
+
+}  // namespace
+
+void TebPlanner::InitHeadings(int slot) {
+  TebBand& b = *bands_[slot];
+  const int n = static_cast<int>(b.poses.size()) - 1;
+  b.yaws.clear();
+  b.yaws.push_back(start_yaw_);
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d d = b.poses[i + 1] - b.poses[i];
+    b.yaws.push_back(std::atan2(d.y(), d.x()));
+  }
+  b.yaws.push_back(goal_yaw_);
+  b.time_diffs.clear();
+  for (int i = 0; i < n; ++i) {
+    b.time_diffs.push_back(
+        std::max(DiffDriveInterval(config_, b.poses[i], b.poses[i + 1], b.yaws[i], b.yaws[i + 1]),
+                 TebBand::kMinTimeDiff * 2.0));
   }
 }
 
@@ -612,6 +719,17 @@ void TebPlanner::UpdateBand(int slot, const TebInputs& in, const Eigen::Vector2d
   }
   b.poses.front() = in.p;
   b.poses.back() = goal;
+  if (model_ == TebRobotModel::kDiffDrive) {
+    if (nearest > 0) b.yaws.erase(b.yaws.begin(), b.yaws.begin() + nearest);
+    b.yaws.front() = start_yaw_;
+    b.yaws.back() = goal_yaw_;
+    for (const int i : {0, b.segments() - 1}) {
+      b.time_diffs[i] = std::max(
+          b.time_diffs[i],
+          DiffDriveInterval(config_, b.poses[i], b.poses[i + 1], b.yaws[i], b.yaws[i + 1]));
+    }
+    return;
+  }
   // The new first and last pieces may violate the speed limit: stretch their intervals.
   for (const int i : {0, b.segments() - 1}) {
     const double d = (b.poses[i + 1] - b.poses[i]).cwiseAbs().maxCoeff();
@@ -621,6 +739,7 @@ void TebPlanner::UpdateBand(int slot, const TebInputs& in, const Eigen::Vector2d
 
 void TebPlanner::ResizeBand(int slot) {
   TebBand& b = *bands_[slot];
+  const bool headings = model_ == TebRobotModel::kDiffDrive;
   const double upper = config_.dt_ref + config_.dt_hysteresis;
   const double lower = config_.dt_ref - config_.dt_hysteresis;
   for (int pass = 0; pass < kResizePasses; ++pass) {
@@ -630,6 +749,10 @@ void TebPlanner::ResizeBand(int slot) {
       if (b.time_diffs[i] > upper && poses < config_.max_samples) {
         const double half = 0.5 * b.time_diffs[i];
         b.poses.insert(b.poses.begin() + i + 1, 0.5 * (b.poses[i] + b.poses[i + 1]));
+        if (headings) {
+          const double mid = WrapAngle(b.yaws[i] + 0.5 * WrapAngle(b.yaws[i + 1] - b.yaws[i]));
+          b.yaws.insert(b.yaws.begin() + i + 1, mid);
+        }
         b.time_diffs[i] = half;
         b.time_diffs.insert(b.time_diffs.begin() + i + 1, half);
         ++i;  // the second half is not split again in this pass
@@ -639,10 +762,12 @@ void TebPlanner::ResizeBand(int slot) {
           b.time_diffs[i] += b.time_diffs[i + 1];
           b.time_diffs.erase(b.time_diffs.begin() + i + 1);
           b.poses.erase(b.poses.begin() + i + 1);
+          if (headings) b.yaws.erase(b.yaws.begin() + i + 1);
         } else if (i > 0) {  // the last interval: drop pose i, keep the goal
           b.time_diffs[i - 1] += b.time_diffs[i];
           b.time_diffs.erase(b.time_diffs.begin() + i);
           b.poses.erase(b.poses.begin() + i);
+          if (headings) b.yaws.erase(b.yaws.begin() + i);
         }
         modified = true;
       }
@@ -653,6 +778,11 @@ void TebPlanner::ResizeBand(int slot) {
 
 void TebPlanner::FillFallback(const TebInputs& in, SolveStatus status) {
   result_.status = status;
+  result_.yaws.clear();
+  if (model_ == TebRobotModel::kDiffDrive) {
+    FillDiffDriveFallback(in);
+    return;
+  }
   const Eigen::Vector2d p0 = in.p.allFinite() ? in.p : Eigen::Vector2d::Zero();
   const Eigen::Vector2d v0 =
       in.v.allFinite() ? ClipBox(in.v, config_.max_vel_x) : Eigen::Vector2d::Zero();
@@ -668,6 +798,30 @@ void TebPlanner::FillFallback(const TebInputs& in, SolveStatus status) {
     const Eigen::Vector2d v =
         speed > 0.0 ? Eigen::Vector2d(v0 * (braked / speed)) : Eigen::Vector2d::Zero();
     result_.poses.push_back(result_.poses.back() + config_.dt_ref * v);
+    result_.time_diffs.push_back(config_.dt_ref);
+  }
+}
+
+void TebPlanner::FillDiffDriveFallback(const TebInputs& in) {
+  // Brake along the heading at acc_lim_x in steps of dt_ref, not turning.
+  const Eigen::Vector2d p0 = in.p.allFinite() ? in.p : Eigen::Vector2d::Zero();
+  const double yaw = std::isfinite(in.yaw) ? WrapAngle(in.yaw) : 0.0;
+  const Eigen::Vector2d h(std::cos(yaw), std::sin(yaw));
+  const double forward =
+      in.v.allFinite() ? std::clamp(in.v.dot(h), -config_.max_vel_x_backwards, config_.max_vel_x)
+                       : 0.0;
+  const double speed = std::fabs(forward);
+  result_.poses.clear();
+  result_.time_diffs.clear();
+  result_.poses.push_back(p0);
+  result_.yaws.push_back(yaw);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(speed / (config_.acc_lim_x * config_.dt_ref))));
+  for (int k = 1; k <= steps && k < config_.max_samples; ++k) {
+    const double braked = std::max(0.0, speed - config_.acc_lim_x * config_.dt_ref * k);
+    const double v = forward < 0.0 ? -braked : braked;
+    result_.poses.push_back(result_.poses.back() + config_.dt_ref * v * h);
+    result_.yaws.push_back(yaw);
     result_.time_diffs.push_back(config_.dt_ref);
   }
 }

@@ -8,6 +8,7 @@
 
 #include "dgap/sim/input_error.hpp"
 #include "dgap/tools/adapters/dgap_controller.hpp"
+#include "dgap/tools/adapters/teb_controller.hpp"
 #include "dgap/tools/controllers.hpp"
 
 namespace dgap::tools {
@@ -77,6 +78,41 @@ TEST(RobotPresetsTest, DgapOnADiffDriveRobotUsesTheLookAheadMode) {
   const DgapControllerConfig holonomic = DefaultDgapConfig(sim::SimConfig{});
   EXPECT_EQ(holonomic.planner.robot.max_vel_theta, 0.0);
   EXPECT_EQ(holonomic.planner.robot.inf_ratio, PlannerConfig{}.robot.inf_ratio);
+}
+
+TEST(RobotPresetsTest, TebOnADiffDriveRobotIsItsNonHolonomicFormWithinTheRobotsLimits) {
+  EXPECT_EQ(TebPlannerEntry().diff_drive, PlannerEntry::DiffDrive::kNative);
+  const baselines::TebConfig c = DefaultTebConfig(PresetSimConfig("turtlebot2", "--robot"));
+  EXPECT_EQ(c.robot_model, "diff_drive");
+  EXPECT_EQ(c.solver, "ceres");
+  EXPECT_EQ(c.max_vel_x, 0.4);
+  EXPECT_EQ(c.max_vel_x_backwards, 0.0);  // forward only
+  EXPECT_EQ(c.max_vel_theta, 0.8);
+  EXPECT_EQ(c.acc_lim_x, 1.0);
+  EXPECT_EQ(c.acc_lim_theta, 2.0);
+  EXPECT_EQ(c.min_turning_radius, 0.0);
+  EXPECT_EQ(c.weight_kinematics_forward_drive, 1000.0);
+  // The Jackal reverses: the forward-drive term keeps teb_local_planner's soft default.
+  const baselines::TebConfig jackal = DefaultTebConfig(PresetSimConfig("jackal", "--robot"));
+  EXPECT_EQ(jackal.max_vel_x_backwards, 2.0);
+  EXPECT_EQ(jackal.weight_kinematics_forward_drive,
+            baselines::TebConfig{}.weight_kinematics_forward_drive);
+  // The holonomic default is untouched.
+  const baselines::TebConfig holonomic = DefaultTebConfig(sim::SimConfig{});
+  EXPECT_EQ(holonomic.robot_model, "holonomic");
+  EXPECT_EQ(holonomic.solver, baselines::TebConfig{}.solver);
+}
+
+TEST(RobotPresetsTest, ABandedTebForADiffDriveRobotIsAnErrorNamingTheKey) {
+  sim::Scenario scenario;
+  scenario.source = "scenario.yaml";
+  scenario.planner_overrides = {"teb:\n  solver: banded\n"};
+  try {
+    MakeController("teb", scenario, PresetSimConfig("turtlebot2", "--robot"));
+    FAIL() << "no error";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("teb.solver"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -2,10 +2,19 @@
 #pragma once
 
 // Classical baseline: a timed-elastic-band (TEB) local planner after Rösmann et al.
-// (rst-tu-dortmund/teb_local_planner), for the holonomic robot, with homotopy classes.
+// (rst-tu-dortmund/teb_local_planner), with homotopy classes, in two forms (robot_model).
 // A band is a sequence of positions p_0..p_n (p_0 = robot, p_n = the global path's point at
-// `max_global_plan_lookahead_dist` ahead) with time intervals ΔT_0..ΔT_{n−1}. Holonomic and
-// yaw-free, so poses carry no orientation and there are no kinematic edges.
+// `max_global_plan_lookahead_dist` ahead) with time intervals ΔT_0..ΔT_{n−1}.
+// holonomic: yaw-free, so poses carry no orientation and there are no kinematic edges; the
+// terms below, on the banded or the Ceres backend.
+// diff_drive: poses (x, y, θ) as teb_local_planner's; the band (always on Ceres, automatic
+// derivatives, teb_diff_drive.cpp) carries the original's differential-drive edges: the
+// non-holonomic kinematics edge (consecutive poses on a common arc, weight_kinematics_nh), the
+// forward-drive penalty (weight_kinematics_forward_drive), velocity limits on the signed speed
+// v ∈ [−max_vel_x_backwards, max_vel_x] and |ω| ≤ max_vel_theta, accelerations acc_lim_x and
+// acc_lim_theta (start from the measured (v, ω), stop at the final goal);
+// min_turning_radius 0 (no car-like edge). The command (v, ω) is teb_local_planner's
+// extractVelocity of the band segment at that time, saturated to the limits.
 // Each band is a sparse nonlinear least-squares problem on Ceres (as the original's g2o
 // graph): positions and intervals are parameter blocks (p_0, p_n fixed), every term a residual
 // block of weight·penalty² like the original's edges: time optimality ΔT_i, per-axis velocity
@@ -29,12 +38,17 @@
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
+#include "dgap/look_ahead.hpp"
 #include "dgap/violation.hpp"
 
 namespace dgap::baselines {
 
 /// TEB parameters (names and, where the robot allows, defaults of teb_local_planner).
 struct TebConfig {
+  /// Kinematics of the band: "holonomic" (positions only, per-axis limits) or "diff_drive"
+  /// (poses with heading, teb_local_planner's differential-drive edges). Not a
+  /// teb_local_planner parameter: the original is diff-drive unless max_vel_y > 0 [-].
+  std::string robot_model{"holonomic"};
   /// Desired time resolution of the band (original 0.3) [s].
   double dt_ref{0.3};
   /// Resizing hysteresis: a ΔT above dt_ref + dt_hysteresis is split, one below
@@ -52,8 +66,19 @@ struct TebConfig {
   double force_reinit_new_goal_dist{1.0};
   /// Per-axis speed limit, a soft penalty as in the original (Arena's rto: 1.0) [m/s].
   double max_vel_x{1.0};
-  /// Per-axis acceleration limit, a soft penalty (Arena's rto: 5.0, §5.1) [m/s²].
+  /// Per-axis acceleration limit, a soft penalty (Arena's rto: 5.0, §5.1); diff_drive: of the
+  /// forward speed v [m/s²].
   double acc_lim_x{5.0};
+  /// diff_drive: largest reverse speed, v ≥ −max_vel_x_backwards (original 0.2; the robot's
+  /// −min_speed) [m/s].
+  double max_vel_x_backwards{0.2};
+  /// diff_drive: yaw-rate limit |ω| (original 0.3; the robot's max_yaw_rate) [rad/s].
+  double max_vel_theta{1.0};
+  /// diff_drive: yaw-acceleration limit (original 0.5; the robot's max_yaw_accel) [rad/s²].
+  double acc_lim_theta{5.0};
+  /// diff_drive: smallest turning radius; 0 (the original's default) is a differential drive
+  /// that may turn in place, the only value implemented (no car-like edge) [m].
+  double min_turning_radius{0.0};
   /// Robot disc radius [m].
   double robot_radius{0.225};
   /// Clearance beyond the robot radius to every obstacle point (original 0.5) [m].
@@ -76,6 +101,17 @@ struct TebConfig {
   double weight_shortest_path{0.2};
   /// Weight of the squared acceleration excess per axis (original 1) [s⁴/m²].
   double weight_acc_lim_x{1.0};
+  /// diff_drive: weight of the squared yaw-rate excess (original 1) [s²].
+  double weight_max_vel_theta{1.0};
+  /// diff_drive: weight of the squared yaw-acceleration excess (original 1) [s⁴].
+  double weight_acc_lim_theta{1.0};
+  /// diff_drive: weight of the squared non-holonomic error of each segment,
+  /// (cos θ_i + cos θ_{i+1})·Δy − (sin θ_i + sin θ_{i+1})·Δx, zero when both poses lie on a
+  /// common arc (original 1000) [1/m²].
+  double weight_kinematics_nh{1000.0};
+  /// diff_drive: weight of the squared backward motion of each segment, max(0, −Δp·h_i)
+  /// (original 1; the robot presets set 1000 when the robot cannot reverse) [1/m²].
+  double weight_kinematics_forward_drive{1.0};
   /// Weight of the squared obstacle-distance shortfall (original 50) [1/m²].
   double weight_obstacle{50.0};
   /// A second, weaker margin beyond the robot radius: a pose nearer than this to one of its
@@ -133,6 +169,7 @@ struct TebConfig {
 template <class Config, class Visitor>
 void VisitFields(Config& c,
                  Visitor&& visit) requires std::is_same_v<std::remove_const_t<Config>, TebConfig> {
+  visit("robot_model", c.robot_model);
   visit("dt_ref", c.dt_ref);
   visit("dt_hysteresis", c.dt_hysteresis);
   visit("min_samples", c.min_samples);
@@ -141,6 +178,10 @@ void VisitFields(Config& c,
   visit("force_reinit_new_goal_dist", c.force_reinit_new_goal_dist);
   visit("max_vel_x", c.max_vel_x);
   visit("acc_lim_x", c.acc_lim_x);
+  visit("max_vel_x_backwards", c.max_vel_x_backwards);
+  visit("max_vel_theta", c.max_vel_theta);
+  visit("acc_lim_theta", c.acc_lim_theta);
+  visit("min_turning_radius", c.min_turning_radius);
   visit("robot_radius", c.robot_radius);
   visit("min_obstacle_dist", c.min_obstacle_dist);
   visit("penalty_epsilon", c.penalty_epsilon);
@@ -151,6 +192,10 @@ void VisitFields(Config& c,
   visit("weight_max_vel_x", c.weight_max_vel_x);
   visit("weight_shortest_path", c.weight_shortest_path);
   visit("weight_acc_lim_x", c.weight_acc_lim_x);
+  visit("weight_max_vel_theta", c.weight_max_vel_theta);
+  visit("weight_acc_lim_theta", c.weight_acc_lim_theta);
+  visit("weight_kinematics_nh", c.weight_kinematics_nh);
+  visit("weight_kinematics_forward_drive", c.weight_kinematics_forward_drive);
   visit("weight_obstacle", c.weight_obstacle);
   visit("inflation_dist", c.inflation_dist);
   visit("weight_inflation", c.weight_inflation);
@@ -174,6 +219,11 @@ void VisitFields(Config& c,
 /// Every violated constraint, keys as VisitFields names them (empty if valid).
 Violations Validate(const TebConfig& config);
 
+/// The band's kinematics, from TebConfig::robot_model.
+enum class TebRobotModel { kHolonomic, kDiffDrive };
+/// @pre Validate(config) is empty.
+TebRobotModel RobotModelOf(const TebConfig& config);
+
 /// One call's inputs; spans must stay valid during Plan only.
 struct TebInputs {
   Eigen::Vector2d p{Eigen::Vector2d::Zero()};  ///< measured robot position [m]
@@ -182,6 +232,8 @@ struct TebInputs {
   std::span<const Eigen::Vector2d> path;
   /// Obstacle (scan) points [m]; non-finite ones are skipped.
   std::span<const Eigen::Vector2d> obstacles;
+  double yaw{0.0};       ///< diff_drive: measured heading [rad]
+  double yaw_rate{0.0};  ///< diff_drive: measured yaw rate [rad/s]
 };
 
 /// One call's outputs. All numbers finite, whatever the status.
@@ -194,6 +246,8 @@ struct TebResult {
   std::vector<Eigen::Vector2d> poses;
   /// Band time intervals ΔT_0..ΔT_{n−1} [s].
   std::vector<double> time_diffs;
+  /// diff_drive: band headings θ_0..θ_n (empty for a holonomic band) [rad].
+  std::vector<double> yaws;
   int iterations{0};          ///< solver iterations over all bands and outer iterations [-]
   bool reinitialised{false};  ///< the bands were dropped and rebuilt in this call
   double objective{0.0};      ///< Σ weight·penalty² of the selected band [-]
@@ -203,6 +257,10 @@ struct TebResult {
   /// Velocity of the band segment `elapsed` [s] after the call (the first segment at 0),
   /// clipped per axis to `max_vel` [m/s]; zero past the band's end.
   Eigen::Vector2d VelocityAt(double elapsed, double max_vel) const;
+  /// diff_drive: (v, ω) of the band segment `elapsed` [s] after the call, as teb_local_planner
+  /// extracts it (v = sign(Δp·h_i)·|Δp|/ΔT, ω = wrap(θ_{i+1} − θ_i)/ΔT), clipped to
+  /// [−max_vel_x_backwards, max_vel_x] and |ω| ≤ max_vel_theta; zero past the band's end.
+  UnicycleCommand UnicycleAt(double elapsed, const TebConfig& config) const;
 };
 
 /// Whether a TEB status leaves a band to follow: converged, or the inner iteration budget
@@ -250,8 +308,13 @@ class TebPlanner final {
   bool ClassTaken(int slot) const;
   int FreeSlot() const;
   void FillFallback(const TebInputs& in, SolveStatus status);
+  void FillDiffDriveFallback(const TebInputs& in);
+  /// diff_drive: headings and intervals of band `slot` from its positions (start_yaw_ first,
+  /// goal_yaw_ last, the direction of travel between).
+  void InitHeadings(int slot);
 
   TebConfig config_;
+  TebRobotModel model_;
   /// max_number_classes + 1 band slots (one scratch slot for a candidate), each with its own
   /// solver (Ceres problem reused while the band's size stays).
   std::vector<std::unique_ptr<TebBand>> bands_;
@@ -268,6 +331,8 @@ class TebPlanner final {
   int selected_{-1};                                ///< slot followed since the last call, or −1
   int path_segment_{0};
   Eigen::Vector2d goal_{Eigen::Vector2d::Zero()};
+  double start_yaw_{0.0};  ///< diff_drive: of this call's start pose [rad]
+  double goal_yaw_{0.0};   ///< diff_drive: of this call's local goal, the path direction [rad]
   TebResult result_;
 };
 

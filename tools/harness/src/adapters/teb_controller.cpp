@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "dgap/tools/controllers.hpp"
@@ -16,6 +17,18 @@ baselines::TebConfig DefaultTebConfig(const sim::SimConfig& sim_config) {
   c.max_vel_x = sim_config.robot.max_speed;
   c.acc_lim_x = std::min(c.acc_lim_x, sim_config.robot.max_accel);
   c.max_global_plan_lookahead_dist = sim_config.laser.range_max;
+  const sim::RobotConfig& robot = sim_config.robot;
+  if (robot.model == sim::RobotModel::kDiffDrive) {
+    // teb_local_planner's differential-drive form within the robot's limits.
+    c.robot_model = "diff_drive";
+    c.solver = "ceres";
+    c.max_vel_x_backwards = std::max(0.0, -robot.min_speed);
+    c.max_vel_theta = robot.max_yaw_rate;
+    c.acc_lim_theta = robot.max_yaw_accel;
+    c.min_turning_radius = 0.0;
+    // Forward only: the soft preference (weight 1) becomes a constraint in all but name.
+    if (robot.min_speed >= 0.0) c.weight_kinematics_forward_drive = 1000.0;
+  }
   return c;
 }
 
@@ -34,8 +47,12 @@ baselines::TebConfig ReadTebConfig(const sim::Scenario& scenario,
 }  // namespace
 
 PlannerEntry TebPlannerEntry() {
-  return EntryOf<TebController, ReadTebConfig>(
-      "teb", {"teb"}, "timed elastic band (teb_local_planner style), optional homotopy classes");
+  PlannerEntry entry = EntryOf<TebController, ReadTebConfig>(
+      "teb", {"teb"},
+      "timed elastic band (teb_local_planner style), optional homotopy classes; its "
+      "differential-drive edges for a diff-drive robot");
+  entry.diff_drive = PlannerEntry::DiffDrive::kNative;
+  return entry;
 }
 
 TebController::TebController(const baselines::TebConfig& config, int max_scan_points,
@@ -57,6 +74,8 @@ PlanOutcome TebController::Plan(const Observation& obs) {
   in.v = obs.robot->v_W;
   in.path = obs.global_path;
   in.obstacles = points_W_;
+  in.yaw = obs.robot->yaw;
+  in.yaw_rate = obs.robot->yaw_rate;
   result_ = &planner_.Plan(in);
   PushSample(&solve_times_,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -72,10 +91,19 @@ PlanOutcome TebController::Plan(const Observation& obs) {
 sim::VelocityCommand TebController::Control(const Observation& obs) {
   sim::VelocityCommand command;
   if (result_ == nullptr) return command;
-  command.v_W = result_->VelocityAt(obs.time - plan_time_, planner_.config().max_vel_x);
-  if (!command.v_W.allFinite()) {
+  if (baselines::RobotModelOf(planner_.config()) == baselines::TebRobotModel::kDiffDrive) {
+    // (v, ω) of the band, v along the heading as it is now.
+    const UnicycleCommand c = result_->UnicycleAt(obs.time - plan_time_, planner_.config());
+    const double yaw = obs.robot->yaw;
+    command.v_W = c.v * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    command.yaw_rate = c.w;
+  } else {
+    command.v_W = result_->VelocityAt(obs.time - plan_time_, planner_.config().max_vel_x);
+  }
+  if (!command.v_W.allFinite() || !std::isfinite(command.yaw_rate)) {
     ++nonfinite_commands_;
     command.v_W.setZero();
+    command.yaw_rate = 0.0;
   }
   return command;
 }
