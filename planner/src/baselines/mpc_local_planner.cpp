@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "../require_field.hpp"
+#include "dgap/angles.hpp"
 #include "dgap/baselines/local_geometry.hpp"
 #include "dgap/mpc/active_set_qp.hpp"
 #include "dgap/mpc/condensable_qp.hpp"
@@ -79,11 +80,17 @@ void AssignSlots(std::span<const Eigen::Vector2d> previous,
 
 Violations Validate(const MpcLocalConfig& c) {
   Violations e;
+  Require(c.robot_model == "holonomic" || c.robot_model == "diff_drive", "robot_model",
+          "holonomic or diff_drive", c.robot_model, &e);
   Require(c.grid_size_ref >= 1 && c.grid_size_ref <= 100, "grid_size_ref", "in [1, 100]",
           c.grid_size_ref, &e);
   Require(Positive(c.dt_ref), "dt_ref", "> 0", c.dt_ref, &e);
   Require(Positive(c.max_vel_x), "max_vel_x", "> 0", c.max_vel_x, &e);
   Require(Positive(c.acc_lim_x), "acc_lim_x", "> 0", c.acc_lim_x, &e);
+  Require(NonNegative(c.max_vel_x_backwards), "max_vel_x_backwards", ">= 0", c.max_vel_x_backwards,
+          &e);
+  Require(Positive(c.max_vel_theta), "max_vel_theta", "> 0", c.max_vel_theta, &e);
+  Require(Positive(c.acc_lim_theta), "acc_lim_theta", "> 0", c.acc_lim_theta, &e);
   Require(NonNegative(c.robot_radius), "robot_radius", ">= 0", c.robot_radius, &e);
   Require(NonNegative(c.min_obstacle_dist), "min_obstacle_dist", ">= 0", c.min_obstacle_dist, &e);
   Require(NonNegative(c.obstacle_cutoff_dist), "obstacle_cutoff_dist", ">= 0",
@@ -97,12 +104,27 @@ Violations Validate(const MpcLocalConfig& c) {
   Require(NonNegative(c.weight_terminal), "weight_terminal", ">= 0", c.weight_terminal, &e);
   // R > 0 keeps the QP strictly convex in the controls: a unique solution.
   Require(Positive(c.weight_velocity), "weight_velocity", "> 0", c.weight_velocity, &e);
+  Require(NonNegative(c.weight_yaw), "weight_yaw", ">= 0", c.weight_yaw, &e);
+  Require(NonNegative(c.weight_terminal_yaw), "weight_terminal_yaw", ">= 0", c.weight_terminal_yaw,
+          &e);
+  Require(Positive(c.weight_yaw_rate), "weight_yaw_rate", "> 0", c.weight_yaw_rate, &e);
   Require(Positive(c.tol), "tol", "> 0", c.tol, &e);
   Require(c.max_iter >= 0, "max_iter", ">= 0", c.max_iter, &e);
   Require(Positive(c.max_cpu_time), "max_cpu_time", "> 0", c.max_cpu_time, &e);
   Require(c.active_set_changes >= 0 && c.active_set_changes <= 10000, "active_set_changes",
           "in [0, 10000]", c.active_set_changes, &e);
   return e;
+}
+
+MpcRobotModel RobotModelOf(const MpcLocalConfig& config) {
+  return config.robot_model == "diff_drive" ? MpcRobotModel::kDiffDrive : MpcRobotModel::kHolonomic;
+}
+
+UnicycleCommand MpcLocalResult::UnicycleAt(double elapsed, double dt_ref) const {
+  if (commands.empty()) return {};
+  const int last = static_cast<int>(commands.size()) - 1;
+  const int k = std::clamp(static_cast<int>(std::floor(std::max(elapsed, 0.0) / dt_ref)), 0, last);
+  return commands[static_cast<std::size_t>(k)];
 }
 
 Eigen::Vector2d MpcLocalResult::VelocityAt(double elapsed, double dt_ref) const {
@@ -116,6 +138,7 @@ Eigen::Vector2d MpcLocalResult::VelocityAt(double elapsed, double dt_ref) const 
 ///   min ½ zᵀ diag(h) z + cᵀz + c0   s.t.  g_L ≤ J z ≤ g_U,  z_L ≤ z ≤ z_U
 struct MpcLocalQp {
   int num_variables{0};
+  int num_inputs{0};  ///< the inputs come first, then the states
   int num_constraints{0};
   std::vector<double> hess_diag;  ///< h, size num_variables
   std::vector<int> hess_index;    ///< 0, 1, …, num_variables − 1 (the diagonal's structure)
@@ -125,10 +148,10 @@ struct MpcLocalQp {
   std::vector<double> jac_values;
   std::vector<double> z_lower, z_upper, g_lower, g_upper;
 
-  /// Inputs v_0..v_{N−1}, states p_1..p_N, dynamics rows first.
+  /// Inputs first (holonomic v_0..v_{N−1}), states after them, dynamics rows first.
   mpc::CondensableQp Condensable() const {
-    return {.num_inputs = num_variables / 2,
-            .num_states = num_variables / 2,
+    return {.num_inputs = num_inputs,
+            .num_states = num_variables - num_inputs,
             .num_constraints = num_constraints,
             .hess_diag = hess_diag,
             .hess_index = hess_index,
@@ -169,6 +192,7 @@ struct MpcLocalPlanner::Problem {
 
   Problem(const MpcLocalConfig& c) : n(c.grid_size_ref), k(c.obstacles_per_stage) {
     qp.num_variables = 4 * n;
+    qp.num_inputs = 2 * n;
     qp.num_constraints = 4 * n + k * n;
     const auto nv = static_cast<std::size_t>(qp.num_variables);
     const auto nc = static_cast<std::size_t>(qp.num_constraints);
@@ -223,6 +247,141 @@ struct MpcLocalPlanner::Problem {
   }
 };
 
+/// diff_drive: z = [u_0 .. u_{N−1}, x_1 .. x_N] with u_k = (v_k, ω_k), x_k = (x, y, θ); rows:
+/// 3N dynamics (linearised, step k → x_{k+1}), 2N acceleration, K·N obstacle half-planes.
+struct MpcLocalPlanner::UnicycleProblem {
+  int n{0};  ///< stages N
+  int k{0};  ///< obstacle slots per stage
+  MpcLocalQp qp;
+  mpc::QpPoint start, solution;
+  std::vector<int> obstacle_nz;  ///< first Jacobian entry of each obstacle row
+  /// Per step k ≥ 1: the Jacobian entries of ∂(x, y rows)/∂θ_k and ∂/∂v_k (x row, y row).
+  std::vector<int> theta_nz, v_nz;
+  int v0_nz[2]{};                            ///< the entries of ∂(x, y rows of step 0)/∂v_0
+  std::vector<double> nominal_v, nominal_w;  ///< ū_k
+  std::vector<Eigen::Vector3d> nominal;      ///< x̄_0 .. x̄_N
+  std::vector<double> reference_yaw;         ///< θ_1^ref .. θ_N^ref
+  std::vector<Eigen::Vector2d> anchor;       ///< nominal positions of stages 1..N
+  /// The exact solver, its constants rebuilt for each call's dynamics (Relinearise).
+  std::optional<mpc::ActiveSetQp> active_set;
+
+  int U(int stage) const { return 2 * stage; }
+  int X(int stage) const { return 2 * n + 3 * (stage - 1); }
+  int DynamicsRow(int stage) const { return 3 * stage; }
+  int AccelRow(int stage) const { return 3 * n + 2 * stage; }
+  int ObstacleRow(int stage, int slot) const { return 5 * n + (stage - 1) * k + slot; }
+
+  int Add(int row, int col, double value) {
+    qp.jac_rows.push_back(row);
+    qp.jac_cols.push_back(col);
+    qp.jac_values.push_back(value);
+    return static_cast<int>(qp.jac_values.size()) - 1;
+  }
+
+  explicit UnicycleProblem(const MpcLocalConfig& c) : n(c.grid_size_ref), k(c.obstacles_per_stage) {
+    qp.num_variables = 5 * n;
+    qp.num_inputs = 2 * n;
+    qp.num_constraints = 5 * n + k * n;
+    const auto nv = static_cast<std::size_t>(qp.num_variables);
+    const auto nc = static_cast<std::size_t>(qp.num_constraints);
+    qp.hess_diag.assign(nv, 0.0);
+    qp.hess_index.resize(nv);
+    std::iota(qp.hess_index.begin(), qp.hess_index.end(), 0);
+    qp.linear.assign(nv, 0.0);
+    qp.z_lower.assign(nv, -kInfinity);
+    qp.z_upper.assign(nv, kInfinity);
+    qp.g_lower.assign(nc, 0.0);
+    qp.g_upper.assign(nc, 0.0);
+    for (int s = 0; s < n; ++s) {
+      qp.z_lower[U(s)] = -c.max_vel_x_backwards;
+      qp.z_upper[U(s)] = c.max_vel_x;
+      qp.z_lower[U(s) + 1] = -c.max_vel_theta;
+      qp.z_upper[U(s) + 1] = c.max_vel_theta;
+      qp.hess_diag[U(s)] = 2.0 * c.weight_velocity;
+      qp.hess_diag[U(s) + 1] = 2.0 * c.weight_yaw_rate;
+      const bool terminal = s + 1 == n;
+      const double w = terminal ? c.weight_terminal : c.weight_position;
+      qp.hess_diag[X(s + 1)] = qp.hess_diag[X(s + 1) + 1] = 2.0 * w;
+      qp.hess_diag[X(s + 1) + 2] = 2.0 * (terminal ? c.weight_terminal_yaw : c.weight_yaw);
+    }
+    // Dynamics x_{s+1} − x_s − dt·f_lin(x_s, u_s) = b_s; x_0 is data, moved into b_0.
+    theta_nz.assign(static_cast<std::size_t>(n), -1);
+    v_nz.assign(static_cast<std::size_t>(2 * n), -1);
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < 3; ++a) {
+        Add(DynamicsRow(s) + a, X(s + 1) + a, 1.0);
+        if (s > 0) Add(DynamicsRow(s) + a, X(s) + a, -1.0);
+      }
+      // x and y rows: −dt·cos θ̄·v + dt·v̄·sin θ̄·θ and −dt·sin θ̄·v − dt·v̄·cos θ̄·θ.
+      v_nz[2 * s] = Add(DynamicsRow(s), U(s), 0.0);
+      v_nz[2 * s + 1] = Add(DynamicsRow(s) + 1, U(s), 0.0);
+      if (s > 0) {
+        theta_nz[s] = Add(DynamicsRow(s), X(s) + 2, 0.0);
+        Add(DynamicsRow(s) + 1, X(s) + 2, 0.0);  // theta_nz[s] + 1
+      }
+      Add(DynamicsRow(s) + 2, U(s) + 1, -c.dt_ref);
+    }
+    // Acceleration u_s − u_{s−1} within ±(acc_lim_x, acc_lim_theta)·dt (u_{−1} measured).
+    for (int s = 0; s < n; ++s) {
+      const double limit[2] = {c.acc_lim_x * c.dt_ref, c.acc_lim_theta * c.dt_ref};
+      for (int a = 0; a < 2; ++a) {
+        Add(AccelRow(s) + a, U(s) + a, 1.0);
+        if (s > 0) Add(AccelRow(s) + a, U(s - 1) + a, -1.0);
+        qp.g_lower[AccelRow(s) + a] = -limit[a];
+        qp.g_upper[AccelRow(s) + a] = limit[a];
+      }
+    }
+    for (int s = 1; s <= n; ++s) {
+      for (int j = 0; j < k; ++j) {
+        obstacle_nz.push_back(Add(ObstacleRow(s, j), X(s), 0.0));
+        Add(ObstacleRow(s, j), X(s) + 1, 0.0);
+        qp.g_lower[ObstacleRow(s, j)] = kInactiveLower;
+        qp.g_upper[ObstacleRow(s, j)] = kInfinity;
+      }
+    }
+    start.Resize(qp.num_variables, qp.num_constraints);
+    solution.Resize(qp.num_variables, qp.num_constraints);
+    nominal_v.assign(static_cast<std::size_t>(n), 0.0);
+    nominal_w.assign(static_cast<std::size_t>(n), 0.0);
+    nominal.assign(static_cast<std::size_t>(n) + 1, Eigen::Vector3d::Zero());
+    reference_yaw.assign(static_cast<std::size_t>(n), 0.0);
+    anchor.assign(static_cast<std::size_t>(n), Eigen::Vector2d::Zero());
+    active_set.emplace(qp.Condensable(), c.active_set_changes,
+                       mpc::WorkingSetFactor::kGivensUpdate);
+  }
+
+  /// The exact unicycle step (forward Euler) from `x` with (v, ω) over dt.
+  static Eigen::Vector3d Step(const Eigen::Vector3d& x, double v, double w, double dt) {
+    return {x.x() + dt * v * std::cos(x.z()), x.y() + dt * v * std::sin(x.z()), x.z() + dt * w};
+  }
+
+  /// The dynamics rows' coefficients and right-hand sides, linearised at the nominal
+  /// trajectory (nominal, nominal_v): the nominal point satisfies them exactly.
+  void Linearise(double dt) {
+    for (int s = 0; s < n; ++s) {
+      const Eigen::Vector3d& x = nominal[static_cast<std::size_t>(s)];
+      const double v = nominal_v[static_cast<std::size_t>(s)];
+      const double c = std::cos(x.z()), si = std::sin(x.z());
+      qp.jac_values[static_cast<std::size_t>(v_nz[2 * s])] = -dt * c;
+      qp.jac_values[static_cast<std::size_t>(v_nz[2 * s + 1])] = -dt * si;
+      double b[3] = {0.0, 0.0, 0.0};
+      if (s == 0) {
+        b[0] = x.x();
+        b[1] = x.y();
+        b[2] = x.z();
+      } else {
+        const auto t = static_cast<std::size_t>(theta_nz[s]);
+        qp.jac_values[t] = dt * v * si;
+        qp.jac_values[t + 1] = -dt * v * c;
+        b[0] = dt * v * si * x.z();
+        b[1] = -dt * v * c * x.z();
+      }
+      for (int a = 0; a < 3; ++a)
+        qp.g_lower[DynamicsRow(s) + a] = qp.g_upper[DynamicsRow(s) + a] = b[a];
+    }
+  }
+};
+
 namespace {
 
 mpc::IpoptQpSettings IpoptQpSettingsOf(const MpcLocalConfig& config) {
@@ -261,9 +420,13 @@ void ShiftBlocks(const double* src, double* dst, int count, int block, double sh
 
 MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
     : config_(Validated(config)),
-      problem_(std::make_unique<Problem>(config_)),
-      backend_(std::make_unique<mpc::IpoptQpBackend>(IpoptQpSettingsOf(config_),
-                                                     problem_->qp.Condensable())) {
+      problem_(RobotModelOf(config_) == MpcRobotModel::kHolonomic
+                   ? std::make_unique<Problem>(config_)
+                   : nullptr),
+      unicycle_(problem_ ? nullptr : std::make_unique<UnicycleProblem>(config_)),
+      backend_(std::make_unique<mpc::IpoptQpBackend>(
+          IpoptQpSettingsOf(config_),
+          problem_ ? problem_->qp.Condensable() : unicycle_->qp.Condensable())) {
   const auto n = static_cast<std::size_t>(config_.grid_size_ref);
   reference_.assign(n, Eigen::Vector2d::Zero());
   anchor_.assign(n, Eigen::Vector2d::Zero());
@@ -271,6 +434,10 @@ MpcLocalPlanner::MpcLocalPlanner(const MpcLocalConfig& config)
   slot_points_.assign(n * static_cast<std::size_t>(config_.obstacles_per_stage), kNoPoint);
   result_.velocities.assign(n, Eigen::Vector2d::Zero());
   result_.positions.assign(n + 1, Eigen::Vector2d::Zero());
+  if (unicycle_) {
+    result_.commands.assign(n, UnicycleCommand{});
+    result_.yaws.assign(n + 1, 0.0);
+  }
 }
 
 MpcLocalPlanner::~MpcLocalPlanner() = default;
@@ -279,7 +446,8 @@ void MpcLocalPlanner::Reset() noexcept {
   std::fill(slot_points_.begin(), slot_points_.end(), kNoPoint);
   have_previous_ = false;
   path_segment_ = 0;
-  problem_->active_set->ClearWorkingSet();
+  if (problem_) problem_->active_set->ClearWorkingSet();
+  if (unicycle_) unicycle_->active_set->ClearWorkingSet();
 }
 
 bool MpcLocalPlanner::SetIpoptOption(std::string_view name, std::string_view value) {
@@ -288,6 +456,7 @@ bool MpcLocalPlanner::SetIpoptOption(std::string_view name, std::string_view val
 
 bool MpcLocalPlanner::InputsAreValid(const MpcLocalInputs& in) const {
   if (!in.p.allFinite() || !in.v.allFinite() || !std::isfinite(in.time)) return false;
+  if (unicycle_ && !(std::isfinite(in.yaw) && std::isfinite(in.yaw_rate))) return false;
   if (in.path.empty()) return false;
   return std::all_of(in.path.begin(), in.path.end(),
                      [](const Eigen::Vector2d& q) { return q.allFinite(); });
@@ -300,6 +469,7 @@ const MpcLocalResult& MpcLocalPlanner::Solve(const MpcLocalInputs& in) noexcept 
   result_.objective = 0.0;
   result_.active_set_changes = 0;
   result_.ipopt_solves = 0;
+  if (unicycle_) return SolveUnicycle(in);
   Problem& pr = *problem_;
   if (!InputsAreValid(in)) {
     have_previous_ = false;
@@ -401,18 +571,27 @@ void MpcLocalPlanner::BuildStart(const MpcLocalInputs& in, bool warm) {
   }
 }
 
-void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
-  Problem& pr = *problem_;
-  const double d_min = config_.robot_radius + config_.min_obstacle_dist;
+namespace {
+
+/// The obstacle half-planes of problem `pr` (either model: the stage positions' columns
+/// through pr.obstacle_nz), linearised at `anchors` (stage 1..N), each relaxed to
+/// reachable_at(normal, stage) when that is lower (the robot cannot get clear in time); the
+/// rows in use.
+template <class ProblemT, class ReachableFn>
+int BuildObstacleRowsOf(ProblemT& pr, const MpcLocalConfig& config, const MpcLocalInputs& in,
+                        ReachableFn&& reachable_at, const std::vector<Eigen::Vector2d>& anchors,
+                        std::vector<Eigen::Vector2d>* selected,
+                        std::vector<Eigen::Vector2d>* slot_points) {
+  const double d_min = config.robot_radius + config.min_obstacle_dist;
   int active = 0;
   for (int s = 1; s <= pr.n; ++s) {
-    const Eigen::Vector2d& anchor = anchor_[static_cast<std::size_t>(s - 1)];
-    SelectNearestPoints(anchor, in.obstacles, pr.k, config_.obstacle_spacing,
-                        config_.obstacle_cutoff_dist, &selected_);
-    const std::span<Eigen::Vector2d> slots(&slot_points_[static_cast<std::size_t>((s - 1) * pr.k)],
-                                           static_cast<std::size_t>(pr.k));
+    const Eigen::Vector2d& anchor = anchors[static_cast<std::size_t>(s - 1)];
+    SelectNearestPoints(anchor, in.obstacles, pr.k, config.obstacle_spacing,
+                        config.obstacle_cutoff_dist, selected);
+    const std::span<Eigen::Vector2d> slots(
+        &(*slot_points)[static_cast<std::size_t>((s - 1) * pr.k)], static_cast<std::size_t>(pr.k));
     std::array<int, 32> point_of_slot{};
-    AssignSlots(slots, selected_, 0.5 * config_.obstacle_spacing, &point_of_slot);
+    AssignSlots(slots, *selected, 0.5 * config.obstacle_spacing, &point_of_slot);
     for (int j = 0; j < pr.k; ++j) {
       const int row = pr.ObstacleRow(s, j);
       const int nz = pr.obstacle_nz[static_cast<std::size_t>((s - 1) * pr.k + j)];
@@ -420,7 +599,7 @@ void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
       double lower = kInactiveLower;
       slots[j] = kNoPoint;
       if (point_of_slot[j] >= 0) {
-        const Eigen::Vector2d& o = selected_[static_cast<std::size_t>(point_of_slot[j])];
+        const Eigen::Vector2d& o = (*selected)[static_cast<std::size_t>(point_of_slot[j])];
         slots[j] = o;
         // The outward normal at the linearisation point; when that point is itself too
         // close (a newly seen obstacle lies across the previous plan, so the anchor may be
@@ -431,7 +610,7 @@ void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
           normal = away.normalized();
           // Required n·p_s ≥ n·o + d_min, relaxed when p_0 itself is closer than that.
           const double required = normal.dot(o) + d_min;
-          const double reachable = normal.dot(in.p) + s * config_.dt_ref * config_.recovery_speed;
+          const double reachable = reachable_at(normal, s);
           lower = std::min(required, reachable);
           ++active;
         }
@@ -441,7 +620,18 @@ void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
       pr.qp.g_lower[row] = lower;
     }
   }
-  result_.obstacle_constraints = active;
+  return active;
+}
+
+}  // namespace
+
+void MpcLocalPlanner::BuildObstacleRows(const MpcLocalInputs& in) {
+  // The robot moves at recovery_speed in any direction: n·p_s can grow by that much a second.
+  auto reachable = [&](const Eigen::Vector2d& normal, int s) {
+    return normal.dot(in.p) + s * config_.dt_ref * config_.recovery_speed;
+  };
+  result_.obstacle_constraints =
+      BuildObstacleRowsOf(*problem_, config_, in, reachable, anchor_, &selected_, &slot_points_);
 }
 
 bool MpcLocalPlanner::ExtractSolution(const MpcLocalInputs& in) {
@@ -472,6 +662,186 @@ void MpcLocalPlanner::FillFallback(const MpcLocalInputs& in, SolveStatus status)
         speed > 0.0 ? Eigen::Vector2d(v0 * (braked / speed)) : Eigen::Vector2d::Zero();
     p += config_.dt_ref * result_.velocities[s];
     result_.positions[s + 1] = p;
+  }
+  result_.objective = 0.0;
+}
+
+const MpcLocalResult& MpcLocalPlanner::SolveUnicycle(const MpcLocalInputs& in) noexcept {
+  UnicycleProblem& pr = *unicycle_;
+  if (!InputsAreValid(in)) {
+    have_previous_ = false;
+    pr.active_set->ClearWorkingSet();
+    FillUnicycleFallback(in, SolveStatus::kInvalidInput);
+    return result_;
+  }
+  const bool warm = have_previous_ && in.time >= previous_time_;
+  BuildUnicycleStart(in, warm);
+  BuildUnicycleReference(in);
+  result_.warm_started = warm;
+  pr.Linearise(config_.dt_ref);
+  // A unicycle cannot step aside or back off at will, but it can always brake straight on:
+  // no half-plane asks more than that allows (the braking path moves p by at most
+  // v₀·dt + v₀²/(2·acc_lim_x) in any direction), so the QP stays feasible.
+  const double v0 = std::fabs(pr.nominal_v[0]);
+  const double brake = v0 * config_.dt_ref + v0 * v0 / (2.0 * config_.acc_lim_x);
+  auto reachable = [&](const Eigen::Vector2d& normal, int) { return normal.dot(in.p) - brake; };
+  result_.obstacle_constraints =
+      BuildObstacleRowsOf(pr, config_, in, reachable, pr.anchor, &selected_, &slot_points_);
+  SolveStatus status = SolveStatus::kFailed;
+  bool solved = false;
+  if (config_.active_set_changes > 0 && pr.active_set->Relinearise()) {
+    solved = pr.active_set->Solve(&pr.solution);
+    result_.active_set_changes = pr.active_set->changes();
+    if (solved) status = SolveStatus::kSolved;
+    if (!solved && pr.active_set->proved_infeasible()) status = SolveStatus::kInfeasible;
+  }
+  if (!solved && status != SolveStatus::kInfeasible) {
+    const SolveOutcome outcome = backend_->Solve(pr.start, warm, &pr.solution);
+    result_.iterations = outcome.iterations;
+    result_.ipopt_solves = 1;
+    status = outcome.status;
+    if (HasSolution(status)) pr.active_set->SeedFrom(pr.solution);
+  }
+  if (HasSolution(status) && !ExtractUnicycleSolution(in)) status = SolveStatus::kFailed;
+  have_previous_ = HasSolution(status);
+  previous_time_ = in.time;
+  if (have_previous_) {
+    result_.status = status;
+    result_.objective = pr.solution.objective;
+  } else {
+    pr.active_set->ClearWorkingSet();
+    FillUnicycleFallback(in, status);
+  }
+  return result_;
+}
+
+void MpcLocalPlanner::BuildUnicycleStart(const MpcLocalInputs& in, bool warm) {
+  UnicycleProblem& pr = *unicycle_;
+  const int n = pr.n;
+  if (warm) {
+    const double shift = (in.time - previous_time_) / config_.dt_ref;
+    ShiftBlocks(&pr.solution.z[pr.U(0)], &pr.start.z[pr.U(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_lower[pr.U(0)], &pr.start.z_lower[pr.U(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_upper[pr.U(0)], &pr.start.z_upper[pr.U(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.z_lower[pr.X(1)], &pr.start.z_lower[pr.X(1)], n, 3, shift);
+    ShiftBlocks(&pr.solution.z_upper[pr.X(1)], &pr.start.z_upper[pr.X(1)], n, 3, shift);
+    ShiftBlocks(&pr.solution.lambda[0], &pr.start.lambda[0], n, 3, shift);
+    ShiftBlocks(&pr.solution.lambda[pr.AccelRow(0)], &pr.start.lambda[pr.AccelRow(0)], n, 2, shift);
+    ShiftBlocks(&pr.solution.lambda[pr.ObstacleRow(1, 0)], &pr.start.lambda[pr.ObstacleRow(1, 0)],
+                n, pr.k, shift);
+  } else {
+    // Cold: hold the measured (v, ω), clipped; zero multipliers.
+    const double yaw = in.yaw;
+    const double forward = in.v.dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw)));
+    const double v0 = std::clamp(forward, -config_.max_vel_x_backwards, config_.max_vel_x);
+    const double w0 = std::clamp(in.yaw_rate, -config_.max_vel_theta, config_.max_vel_theta);
+    for (int s = 0; s < n; ++s) {
+      pr.start.z[pr.U(s)] = v0;
+      pr.start.z[pr.U(s) + 1] = w0;
+    }
+    pr.start.z_lower.setZero();
+    pr.start.z_upper.setZero();
+    pr.start.lambda.setZero();
+  }
+  // The nominal trajectory: those controls rolled out from the measured state with the exact
+  // model. It is the linearisation point, the QP's start and the obstacle rows' anchor.
+  pr.nominal[0] = {in.p.x(), in.p.y(), in.yaw};
+  for (int s = 0; s < n; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    pr.nominal_v[i] = pr.start.z[pr.U(s)];
+    pr.nominal_w[i] = pr.start.z[pr.U(s) + 1];
+    pr.nominal[i + 1] =
+        UnicycleProblem::Step(pr.nominal[i], pr.nominal_v[i], pr.nominal_w[i], config_.dt_ref);
+    pr.start.z.segment<3>(pr.X(s + 1)) = pr.nominal[i + 1];
+    pr.anchor[i] = warm ? Eigen::Vector2d(pr.nominal[i + 1].head<2>()) : in.p;
+  }
+}
+
+void MpcLocalPlanner::BuildUnicycleReference(const MpcLocalInputs& in) {
+  UnicycleProblem& pr = *unicycle_;
+  const double s0 = ProjectOntoPath(in.path, in.p, &path_segment_);
+  const double length = PathLength(in.path);
+  pr.qp.constant = 0.0;
+  // Headings unwrapped stage by stage from the measured one, so a reference never asks for
+  // a turn the long way round.
+  double previous_yaw = in.yaw;
+  constexpr double kTangent = 0.25;  // half the chord that gives the path's direction [m]
+  for (int s = 1; s <= pr.n; ++s) {
+    const double arc = s0 + s * config_.dt_ref * config_.reference_speed;
+    const Eigen::Vector2d r = PointAtArcLength(in.path, arc);
+    const Eigen::Vector2d tangent =
+        PointAtArcLength(in.path, std::min(arc + kTangent, length)) -
+        PointAtArcLength(in.path, std::max(std::min(arc, length) - kTangent, 0.0));
+    const double yaw =
+        tangent.norm() > 1e-9
+            ? previous_yaw + WrapAngle(std::atan2(tangent.y(), tangent.x()) - previous_yaw)
+            : previous_yaw;
+    pr.reference_yaw[static_cast<std::size_t>(s - 1)] = yaw;
+    previous_yaw = yaw;
+    const double target[3] = {r.x(), r.y(), yaw};
+    for (int a = 0; a < 3; ++a) {
+      const double h = pr.qp.hess_diag[pr.X(s) + a];  // 2w
+      pr.qp.linear[pr.X(s) + a] = -h * target[a];
+      pr.qp.constant += 0.5 * h * target[a] * target[a];
+    }
+  }
+  // u_{−1} enters through the bounds of the first acceleration rows.
+  const double forward = in.v.dot(Eigen::Vector2d(std::cos(in.yaw), std::sin(in.yaw)));
+  const double measured[2] = {
+      std::clamp(forward, -config_.max_vel_x_backwards, config_.max_vel_x),
+      std::clamp(in.yaw_rate, -config_.max_vel_theta, config_.max_vel_theta)};
+  const double limit[2] = {config_.acc_lim_x * config_.dt_ref,
+                           config_.acc_lim_theta * config_.dt_ref};
+  for (int a = 0; a < 2; ++a) {
+    pr.qp.g_lower[pr.AccelRow(0) + a] = measured[a] - limit[a];
+    pr.qp.g_upper[pr.AccelRow(0) + a] = measured[a] + limit[a];
+  }
+}
+
+bool MpcLocalPlanner::ExtractUnicycleSolution(const MpcLocalInputs& in) {
+  const UnicycleProblem& pr = *unicycle_;
+  if (!pr.solution.z.allFinite() || !std::isfinite(pr.solution.objective)) return false;
+  // The controls clipped to the limits and rolled out with the exact model: the prediction
+  // is what the robot would do, not the linearised states.
+  Eigen::Vector3d x(in.p.x(), in.p.y(), in.yaw);
+  result_.positions[0] = in.p;
+  result_.yaws[0] = in.yaw;
+  for (int s = 0; s < pr.n; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    const double v =
+        std::clamp(pr.solution.z[pr.U(s)], -config_.max_vel_x_backwards, config_.max_vel_x);
+    const double w =
+        std::clamp(pr.solution.z[pr.U(s) + 1], -config_.max_vel_theta, config_.max_vel_theta);
+    result_.commands[i] = {v, w};
+    result_.velocities[i] = v * Eigen::Vector2d(std::cos(x.z()), std::sin(x.z()));
+    x = UnicycleProblem::Step(x, v, w, config_.dt_ref);
+    result_.positions[i + 1] = x.head<2>();
+    result_.yaws[i + 1] = x.z();
+  }
+  return true;
+}
+
+void MpcLocalPlanner::FillUnicycleFallback(const MpcLocalInputs& in, SolveStatus status) {
+  result_.status = status;
+  const Eigen::Vector2d p0 = in.p.allFinite() ? in.p : Eigen::Vector2d::Zero();
+  const double yaw = std::isfinite(in.yaw) ? in.yaw : 0.0;
+  const Eigen::Vector2d h(std::cos(yaw), std::sin(yaw));
+  const double forward =
+      in.v.allFinite() ? std::clamp(in.v.dot(h), -config_.max_vel_x_backwards, config_.max_vel_x)
+                       : 0.0;
+  // Brake along the heading at acc_lim_x, not turning, one stage at a time.
+  Eigen::Vector2d p = p0;
+  result_.positions[0] = p;
+  result_.yaws[0] = yaw;
+  for (std::size_t s = 0; s < result_.commands.size(); ++s) {
+    const double braked = std::max(
+        0.0, std::fabs(forward) - config_.acc_lim_x * config_.dt_ref * static_cast<double>(s + 1));
+    const double v = forward < 0.0 ? -braked : braked;
+    result_.commands[s] = {v, 0.0};
+    result_.velocities[s] = v * h;
+    p += config_.dt_ref * v * h;
+    result_.positions[s + 1] = p;
+    result_.yaws[s + 1] = yaw;
   }
   result_.objective = 0.0;
 }

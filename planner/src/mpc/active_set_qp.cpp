@@ -120,6 +120,39 @@ ActiveSetQp::ActiveSetQp(const CondensableQp& qp, int max_changes, WorkingSetFac
   }
 }
 
+bool ActiveSetQp::Relinearise() {
+  // As the constructor, into the buffers it sized.
+  m_u_.setZero();
+  m_scratch_.setZero(nx_, nx_);
+  const auto rows = qp_.jac_rows;
+  const auto cols = qp_.jac_cols;
+  const auto values = qp_.jac_values;
+  for (std::size_t e = 0; e < values.size(); ++e) {
+    if (rows[e] >= first_row_) continue;
+    if (cols[e] < nu_) {
+      m_u_(rows[e], cols[e]) += values[e];
+    } else {
+      m_scratch_(rows[e], cols[e] - nu_) += values[e];
+    }
+  }
+  m_inv_ = m_scratch_.partialPivLu().inverse();
+  t_.noalias() = -m_inv_ * m_u_;
+  h_diag_ = Eigen::Map<const Eigen::VectorXd>(qp_.hess_diag.data(), nv_);
+  Eigen::MatrixXd h = t_.transpose() * h_diag_.tail(nx_).asDiagonal() * t_;
+  h.diagonal() += h_diag_.head(nu_);
+  const Eigen::LLT<Eigen::MatrixXd> llt(h);
+  if (llt.info() != Eigen::Success) return false;
+  h_factor_ = llt.matrixL();
+  if (factor_ == WorkingSetFactor::kGivensUpdate) {
+    j_inv_lt_.setIdentity();
+    h_factor_.triangularView<Eigen::Lower>().solveInPlace(j_inv_lt_);
+    j_inv_lt_.transposeInPlace();
+    j_ = j_inv_lt_;
+  }
+  factored_ = false;
+  return true;
+}
+
 void ActiveSetQp::ClearWorkingSet() {
   for (int id : working_) in_working_[id] = 0;
   working_.clear();

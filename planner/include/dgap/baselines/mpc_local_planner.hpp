@@ -2,7 +2,23 @@
 #pragma once
 
 // Classical baseline: an MPC local planner in the manner of mpc_local_planner (Rösmann et al.,
-// rst-tu-dortmund), for the holonomic robot. Full discretisation over `grid_size_ref` stages
+// rst-tu-dortmund), in two forms (robot_model).
+//
+// diff_drive: mpc_local_planner's unicycle model, state (x, y, θ), controls (v, ω),
+// x_{k+1} = x_k + dt·v_k·cos θ_k, y_{k+1} = y_k + dt·v_k·sin θ_k, θ_{k+1} = θ_k + dt·ω_k (forward
+// Euler, its default collocation), with v ∈ [−max_vel_x_backwards, max_vel_x], |ω| ≤
+// max_vel_theta, acceleration rows on both controls (acc_lim_x, acc_lim_theta), the same
+// obstacle half-planes on the positions, and the quadratic cost of the holonomic form plus
+// mpc_local_planner's heading terms (weight_yaw, weight_terminal_yaw toward the path's
+// direction; weight_yaw_rate on ω). The dynamics are linearised about the nominal trajectory
+// (the shifted previous controls rolled out from the measured state with the exact model) and
+// one QP solved per call: a real-time iteration of the sequential QP; the nominal point
+// satisfies the linearised dynamics exactly. The active-set solver's constants are rebuilt
+// for each call's dynamics (ActiveSetQp::Relinearise, which allocates); Ipopt takes over as in
+// the holonomic form. A unicycle cannot back off sideways, so an obstacle half-plane is relaxed
+// to what braking straight on allows instead of the holonomic recovery_speed.
+//
+// holonomic: full discretisation over `grid_size_ref` stages
 // of `dt_ref`, single-integrator model p_{k+1} = p_k + dt·v_k (state p, control v: the robot
 // takes velocity commands), per-axis speed bounds, per-axis acceleration bounds on successive
 // controls (the first one against the measured velocity), and a minimum distance
@@ -26,6 +42,7 @@
 #include <vector>
 
 #include "dgap/baselines/solve_status.hpp"
+#include "dgap/look_ahead.hpp"
 #include "dgap/violation.hpp"
 
 namespace dgap::mpc {
@@ -36,6 +53,9 @@ namespace dgap::baselines {
 
 /// MPC local planner parameters (names follow mpc_local_planner where one exists).
 struct MpcLocalConfig {
+  /// Model: "holonomic" (single integrator, per-axis limits) or "diff_drive"
+  /// (mpc_local_planner's unicycle) [-].
+  std::string robot_model{"holonomic"};
   /// Number of control stages N (mpc_local_planner `grid_size_ref`, 20) [-].
   int grid_size_ref{20};
   /// Stage duration (mpc_local_planner `dt_ref`, 0.3) [s]. Horizon = N·dt_ref = 6 s.
@@ -45,6 +65,14 @@ struct MpcLocalConfig {
   /// Per-axis acceleration limit |v_k − v_{k−1}| ≤ acc_lim_x·dt_ref (mpc_local_planner
   /// `acc_lim_x`/`dec_lim_x`, 5.0 as Arena ran it, = the robot's limit) [m/s²].
   double acc_lim_x{5.0};
+  /// diff_drive: reverse limit v ≥ −max_vel_x_backwards (mpc_local_planner 0.2; the robot's
+  /// −min_speed) [m/s].
+  double max_vel_x_backwards{0.2};
+  /// diff_drive: yaw-rate limit |ω| (mpc_local_planner 0.3; the robot's max_yaw_rate) [rad/s].
+  double max_vel_theta{1.0};
+  /// diff_drive: |ω_k − ω_{k−1}| ≤ acc_lim_theta·dt_ref (mpc_local_planner 0.2; the robot's
+  /// max_yaw_accel) [rad/s²].
+  double acc_lim_theta{5.0};
   /// Robot disc radius [m].
   double robot_radius{0.225};
   /// Required clearance beyond the robot radius: centre distance to every selected scan
@@ -60,7 +88,8 @@ struct MpcLocalConfig {
   double obstacle_spacing{0.3};
   /// When the measured position already violates a half-plane (a pedestrian came close),
   /// the required distance at stage k is relaxed to the current one plus
-  /// k·dt_ref·recovery_speed, so the QP stays feasible while the robot backs off [m/s].
+  /// k·dt_ref·recovery_speed, so the QP stays feasible while the robot backs off. holonomic
+  /// only: a unicycle's rows are relaxed to what braking straight on allows [m/s].
   double recovery_speed{0.5};
   /// Speed at which the reference positions advance along the global path [m/s].
   double reference_speed{1.0};
@@ -70,6 +99,13 @@ struct MpcLocalConfig {
   double weight_terminal{10.0};
   /// Control weight on ‖v_k‖², k = 0..N−1 (mpc_local_planner R = 0.1) [s²/m²].
   double weight_velocity{0.1};
+  /// diff_drive: stage heading weight on (θ_k − θ_k^ref)², θ^ref the path's direction at the
+  /// reference point (mpc_local_planner Q = 0.25) [1/rad²].
+  double weight_yaw{0.25};
+  /// diff_drive: terminal heading weight (mpc_local_planner Q_f = 0.5) [1/rad²].
+  double weight_terminal_yaw{0.5};
+  /// diff_drive: control weight on ω_k² (mpc_local_planner R = 0.05) [s²/rad²].
+  double weight_yaw_rate{0.05};
   /// Ipopt convergence tolerance `tol` (mpc_local_planner 1e-4) [-].
   double tol{1e-4};
   /// Ipopt iteration budget per solve (mpc_local_planner 100); the budget that shapes
@@ -87,10 +123,14 @@ struct MpcLocalConfig {
 template <class Config, class Visitor>
 void VisitFields(Config& c, Visitor&& visit) requires
     std::is_same_v<std::remove_const_t<Config>, MpcLocalConfig> {
+  visit("robot_model", c.robot_model);
   visit("grid_size_ref", c.grid_size_ref);
   visit("dt_ref", c.dt_ref);
   visit("max_vel_x", c.max_vel_x);
   visit("acc_lim_x", c.acc_lim_x);
+  visit("max_vel_x_backwards", c.max_vel_x_backwards);
+  visit("max_vel_theta", c.max_vel_theta);
+  visit("acc_lim_theta", c.acc_lim_theta);
   visit("robot_radius", c.robot_radius);
   visit("min_obstacle_dist", c.min_obstacle_dist);
   visit("obstacle_cutoff_dist", c.obstacle_cutoff_dist);
@@ -101,6 +141,9 @@ void VisitFields(Config& c, Visitor&& visit) requires
   visit("weight_position", c.weight_position);
   visit("weight_terminal", c.weight_terminal);
   visit("weight_velocity", c.weight_velocity);
+  visit("weight_yaw", c.weight_yaw);
+  visit("weight_terminal_yaw", c.weight_terminal_yaw);
+  visit("weight_yaw_rate", c.weight_yaw_rate);
   visit("tol", c.tol);
   visit("max_iter", c.max_iter);
   visit("max_cpu_time", c.max_cpu_time);
@@ -110,6 +153,11 @@ void VisitFields(Config& c, Visitor&& visit) requires
 /// Every violated constraint, keys as VisitFields names them (empty if valid), e.g.
 /// {"grid_size_ref", "must be in [1, 100]", "0"}.
 Violations Validate(const MpcLocalConfig& config);
+
+/// The planner's model, from MpcLocalConfig::robot_model.
+enum class MpcRobotModel { kHolonomic, kDiffDrive };
+/// @pre Validate(config) is empty.
+MpcRobotModel RobotModelOf(const MpcLocalConfig& config);
 
 /// One solve's inputs; spans must stay valid during Solve only.
 struct MpcLocalInputs {
@@ -121,6 +169,8 @@ struct MpcLocalInputs {
   std::span<const Eigen::Vector2d> obstacles;
   /// Time of this solve, for the warm-start shift (only differences matter) [s].
   double time{0.0};
+  double yaw{0.0};       ///< diff_drive: measured heading [rad]
+  double yaw_rate{0.0};  ///< diff_drive: measured yaw rate [rad/s]
 };
 
 /// One solve's outputs. All numbers finite, whatever the status.
@@ -130,6 +180,11 @@ struct MpcLocalResult {
   std::vector<Eigen::Vector2d> velocities;
   /// Predicted positions p_0..p_N (N + 1 entries) [m].
   std::vector<Eigen::Vector2d> positions;
+  /// diff_drive: planned controls (v_k, ω_k), k = 0..N−1, when solved; the braking profile
+  /// otherwise (empty for the holonomic model).
+  std::vector<UnicycleCommand> commands;
+  /// diff_drive: predicted headings θ_0..θ_N, unwrapped from the measured one [rad].
+  std::vector<double> yaws;
   int iterations{0};            ///< Ipopt iterations of this solve [-]
   int ipopt_solves{0};          ///< QPs handed to Ipopt (the active-set solver gave up) [-]
   int active_set_changes{0};    ///< working-set changes of the active-set solver [-]
@@ -139,6 +194,8 @@ struct MpcLocalResult {
 
   /// The command at `elapsed` [s] after the solve: the planned control of that stage.
   Eigen::Vector2d VelocityAt(double elapsed, double dt_ref) const;
+  /// diff_drive: the planned (v, ω) of the stage at `elapsed` [s] after the solve.
+  UnicycleCommand UnicycleAt(double elapsed, double dt_ref) const;
 };
 
 /// Receding-horizon MPC local planner. One per controller; Solve every planning cycle.
@@ -164,6 +221,7 @@ class MpcLocalPlanner final {
 
  private:
   struct Problem;
+  struct UnicycleProblem;
   bool InputsAreValid(const MpcLocalInputs& in) const;
   void BuildReference(const MpcLocalInputs& in);
   void BuildStart(const MpcLocalInputs& in, bool warm);
@@ -172,9 +230,16 @@ class MpcLocalPlanner final {
   /// One QP: exact active set first, Ipopt (warm from problem_->start when `warm`) after.
   SolveStatus SolveQp(bool warm);
   void FillFallback(const MpcLocalInputs& in, SolveStatus status);
+  /// diff_drive: the whole call on unicycle_.
+  const MpcLocalResult& SolveUnicycle(const MpcLocalInputs& in) noexcept;
+  void BuildUnicycleReference(const MpcLocalInputs& in);
+  void BuildUnicycleStart(const MpcLocalInputs& in, bool warm);
+  bool ExtractUnicycleSolution(const MpcLocalInputs& in);
+  void FillUnicycleFallback(const MpcLocalInputs& in, SolveStatus status);
 
   MpcLocalConfig config_;
-  std::unique_ptr<Problem> problem_;
+  std::unique_ptr<Problem> problem_;           ///< holonomic
+  std::unique_ptr<UnicycleProblem> unicycle_;  ///< diff_drive
   std::unique_ptr<mpc::IpoptQpBackend> backend_;
   int path_segment_{0};
   bool have_previous_{false};

@@ -63,6 +63,14 @@ class ActiveSetQp final {
   /// Empties the working set (the next Solve starts from the unconstrained minimiser).
   void ClearWorkingSet();
 
+  /// Recomputes the constant parts (state sensitivities, condensed Hessian factor) from the
+  /// QP's current dynamics coefficients and Hessian diagonal, for a QP whose dynamics change
+  /// between solves (a model linearised anew each time); the shapes must be unchanged. The
+  /// working set is kept as the next Solve's guess. False, the solver unusable until a
+  /// successful call, when the condensed Hessian is not positive definite. Allocates the
+  /// factorisations' temporaries (O(nx³) work): the unicycle MPC's price for changing dynamics.
+  bool Relinearise();
+
   /// Working-set changes made by the last Solve [-].
   int changes() const { return changes_; }
   /// The last Solve returned false because it proved the QP infeasible: the most violated
@@ -122,11 +130,12 @@ class ActiveSetQp final {
   int first_row_;  ///< first inequality row (the dynamics rows come first)
 
   // Constant data.
-  Eigen::MatrixXd t_;         ///< x = x_free + T u  (nx × nu)
-  Eigen::MatrixXd m_inv_;     ///< inverse of the dynamics rows' state block (nx × nx)
-  Eigen::MatrixXd m_u_;       ///< dynamics rows' input block (nx × nu)
-  Eigen::MatrixXd h_factor_;  ///< lower Cholesky factor L of the condensed Hessian (nu × nu)
-  Eigen::VectorXd h_diag_;    ///< Hessian diagonal of the sparse QP (nv)
+  Eigen::MatrixXd t_;          ///< x = x_free + T u  (nx × nu)
+  Eigen::MatrixXd m_inv_;      ///< inverse of the dynamics rows' state block (nx × nx)
+  Eigen::MatrixXd m_scratch_;  ///< that state block, for Relinearise (nx × nx)
+  Eigen::MatrixXd m_u_;        ///< dynamics rows' input block (nx × nu)
+  Eigen::MatrixXd h_factor_;   ///< lower Cholesky factor L of the condensed Hessian (nu × nu)
+  Eigen::VectorXd h_diag_;     ///< Hessian diagonal of the sparse QP (nv)
 
   // Per-solve data (sized once).
   Eigen::VectorXd c_;              ///< linear cost of the sparse QP (nv)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "dgap/tools/controllers.hpp"
@@ -16,6 +17,14 @@ baselines::MpcLocalConfig DefaultMpcLocalConfig(const sim::SimConfig& sim_config
   c.max_vel_x = sim_config.robot.max_speed;
   c.reference_speed = sim_config.robot.max_speed;
   c.acc_lim_x = std::min(c.acc_lim_x, sim_config.robot.max_accel);
+  const sim::RobotConfig& robot = sim_config.robot;
+  if (robot.model == sim::RobotModel::kDiffDrive) {
+    // mpc_local_planner's unicycle within the robot's limits.
+    c.robot_model = "diff_drive";
+    c.max_vel_x_backwards = std::max(0.0, -robot.min_speed);
+    c.max_vel_theta = robot.max_yaw_rate;
+    c.acc_lim_theta = robot.max_yaw_accel;
+  }
   return c;
 }
 
@@ -34,8 +43,12 @@ baselines::MpcLocalConfig ReadMpcConfig(const sim::Scenario& scenario,
 }  // namespace
 
 PlannerEntry MpcPlannerEntry() {
-  return EntryOf<MpcLocalController, ReadMpcConfig>(
-      "mpc", {"mpc_local"}, "MPC local planner (mpc_local_planner style): path tracking QP");
+  PlannerEntry entry = EntryOf<MpcLocalController, ReadMpcConfig>(
+      "mpc", {"mpc_local"},
+      "MPC local planner (mpc_local_planner style): path tracking QP; its unicycle model for a "
+      "diff-drive robot");
+  entry.diff_drive = PlannerEntry::DiffDrive::kNative;
+  return entry;
 }
 
 MpcLocalController::MpcLocalController(const baselines::MpcLocalConfig& config, int max_scan_points,
@@ -59,6 +72,8 @@ PlanOutcome MpcLocalController::Plan(const Observation& obs) {
   in.path = obs.global_path;
   in.obstacles = points_W_;
   in.time = obs.time;
+  in.yaw = obs.robot->yaw;
+  in.yaw_rate = obs.robot->yaw_rate;
   result_ = &planner_.Solve(in);
   PushSample(&solve_times_,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -74,10 +89,19 @@ PlanOutcome MpcLocalController::Plan(const Observation& obs) {
 sim::VelocityCommand MpcLocalController::Control(const Observation& obs) {
   sim::VelocityCommand command;
   if (result_ == nullptr) return command;
-  command.v_W = result_->VelocityAt(obs.time - solve_time_, planner_.config().dt_ref);
-  if (!command.v_W.allFinite()) {
+  if (baselines::RobotModelOf(planner_.config()) == baselines::MpcRobotModel::kDiffDrive) {
+    // The stage's (v, ω), v along the heading as it is now.
+    const UnicycleCommand c = result_->UnicycleAt(obs.time - solve_time_, planner_.config().dt_ref);
+    const double yaw = obs.robot->yaw;
+    command.v_W = c.v * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    command.yaw_rate = c.w;
+  } else {
+    command.v_W = result_->VelocityAt(obs.time - solve_time_, planner_.config().dt_ref);
+  }
+  if (!command.v_W.allFinite() || !std::isfinite(command.yaw_rate)) {
     ++nonfinite_commands_;
     command.v_W.setZero();
+    command.yaw_rate = 0.0;
   }
   return command;
 }
