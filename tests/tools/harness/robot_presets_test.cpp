@@ -88,8 +88,8 @@ TEST(RobotPresetsTest, TebOnADiffDriveRobotIsItsNonHolonomicFormWithinTheRobotsL
   EXPECT_EQ(c.max_vel_x, 0.4);
   EXPECT_EQ(c.max_vel_x_backwards, 0.0);  // forward only
   EXPECT_EQ(c.max_vel_theta, 0.8);
-  EXPECT_EQ(c.acc_lim_x, 1.0);
-  EXPECT_EQ(c.acc_lim_theta, 2.0);
+  EXPECT_EQ(c.acc_lim_x, 0.5);      // the preset's max_accel
+  EXPECT_EQ(c.acc_lim_theta, 1.0);  // its max_yaw_accel
   EXPECT_EQ(c.min_turning_radius, 0.0);
   EXPECT_EQ(c.weight_kinematics_forward_drive, 1000.0);
   // The Jackal reverses: the forward-drive term keeps teb_local_planner's soft default.
