@@ -25,17 +25,26 @@ TEST(WriteReport, OneRowPerEpisodeAndAPageForEachRecordedOne) {
   WriteFile((dir / "arena" / "results.jsonl").string(),
             R"({"episode_key":"dgap/factory/1","outcome":"timeout"})"
             "\n");
+  // A folder of results at any depth is a section named by its path; viewer/ is not one.
+  WriteFile((dir / "diffdrive" / "arena" / "results.jsonl").string(),
+            R"({"episode_key":"teb/factory/2","outcome":"success"})"
+            "\n");
+  WriteFile((dir / "viewer" / "x" / "results.jsonl").string(),
+            R"({"episode_key":"not/a/result","outcome":"success"})"
+            "\n");
   WriteFile((dir / "outcomes.png").string(), "png");
   ViewerDataWriter writer(render::MapRecord{}, 10.0);
   WriteFile(ViewerDataPath(dir.string(), "dgap/empty/empty_00"),
             CompressViewerData(writer.Finish({}, nullptr)));
 
   const ReportSummary s = WriteReport(dir.string(), (dir / "report").string());
-  EXPECT_EQ(s.sections, 2);
-  EXPECT_EQ(s.episodes, 3);
+  EXPECT_EQ(s.sections, 3);
+  EXPECT_EQ(s.episodes, 4);
   EXPECT_EQ(s.viewers, 1);
   const std::string index = ReadFile((dir / "report" / "index.html").string());
   EXPECT_NE(index.find("\"key\":\"dwa/empty/empty_00\""), std::string::npos);
+  EXPECT_NE(index.find("\"title\":\"diffdrive/arena\""), std::string::npos);
+  EXPECT_EQ(index.find("not/a/result"), std::string::npos);
   EXPECT_NE(index.find("\"viewer\":\"episodes/"), std::string::npos);
   EXPECT_NE(index.find("\"src\":\"../outcomes.png\""), std::string::npos);
   EXPECT_NE(index.find("\"metric_columns\":[\"path_length\",\"collisions\"]"), std::string::npos);

@@ -132,17 +132,24 @@ ReportSummary WriteReport(const std::string& results_dir, const std::string& out
   ReportSummary summary;
   json sections = json::array();
   sections.push_back(Section(fs::absolute(root), FolderName(root), out, viewers, &summary));
+  // Every folder below the root that holds a results.jsonl, at any depth ("arena",
+  // "diffdrive/arena", "reactive/mix"), named by its path from the root; viewer/ and the
+  // report's own folder are not results.
   std::vector<fs::path> subdirs;
-  for (const fs::directory_entry& entry : fs::directory_iterator(root)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "results.jsonl") &&
-        entry.path().filename() != "viewer") {
-      subdirs.push_back(entry.path());
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    if (!it->is_directory()) continue;
+    const std::string name = it->path().filename().string();
+    if (name == "viewer" || fs::equivalent(it->path(), out)) {
+      it.disable_recursion_pending();
+      continue;
     }
+    if (fs::exists(it->path() / "results.jsonl")) subdirs.push_back(fs::relative(it->path(), root));
   }
   std::sort(subdirs.begin(), subdirs.end());
   for (const fs::path& sub : subdirs) {
-    sections.push_back(Section(fs::absolute(sub), sub.filename().string(), out,
-                               viewers / sub.filename(), &summary));
+    sections.push_back(
+        Section(fs::absolute(root / sub), sub.generic_string(), out, viewers / sub, &summary));
   }
   const json report = {{"title", FolderName(root)},
                        {"subtitle", std::to_string(summary.episodes) + " episodes, " +
