@@ -148,6 +148,29 @@ struct MpcLocalQp {
   std::vector<double> jac_values;
   std::vector<double> z_lower, z_upper, g_lower, g_upper;
 
+  /// Sizes every array for the layout: zero Hessian and cost, free bounds, rows fixed at 0.
+  MpcLocalQp(int variables, int inputs, int constraints)
+      : num_variables(variables), num_inputs(inputs), num_constraints(constraints) {
+    const auto nv = static_cast<std::size_t>(variables);
+    const auto nc = static_cast<std::size_t>(constraints);
+    hess_diag.assign(nv, 0.0);
+    hess_index.resize(nv);
+    std::iota(hess_index.begin(), hess_index.end(), 0);
+    linear.assign(nv, 0.0);
+    z_lower.assign(nv, -kInfinity);
+    z_upper.assign(nv, kInfinity);
+    g_lower.assign(nc, 0.0);
+    g_upper.assign(nc, 0.0);
+  }
+
+  /// Appends the Jacobian entry (row, col) = value; its index in jac_values.
+  int Add(int row, int col, double value) {
+    jac_rows.push_back(row);
+    jac_cols.push_back(col);
+    jac_values.push_back(value);
+    return static_cast<int>(jac_values.size()) - 1;
+  }
+
   /// Inputs first (holonomic v_0..v_{N−1}), states after them, dynamics rows first.
   mpc::CondensableQp Condensable() const {
     return {.num_inputs = num_inputs,
@@ -184,26 +207,10 @@ struct MpcLocalPlanner::Problem {
   int AccelRow(int stage) const { return 2 * n + 2 * stage; }
   int ObstacleRow(int stage, int slot) const { return 4 * n + (stage - 1) * k + slot; }
 
-  void Add(int row, int col, double value) {
-    qp.jac_rows.push_back(row);
-    qp.jac_cols.push_back(col);
-    qp.jac_values.push_back(value);
-  }
+  int Add(int row, int col, double value) { return qp.Add(row, col, value); }
 
-  Problem(const MpcLocalConfig& c) : n(c.grid_size_ref), k(c.obstacles_per_stage) {
-    qp.num_variables = 4 * n;
-    qp.num_inputs = 2 * n;
-    qp.num_constraints = 4 * n + k * n;
-    const auto nv = static_cast<std::size_t>(qp.num_variables);
-    const auto nc = static_cast<std::size_t>(qp.num_constraints);
-    qp.hess_diag.assign(nv, 0.0);
-    qp.hess_index.resize(nv);
-    std::iota(qp.hess_index.begin(), qp.hess_index.end(), 0);
-    qp.linear.assign(nv, 0.0);
-    qp.z_lower.assign(nv, -kInfinity);
-    qp.z_upper.assign(nv, kInfinity);
-    qp.g_lower.assign(nc, 0.0);
-    qp.g_upper.assign(nc, 0.0);
+  Problem(const MpcLocalConfig& c)
+      : n(c.grid_size_ref), k(c.obstacles_per_stage), qp(4 * n, 2 * n, 4 * n + k * n) {
     for (int s = 0; s < n; ++s) {
       for (int a = 0; a < 2; ++a) {
         qp.z_lower[V(s) + a] = -c.max_vel_x;
@@ -271,27 +278,10 @@ struct MpcLocalPlanner::UnicycleProblem {
   int AccelRow(int stage) const { return 3 * n + 2 * stage; }
   int ObstacleRow(int stage, int slot) const { return 5 * n + (stage - 1) * k + slot; }
 
-  int Add(int row, int col, double value) {
-    qp.jac_rows.push_back(row);
-    qp.jac_cols.push_back(col);
-    qp.jac_values.push_back(value);
-    return static_cast<int>(qp.jac_values.size()) - 1;
-  }
+  int Add(int row, int col, double value) { return qp.Add(row, col, value); }
 
-  explicit UnicycleProblem(const MpcLocalConfig& c) : n(c.grid_size_ref), k(c.obstacles_per_stage) {
-    qp.num_variables = 5 * n;
-    qp.num_inputs = 2 * n;
-    qp.num_constraints = 5 * n + k * n;
-    const auto nv = static_cast<std::size_t>(qp.num_variables);
-    const auto nc = static_cast<std::size_t>(qp.num_constraints);
-    qp.hess_diag.assign(nv, 0.0);
-    qp.hess_index.resize(nv);
-    std::iota(qp.hess_index.begin(), qp.hess_index.end(), 0);
-    qp.linear.assign(nv, 0.0);
-    qp.z_lower.assign(nv, -kInfinity);
-    qp.z_upper.assign(nv, kInfinity);
-    qp.g_lower.assign(nc, 0.0);
-    qp.g_upper.assign(nc, 0.0);
+  explicit UnicycleProblem(const MpcLocalConfig& c)
+      : n(c.grid_size_ref), k(c.obstacles_per_stage), qp(5 * n, 2 * n, 5 * n + k * n) {
     for (int s = 0; s < n; ++s) {
       qp.z_lower[U(s)] = -c.max_vel_x_backwards;
       qp.z_upper[U(s)] = c.max_vel_x;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "teb_band.hpp"
+#include "teb_ceres_common.hpp"
 #include "teb_terms.hpp"
 
 namespace dgap::baselines {
@@ -148,18 +149,6 @@ class EndCost final : public ceres::CostFunction {
   bool final_goal_;
 };
 
-SolveStatus ToStatus(const ceres::Solver::Summary& summary) {
-  switch (summary.termination_type) {
-    case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS:
-      return SolveStatus::kSolved;
-    case ceres::NO_CONVERGENCE:
-      return SolveStatus::kMaxIter;
-    default:
-      return SolveStatus::kFailed;
-  }
-}
-
 }  // namespace
 
 TebBand::TebBand(const TebConfig& config) {
@@ -222,17 +211,7 @@ class CeresBackend final : public TebSolver::Backend {
     state_.assign(static_cast<std::size_t>(n) * kBlock, 0.0);
     constants_ = c;
 
-    options_.minimizer_type = ceres::TRUST_REGION;
-    options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    // Measured on the classic_bench cases (README): sparse normal Cholesky on Eigen's
-    // simplicial LDLT beats CHOLMOD, DENSE_QR, DENSE_NORMAL_CHOLESKY and SPARSE_SCHUR at
-    // these sizes (10–60 poses).
-    options_.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    options_.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-    options_.max_num_iterations = config.no_inner_iterations;
-    options_.num_threads = 1;
-    options_.logging_type = ceres::SILENT;
-    options_.minimizer_progress_to_stdout = false;
+    options_ = teb_ceres::SolverOptions(config.no_inner_iterations);
   }
 
   TebSolveOutcome Solve() noexcept override {
@@ -244,7 +223,7 @@ class CeresBackend final : public TebSolver::Backend {
       Pack();
       ceres::Solver::Summary summary;
       ceres::Solve(options_, problem_.get(), &summary);
-      outcome.status = ToStatus(summary);
+      outcome.status = teb_ceres::ToStatus(summary);
       outcome.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
       const bool finite =
           std::all_of(state_.begin(), state_.end(), [](double v) { return std::isfinite(v); });
@@ -267,12 +246,7 @@ class CeresBackend final : public TebSolver::Backend {
     TebBand& b = *band_;
     const int n = b.segments();
     if (problem_ && built_segments_ == n && built_final_goal_ == b.final_goal) return;
-    ceres::Problem::Options po;
-    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.disable_all_safety_checks = true;
-    problem_ = std::make_unique<ceres::Problem>(po);
+    problem_ = teb_ceres::NewProblem();
     auto block = [&](int i) { return state_.data() + static_cast<std::ptrdiff_t>(i) * kBlock; };
     for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(block(i), kBlock);
     problem_->SetManifold(block(0), start_manifold_.get());

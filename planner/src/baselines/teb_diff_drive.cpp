@@ -12,6 +12,7 @@
 
 #include "dgap/angles.hpp"
 #include "teb_band.hpp"
+#include "teb_ceres_common.hpp"
 #include "teb_terms.hpp"
 
 namespace dgap::baselines {
@@ -209,18 +210,6 @@ class ObstacleTerm final : public ceres::CostFunction {
   const double* scale_;  ///< the band's obstacle_weight_scale
 };
 
-SolveStatus ToStatus(const ceres::Solver::Summary& summary) {
-  switch (summary.termination_type) {
-    case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS:
-      return SolveStatus::kSolved;
-    case ceres::NO_CONVERGENCE:
-      return SolveStatus::kMaxIter;
-    default:
-      return SolveStatus::kFailed;
-  }
-}
-
 class DiffDriveBackend final : public TebSolver::Backend {
  public:
   DiffDriveBackend(const TebConfig& config, TebBand* band) : band_(band) {
@@ -247,14 +236,7 @@ class DiffDriveBackend final : public TebSolver::Backend {
     start_manifold_ = std::make_unique<ceres::SubsetManifold>(kBlock, std::vector<int>{0, 1, 2});
     state_.assign(static_cast<std::size_t>(n) * kBlock, 0.0);
 
-    options_.minimizer_type = ceres::TRUST_REGION;
-    options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options_.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    options_.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-    options_.max_num_iterations = config.no_inner_iterations;
-    options_.num_threads = 1;
-    options_.logging_type = ceres::SILENT;
-    options_.minimizer_progress_to_stdout = false;
+    options_ = teb_ceres::SolverOptions(config.no_inner_iterations);
   }
 
   TebSolveOutcome Solve() noexcept override {
@@ -266,7 +248,7 @@ class DiffDriveBackend final : public TebSolver::Backend {
       Pack();
       ceres::Solver::Summary summary;
       ceres::Solve(options_, problem_.get(), &summary);
-      outcome.status = ToStatus(summary);
+      outcome.status = teb_ceres::ToStatus(summary);
       outcome.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
       const bool finite =
           std::all_of(state_.begin(), state_.end(), [](double v) { return std::isfinite(v); });
@@ -289,12 +271,7 @@ class DiffDriveBackend final : public TebSolver::Backend {
     TebBand& b = *band_;
     const int n = b.segments();
     if (problem_ && built_segments_ == n && built_final_goal_ == b.final_goal) return;
-    ceres::Problem::Options po;
-    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.disable_all_safety_checks = true;
-    problem_ = std::make_unique<ceres::Problem>(po);
+    problem_ = teb_ceres::NewProblem();
     auto block = [&](int i) { return state_.data() + static_cast<std::ptrdiff_t>(i) * kBlock; };
     for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(block(i), kBlock);
     problem_->SetManifold(block(0), start_manifold_.get());
